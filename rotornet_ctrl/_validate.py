@@ -1,0 +1,150 @@
+"""Input checks that raise a ValueError naming the parameter, its value and the range.
+
+Every public function of the physics layers validates its inputs with these, so
+that a bad value is reported where it enters rather than surfacing as a NaN.
+Arrays are accepted: the check applies element-wise and the message quotes the
+first offending element.
+"""
+
+import math
+
+import numpy as np
+
+__all__ = [
+    "check_finite",
+    "check_positive",
+    "check_nonnegative",
+    "check_range",
+    "check_choice",
+]
+
+
+def _first_bad(arr, bad):
+    idx = np.flatnonzero(bad)[0]
+    return arr.ravel()[idx]
+
+
+def _fmt(value):
+    if isinstance(value, (float, np.floating)):
+        return f"{float(value):.6g}"
+    return repr(value)
+
+
+def check_finite(name, value, unit=""):
+    """Return ``value`` as float/ndarray after checking it is finite.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name quoted in the error message.
+    value : float or array_like
+        The value to check.
+    unit : str, optional
+        Unit quoted in the message (for example ``"m"``).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        ``value`` converted to float (a 0-d input returns a Python float).
+
+    Raises
+    ------
+    ValueError
+        If any element is NaN or infinite, or the value is not numeric.
+
+    Examples
+    --------
+    >>> check_finite("mass", 2.0)
+    2.0
+    """
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r} is not a number") from None
+    bad = ~np.isfinite(arr)
+    if bad.any():
+        suffix = f" {unit}" if unit else ""
+        raise ValueError(
+            f"{name} = {_fmt(_first_bad(arr, bad))}{suffix} is not finite; a finite number is required"
+        )
+    return float(arr) if arr.ndim == 0 else arr
+
+
+def check_positive(name, value, unit=""):
+    """Check that ``value`` is finite and > 0; return it as float/ndarray.
+
+    Examples
+    --------
+    >>> check_positive("radius", 3.0, "m")
+    3.0
+    """
+    arr = check_finite(name, value, unit)
+    a = np.asarray(arr)
+    bad = a <= 0
+    if bad.any():
+        suffix = f" {unit}" if unit else ""
+        raise ValueError(f"{name} = {_fmt(_first_bad(a, bad))}{suffix} must be > 0")
+    return arr
+
+
+def check_nonnegative(name, value, unit=""):
+    """Check that ``value`` is finite and >= 0; return it as float/ndarray."""
+    arr = check_finite(name, value, unit)
+    a = np.asarray(arr)
+    bad = a < 0
+    if bad.any():
+        suffix = f" {unit}" if unit else ""
+        raise ValueError(f"{name} = {_fmt(_first_bad(a, bad))}{suffix} must be >= 0")
+    return arr
+
+
+def check_range(name, value, lo, hi, unit="", *, lo_open=False, hi_open=False):
+    """Check ``lo <= value <= hi`` (ends open when asked); return it as float/ndarray.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name for the message.
+    value : float or array_like
+        Value to check.
+    lo, hi : float
+        Bounds (``-math.inf``/``math.inf`` for none).
+    unit : str, optional
+        Unit quoted in the message.
+    lo_open, hi_open : bool, optional
+        Exclude the end point.
+
+    Examples
+    --------
+    >>> check_range("coning angle", 0.3, 0.0, 1.5, "rad", lo_open=True)
+    0.3
+    """
+    arr = check_finite(name, value, unit)
+    a = np.asarray(arr)
+    bad = (a <= lo) if lo_open else (a < lo)
+    bad = bad | ((a >= hi) if hi_open else (a > hi))
+    if bad.any():
+        suffix = f" {unit}" if unit else ""
+        left = "(" if lo_open else "["
+        right = ")" if hi_open else "]"
+        lo_s = "-inf" if lo == -math.inf else _fmt(lo)
+        hi_s = "inf" if hi == math.inf else _fmt(hi)
+        raise ValueError(
+            f"{name} = {_fmt(_first_bad(a, bad))}{suffix} is outside the allowed range "
+            f"{left}{lo_s}, {hi_s}{right}{suffix}"
+        )
+    return arr
+
+
+def check_choice(name, value, choices):
+    """Check that ``value`` is one of ``choices``; return it.
+
+    Examples
+    --------
+    >>> check_choice("program", "spin-decay", ["constant-cd", "spin-decay"])
+    'spin-decay'
+    """
+    if value not in choices:
+        allowed = ", ".join(repr(c) for c in choices)
+        raise ValueError(f"{name} = {value!r} is not one of {allowed}")
+    return value
