@@ -21,6 +21,22 @@ from rotornet_ctrl.net.geometry import (
     truncated_disk_stress,
     uniform_tip_mass_ratio,
 )
+from rotornet_ctrl.net.coned import (
+    BVP_TOL,
+    SOLVER_VERSION,
+    ConedSolution,
+    solve_coned,
+    solve_coned_at_beta,
+)
+from rotornet_ctrl.net.table import (
+    DEFAULT_BETA_MAX,
+    DEFAULT_N_POINTS,
+    ConedTable,
+    build_coned_table,
+    cache_dir,
+    cache_path,
+    coned_table,
+)
 
 __all__ = [
     "NetDesign",
@@ -37,4 +53,16 @@ __all__ = [
     "rim_stress_from_tip_mass_ratio",
     "truncated_disk_stress",
     "uniform_tip_mass_ratio",
+    "BVP_TOL",
+    "SOLVER_VERSION",
+    "ConedSolution",
+    "solve_coned",
+    "solve_coned_at_beta",
+    "DEFAULT_BETA_MAX",
+    "DEFAULT_N_POINTS",
+    "ConedTable",
+    "build_coned_table",
+    "cache_dir",
+    "cache_path",
+    "coned_table",
 ]
