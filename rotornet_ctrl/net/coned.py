@@ -382,13 +382,21 @@ def solve_coned(loading, design=STANDARD_NET, *, guess=None):
     c = _consts(design)
     lam = np.linspace(c.lam_b, c.lam_t, _N_NODES)
     if guess is None:
-        # continuation in B from the flat disk, in steps that keep beta_b moving
-        # by a few degrees (the table's own grid is finer)
+        # continuation in B from the flat disk, in steps of 30 % in B (about
+        # 3-5 deg of beta_b) above B = 0.05
         y = _flat_guess(c, design, lam)
-        steps = [B] if B <= 0.5 else list(np.geomspace(0.5, B, max(2, int(np.log2(B / 0.5)) + 2)))
+        n = 1 if B <= 0.05 else int(math.ceil(math.log(B / 0.05) / math.log(1.3))) + 1
+        steps = [B] if n == 1 else list(np.geomspace(0.05, B, n))
         sol = None
         for Bk in steps:
-            sol = _solve_fixed(c, Bk, lam, y)
+            try:
+                sol = _solve_fixed(c, Bk, lam, y)
+            except ComputationError as exc:
+                raise ComputationError(
+                    f"{exc} (continuation reached B = {Bk:.4g} of {B:.4g}; for the standard net "
+                    f"equilibria converge up to B of about 2.5, beta_b about 70 deg, where a "
+                    f"boundary layer forms at the rim)"
+                ) from None
             lam, y = sol.x, sol.y
         return _package(design, c, sol, B)
     lam_g = guess.l * c.rr
