@@ -138,7 +138,9 @@ class Material:
         """
         t = self._check_temperature(temperature)
         tt = np.maximum(np.asarray(t, dtype=float), self.table_start_temperature)
-        s = np.clip(self._interp(tt), 0.0, None)
+        # exact zero at the end point (PCHIP leaves round-off there)
+        s = np.where(tt >= self.zero_strength_temperature, 0.0,
+                     np.maximum(self._interp(tt), 0.0))
         return float(s) if np.ndim(s) == 0 else s
 
     def working_stress(self, temperature, safety_factor=None, margin=None):
