@@ -61,6 +61,7 @@ __all__ = [
     "open_loop_matrix",
     "rotation_gain",
     "damping_ratio",
+    "stack_plants",
 ]
 
 #: Actuator models.
@@ -200,6 +201,38 @@ class LoopPlant:
             k_hub=self.k_hub[index],
             c_hub=self.c_hub[index],
         )
+
+
+def stack_plants(plants):
+    """Stack single :class:`LoopPlant` objects into one batch (n_plants,).
+
+    Parameters
+    ----------
+    plants : sequence of LoopPlant
+        Plants with the same state names and indices.
+
+    Returns
+    -------
+    LoopPlant
+        Batch shape (len(plants),); ``ignorable`` keeps the states ignorable in all.
+    """
+    plants = list(plants)
+    if not plants:
+        raise ValueError("plants is empty; at least one plant is required")
+    first = plants[0]
+    for p in plants[1:]:
+        if (p.state_names, p.i_att, p.i_rate, p.i_hub, p.i_hub_rate) != (
+                first.state_names, first.i_att, first.i_rate, first.i_hub, first.i_hub_rate):
+            raise ValueError("plants to stack must share state names and indices")
+    ign = set(first.ignorable)
+    for p in plants[1:]:
+        ign &= set(p.ignorable)
+    return dataclasses.replace(
+        first,
+        F0=np.stack([p.F0 for p in plants]), b=np.stack([p.b for p in plants]),
+        k_hub=np.stack([p.k_hub for p in plants]), c_hub=np.stack([p.c_hub for p in plants]),
+        ignorable=tuple(sorted(ign)),
+    )
 
 
 def rotation_gain(gain, phase):

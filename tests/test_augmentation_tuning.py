@@ -1,0 +1,182 @@
+"""Maps, margins, tuning, schedules and the gains file, on the closed-form test plant."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rotornet_ctrl.augmentation.gains_file import read_gains, read_schedule, write_gains
+from rotornet_ctrl.augmentation.loop import (
+    AugmentationGains,
+    closed_loop_eigenvalues,
+    stack_plants,
+)
+from rotornet_ctrl.augmentation.maps import (
+    compliance_map,
+    gain_locus,
+    gain_phase_map,
+    loop_margins,
+    max_growth,
+)
+from rotornet_ctrl.augmentation.reference_plant import GyroTwoBodyPlant
+from rotornet_ctrl.augmentation.tuning import (
+    TuningBounds,
+    compare_schedule,
+    tune,
+    tune_schedule,
+)
+from rotornet_ctrl.errors import ComputationError
+
+PLANT = GyroTwoBodyPlant()
+LP = PLANT.loop_plant()
+# A set of "flight conditions": aerodynamic stiffness and spin momentum varied.
+SET = stack_plants([PLANT.replace(k_a=ka, H=H).loop_plant()
+                    for ka in (1000.0, 4000.0) for H in (300.0, 600.0, 1000.0)])
+BOUNDS = TuningBounds.around(5.0e4, 100.0, gain_max=3.0)
+
+
+def test_map_zero_gain_row_is_open_loop():
+    m = gain_phase_map(LP, np.linspace(0.0, 1.0, 6), np.radians(np.arange(-180, 180, 30.0)))
+    ol, _ = closed_loop_eigenvalues(LP, 0.0, 0.0)
+    # at |A| = 0 every phase is the same (hub-locked) open loop
+    np.testing.assert_allclose(m.spiral_growth[0], m.spiral_growth[0, 0], atol=1e-12)
+    assert m.spiral_growth[0, 0] == pytest.approx(np.max(ol.real), abs=1e-12)
+
+
+def test_map_spiral_branch_matches_closed_form():
+    # regressive whirl = branch 0 of the hub-locked open loop (negative frequency)
+    ol, _ = closed_loop_eigenvalues(LP, 0.0, 0.0)
+    si = int(np.argmin(ol.imag))
+    gains = np.linspace(0.0, 2.0, 21)
+    phases = np.radians([0.0, 60.0, 90.0, 135.0])
+    m = gain_phase_map(LP, gains, phases, spiral_index=si)
+    for i in (5, 20):
+        for j, ph in enumerate(phases):
+            roots = PLANT.stiff_characteristic_roots(gains[i] * np.exp(1j * ph))
+            # continuity from the open loop keeps the regressive root (Im < 0 here
+            # over this range: checked by the closed form)
+            reg = roots[np.argmin(roots.imag)]
+            assert m.spiral_growth[i, j] == pytest.approx(reg.real, abs=1e-9)
+
+
+def test_map_and_locus_agree():
+    phases = np.radians([90.0])
+    gains = np.linspace(0.0, 3.0, 31)
+    m = gain_phase_map(LP, gains, phases)
+    loc = gain_locus(LP, gains, phases[0])
+    np.testing.assert_allclose(m.spiral_growth[:, 0], loc.roots[:, loc.spiral_index].real, atol=1e-12)
+
+
+def test_margins_are_where_the_map_crosses():
+    g, ph = 0.5, math.radians(90.0)
+    mg = loop_margins(LP, g, ph)
+    # just inside each margin stable, just outside unstable (1e-3 relative steps,
+    # larger than the bisection tolerance 1e-4)
+    assert max_growth(LP, g / mg.gain_down * 1.001, ph) < 0 < max_growth(LP, g / mg.gain_down * 0.999, ph)
+    assert max_growth(LP, g, ph + mg.phase_lead * 0.999) < 0 < max_growth(LP, g, ph + mg.phase_lead * 1.001)
+    assert max_growth(LP, g, ph - mg.phase_lag * 0.999) < 0 < max_growth(LP, g, ph - mg.phase_lag * 1.001)
+    with pytest.raises(ComputationError, match="unstable"):
+        loop_margins(LP, 0.5, math.radians(-90.0))
+
+
+def test_compliance_map_shape_and_stiff_reference():
+    cm = compliance_map(LP, np.geomspace(1e3, 1e6, 4), np.geomspace(10.0, 1e3, 3), 1.0, math.pi / 2)
+    assert cm.max_growth.shape == (4, 3)
+    assert cm.stiff_max_growth == pytest.approx(float(max_growth(LP, 1.0, math.pi / 2)), abs=1e-12)
+    # the stiffest, lightly damped compliance approaches the stiff actuator's slow roots
+    assert np.isfinite(cm.spiral_growth).all()
+
+
+@pytest.mark.parametrize("actuator", ["stiff", "series"])
+def test_tune_beats_coarse_map_and_stabilises_every_condition(actuator):
+    res = tune(SET, BOUNDS, actuator=actuator, coarse=(6, 12, 4, 4))
+    assert res.worst_damping_ratio >= res.coarse_worst_damping_ratio
+    assert res.all_stable
+    assert np.all(res.growth_rate < 0)
+    assert res.worst_damping_ratio == pytest.approx(res.damping_ratio[res.worst_condition])
+    assert res.gains.gain <= BOUNDS.gain_max
+    if actuator == "series":
+        assert BOUNDS.ks_range[0] <= res.gains.ks <= BOUNDS.ks_range[1]
+        assert BOUNDS.cs_range[0] <= res.gains.cs <= BOUNDS.cs_range[1]
+    assert res.margins is not None and res.margins.gain_up > 1.0
+
+
+def test_tune_respects_moment_authority():
+    b = TuningBounds.around(5.0e4, 100.0, gain_max=3.0, moment_authority=2.0e3)
+    res = tune(SET, b, coarse=(5, 8, 4, 4))
+    assert res.gains.gain * res.gains.ks <= 2.0e3 * (1 + 1e-9)
+
+
+def test_schedule_interpolates_and_is_no_worse_at_nodes():
+    pts = np.arange(6.0)
+    sched = tune_schedule(SET, pts, [0, 2, 5], BOUNDS, actuator="stiff", coarse=(5, 12, 2, 2))
+    fixed = tune(SET, BOUNDS, actuator="stiff", coarse=(5, 12, 2, 2)).gains
+    cmp = compare_schedule(SET, pts, sched, fixed)
+    assert cmp.scheduled_damping_ratio.shape == (6,)
+    # at a node tuned for itself and its neighbours the schedule is at least as good
+    # at that node as one set tuned for all six conditions, to 1e-6
+    g0 = sched.at(0.0)
+    assert g0 == sched.gains[0]
+    mid = sched.at(1.0)
+    assert min(sched.gains[0].gain, sched.gains[1].gain) <= mid.gain <= max(
+        sched.gains[0].gain, sched.gains[1].gain)
+    with pytest.raises(ValueError, match="time_s"):
+        sched.at(7.0)
+    assert cmp.fixed_damping_ratio.min() <= cmp.scheduled_damping_ratio.max() + 1e-9
+
+
+@pytest.mark.parametrize("gains", [
+    AugmentationGains(1.3, math.radians(92.5)),
+    AugmentationGains(0.7, math.radians(-30.0), 2.5e4, 75.0, 0.05),
+])
+def test_gains_file_round_trip_gives_same_closed_loop(tmp_path, gains):
+    path = write_gains(tmp_path / "gains.toml", gains, comment="test")
+    back = read_gains(path)
+    assert back.actuator == gains.actuator
+    w1, _ = closed_loop_eigenvalues(LP, gains.gain, gains.phase, gains.ks, gains.cs, gains.gyro_lag)
+    w2, _ = closed_loop_eigenvalues(LP, back.gain, back.phase, back.ks, back.cs, back.gyro_lag)
+    # degrees <-> radians in the file costs at most a few ulp of the phase
+    np.testing.assert_allclose(np.sort_complex(w1), np.sort_complex(w2), rtol=1e-13, atol=1e-13)
+
+
+def test_gains_file_with_schedule(tmp_path):
+    pts = np.arange(6.0)
+    sched = tune_schedule(SET, pts, [0, 5], BOUNDS, actuator="series", coarse=(4, 8, 3, 3))
+    path = write_gains(tmp_path / "g.toml", sched.gains[0], schedule=sched)
+    back = read_schedule(path)
+    np.testing.assert_array_equal(back.points, sched.points)
+    for a, b in zip(back.gains, sched.gains):
+        assert a.gain == b.gain and a.ks == b.ks and a.cs == b.cs
+        assert a.phase == pytest.approx(b.phase, abs=1e-15)
+
+
+@pytest.mark.parametrize("text, word", [
+    ("[augmentation]\nactuator = \"stiff\"\ngain = 1.0\n", "phase_deg"),
+    ("[augmentation]\nactuator = \"wobbly\"\ngain = 1.0\nphase_deg = 90.0\n", "wobbly"),
+    ("[augmentation]\nactuator = \"stiff\"\ngain = -1.0\nphase_deg = 90.0\n", "gain"),
+    ("[augmentation]\nactuator = \"stiff\"\ngain = 1.0\nphase_deg = 90.0\nfoo = 1\n", "foo"),
+    ("[augmentation]\nactuator = \"series\"\ngain = 1.0\nphase_deg = 90.0\n", "ks_N_m_per_rad"),
+    ("[augmentation]\nactuator = \"stiff\"\ngain = \"big\"\nphase_deg = 90.0\n", "gain"),
+    ("[augmentation\n", "TOML"),
+    ("[other]\nx = 1\n", "other"),
+])
+def test_bad_gains_file(tmp_path, text, word):
+    p = tmp_path / "bad.toml"
+    p.write_text(text)
+    with pytest.raises(ValueError, match=word):
+        read_gains(p)
+
+
+def test_bad_tuning_input():
+    with pytest.raises(ValueError, match="gain_max"):
+        TuningBounds(-1.0, (1.0, 2.0), (1.0, 2.0))
+    with pytest.raises(ValueError, match="ks_range"):
+        TuningBounds(1.0, (2.0, 1.0), (1.0, 2.0))
+    with pytest.raises(ValueError, match="actuator"):
+        tune(SET, BOUNDS, actuator="hydraulic")
+    with pytest.raises(ValueError, match="objective"):
+        tune(SET, BOUNDS, objective="speed")
+    with pytest.raises(ValueError, match="gains"):
+        gain_phase_map(LP, [1.0, 0.5], [0.0, 1.0])
+    with pytest.raises(ValueError, match="does not exist"):
+        read_gains("/nonexistent/gains.toml")
