@@ -26,6 +26,7 @@ import json
 import math
 import os
 import tempfile
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -292,7 +293,7 @@ def _load(path, key, design, beta_max, n_points):
             if str(f["key"]) != key:
                 return None
             data = {name: np.array(f[name], dtype=float) for name in _ARRAYS}
-    except (OSError, KeyError, ValueError, EOFError):
+    except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile):
         return None
     grid = np.linspace(0.0, beta_max, int(n_points))
     for arr in data.values():
