@@ -1,0 +1,479 @@
+"""Integrate an entry case: vehicle equations + a program, events, peaks.
+
+:func:`simulate` is a pure function of an :class:`~rotornet_ctrl.entry.case.EntryCase`
+(and an optional program override), so runs can be farmed out.  The integrator is
+scipy's DOP853 stepped by hand so that
+
+* every accepted step is recorded (time histories at the integrator's own steps),
+* events are located on the dense output (brentq) and end the run with a reason,
+* a trajectory that leaves a model's range (atmosphere, net table, material) ends
+  with that reason instead of an exception or NaN: the step is retried shorter
+  until the boundary is bracketed within 1e-6 s,
+* a run that does not finish within ``max_steps`` raises ComputationError.
+
+:func:`spin_decay_along` is the report's Fig 19 computation: eq (20) integrated in
+both directions from the maximum-temperature point of a stored trajectory, the
+flight conditions held (not fed back).
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+from scipy.integrate import DOP853, OdeSolution, solve_ivp
+from scipy.interpolate import CubicSpline
+from scipy.optimize import brentq, minimize_scalar
+
+from rotornet_ctrl.entry import programs as pg
+from rotornet_ctrl.entry.dynamics import VehicleParams, _rates
+from rotornet_ctrl.entry.result import HISTORY_FIELDS, EntryResult, Peak
+from rotornet_ctrl.entry.rotor import LeftModelRange, RotorModel
+from rotornet_ctrl.errors import ComputationError
+
+__all__ = ["simulate", "spin_decay_along", "build_system", "EntrySystem", "make_program"]
+
+_MIN_STEP = 1e-6  # s: how closely a model-range boundary is bracketed
+_DT_OUT = 0.5  # s: largest spacing of the recorded histories
+
+
+@dataclasses.dataclass
+class EntrySystem:
+    """A vehicle, its rotor and a program, closed into one ODE (built by :func:`build_system`).
+
+    Attributes
+    ----------
+    vehicle : VehicleParams
+        Vehicle and planet.
+    rotor : RotorModel
+        The rotor.
+    program : Program
+        The program flown.
+    max_coning : float
+        Shock-detachment limit on beta_b (rad), an event.
+    """
+
+    vehicle: VehicleParams
+    rotor: RotorModel
+    program: pg.Program
+    max_coning: float
+
+    def flight_point(self, t, x):
+        """The :class:`FlightPoint` for state ``x`` (vehicle states first)."""
+        u, theta, h, s = x[0], x[1], x[2], x[3]
+        if not (u > 0.0):
+            raise LeftModelRange(f"speed {u:.4g} m/s is not positive")
+        atm = self.vehicle.atmosphere
+        try:
+            rho = atm.density(h)
+            dl = atm.dlogrho_dh(h)
+        except ValueError as exc:
+            raise LeftModelRange(str(exc)) from None
+        temp = self.rotor.rim_temperature(rho, u)
+        s_ult = self.rotor.ultimate_strength(temp)
+        return pg.FlightPoint(t, u, theta, h, s, rho, dl, temp, s_ult,
+                              self.vehicle.gravity_at(h))
+
+    def evaluate(self, t, x):
+        """Flight point, command, drag acceleration and full state rates at (t, x)."""
+        fp = self.flight_point(t, x)
+        z = x[4:]
+        cmd = self.program.command(fp, z)
+        a_drag = 0.5 * fp.rho * fp.u * fp.u * self.vehicle.area * cmd.drag_coefficient \
+            / self.vehicle.mass
+        vr = _rates(self.vehicle, fp.u, fp.theta, fp.h, a_drag, cmd.lift_to_drag)
+        zr = self.program.state_rates(fp, z, cmd, vr)
+        return fp, cmd, a_drag, list(vr) + list(zr)
+
+    def rhs(self, t, x):
+        """dx/dt of the closed system (vehicle states, then program states)."""
+        return np.array(self.evaluate(t, x)[3])
+
+    def record(self, t, x):
+        """History row (dict of SI floats) at (t, x)."""
+        fp, cmd, a_drag, _ = self.evaluate(t, x)
+        s_b = self.rotor.hub_stress(cmd.omega, cmd.beta) if cmd.omega > 0 else 0.0
+        margin = fp.ultimate_strength / s_b - 1.0 if s_b > 0 else math.inf
+        return {"t": t, "h": fp.h, "u": fp.u, "theta": fp.theta, "range": fp.s,
+                "deceleration": a_drag, "q": 0.5 * fp.rho * fp.u**2,
+                "temperature": fp.temperature, "omega": cmd.omega, "beta_b": cmd.beta,
+                "drag_coefficient": cmd.drag_coefficient, "hub_stress": s_b,
+                "margin": margin, "ultimate_strength": fp.ultimate_strength,
+                "rho": fp.rho, "torque": cmd.torque}
+
+
+def _events(case, system):
+    """(kind, reason, g(row), direction): the run ends when g crosses 0 in direction."""
+    e = case.end
+    return [
+        ("end-speed", f"end speed reached (u <= {e.end_speed:.1f} m/s)",
+         lambda r: r["u"] - e.end_speed, -1),
+        ("ground", f"ground reached (h <= {e.floor_altitude:.1f} m)",
+         lambda r: r["h"] - e.floor_altitude, -1),
+        ("skip-out", f"skip-out (climbed back above {e.exit_altitude:.0f} m)",
+         lambda r: r["h"] - e.exit_altitude - 1.0, +1),
+        ("shock-detachment",
+         f"hub coning passed the shock-detachment limit "
+         f"({math.degrees(system.max_coning):.1f} deg)",
+         lambda r: r["beta_b"] - system.max_coning, +1),
+        ("hub-stress-ultimate", "hub stress reached the ultimate strength",
+         lambda r: r["hub_stress"] - r["ultimate_strength"], +1),
+        ("temperature-limit",
+         f"rim temperature reached the zero-strength temperature of "
+         f"{system.rotor.material.name} ({system.rotor.t_zero:.1f} K)",
+         lambda r: r["temperature"] - system.rotor.t_zero, +1),
+    ]
+
+
+def make_program(case, rotor, kind=None, *, initial_spin_rate=None, hub_stress=None):
+    """Build the program object of ``kind`` (default the case's) for ``rotor``.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case (its ``program`` spec gives the parameters).
+    rotor : RotorModel
+        The rotor.
+    kind : str, optional
+        One of :data:`~rotornet_ctrl.entry.programs.PROGRAM_KINDS`.
+    initial_spin_rate : float, optional
+        Spin decay: omega at the start (rad/s), overriding the case.
+    hub_stress : float, optional
+        Constant stress: s_b (Pa), overriding the case.
+
+    Returns
+    -------
+    Program
+    """
+    p = case.program
+    kind = kind or p.kind
+    if kind not in pg.PROGRAM_KINDS:
+        raise ValueError(f"program = {kind!r} is not one of {', '.join(pg.PROGRAM_KINDS)}")
+    if kind == "constant-cd":
+        return pg.ConstantDrag(rotor, p.drag_coefficient, p.lift_to_drag)
+    if kind == "constant-margin":
+        return pg.ConstantMargin(rotor)
+    if kind == "constant-stress":
+        s = hub_stress if hub_stress is not None else p.hub_stress
+        if s is None:
+            raise ValueError("program constant-stress needs hub_stress (none given)")
+        return pg.ConstantHubStress(rotor, s)
+    w0 = initial_spin_rate if initial_spin_rate is not None else p.initial_spin_rate
+    if w0 is None:
+        raise ValueError("program spin-decay needs initial_spin_rate (none given)")
+    return pg.SpinDecay(rotor, w0, friction=p.friction)
+
+
+def build_system(case, program=None, rotor=None):
+    """Assemble the :class:`EntrySystem` for a case.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    program : Program or str, optional
+        A program object, or a kind name (default: the case's program).
+    rotor : RotorModel, optional
+        Reuse a rotor model (default: built from the case).
+    """
+    rotor = rotor or RotorModel(case.rotor)
+    vehicle = VehicleParams(case.mass, case.area, case.planet, case.atmosphere,
+                            case.gravity, case.curvature)
+    if not isinstance(program, pg.Program):
+        program = make_program(case, rotor, program)
+    return EntrySystem(vehicle, rotor, program, case.max_coning)
+
+
+def _initial_state(case, system):
+    e = case.entry
+    x0 = [e.velocity, e.angle, e.altitude, 0.0]
+    fp = system.flight_point(0.0, x0)
+    return np.array(x0 + list(system.program.initial_state(fp)), dtype=float)
+
+
+def _atol(n):
+    base = [1e-6, 1e-11, 1e-4, 1e-3]
+    return np.array(base + [1e-10] * (n - 4))
+
+
+def _integrate(case, system, progress=None):
+    """Step the closed system; return (rows, OdeSolution, kind, reason)."""
+    x = _initial_state(case, system)
+    t = 0.0
+    t_end = case.end.max_time
+    rtol = case.rtol
+    atol = _atol(x.size)
+    events = _events(case, system)
+    rows = [system.record(t, x)]
+    g_prev = [g(rows[0]) for _, _, g, _ in events]
+    ts, interps = [t], []
+    max_step = np.inf
+    first_step = None
+    h_probe = 1.0
+    u0, u_end = case.entry.velocity, case.end.end_speed
+    solver = None
+    kind = reason = None
+    for _ in range(case.max_steps):
+        try:
+            if solver is None:
+                solver = DOP853(system.rhs, t, x, t_end, rtol=rtol, atol=atol,
+                                max_step=max_step, first_step=first_step)
+            msg = solver.step()
+        except LeftModelRange as exc:
+            # A trial evaluation probed beyond a model's range: retry shorter from the
+            # last accepted point until the boundary is bracketed within _MIN_STEP.
+            if solver is not None and solver.step_size:
+                h_probe = min(h_probe, solver.step_size)
+            h_probe /= 8.0
+            if h_probe < _MIN_STEP:
+                kind, reason = "left-model", f"left the model's range: {exc}"
+                break
+            max_step = first_step = h_probe
+            solver = None
+            continue
+        if solver.status == "failed":
+            raise ComputationError(f"case {case.name!r}: integrator failed at t = {t:.6g} s: {msg}")
+        t_new, x_new = solver.t, solver.y.copy()
+        if not np.all(np.isfinite(x_new)):
+            raise ComputationError(f"case {case.name!r}: non-finite state at t = {t_new:.6g} s")
+        dense = solver.dense_output()
+        row = system.record(t_new, x_new)
+        g_new = [g(row) for _, _, g, _ in events]
+        hit = None
+        for i, (ek, er, g, d) in enumerate(events):
+            a, b = g_prev[i], g_new[i]
+            if (d > 0 and a < 0 <= b) or (d < 0 and a > 0 >= b):
+                def gfun(tt, g=g):
+                    return g(system.record(tt, dense(tt)))
+                try:
+                    te = brentq(gfun, t, t_new, xtol=1e-10, rtol=1e-12)
+                except (ValueError, LeftModelRange):
+                    te = t_new
+                if hit is None or te < hit[0]:
+                    hit = (te, ek, er)
+        if hit is not None:
+            te = hit[0]
+            if te > t:
+                ts.append(te)
+                interps.append(dense)
+                rows.append(system.record(te, dense(te)))
+            kind, reason = hit[1], hit[2]
+            break
+        ts.append(t_new)
+        interps.append(dense)
+        # histories: the step end plus points inside long steps (every _DT_OUT s), so
+        # that plots and the stored-trajectory spin decay see a smooth trajectory
+        n_sub = min(int((t_new - t) / _DT_OUT), 200)
+        for k in range(1, n_sub + 1):
+            tk = t + (t_new - t) * k / (n_sub + 1)
+            rows.append(system.record(tk, dense(tk)))
+        rows.append(row)
+        t, x, g_prev = t_new, x_new, g_new
+        h_probe = max(solver.step_size, _MIN_STEP) if solver.step_size else h_probe
+        if max_step < np.inf:  # recovered from a probe past a boundary: free the step again
+            max_step, first_step, solver = np.inf, h_probe, None
+        if progress is not None:
+            progress(min(max((u0 - x[0]) / max(u0 - u_end, 1e-9), 0.0), 1.0))
+        if solver is not None and solver.status == "finished" or t >= t_end:
+            kind, reason = "end-time", f"end time reached (t = {t_end:.0f} s)"
+            break
+    else:
+        raise ComputationError(
+            f"case {case.name!r}: did not finish within {case.max_steps} integrator steps "
+            f"(t = {t:.6g} s, h = {x[2]:.6g} m, u = {x[0]:.6g} m/s)")
+    sol = OdeSolution(np.array(ts), interps) if interps else None
+    return rows, sol, kind, reason
+
+
+def _peak(system, rows, sol, key):
+    vals = np.array([r[key] for r in rows])
+    i = int(np.argmax(vals))
+    row = rows[i]
+    interior = 0 < i < len(rows) - 1
+    if interior and sol is not None:
+        # refine on the dense output between the neighbouring steps
+        ta, tb = rows[i - 1]["t"], rows[i + 1]["t"]
+        try:
+            res = minimize_scalar(lambda tt: -system.record(tt, sol(tt))[key], bounds=(ta, tb),
+                                  method="bounded", options={"xatol": 1e-6})
+            cand = system.record(float(res.x), sol(float(res.x)))
+            if cand[key] >= row[key]:
+                row = cand
+        except LeftModelRange:
+            pass
+    return Peak(key, row[key], row["t"], row["h"], row["u"], row["theta"], row["deceleration"],
+                row["temperature"], row["beta_b"], row["omega"], interior)
+
+
+def _result(case, system, rows, sol, kind, reason, program_text=None):
+    arrays = {name: np.array([r[name] for r in rows], dtype=float) for name, _ in HISTORY_FIELDS}
+    peaks = {k: _peak(system, rows, sol, key) for k, key in
+             (("max_temperature", "temperature"), ("max_deceleration", "deceleration"),
+              ("max_coning", "beta_b"))}
+    return EntryResult(case.name, program_text or system.program.describe(), reason, kind,
+                       **arrays, **peaks)
+
+
+def simulate(case, program=None, *, progress=None, **program_options):
+    """Run an entry case.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case (``rotornet_ctrl.entry.load_case``).
+    program : str or Program, optional
+        Program kind (``"constant-cd"``, ``"constant-margin"``, ``"spin-decay"``,
+        ``"constant-stress"``) or a program object; default the case's.
+    progress : callable, optional
+        Called with the fraction of the speed lost so far (0-1).
+    **program_options
+        ``initial_spin_rate`` (rad/s), ``hub_stress`` (Pa), ``hold_trajectory`` (bool).
+
+    Returns
+    -------
+    EntryResult
+        Histories, peaks, termination reason.
+
+    Notes
+    -----
+    Spin decay without a given initial spin rate starts from the constant-margin
+    spin rate at the maximum-temperature point (Section VI): with
+    ``hold_trajectory`` (the case's ``trajectory = "held"``) this is the report's
+    Fig 19 computation (:func:`spin_decay_along`); otherwise eq (20) is integrated
+    back along the constant-margin trajectory to the entry point and the coupled
+    run starts from that spin rate.  Constant stress without a given hub stress
+    holds s_b at the working stress at the constant-margin maximum temperature
+    (the lightest constant-stress design, Section VII.C).
+    """
+    if isinstance(program, pg.Program):
+        system = build_system(case, program)
+        rows, sol, kind, reason = _integrate(case, system, progress)
+        return _result(case, system, rows, sol, kind, reason)
+    kind = program or case.program.kind
+    pg_ = case.program
+    hold = program_options.pop("hold_trajectory", None)
+    hold = pg_.trajectory == "held" if hold is None else bool(hold)
+    rotor = RotorModel(case.rotor)
+    w0 = program_options.pop("initial_spin_rate", None)
+    s_b = program_options.pop("hub_stress", None)
+    if program_options:
+        raise ValueError(f"unknown program option(s): {', '.join(sorted(program_options))}")
+    if kind == "spin-decay" and (w0 is None and pg_.initial_spin_rate is None or hold):
+        cm = simulate(case, "constant-margin", progress=progress)
+        held = spin_decay_along(case, cm, rotor=rotor, friction=pg_.friction)
+        if hold:
+            return held
+        w0 = float(held.omega[0])
+    if kind == "constant-stress" and s_b is None and pg_.hub_stress is None:
+        cm = simulate(case, "constant-margin")
+        s_b = rotor.working_stress(cm.max_temperature.value)
+    prog = make_program(case, rotor, kind, initial_spin_rate=w0, hub_stress=s_b)
+    system = build_system(case, prog, rotor)
+    rows, sol, kind_, reason = _integrate(case, system, progress)
+    return _result(case, system, rows, sol, kind_, reason)
+
+
+def spin_decay_along(case, trajectory, *, rotor=None, friction=True, t_start=None,
+                     omega_start=None):
+    """Spin decay along a stored trajectory, integrated both ways (Fig 19).
+
+    Eq (20) with the coned inertia and the friction torque of eq (26), flight
+    conditions (rho, u and their rates) taken from ``trajectory`` and held: the
+    coning changes C_D but the trajectory is not recomputed, as in the report.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case (rotor, atmosphere).
+    trajectory : EntryResult
+        The stored trajectory (normally the constant-margin run).
+    rotor : RotorModel, optional
+        Rotor model (default from the case).
+    friction : bool, optional
+        Include the friction torque (default True).
+    t_start : float, optional
+        Start time (s); default the maximum-temperature time.
+    omega_start : float, optional
+        Spin rate there (rad/s); default the trajectory's spin rate at ``t_start``.
+
+    Returns
+    -------
+    EntryResult
+        The trajectory's flight histories with the spin-decay rotor histories
+        (omega, beta_b, C_D(beta_b), hub stress, margin); the termination reason
+        is the trajectory's, or the net table's limit if coning leaves it.
+    """
+    rotor = rotor or RotorModel(case.rotor)
+    tr = trajectory
+    tt = tr.t
+    keep = np.concatenate([[True], np.diff(tt) > 1e-9])
+    tt = tt[keep]
+    sp = {k: CubicSpline(tt, getattr(tr, k)[keep]) for k in ("h", "u", "theta")}
+    decel = CubicSpline(tt, tr.deceleration[keep])
+    t0 = tr.max_temperature.t if t_start is None else float(t_start)
+    w0 = float(np.interp(t0, tt, tr.omega[keep])) if omega_start is None else float(omega_start)
+    prog = pg.SpinDecay(rotor, w0, friction=friction)
+    atm = case.atmosphere
+    g_of = VehicleParams(case.mass, case.area, case.planet, atm, case.gravity,
+                         case.curvature).gravity_at
+
+    def flight(t):
+        h, u, th = float(sp["h"](t)), float(sp["u"](t)), float(sp["theta"](t))
+        rho = atm.density(h)
+        temp = rotor.rim_temperature(rho, u)
+        return pg.FlightPoint(t, u, th, h, 0.0, rho, atm.dlogrho_dh(h), temp,
+                              rotor.ultimate_strength(temp), g_of(h))
+
+    def rhs(t, z):
+        fp = flight(t)
+        cmd = prog.command(fp, z)
+        du = fp.gravity * math.sin(fp.theta) - float(decel(t))
+        dh = -fp.u * math.sin(fp.theta)
+        return [prog.omega_rate(cmd.beta, z[0], cmd.torque, fp.dlogrho_dh * dh, du / fp.u)]
+
+    def beta_limit(t, z):
+        try:
+            return rotor.loading.y[-1] - rotor.loading_parameter(flight(t).rho, flight(t).u, z[0])
+        except LeftModelRange:
+            return -1.0
+    beta_limit.terminal = True
+    beta_limit.direction = -1
+
+    pieces = []
+    reason, kind = tr.termination, tr.termination_kind
+    for t_end in (tt[0], tt[-1]):
+        if abs(t_end - t0) < 1e-12:
+            pieces.append((np.array([t0]), np.array([w0])))
+            continue
+        sol = solve_ivp(rhs, (t0, t_end), [w0], method="DOP853", rtol=1e-10, atol=1e-12,
+                        events=beta_limit, dense_output=False, max_step=np.inf)
+        if sol.status == -1:
+            raise ComputationError(f"spin decay along {case.name!r} failed: {sol.message}")
+        if sol.t_events[0].size:
+            kind = "left-model"
+            reason = (f"coning left the net table (beta_b > "
+                      f"{math.degrees(rotor.beta_max):.1f} deg) at t = {sol.t_events[0][0]:.2f} s")
+        pieces.append((sol.t, sol.y[0]))
+    t_back, w_back = pieces[0]
+    t_fwd, w_fwd = pieces[1]
+    t_all = np.concatenate([t_back[::-1], t_fwd[1:]])
+    w_all = np.concatenate([w_back[::-1], w_fwd[1:]])
+    rows = []
+    for t, w in zip(t_all, w_all):
+        fp = flight(t)
+        cmd = prog.command(fp, [w])
+        s_b = rotor.hub_stress(w, cmd.beta)
+        rows.append({"t": t, "h": fp.h, "u": fp.u, "theta": fp.theta,
+                     "range": float(np.interp(t, tt, tr.range[keep])),
+                     "deceleration": float(decel(t)), "q": 0.5 * fp.rho * fp.u**2,
+                     "temperature": fp.temperature, "omega": w, "beta_b": cmd.beta,
+                     "drag_coefficient": cmd.drag_coefficient, "hub_stress": s_b,
+                     "margin": fp.ultimate_strength / s_b - 1.0,
+                     "ultimate_strength": fp.ultimate_strength, "rho": fp.rho,
+                     "torque": cmd.torque})
+
+    class _Rec:  # peaks refined on the sampled rows only (no dense output here)
+        pass
+    text = (f"spin-decay along the stored {tr.program} trajectory (held, Fig 19), from "
+            f"t = {t0:.2f} s, omega = {w0:.4g} rad/s, " + ("friction eq 26" if friction
+                                                            else "no friction"))
+    return _result(case, _Rec(), rows, None, kind, reason, program_text=text)
