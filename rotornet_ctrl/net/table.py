@@ -51,6 +51,8 @@ __all__ = [
 #: detachment limit of 33 deg (Section IV.B) and the ~40 deg the simulator needs.
 DEFAULT_BETA_MAX = math.radians(50.0)
 
+_BETA_MAX_LIMIT = math.radians(80.0)
+
 #: Grid points in the default table (1 deg spacing).
 DEFAULT_N_POINTS = 51
 
@@ -158,6 +160,9 @@ class ConedTable:
 
     # -- argument checks ------------------------------------------------------
     def _beta(self, beta):
+        # fast path for the simulator's scalar calls (NaN fails the comparison)
+        if type(beta) is float and 0.0 <= beta <= self.beta_max:
+            return beta
         try:
             return v.check_range("beta_hub", beta, 0.0, self.beta_max, "rad")
         except ValueError as exc:
@@ -189,6 +194,8 @@ class ConedTable:
         ValueError
             If B is outside [0, loading_max] or not finite.
         """
+        if type(loading) is float and 0.0 <= loading <= self.loading_max:
+            return self._out("beta", loading)
         try:
             B = v.check_range("loading", loading, 0.0, self.loading_max)
         except ValueError as exc:
@@ -360,6 +367,10 @@ def coned_table(design=STANDARD_NET, *, beta_max=DEFAULT_BETA_MAX, n_points=DEFA
     """
     if not isinstance(design, NetDesign):
         raise ValueError(f"design = {design!r} is not a NetDesign")
-    beta_max = float(v.check_range("beta_max", beta_max, 0.0, math.radians(80.0), "rad",
+    if type(beta_max) is float and 0.0 < beta_max <= _BETA_MAX_LIMIT and type(n_points) is int:
+        return _cached(design, beta_max, n_points, bool(use_disk_cache))
+    beta_max = float(v.check_range("beta_max", beta_max, 0.0, _BETA_MAX_LIMIT, "rad",
                                    lo_open=True))
+    if int(n_points) != n_points:
+        raise ValueError(f"n_points = {n_points!r} must be an integer >= 4")
     return _cached(design, beta_max, int(n_points), bool(use_disk_cache))
