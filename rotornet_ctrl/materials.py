@@ -292,16 +292,16 @@ _SILICA = _make(
     2200.0,
     _table_f_ksi([
         (75.0, 855.0),    # 5.9 GPa, pristine fused-silica fibre [V] Proctor et al. 1967
-        (400.0, 760.0),   # [D]
-        (800.0, 600.0),   # [D]; heat-weakening in air sets in at 500-1000 degC [V]
-        (1000.0, 480.0),  # [D]
-        (1200.0, 380.0),  # [D]
-        (1400.0, 300.0),  # [D]
-        (1600.0, 230.0),  # [D]
+        (400.0, 697.0),   # [D] points below 1725 degF: d ln(s)/dT rising smoothly
+        (800.0, 548.0),   # [D]   from 0.6e-3 to 1.25e-3 per degF (heat-weakening in
+        (1000.0, 449.0),  # [D]   air sets in at 500-1000 degC [V]), so that the
+        (1200.0, 364.0),  # [D]   temperature-weight parameter has a single flat peak
+        (1400.0, 292.0),  # [D]
+        (1600.0, 232.0),  # [D]
         (1725.0, 200.0),  # [C] the report's glide example implies ~200 ksi here
         (1800.0, 182.0),  # [D]
-        (2000.0, 120.0),  # [D]
-        (2200.0, 55.0),   # [D]
+        (2000.0, 132.0),  # [D]
+        (2200.0, 82.0),   # [D]
         (2400.0, 0.0),    # [D] zero between strain point ~1070 degC and softening ~1600 degC [M]
     ]),
     "Fused silica, laboratory single fibres. Room temperature 5.9 GPa [V] (Proctor, Whitney & "

@@ -133,3 +133,25 @@ def test_size_bad_input_exit2(capsys, argv, fragment):
     assert main(_with(GLIDE, argv)) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and fragment in err[0], err
+
+
+@pytest.mark.parametrize("section", ["sec_thermal", "sec_performance"])
+def test_report_sections_quick(tmp_path, section):
+    import csv
+    import importlib
+
+    mod = importlib.import_module(f"rotornet_ctrl.report.{section}")
+    arts = mod.build(tmp_path, quick=True)
+    assert arts and all(a.path.exists() and a.path.stat().st_size > 0 for a in arts)
+    rebuilt = {a.rebuilds for a in arts}
+    if section == "sec_thermal":
+        assert {"Fig 13", "Fig 31", "Fig 32"} <= rebuilt
+    else:
+        assert {"Table 1", "Table 2", "Fig 18", "Fig 29", "Fig 30"} <= rebuilt
+        assert {f"Fig {k}" for k in range(20, 29)} <= rebuilt
+        with open(tmp_path / "table1_idealized.csv") as fh:
+            rows = {r["quantity"]: r for r in csv.DictReader(fh)}
+        # the written table carries our number beside the report's (10 degF, as above)
+        r = rows["max_temperature_degF"]
+        assert float(r["rotornet_ctrl_idealized"]) == pytest.approx(float(r["report_idealized"]),
+                                                                   abs=10)

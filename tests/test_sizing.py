@@ -245,7 +245,7 @@ def test_glide_example():
     assert res.heating_rate / (u.BTU / u.FT**2) == pytest.approx(
         g["convective_heating_btu_ft2_s"], rel=0.05)
     # Weight fraction.  The report does not give beta; 30 deg (the design limit) is used.
-    # With the silica strength at 1650 degF we get 3.32 %; with the radius sized for
+    # With the silica strength at 1650 degF we get 3.30 %; with the radius sized for
     # 1650 degF convective and the strength at the 1800 degF that radiant heating
     # brings, 3.96 %.  The report's 3.7 % lies between (each end within 12 %).  Our
     # silica curve is anchored on this example (sources.md [C]), so this checks the
