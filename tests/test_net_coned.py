@@ -1,4 +1,7 @@
-"""Coned equilibrium of the net under Newtonian pressure (CR-247 Section III, Figs 7-12, eqs 4-7, 21-23)."""
+"""Coned equilibrium of the net under Newtonian pressure.
+
+CR-247 Section III, Figs 7-12, eqs 4-7, 21-23.
+"""
 
 import math
 
@@ -63,6 +66,11 @@ def test_hub_force_equals_integrated_pressure_over_whole_range(table):
     # the solved shape (net and tabs), at every tabulated B > 0.
     rel = np.abs(table.drag_coefficient_net[1:] / table.drag_coefficient_pressure[1:] - 1)
     assert rel.max() < DRAG_AGREE
+    # and beyond the table, where the coning is extreme (beta_b 60-67 deg)
+    for B in (1.0, 2.0):
+        s = solve_coned(B)
+        assert s.drag_coefficient_net / s.drag_coefficient_pressure - 1 == pytest.approx(
+            0.0, abs=DRAG_AGREE)
     assert table.beta_max >= math.radians(40)  # past the 33 deg shock detachment limit
 
 

@@ -1,4 +1,5 @@
-"""Isotensoid geometry, mass and flat-disk stress (CR-247 Section III, Figs 4-6, eqs 1-3, 21, 47)."""
+"""Isotensoid geometry, mass and flat-disk stress (CR-247 Section III, Figs 4-6, eqs 1-3, 21, 47).
+"""
 
 import math
 import tomllib
@@ -231,3 +232,14 @@ def test_bad_function_input():
         STANDARD_NET.mass_per_radius(1.5)
     with pytest.raises(ValueError, match="r_over_Rref"):
         truncated_disk_stress(0.99, math.radians(70), 1.0)
+
+
+def test_uniform_tip_mass_against_sources_md():
+    # sources.md "Isotensoid net": uniform-stress tip mass over the (remaining) net
+    # fibre mass = (R/2a) sqrt(1 - a^2/R^2) / asin(a/R): 0.216 at a/R = 0.9 and
+    # 0.131 at 0.95 (quoted to 3 digits -> 5e-4); ours is over the truncated
+    # fibre mass, so convert by (pi/2 - gamma)/gamma.
+    for a, quoted in ((0.9, 0.216), (0.95, 0.131)):
+        g = math.asin(a)
+        ours = uniform_tip_mass_ratio(g) * (math.pi / 2 - g) / g
+        assert ours == pytest.approx(quoted, abs=5e-4)

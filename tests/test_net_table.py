@@ -137,7 +137,8 @@ def test_derivative_of_rc(tab):
         fd = (tab.rc_over_r_at(b + h) - tab.rc_over_r_at(b - h)) / (2 * h)
         assert tab.d_rc_over_r_d_beta(b) == pytest.approx(fd, rel=1e-6)
         H = math.radians(0.5)
-        fd2 = (solve_coned_at_beta(b + H).rc_over_r - solve_coned_at_beta(b - H).rc_over_r) / (2 * H)
+        up, down = solve_coned_at_beta(b + H), solve_coned_at_beta(b - H)
+        fd2 = (up.rc_over_r - down.rc_over_r) / (2 * H)
         assert tab.d_rc_over_r_d_beta(b) == pytest.approx(fd2, rel=5e-3)
     assert tab.d_rc_over_r_d_beta(0.0) == 0.0
 

@@ -1,4 +1,4 @@
-"""Coned equilibrium of the spinning net under Newtonian pressure (CR-247 Figs 7-12, eqs 4-7, 21-23).
+"""Coned equilibrium of the spinning net under Newtonian pressure (CR-247 Figs 7-12, eqs 4-7).
 
 Model (DESIGN.md, "Net (Section III)")
 --------------------------------------
@@ -143,7 +143,11 @@ class ConedSolution:
     """Equilibrium of the coned net for one loading parameter B.
 
     Distributions are over the net from the hub ring to the rim (tabs excluded),
-    lengths over the effective radius R.
+    lengths over the effective radius R.  The mass per unit fibre length is
+    uniform (``rho_e a_f``), so with ``l`` over R as here
+    ``dm / m_R = dl * design.effective_radius_over_Rref() / design.total_mass()``.
+    The tabs are straight strips from the rim along ``beta_rim`` to
+    (``tab_tip_r``, ``tab_tip_z``).
 
     Attributes
     ----------
@@ -400,7 +404,8 @@ def solve_coned(loading, design=STANDARD_NET, *, guess=None):
             lam, y = sol.x, sol.y
         return _package(design, c, sol, B)
     lam_g = guess.l * c.rr
-    y = np.vstack([guess.r * c.rr, guess.z * c.rr, guess.beta, guess.tension * np.sqrt(1 - (guess.r * c.rr) ** 2)])
+    xg = guess.r * c.rr
+    y = np.vstack([xg, guess.z * c.rr, guess.beta, guess.tension * np.sqrt(1 - xg**2)])
     idx = np.linspace(0, len(lam_g) - 1, _N_NODES).astype(int)
     return _package(design, c, _solve_fixed(c, B, lam_g[idx], y[:, idx]), B)
 
@@ -478,5 +483,6 @@ def _solve_beta(design, c, bh, guess):
     sol = _bvp(fun, bc, lam, y, p=np.array([B0]))
     B = float(sol.p[0])
     if B <= 0:
-        raise ComputationError(f"no equilibrium with positive B at beta_hub = {math.degrees(bh):.4g} deg")
+        raise ComputationError(
+            f"no equilibrium with positive B at beta_hub = {math.degrees(bh):.4g} deg")
     return _package(design, c, sol, B)

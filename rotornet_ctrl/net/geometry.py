@@ -320,7 +320,7 @@ def cylinder_development(helix_angle=math.pi / 4):
 
 
 def uniform_tip_mass_ratio(gamma_tip):
-    """Return the point tip mass (at r = a) that keeps the stress uniform, over the truncated fibre mass.
+    """Return the uniform-stress point tip mass (at r = a) over the truncated fibre mass.
 
     ``M omega^2 a = s_ref a_f cos(gamma_tip)`` with ``s_ref = rho omega^2 R_ref^2/2``
     and truncated fibre mass ``rho a_f R_ref (pi/2 - gamma_tip)``.
@@ -453,9 +453,8 @@ class NetDesign:
         t = v.check_range("tab_radius_increase", self.tab_radius_increase, 0.0, 1.0)
         object.__setattr__(self, "tab_radius_increase", float(t))
         if self.tip_mass_ratio is not None:
-            object.__setattr__(
-                self, "tip_mass_ratio", float(v.check_nonnegative("tip_mass_ratio", self.tip_mass_ratio))
-            )
+            x = float(v.check_nonnegative("tip_mass_ratio", self.tip_mass_ratio))
+            object.__setattr__(self, "tip_mass_ratio", x)
         if g == math.pi / 2 and (t > 0 or (self.tip_mass_ratio or 0.0) > 0):
             raise ValueError(
                 f"gamma_tip = {math.degrees(g):.6g} deg (untruncated disk) allows no tip tabs or "
@@ -474,7 +473,7 @@ class NetDesign:
         return math.sin(self.gamma_tip)
 
     def effective_radius_over_Rref(self):
-        """Return the effective radius R / R_ref = (a/R_ref)(1 + tab_radius_increase) (the report's R)."""
+        """Return the effective radius R/R_ref = (a/R_ref)(1 + tab_radius_increase)."""
         return self.truncation_radius_over_Rref() * (1.0 + self.tab_radius_increase)
 
     def hub_radius_over_Rref(self):
@@ -487,11 +486,11 @@ class NetDesign:
 
     # -- masses (over rho_e a_f R_ref) ------------------------------------
     def net_mass(self):
-        """Return the mass of the truncated net, from the origin to a, over rho_e a_f R_ref (= gamma_tip)."""
+        """Return the truncated net's mass (origin to a) over rho_e a_f R_ref: gamma_tip."""
         return self.gamma_tip
 
     def truncated_fibre_mass(self):
-        """Return the mass of the isotensoid beyond a (cut off), over rho_e a_f R_ref: pi/2 - gamma_tip."""
+        """Return the cut-off isotensoid mass beyond a, over rho_e a_f R_ref: pi/2 - gamma_tip."""
         return math.pi / 2 - self.gamma_tip
 
     def tab_areal_density(self):
@@ -631,7 +630,8 @@ class NetDesign:
         total = 0.0
         if b < a_over_R:
             g_b = math.asin(b * rr)
-            total += _gl(lambda g: np.sin(g) ** k if k != 0 else np.ones_like(g), g_b, self.gamma_tip)
+            total += _gl(lambda g: np.sin(g) ** k if k != 0 else np.ones_like(g), g_b,
+                         self.gamma_tip)
         a = self.truncation_radius_over_Rref()
         if self.tab_radius_increase == 0.0:
             if b <= a_over_R:

@@ -207,7 +207,7 @@ class ConedTable:
         return self._out("loading", self._beta(beta))
 
     def drag_coefficient_at(self, beta):
-        """Return C_D (net + tabs + hub cap, referred to pi R^2) at hub angle beta_b (rad) (Fig 11)."""
+        """Return C_D (net + tabs + hub cap, over pi R^2) at hub angle beta_b (rad) (Fig 11)."""
         return self._out("drag_coefficient", self._beta(beta))
 
     def rc_over_r_at(self, beta):

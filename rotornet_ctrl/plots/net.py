@@ -62,13 +62,17 @@ def plot_fibre_pattern(design, n_fibres=24, ax=None):
     rr = design.effective_radius_over_Rref()
     b = design.hub_radius_over_Rref()
     ax.plot(np.cos(t), np.sin(t), "k:", lw=0.8, label="isotensoid rim $R_{ref}$")
-    ax.plot(a * np.cos(t), a * np.sin(t), "k-", lw=1.0, label=f"truncation $a$ = {a:.3f} $R_{{ref}}$")
-    ax.plot(rr * np.cos(t), rr * np.sin(t), "k--", lw=1.0, label=f"tabs to $R$ = {rr:.3f} $R_{{ref}}$")
-    ax.plot(b * np.cos(t), b * np.sin(t), "g-", lw=1.5, label=f"hub ring $b$ = {design.hub_radius_over_R:.3f} $R$")
+    ax.plot(a * np.cos(t), a * np.sin(t), "k-", lw=1.0,
+            label=f"truncation $a$ = {a:.3f} $R_{{ref}}$")
+    ax.plot(rr * np.cos(t), rr * np.sin(t), "k--", lw=1.0,
+            label=f"tabs to $R$ = {rr:.3f} $R_{{ref}}$")
+    ax.plot(b * np.cos(t), b * np.sin(t), "g-", lw=1.5,
+            label=f"hub ring $b$ = {design.hub_radius_over_R:.3f} $R$")
     ax.set_aspect("equal")
     ax.set_xlabel("$x/R_{ref}$")
     ax.set_ylabel("$y/R_{ref}$")
-    ax.set_title(f"Fibre pattern: circular arcs through the origin, $\\gamma_{{tip}}$ = {math.degrees(g):.0f} deg")
+    ax.set_title("Fibre pattern: circular arcs through the origin, "
+                 f"$\\gamma_{{tip}}$ = {math.degrees(g):.0f} deg")
     ax.legend(loc="upper right", fontsize=7)
     return fig
 
@@ -146,7 +150,8 @@ def plot_truncated_stress(gamma_tip, rim_stress_ratios, labels=None, ax=None):
     ax.axhline(1.0, color="k", lw=0.5)
     ax.set_xlabel("$r/a$ (a = truncation radius)")
     ax.set_ylabel("fibre stress $s/s_{ref}$")
-    ax.set_title(f"Truncated disk, $\\gamma_{{tip}}$ = {math.degrees(gamma_tip):.0f} deg, several tip masses")
+    ax.set_title(f"Truncated disk, $\\gamma_{{tip}}$ = {math.degrees(gamma_tip):.0f} deg, "
+                 "several tip masses")
     ax.legend(fontsize=8)
     return fig
 
@@ -198,23 +203,50 @@ def plot_tension(solutions, ax=None):
 def plot_hub_force(table, ax=None):
     """Plot the hub force balance versus B (Fig 10).
 
-    The axial hub force per unit (s_b a_f) from eq (6), ``sin(beta_b) cos(gamma_b)``,
-    against eq (7)'s ``sin(beta_b)`` and the integrated Newtonian pressure.
+    Top: the axial hub force per unit (s_b a_f) from eq (6), ``sin(beta_b) cos(gamma_b)``,
+    eq (7)'s ``sin(beta_b)`` and the integrated Newtonian pressure.  Bottom (only
+    when ``ax`` is None): eq (6) and eq (7) relative to the pressure integral.
+
+    Parameters
+    ----------
+    table : ConedTable
+    ax : matplotlib.axes.Axes, optional
+        Axes for the top panel alone.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
-    fig, ax = _axes(ax)
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig, (ax, ax2) = plt.subplots(2, 1, figsize=(6.4, 6.4), sharex=True,
+                                      gridspec_kw={"height_ratios": [2, 1]})
+    else:
+        fig, ax2 = ax.figure, None
     d = table.design
     scale = table.loading * d.effective_radius_over_Rref() * d.total_mass()  # C_D -> F/(s_ref a_f)
     sb = table.hub_stress_over_sref
-    with np.errstate(invalid="ignore", divide="ignore"):
-        eq6 = np.sin(table.beta_hub) * table.cos_gamma_hub
-        press = table.drag_coefficient_pressure * scale / sb
+    eq6 = np.sin(table.beta_hub) * table.cos_gamma_hub
+    press = table.drag_coefficient_pressure * scale / sb
     ax.plot(table.loading, eq6, label="eq (6): $F_b/(s_b a_f) = \\sin\\beta_b\\cos\\gamma_b$")
     ax.plot(table.loading, np.sin(table.beta_hub), "--", label="eq (7): $\\sin\\beta_b$")
     ax.plot(table.loading[1:], press[1:], "k:", lw=2, label="integrated Newtonian pressure")
-    ax.set_xlabel("loading parameter B")
     ax.set_ylabel("axial hub force / $(s_b a_f)$")
-    ax.set_title("Hub force balance")
+    ax.set_title(f"Hub force balance (b/R = {d.hub_radius_over_R:.3g})")
     ax.legend(fontsize=8)
+    if ax2 is None:
+        ax.set_xlabel("loading parameter B")
+        return fig
+    B = table.loading[1:]
+    ax2.plot(B, 100 * (table.drag_coefficient_eq7[1:] / table.drag_coefficient_pressure[1:] - 1),
+             "--", color="C1", label="eq (7) / pressure - 1")
+    ax2.plot(B, 100 * (table.drag_coefficient_net[1:] / table.drag_coefficient_pressure[1:] - 1),
+             color="C0", label="eq (6) / pressure - 1")
+    ax2.axhline(100 * (1 / table.cos_gamma_hub[0] - 1), color="k", lw=0.5)
+    ax2.set_ylabel("difference (%)")
+    ax2.set_xlabel("loading parameter B")
+    ax2.legend(fontsize=8)
     return fig
 
 
