@@ -1,0 +1,84 @@
+"""Benchmark of the augmentation maps and tuning (plain script: ``python tests/benchmarks/bench_augmentation.py``).
+
+Measures (medians of repeated runs):
+
+* a 100 x 100 gain/phase map of the 8-DOF model at the report-default condition
+  (stiff actuator; eigen-solves with eigenvectors + branch tracking), target < 5 s;
+* the same map's bare eigenvalues (no tracking), and bare ``numpy.linalg.eigvals`` on
+  the same stack, for the ratio;
+* a full ``tune`` (coarse grid + Nelder-Mead + margins) over 20 flight conditions
+  along the ``cr247-fig17`` trajectory, series actuator, target < 60 s.
+
+``--plant reference`` runs the same on the closed-form test plant instead (no
+dynamics model needed).  The machine is shared: the load average is printed.
+"""
+
+import argparse
+import os
+import statistics
+import time
+
+import numpy as np
+
+
+def _median_time(fn, repeat):
+    ts = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return statistics.median(ts)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--plant", choices=("rotornet", "reference"), default="rotornet")
+    ap.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args(argv)
+
+    from rotornet_ctrl.augmentation.loop import closed_loop_matrix, stack_plants
+    from rotornet_ctrl.augmentation.maps import gain_phase_map
+    from rotornet_ctrl.augmentation.tuning import TuningBounds, tune
+
+    if args.plant == "rotornet":
+        from rotornet_ctrl.augmentation import plant as ap_
+
+        cond, _ = ap_.case_condition("default")
+        one = ap_.loop_plant(cond)
+        t0 = time.perf_counter()
+        cset = ap_.condition_set("cr247-fig17", n_points=20)
+        t_set = time.perf_counter() - t0
+        many = cset.plant
+        bounds = ap_.default_bounds(cset.condition)
+        print(f"condition set: {many.batch_shape[0]} conditions built in {t_set:.2f} s "
+              "(entry simulation included; not part of the tune timing)")
+    else:
+        from rotornet_ctrl.augmentation.reference_plant import GyroTwoBodyPlant
+
+        P = GyroTwoBodyPlant()
+        one = P.loop_plant()
+        many = stack_plants([P.replace(k_a=ka, H=H).loop_plant()
+                             for ka in (1000.0, 2000.0, 4000.0, 8000.0)
+                             for H in (300.0, 400.0, 600.0, 800.0, 1000.0)])
+        bounds = TuningBounds.around(5.0e4, 100.0, gain_max=3.0)
+
+    gains = np.linspace(0.0, 3.0, 100)
+    phases = np.radians(np.linspace(-180.0, 180.0, 100, endpoint=False))
+    t_map = _median_time(lambda: gain_phase_map(one, gains, phases), args.repeat)
+    F, _ = closed_loop_matrix(one, gains[:, None], phases[None, :])
+    t_build = _median_time(lambda: closed_loop_matrix(one, gains[:, None], phases[None, :]),
+                           args.repeat)
+    t_eig = _median_time(lambda: np.linalg.eigvals(F), args.repeat)
+    t_tune = _median_time(lambda: tune(many, bounds, actuator="series"), args.repeat)
+    res = tune(many, bounds, actuator="series")
+    print(f"plant: {args.plant}; load average {os.getloadavg()[0]:.2f} "
+          f"(2 cores shared with other developers: timings inflated)")
+    print(f"100x100 gain/phase map (tracked, eigenvectors): median {t_map:.3f} s  (target < 5 s)")
+    print(f"  closed-loop matrices for the map: {t_build:.3f} s; bare numpy eigvals on them: "
+          f"{t_eig:.3f} s; map / bare eigvals = {t_map / t_eig:.1f}")
+    print(f"tune over {many.batch_shape[0]} conditions (series): median {t_tune:.2f} s  (target < 60 s); "
+          f"{res.n_evaluations} local evaluations; worst damping {res.worst_damping_ratio:.4f}")
+
+
+if __name__ == "__main__":
+    main()
