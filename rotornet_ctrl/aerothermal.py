@@ -69,11 +69,37 @@ def _out(x):
     return float(x) if np.ndim(x) == 0 else x
 
 
+def _fast(*values):
+    """True when every value is a finite positive Python float/int (the scalar fast path).
+
+    The simulator calls these functions at every step with plain floats; for those
+    the validation reduces to this test and the arithmetic to ``math``.  Anything
+    else (arrays, zero, negative, NaN) goes through the full ``_validate`` path,
+    which gives the error messages.
+    """
+    for x in values:
+        if type(x) not in (float, int) or not (0.0 < x < math.inf):
+            return False
+    return True
+
+
+_K_CACHE = {}
+
+
+def _k_si(coeff_english):
+    k = _K_CACHE.get(coeff_english)
+    if k is None:
+        k = _K_CACHE[coeff_english] = c.lees_coefficient_si(coeff_english)
+    return k
+
+
 def _lees(rho, u, radius, coeff_english):
+    if _fast(rho, u, radius):
+        return _k_si(coeff_english) * math.sqrt(rho / radius) * u**3
     rho = v.check_nonnegative("rho", rho, "kg/m^3")
     u = v.check_nonnegative("u", u, "m/s")
     radius = v.check_positive("radius", radius, "m")
-    k = c.lees_coefficient_si(coeff_english)
+    k = _k_si(coeff_english)
     return _out(k * np.sqrt(np.asarray(rho) / np.asarray(radius)) * np.asarray(u) ** 3)
 
 
@@ -118,7 +144,8 @@ def disk_stagnation_heating(rho, u, radius):
     float or numpy.ndarray
         Heating rate (W/m^2).
     """
-    return _out(c.DISK_STAGNATION_TO_SPHERE_RATIO * np.asarray(sphere_stagnation_heating(rho, u, radius)))
+    q_s = np.asarray(sphere_stagnation_heating(rho, u, radius))
+    return _out(c.DISK_STAGNATION_TO_SPHERE_RATIO * q_s)
 
 
 def rim_heating_rate(rho, u, radius, coeff=c.RIM_HEATING_COEFF_ENGLISH):
@@ -141,7 +168,8 @@ def rim_heating_rate(rho, u, radius, coeff=c.RIM_HEATING_COEFF_ENGLISH):
     float or numpy.ndarray
         Heating rate q (W/m^2).
     """
-    v.check_positive("coeff", coeff)
+    if not _fast(coeff):
+        v.check_positive("coeff", coeff)
     return _lees(rho, u, radius, coeff)
 
 
@@ -165,6 +193,8 @@ def radiative_equilibrium_temperature(q, eps_vf=c.EPS_VF_REPORT):
     >>> round(radiative_equilibrium_temperature(radiative_heat_flux(1200.0)), 9)
     1200.0
     """
+    if _fast(q, eps_vf):
+        return (q / (c.STEFAN_BOLTZMANN * eps_vf)) ** 0.25
     q = v.check_nonnegative("q", q, "W/m^2")
     e = v.check_positive("eps_vf", eps_vf)
     return _out((np.asarray(q) / (c.STEFAN_BOLTZMANN * e)) ** 0.25)
@@ -185,6 +215,8 @@ def radiative_heat_flux(temperature, eps_vf=c.EPS_VF_REPORT):
     float or numpy.ndarray
         q = sigma eps(VF) tau^4 (W/m^2).
     """
+    if _fast(temperature, eps_vf):
+        return c.STEFAN_BOLTZMANN * eps_vf * temperature**4
     t = v.check_nonnegative("temperature", temperature, "K")
     e = v.check_positive("eps_vf", eps_vf)
     return _out(c.STEFAN_BOLTZMANN * e * np.asarray(t) ** 4)
@@ -240,6 +272,8 @@ def stagnation_temperature(u_inf, T_inf=T_INF_DEFAULT, cp=AIR_CP):
     float or numpy.ndarray
         Stagnation temperature (K).
     """
+    if _fast(u_inf, T_inf, cp):
+        return T_inf + u_inf**2 / (2.0 * cp)
     uu = v.check_nonnegative("u_inf", u_inf, "m/s")
     t = v.check_positive("T_inf", T_inf, "K")
     cp = v.check_positive("cp", cp, "J/(kg K)")
@@ -268,6 +302,8 @@ def air_viscosity(temperature):
     >>> round(air_viscosity(288.15) * 1e5, 4)
     1.7894
     """
+    if _fast(temperature):
+        return SUTHERLAND_BETA * temperature**1.5 / (temperature + SUTHERLAND_S)
     t = np.asarray(v.check_positive("temperature", temperature, "K"))
     return _out(SUTHERLAND_BETA * t**1.5 / (t + SUTHERLAND_S))
 
@@ -314,6 +350,12 @@ def friction_torque(
     ----------
     CR-247 eqs (24)-(26); H. Schlichting, Boundary-Layer Theory (the report's Ref. 18).
     """
+    if _fast(rho_inf, u_inf, radius, wall_temperature, T_inf, coeff) and type(omega) in (
+            float, int) and math.isfinite(omega):
+        t_avg = 0.5 * (T_inf + u_inf**2 / (2.0 * AIR_CP) + wall_temperature)
+        mu = SUTHERLAND_BETA * t_avg**1.5 / (t_avg + SUTHERLAND_S)
+        return -0.5 * math.pi * coeff * radius**3 * omega * math.sqrt(
+            rho_inf * u_inf * mu * radius)
     rho = np.asarray(v.check_nonnegative("rho_inf", rho_inf, "kg/m^3"))
     uu = np.asarray(v.check_nonnegative("u_inf", u_inf, "m/s"))
     w = np.asarray(v.check_finite("omega", omega, "rad/s"))

@@ -40,6 +40,7 @@ Examples
 0.0
 """
 
+import bisect
 import dataclasses
 import math
 
@@ -83,6 +84,8 @@ class Material:
     table: tuple
     strength_scale: float = 1.0
     _interp: object = dataclasses.field(init=False, repr=False, compare=False)
+    _knots: object = dataclasses.field(init=False, repr=False, compare=False)
+    _coef: object = dataclasses.field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         t = np.array([p[0] for p in self.table], dtype=float)
@@ -101,7 +104,11 @@ class Material:
         v.check_positive("density", self.density, "kg/m^3")
         # PCHIP keeps monotone data monotone (Fritsch & Carlson 1980), so no
         # spurious strength bump appears between the table points.
-        object.__setattr__(self, "_interp", PchipInterpolator(t, s, extrapolate=False))
+        pchip = PchipInterpolator(t, s, extrapolate=False)
+        object.__setattr__(self, "_interp", pchip)
+        # the same cubic pieces, as lists, for a fast scalar evaluation
+        object.__setattr__(self, "_knots", [float(x) for x in pchip.x])
+        object.__setattr__(self, "_coef", [tuple(float(a) for a in col) for col in pchip.c.T])
 
     @property
     def table_start_temperature(self):
@@ -136,6 +143,15 @@ class Material:
             If a temperature is NaN, negative or above the zero-strength
             temperature (the message gives the material's range).
         """
+        scalar = type(temperature) in (float, int)
+        if scalar and 0.0 <= temperature < self.zero_strength_temperature:
+            x = self._knots
+            if temperature <= x[0]:
+                return self.table[0][1]
+            i = bisect.bisect_right(x, temperature) - 1
+            c3, c2, c1, c0 = self._coef[i]
+            dt = temperature - x[i]
+            return max(((c3 * dt + c2) * dt + c1) * dt + c0, 0.0)
         t = self._check_temperature(temperature)
         tt = np.maximum(np.asarray(t, dtype=float), self.table_start_temperature)
         # exact zero at the end point (PCHIP leaves round-off there)
@@ -163,6 +179,9 @@ class Material:
         float or numpy.ndarray
             Working stress (Pa).
         """
+        if (type(safety_factor) in (float, int) and margin is None
+                and 1.0 <= safety_factor < math.inf):
+            return self.ultimate_strength(temperature) / safety_factor
         return self.ultimate_strength(temperature) / _divisor(safety_factor, margin)
 
     def scaled(self, factor):

@@ -138,3 +138,20 @@ def test_bad_input_names_parameter(call, name):
 def test_constants_used():
     # the SI Stefan-Boltzmann constant is the report's eq 8 value, not CODATA
     assert c.STEFAN_BOLTZMANN / c.STEFAN_BOLTZMANN_CODATA == pytest.approx(0.9987, abs=2e-4)
+
+
+def test_scalar_fast_path_equals_array_path():
+    # plain floats take a math-only path; it must equal the numpy path to round-off
+    rho, vel, r, tw, w = 2.3e-5, 6543.0, 11.0, 1020.0, 2.5
+    one = np.array([1.0])
+    assert at.rim_heating_rate(rho, vel, r) == pytest.approx(
+        at.rim_heating_rate(rho * one, vel, r)[0], rel=1e-14)
+    assert at.rim_temperature(rho, vel, r) == pytest.approx(
+        at.rim_temperature(rho * one, vel, r)[0], rel=1e-14)
+    assert at.radiative_heat_flux(tw) == pytest.approx(at.radiative_heat_flux(tw * one)[0],
+                                                       rel=1e-14)
+    assert at.air_viscosity(tw) == pytest.approx(at.air_viscosity(tw * one)[0], rel=1e-14)
+    assert at.stagnation_temperature(vel) == pytest.approx(
+        at.stagnation_temperature(vel * one)[0], rel=1e-14)
+    assert at.friction_torque(rho, vel, w, r, tw) == pytest.approx(
+        at.friction_torque(rho * one, vel, w, r, tw)[0], rel=1e-14)

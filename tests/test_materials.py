@@ -164,3 +164,13 @@ def test_bad_inputs():
         m.scaled(0.0)
     with pytest.raises(ValueError, match="range"):
         m.ultimate_strength(np.array([300.0, 2000.0]))
+
+
+def test_scalar_fast_path_equals_array_path():
+    # plain floats use the PCHIP pieces directly; same cubic, so equal to round-off
+    for m in mt.MATERIALS.values():
+        t = np.linspace(0.0, m.zero_strength_temperature, 501)
+        arr = m.ultimate_strength(t)
+        one = np.array([m.ultimate_strength(float(x)) for x in t])
+        np.testing.assert_allclose(one, arr, rtol=1e-12, atol=1e-6 * arr.max())
+        assert m.working_stress(float(t[100]), safety_factor=2.0) == pytest.approx(arr[100] / 2)

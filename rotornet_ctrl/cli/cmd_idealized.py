@@ -109,5 +109,6 @@ def run(args):
         rows.insert(5, ("  altitude", "altitude_at_max_temperature", "ft", "m"))
         rows.append(("  altitude", "altitude_at_max_deceleration", "ft", "m"))
     for label, key, ru, su in rows:
-        print(f"{label:<20s} {out[f'{key}_{ru}']:>12.5g} {ru:<10s} {out[f'{key}_{su}']:>12.5g} {su}")
+        a, b = out[f"{key}_{ru}"], out[f"{key}_{su}"]
+        print(f"{label:<20s} {a:>12.5g} {ru:<10s} {b:>12.5g} {su}")
     return 0

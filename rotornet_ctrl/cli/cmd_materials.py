@@ -49,7 +49,8 @@ def run(args):
           + (f" {'ksi':>9s}" if args.temperature else ""))
     for d in items:
         line = (f"{d['name']:<12s} {d['density_kg_m3']:>8.0f} "
-                f"{d['zero_strength_temperature_degF']:>10.0f} {d['optimum_temperature_degF']:>9.0f} "
+                f"{d['zero_strength_temperature_degF']:>10.0f} "
+                f"{d['optimum_temperature_degF']:>9.0f} "
                 f"{d['ultimate_strength_at_optimum_ksi']:>11.1f}")
         if args.temperature is not None:
             line += f" {d['ultimate_strength_ksi']:>9.1f}"

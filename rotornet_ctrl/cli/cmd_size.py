@@ -119,9 +119,11 @@ def run(args):
     ]
     print(f"{'weight fraction':<22s} {out['weight_fraction']:>12.5g}")
     for label, key, ru, su in rows:
-        print(f"{label:<22s} {out[f'{key}_{ru}']:>12.5g} {ru:<10s} {out[f'{key}_{su}']:>12.5g} {su}")
+        a, b = out[f"{key}_{ru}"], out[f"{key}_{su}"]
+        print(f"{label:<22s} {a:>12.5g} {ru:<10s} {b:>12.5g} {su}")
     if "lift_to_drag" in out:
         print(f"{'L/D (eq 55)':<22s} {out['lift_to_drag']:>12.5g}")
     if "altitude_ft" in out:
-        print(f"{'altitude':<22s} {out['altitude_ft']:>12.5g} {'ft':<10s} {out['altitude_m']:>12.5g} m")
+        a, b = out["altitude_ft"], out["altitude_m"]
+        print(f"{'altitude':<22s} {a:>12.5g} {'ft':<10s} {b:>12.5g} m")
     return 0

@@ -43,7 +43,8 @@ def build(outdir, quick):
     # Fig 13
     q = np.logspace(-1, 2.5, n) * q_eng
     eps = (1.0, 1.4, 1.8, 2.0)
-    png, csvp = outdir / "fig13_equilibrium_temperature.png", outdir / "fig13_equilibrium_temperature.csv"
+    png = outdir / "fig13_equilibrium_temperature.png"
+    csvp = outdir / "fig13_equilibrium_temperature.csv"
     _save(pt.plot_equilibrium_temperature(q, eps), png)
     _csv(csvp, ["q_btu_ft2_s", "q_W_m2"] + [f"T_degF_epsVF_{e:g}" for e in eps],
          [[qi / q_eng, qi] + [u.K_to_degF(at.radiative_equilibrium_temperature(qi, e))
