@@ -180,3 +180,19 @@ def test_bad_tuning_input():
         gain_phase_map(LP, [1.0, 0.5], [0.0, 1.0])
     with pytest.raises(ValueError, match="does not exist"):
         read_gains("/nonexistent/gains.toml")
+
+
+def test_findings_on_the_closed_form_plant():
+    from rotornet_ctrl.augmentation.findings import measure_findings
+
+    ol, _ = closed_loop_eigenvalues(LP, 0.0, 0.0)
+    si = int(np.argmin(ol.imag))  # the regressive whirl
+    f = measure_findings(LP, np.linspace(0.0, 0.1, 101), np.radians(np.arange(-180.0, 180.0, 5.0)),
+                         np.geomspace(1e3, 1e6, 4), np.geomspace(1.0, 1e3, 3), spiral_index=si)
+    # closed form: best phase +90 deg; least gain ~ -c_a/H = 0.0125 (0.011 with inertia,
+    # see test_phase_90_stabilises_the_regressive_whirl); -90 deg never stabilises
+    assert math.degrees(f.best_phase) == pytest.approx(90.0, abs=5.0)
+    assert f.least_stabilising_gain == pytest.approx(0.011, abs=0.0015)
+    assert f.stabilising_gain_at_90 == f.least_stabilising_gain
+    assert f.stabilising_gain_at_minus_90 is None
+    assert f.open_loop_spiral == pytest.approx(ol[si])
