@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 from rotornet_ctrl.errors import ComputationError
@@ -193,3 +195,23 @@ def test_bad_input():
 def test_far_beyond_range_is_a_computation_error():
     with pytest.raises(ComputationError, match="B"):
         solve_coned(10.0)
+
+
+@settings(max_examples=8, deadline=None)
+@given(
+    gamma_deg=st.floats(55.0, 85.0),
+    hub=st.floats(0.0, 0.3),
+    tip=st.floats(0.2, 2.0),
+    B=st.floats(0.02, 0.5),
+)
+def test_drag_paths_agree_for_any_design(gamma_deg, hub, tip, B):
+    # The hub-force / pressure identity holds for every design, not just the
+    # standard one (tolerance: DRAG_AGREE, as above); coning lowers C_D below the
+    # flat 2 (hub cap included) and the flat-limit of the net alone.
+    d = NetDesign(gamma_tip=math.radians(gamma_deg), hub_radius_over_R=hub, tip_mass_ratio=tip)
+    s = solve_coned(B, d)
+    assert s.beta_hub > 0
+    assert s.drag_coefficient_net / s.drag_coefficient_pressure - 1 == pytest.approx(
+        0.0, abs=DRAG_AGREE)
+    assert s.drag_coefficient < 2.0
+    assert s.drag_coefficient_net < 2 * (1 - hub**2)

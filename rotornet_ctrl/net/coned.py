@@ -357,7 +357,11 @@ def solve_coned(loading, design=STANDARD_NET, *, guess=None):
     ----------
     loading : float
         Loading parameter B = rho u^2 pi R^2 / (omega^2 R m_R) of eq (5)
-        (dimensionless, >= 0); m_R is the actual mass of net plus tabs.
+        (dimensionless, >= 0); m_R is the actual mass of net plus tabs (eq 2's
+        ``rho_e a_f (pi/2) R`` is 14 % more for the standard net).  For the
+        standard net equilibria are found up to B of about 2.5 (beta_b about
+        70 deg); beyond, a rim boundary layer defeats the solver
+        (ComputationError).
     design : NetDesign, optional
         The net (the standard net of Section III by default).
     guess : ConedSolution, optional

@@ -361,9 +361,9 @@ def coned_table(design=STANDARD_NET, *, beta_max=DEFAULT_BETA_MAX, n_points=DEFA
 
     Examples
     --------
-    >>> t = coned_table()
-    >>> round(t.drag_coefficient_at(0.0), 6)
-    2.0
+    >>> t = coned_table(use_disk_cache=False)
+    >>> round(t.drag_coefficient_at(0.0), 6), round(math.degrees(t.beta_max))
+    (2.0, 50)
     """
     if not isinstance(design, NetDesign):
         raise ValueError(f"design = {design!r} is not a NetDesign")
