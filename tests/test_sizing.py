@@ -35,6 +35,8 @@ REF = {
                     "constant_margin_beta_at_max_temperature_deg": 25,
                     "silica_weight_density_lb_in3": 0.080,
                     "thickness_coefficient_silica_in": 0.070},
+    "figure17": {"altitude_of_max_temperature_ft": 265000,
+                  "altitude_of_max_deceleration_ft": 243000},
     "glide_example": {"velocity_ft_s": 45000, "n": 3, "temperature_degF": 1650,
                       "load_factor": 10, "lift_to_drag": -0.2, "weight_lb": 4000,
                       "radius_ft": 49, "density_slug_ft3": 3e-9,
@@ -140,6 +142,24 @@ def test_table2_against_integrated_trajectory():
     # and the Allen-Eggers velocity-density relation along the path
     np.testing.assert_allclose(
         sz.ballistic_velocity(rho[::5000], w, a, cd, ui, th, hs), vel[::5000], rtol=1e-8)
+
+
+def test_table2_densities_sit_at_fig17_altitudes_in_us1962():
+    # Cross-check with the report's computer trajectory (Fig 17, cr247.toml [figure17]):
+    # the idealized densities at the two peaks (eq 29), placed in the U.S. Standard
+    # Atmosphere 1962 the report used, fall at 267,800 ft and 245,600 ft against the
+    # printed 265,000 and 243,000 ft.  2 %: the report finds the idealized solution
+    # "within a few percent" of the computer results (Section V).
+    from scipy.optimize import brentq
+
+    from rotornet_ctrl.atmosphere import US1962
+
+    r = _table1()
+    ref = REF["figure17"]
+    for rho, key in [(r.density_at_max_temperature, "altitude_of_max_temperature_ft"),
+                     (r.density_at_max_deceleration, "altitude_of_max_deceleration_ft")]:
+        h = brentq(lambda z: math.log(US1962.density(z) / rho), 40e3, 120e3, xtol=1e-3)
+        assert h / u.FT == pytest.approx(ref[key], rel=0.02)
 
 
 def test_fig18_parameter_path_equals_table2():

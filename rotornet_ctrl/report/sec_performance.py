@@ -193,7 +193,22 @@ def build(outdir, quick):
     glide_hot = sz.size_rotor(4000 * u.LBF, 45000 * u.FT, 10.0, u.degF_to_K(1650.0), "silica",
                               5.0, program="glide", material_temperature=u.degF_to_K(1800.0))
     orbit = sz.size_rotor(10000 * u.LBF, 26000 * u.FT, 10.0, t1600, "silica", 5.0)
+    from scipy.optimize import brentq
+
+    from rotornet_ctrl.atmosphere import US1962
+
+    def _alt_1962(rho):
+        return brentq(lambda z: math.log(US1962.density(z) / rho), 40e3, 120e3, xtol=1e-3)
+
     numbers = {
+        "table1_peaks_in_us1962": {
+            "altitude_of_max_temperature_ft": {
+                "ours": _alt_1962(r.density_at_max_temperature) / u.FT,
+                "report_fig17": 265000},
+            "altitude_of_max_deceleration_ft": {
+                "ours": _alt_1962(r.density_at_max_deceleration) / u.FT,
+                "report_fig17": 243000},
+        },
         "eq42_constant": {"ours": sz.weight_fraction_constant(), "report": 6.5e-6},
         "eq45_constant": {"ours": sz.radius_constant(), "report": 2.8e-6},
         "constant_stress_penalty": {"ours": sz.constant_stress_penalty(), "report": 1.30},
