@@ -251,9 +251,9 @@ def stagnation_temperature(u_inf, T_inf=T_INF_DEFAULT, cp=AIR_CP):
 
     Total enthalpy h0 = cp T + u^2/2 is conserved through the normal shock and the
     deceleration to the stagnation point.  At orbital speed this perfect-gas value
-    (about 3e4 K at 7.9 km/s) is far above the real one (dissociation and ionisation
-    absorb the energy: equilibrium air stagnates near 6000-8000 K at these
-    densities).  The friction torque, the only user, takes sqrt(mu) at the
+    (about 3e4 K at 7.9 km/s) is far above the real one: dissociation and
+    ionisation of the air absorb much of the energy, so the real-gas stagnation
+    temperature is several times lower.  The friction torque, the only user, takes sqrt(mu) at the
     average of this and the wall temperature, and Sutherland's mu grows only like
     T^(1/2) when hot, so the torque grows like T0^(1/4): a factor 2 error in T0
     moves it by 19 %.
