@@ -17,6 +17,7 @@ from rotornet_ctrl.vibration.modes import (
     isotensoid_out_of_plane_exact,
     net_modes,
 )
+from rotornet_ctrl.vibration.sweeps import ConingSweep, HubSweep, coning_sweep, hub_radius_sweep
 
 __all__ = [
     "NetModes",
@@ -26,4 +27,8 @@ __all__ = [
     "ISOTENSOID_NET",
     "DEFAULT_MODULUS_OVER_STRESS",
     "DEFAULT_N_ELEMENTS",
+    "HubSweep",
+    "hub_radius_sweep",
+    "ConingSweep",
+    "coning_sweep",
 ]

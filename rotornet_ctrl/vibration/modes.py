@@ -546,7 +546,7 @@ def _package(name, design, beta_b, B, n, coned, lam, vecs, kinds, mesh, regions,
         else:
             direction = "backward" if lr > 0 else "forward"
         freqs.append(abs(lr))
-        growth.append(-float(lam[j].imag))
+        growth.append(-float(lam[j].imag) + 0.0)
         shapes.append(sh)
         normal_frac.append(frac)
         dirs.append(direction)

@@ -1,0 +1,140 @@
+"""Sweeps of the net's first modes over hub radius and coning angle (eq 62, Figs 33-36)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl.vibration.modes import (
+    DEFAULT_N_ELEMENTS,
+    eq62_frequency_per_rev,
+    isotensoid_out_of_plane_exact,
+    net_modes,
+)
+
+__all__ = ["HubSweep", "hub_radius_sweep", "ConingSweep", "coning_sweep"]
+
+
+@dataclasses.dataclass(frozen=True)
+class HubSweep:
+    """First flat-net frequencies against hub radius, beside eq (62).
+
+    Attributes
+    ----------
+    hub_radius_over_R : numpy.ndarray
+        b/R values (dimensionless).
+    eq62_per_rev : numpy.ndarray
+        Eq (62), ``1 + b/(pi R)`` (cycles/rev).
+    isotensoid_exact_per_rev : numpy.ndarray
+        Exact first out-of-plane frequency of the flat untruncated isotensoid.
+    isotensoid_out_of_plane_per_rev, isotensoid_in_plane_per_rev : numpy.ndarray
+        FE first out-of-plane and in-plane frequencies, flat untruncated isotensoid.
+    standard_out_of_plane_per_rev, standard_in_plane_per_rev : numpy.ndarray
+        The same for the flat standard (truncated, tabbed) net.
+    harmonic : int
+        Circumferential harmonic n.
+    """
+
+    hub_radius_over_R: np.ndarray
+    eq62_per_rev: np.ndarray
+    isotensoid_exact_per_rev: np.ndarray
+    isotensoid_out_of_plane_per_rev: np.ndarray
+    isotensoid_in_plane_per_rev: np.ndarray
+    standard_out_of_plane_per_rev: np.ndarray
+    standard_in_plane_per_rev: np.ndarray
+    harmonic: int
+
+
+def hub_radius_sweep(hub_radii_over_R, harmonic=1, n_elements=DEFAULT_N_ELEMENTS):
+    """Return the first flat-net frequencies over a set of hub radii (cycles/rev).
+
+    Parameters
+    ----------
+    hub_radii_over_R : array_like
+        b/R values (dimensionless), each in [0, 0.8].
+    harmonic : int, optional
+        Circumferential harmonic n.
+    n_elements : int, optional
+        Quadratic elements along the net.
+
+    Returns
+    -------
+    HubSweep
+    """
+    b = np.atleast_1d(v.check_range("hub_radii_over_R", hub_radii_over_R, 0.0, 0.8))
+    rows = []
+    for bi in b:
+        iso = net_modes("isotensoid", float(bi), harmonic=harmonic, n_modes=1, n_elements=n_elements)
+        std = net_modes("standard", float(bi), harmonic=harmonic, n_modes=1, n_elements=n_elements)
+        rows.append((isotensoid_out_of_plane_exact(float(bi), harmonic),
+                     iso.first_out_of_plane_per_rev, iso.first_in_plane_per_rev,
+                     std.first_out_of_plane_per_rev, std.first_in_plane_per_rev))
+    a = np.array(rows)
+    return HubSweep(b, np.asarray(eq62_frequency_per_rev(b)), a[:, 0], a[:, 1], a[:, 2], a[:, 3],
+                    a[:, 4], int(harmonic))
+
+
+@dataclasses.dataclass(frozen=True)
+class ConingSweep:
+    """First modes of the coned standard net against hub coning angle.
+
+    Attributes
+    ----------
+    coning_deg : numpy.ndarray
+        Hub coning angles beta_b (deg).
+    loading : numpy.ndarray
+        Loading parameter B of eq (5) of each equilibrium.
+    flapping_backward_per_rev, flapping_forward_per_rev : numpy.ndarray
+        Lowest flapping (mostly normal) modes travelling backward / forward in the
+        rotating frame (cycles/rev); at 0 deg both are the flat out-of-plane mode.
+    tangential_per_rev : numpy.ndarray
+        Lowest mostly in-surface mode (cycles/rev).
+    hub_radius_over_R : float
+        b/R.
+    """
+
+    coning_deg: np.ndarray
+    loading: np.ndarray
+    flapping_backward_per_rev: np.ndarray
+    flapping_forward_per_rev: np.ndarray
+    tangential_per_rev: np.ndarray
+    hub_radius_over_R: float
+
+
+def coning_sweep(coning_deg, hub_radius_over_R=0.075, n_elements=DEFAULT_N_ELEMENTS):
+    """Return the first modes of the standard net over hub coning angles.
+
+    Parameters
+    ----------
+    coning_deg : array_like
+        Hub coning angles (deg), each in [0, 45].
+    hub_radius_over_R : float, optional
+        b/R (dimensionless).
+    n_elements : int, optional
+        Quadratic elements along the net.
+
+    Returns
+    -------
+    ConingSweep
+    """
+    cd = np.atleast_1d(v.check_range("coning_deg", coning_deg, 0.0, 45.0, "deg"))
+    rows = []
+    for c in cd:
+        # a flat net is the limit; a tiny coning keeps the coupled classification
+        m = net_modes("standard", hub_radius_over_R, coning_deg=max(float(c), 1e-3), n_modes=8,
+                      n_elements=n_elements)
+        fb = [f for f, k, d in zip(m.frequencies_per_rev, m.kinds, m.directions)
+              if k == "flapping" and d == "backward"]
+        ff = [f for f, k, d in zip(m.frequencies_per_rev, m.kinds, m.directions)
+              if k == "flapping" and d == "forward"]
+        rows.append((m.loading, fb[0] if fb else math.nan, ff[0] if ff else math.nan,
+                     m.first_tangential_per_rev))
+    a = np.array(rows)
+    if not np.all(np.isfinite(a)):
+        from rotornet_ctrl.errors import ComputationError
+
+        raise ComputationError("a flapping mode of one direction was not among the 8 lowest modes")
+    return ConingSweep(cd, a[:, 0], a[:, 1], a[:, 2], a[:, 3], float(hub_radius_over_R))

@@ -1,0 +1,229 @@
+"""Net vibration modes (CR-247 Section IX, Figs 33-36, eq 62).
+
+Independent references: the exact closed form of the flat isotensoid
+(:func:`isotensoid_out_of_plane_exact`, derived in its docstring from the
+energies in the fibre-angle coordinate), eq (62) itself, exact rigid-body
+solutions (tilt at 1/rev, rotation about the spin axis at 0), the coned solver's
+flat limit, and the report's qualitative statements (Fig 34's hub shear, Fig 35's
+sub-1/rev flapping).
+"""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from rotornet_ctrl.cli import main
+from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.vibration import (
+    eq62_frequency_per_rev,
+    isotensoid_out_of_plane_exact,
+    net_modes,
+)
+
+
+@pytest.fixture(scope="module")
+def coned30():
+    # CR-247 Fig 35: the standard net coned to ~30 deg at the hub (Fig 7 shape)
+    return net_modes("standard", 0.075, coning_deg=30.0, n_modes=8)
+
+
+# ---------------------------------------------------------------- eq 62
+
+
+def test_eq62_b_to_zero_is_exactly_one_per_rev():
+    # Rigid tilt W = r is an exact solution at 1/rev (Section IX); the FE model
+    # contains it exactly up to the quadrature/eigen-solver rounding (1e-8).
+    m = net_modes("isotensoid", 0.0, n_modes=1)
+    assert abs(m.first_out_of_plane_per_rev - 1.0) < 1e-8
+    assert isotensoid_out_of_plane_exact(0.0) == 1.0
+    assert eq62_frequency_per_rev(0.0) == 1.0
+
+
+@pytest.mark.parametrize("b", [0.005, 0.01, 0.02, 0.03])
+def test_eq62_slope_at_small_hub(b):
+    # Eq (62): omega_bar - 1 = b/(pi R) to first order; the issue asks for the
+    # increment to agree within 3 % at b/R <= 0.03 (the O(b^2) term is 2.5 % at 0.03).
+    m = net_modes("isotensoid", b, n_modes=1)
+    inc = m.first_out_of_plane_per_rev - 1.0
+    assert abs(inc / (b / math.pi) - 1.0) < 0.03
+
+
+def test_eq62_slope_limit_is_one_over_pi():
+    # Richardson extrapolation of the increment ratio to b -> 0 from two small b
+    # (error O(b)): the limit must be 1/pi to 0.2 %.
+    f = [net_modes("isotensoid", b, n_modes=1).first_out_of_plane_per_rev for b in (0.002, 0.004)]
+    s1, s2 = (f[0] - 1) / 0.002, (f[1] - 1) / 0.004
+    assert abs((2 * s1 - s2) * math.pi - 1.0) < 2e-3
+
+
+@pytest.mark.parametrize("b", [0.0, 0.05, 0.15, 0.3])
+@pytest.mark.parametrize("n", [1, 2, 3])
+def test_fe_matches_isotensoid_closed_form(b, n):
+    # Second method: the exact solution in the fibre angle (k = (2m+1) pi/(pi - 2 gamma_b)).
+    # Quadratic elements at 48 elements: eigenvalue error ~ h^4 ~ 1e-8; 1e-6 allows it.
+    m = net_modes("isotensoid", b, harmonic=n, n_modes=3)
+    fe = [f for f, k in zip(m.frequencies_per_rev, m.kinds) if k == "out-of-plane"]
+    ex = [isotensoid_out_of_plane_exact(b, n, j) for j in range(3)]
+    np.testing.assert_allclose(fe, ex, rtol=1e-6)
+
+
+def test_standard_net_rigid_tilt_and_faster_rise():
+    # Any flat prestress in radial equilibrium has W = r at 1/rev when b = 0
+    # (the truncated net with its tab load included); DESIGN.md: the truncated,
+    # tabbed net rises faster than eq 62.
+    m0 = net_modes("standard", 0.0, n_modes=1)
+    assert abs(m0.first_out_of_plane_per_rev - 1.0) < 1e-7
+    m = net_modes("standard", 0.03, n_modes=1)
+    assert m.first_out_of_plane_per_rev - 1.0 > 1.1 * (eq62_frequency_per_rev(0.03) - 1.0)
+
+
+# ---------------------------------------------------------------- convergence
+
+
+def test_mesh_convergence():
+    # Quadratic elements: eigenvalue error ~ h^4 for smooth modes; the in-plane
+    # mode has a hub shear layer and converges more slowly.  Each halving of h
+    # must cut the change by > 8x (out-of-plane) and > 4x (in-plane), and the
+    # default mesh (48) must be within 1e-4 relative of the 96-element result.
+    res = {ne: net_modes("standard", 0.075, n_modes=1, n_elements=ne) for ne in (12, 24, 48, 96)}
+    for attr, ratio in (("first_out_of_plane_per_rev", 8.0), ("first_in_plane_per_rev", 4.0)):
+        f = [getattr(res[ne], attr) for ne in (12, 24, 48, 96)]
+        d = np.abs(np.diff(f))
+        assert d[1] * ratio < d[0] and d[2] * ratio < d[1], (attr, f)
+        assert abs(f[2] - f[3]) / f[3] < 1e-4
+
+
+# ---------------------------------------------------------------- rigid bodies, flat/coned
+
+
+def test_rigid_rotation_about_axis_is_neutral_flat_and_coned():
+    # n = 0, b = 0: rotation about the spin axis is a symmetry, so a zero
+    # frequency whenever the prestress, centrifugal and pressure loads are in
+    # equilibrium; for the coned net this checks the coned solver's shape,
+    # tension and pressure against this model's variational equilibrium.
+    # Tolerance 1e-3 cycles/rev (lambda^2 ~ 1e-6 of the spin's square).
+    for kw in ({"coning_deg": 0.0}, {"coning_deg": 30.0}):
+        m = net_modes("standard", 0.0, harmonic=0, n_modes=4, **kw)
+        assert m.frequencies_per_rev[0] < 1e-3, kw
+
+
+def test_coned_limit_reproduces_flat():
+    # Second path: the coned solver at a tiny hub angle against the closed-form
+    # flat prestress.  The coupling is O(beta), the frequency shift O(beta): at
+    # 0.001 deg the first modes agree to 1e-4 relative.
+    flat = net_modes("standard", 0.075, n_modes=2)
+    cone = net_modes("standard", 0.075, coning_deg=1e-3, n_modes=6)
+    np.testing.assert_allclose(cone.first_flapping_per_rev, flat.first_out_of_plane_per_rev,
+                               rtol=1e-4)
+    np.testing.assert_allclose(cone.first_tangential_per_rev, flat.first_in_plane_per_rev,
+                               rtol=1e-4)
+
+
+def test_coned_30_first_flapping_below_one_per_rev(coned30):
+    # CR-247 Fig 35: "the frequency of the first flapping mode is below one cycle
+    # per revolution" for the ~30 deg coned net; the flat net is above 1/rev.
+    assert coned30.coned
+    assert coned30.first_flapping_per_rev < 1.0
+    assert net_modes("standard", 0.075, n_modes=1).first_out_of_plane_per_rev > 1.0
+    # Section IX: coning couples in-plane and out-of-plane motion.
+    i = coned30.index_of_first("flapping")
+    assert 0.5 < coned30.normal_fraction[i] < 0.999
+    assert np.all(coned30.growth_over_spin == pytest.approx(0.0, abs=1e-6))
+
+
+# ---------------------------------------------------------------- in-plane (Fig 34)
+
+
+def _shear_strain(m, j):
+    # engineering in-plane shear of the shape: u_theta,r - u_theta/r + u_r,theta/r
+    r = m.r_over_R
+    U, V = m.shapes[j, 0], m.shapes[j, 1]
+    n = m.harmonic
+    sel = ~m.on_tab & (r > 0)
+    r, U, V = r[sel], U[sel], V[sel]
+    return r, np.gradient(V, r) - V / r + n * U / r
+
+
+def test_first_in_plane_mode_shears_at_hub_and_stiffens_with_hub_radius():
+    # Fig 34 text: large shear strain near the hub, fibres nearly radial there;
+    # its frequency is raised by a larger fibre angle at the hub (larger b).
+    m = net_modes("isotensoid", 0.075, n_modes=2)
+    j = m.index_of_first("in-plane")
+    r, g = _shear_strain(m, j)
+    assert r[np.argmax(np.abs(g))] < 0.2
+    f = [net_modes("isotensoid", b, n_modes=1).first_in_plane_per_rev for b in (0.03, 0.075, 0.15)]
+    assert f[0] < f[1] < f[2]
+
+
+# ---------------------------------------------------------------- bad input
+
+
+@pytest.mark.parametrize("kw, word", [
+    ({"net": "kite"}, "net"),
+    ({"hub_radius_over_R": -0.1}, "hub_radius_over_R"),
+    ({"hub_radius_over_R": 0.95}, "hub_radius_over_R"),
+    ({"harmonic": -1}, "harmonic"),
+    ({"harmonic": 1.5}, "harmonic"),
+    ({"coning_deg": -5.0}, "coning_deg"),
+    ({"coning_deg": 60.0}, "coning_deg"),
+    ({"coning_deg": float("nan")}, "coning_deg"),
+    ({"n_elements": 2}, "n_elements"),
+    ({"n_modes": 0}, "n_modes"),
+    ({"modulus_over_stress": 0.5}, "modulus_over_stress"),
+    ({"coning_deg": 10.0, "loading": 0.1}, "loading"),
+    ({"net": "isotensoid", "coning_deg": 10.0}, "isotensoid"),
+])
+def test_bad_input_names_parameter(kw, word):
+    with pytest.raises(ValueError, match=word):
+        net_modes(**kw)
+
+
+def test_coned_properties_refuse_flat_names(coned30):
+    with pytest.raises(ValueError, match="first_flapping_per_rev"):
+        coned30.first_out_of_plane_per_rev  # noqa: B018
+
+
+def test_eq62_bad_input():
+    with pytest.raises(ValueError, match="hub_radius_over_R"):
+        eq62_frequency_per_rev(1.5)
+    with pytest.raises(ValueError, match="mode"):
+        isotensoid_out_of_plane_exact(0.1, 1, -1)
+
+
+def test_missing_kind_raises():
+    m = net_modes("isotensoid", 0.075, n_modes=1)
+    with pytest.raises(ComputationError):
+        m._first("flapping")
+
+
+# ---------------------------------------------------------------- CLI
+
+
+def test_cli_json_flat(capsys):
+    assert main(["modes", "--net", "isotensoid", "--hub-radius", "0.05", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    for key in ("first_out_of_plane_per_rev", "first_in_plane_per_rev", "eq62_per_rev",
+                "hub_radius_over_R", "modes", "shapes", "coning_deg", "coning_rad"):
+        assert key in out
+    assert out["first_out_of_plane_per_rev"] == pytest.approx(isotensoid_out_of_plane_exact(0.05),
+                                                              rel=1e-6)
+    assert "first_flapping_per_rev" not in out
+    assert len(out["shapes"]["modes"]) == len(out["modes"])
+
+
+def test_cli_json_coned(capsys, coned30):
+    assert main(["modes", "--coning", "30", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["first_flapping_per_rev"] == pytest.approx(coned30.first_flapping_per_rev, rel=1e-9)
+    assert "first_out_of_plane_per_rev" not in out
+    assert out["coning_rad"] == pytest.approx(math.radians(30.0))
+
+
+def test_cli_text_and_bad_input(capsys):
+    assert main(["modes", "--net", "standard"]) == 0
+    text = capsys.readouterr().out
+    assert "out-of-plane" in text and "eq (62)" in text
+    assert main(["modes", "--hub-radius", "2"]) == 2
+    assert "hub_radius_over_R" in capsys.readouterr().err
