@@ -215,3 +215,17 @@ def test_drag_paths_agree_for_any_design(gamma_deg, hub, tip, B):
         0.0, abs=DRAG_AGREE)
     assert s.drag_coefficient < 2.0
     assert s.drag_coefficient_net < 2 * (1 - hub**2)
+
+
+def test_loading_parameter_eq5_scaling():
+    # eq (5): B ~ rho u^2 R / (omega^2 m_R); exact algebra -> 1e-14
+    from rotornet_ctrl.net import loading_parameter
+
+    B = loading_parameter(2e-6, 6000.0, 8.0, 12.0, 40.0)
+    assert B == pytest.approx(2e-6 * 6000.0**2 * math.pi * 12.0 / (64.0 * 40.0), rel=1e-14)
+    assert loading_parameter(2e-6, 6000.0, 16.0, 12.0, 40.0) == pytest.approx(B / 4, rel=1e-14)
+    assert loading_parameter(2e-6, 6000.0, 8.0, 24.0, 80.0) == pytest.approx(B, rel=1e-14)
+    with pytest.raises(ValueError, match="spin_rate"):
+        loading_parameter(2e-6, 6000.0, 0.0, 12.0, 40.0)
+    with pytest.raises(ValueError, match="rotor_mass"):
+        loading_parameter(2e-6, 6000.0, 8.0, 12.0, float("nan"))

@@ -25,6 +25,7 @@ from rotornet_ctrl.net.coned import (
     BVP_TOL,
     SOLVER_VERSION,
     ConedSolution,
+    loading_parameter,
     solve_coned,
     solve_coned_at_beta,
 )
@@ -56,6 +57,7 @@ __all__ = [
     "BVP_TOL",
     "SOLVER_VERSION",
     "ConedSolution",
+    "loading_parameter",
     "solve_coned",
     "solve_coned_at_beta",
     "DEFAULT_BETA_MAX",

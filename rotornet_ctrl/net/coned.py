@@ -58,6 +58,7 @@ from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.net.geometry import STANDARD_NET, NetDesign, truncated_disk_stress
 
 __all__ = [
+    "loading_parameter",
     "ConedSolution",
     "solve_coned",
     "solve_coned_at_beta",
@@ -74,6 +75,40 @@ BVP_TOL = 1e-8
 
 _N_NODES = 41
 _N_QUAD = 801  # Simpson points for the independent pressure quadrature
+
+
+def loading_parameter(density, velocity, spin_rate, radius, rotor_mass):
+    """Return the loading parameter B = rho u^2 pi R^2 / (omega^2 R m_R) of eq (5).
+
+    Parameters
+    ----------
+    density : float or array_like
+        Free-stream density rho (kg/m^3).
+    velocity : float or array_like
+        Flight speed u (m/s).
+    spin_rate : float or array_like
+        Spin rate omega (rad/s), > 0.
+    radius : float or array_like
+        Effective disk radius R, tabs included (m), > 0.
+    rotor_mass : float or array_like
+        Rotor (net plus tabs) mass m_R (kg), > 0; the tables use the actual mass.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        B (dimensionless).
+
+    Examples
+    --------
+    >>> round(loading_parameter(1e-6, 7000.0, 10.0, 10.0, 30.0), 6)
+    0.513127
+    """
+    rho = v.check_nonnegative("density", density, "kg/m^3")
+    u = v.check_nonnegative("velocity", velocity, "m/s")
+    w = v.check_positive("spin_rate", spin_rate, "rad/s")
+    R = v.check_positive("radius", radius, "m")
+    m = v.check_positive("rotor_mass", rotor_mass, "kg")
+    return rho * u**2 * math.pi * R**2 / (w**2 * R * m)
 
 
 @dataclasses.dataclass(frozen=True)
