@@ -7,7 +7,7 @@ CR-247 Sections V-VI (Table 1, Figs 17 and 19).  Layers:
 * :mod:`.rotor`: the rotor relations (net table, eqs 2, 5, 6, 12, 16-18, 20-22).
 * :mod:`.programs`: pluggable programs (constant C_D, constant margin, constant hub
   stress, spin decay) mapping the flight state to commands.
-* :mod:`.simulate`: the integrator with events; :func:`simulate` is a pure function
+* :mod:`.runner`: the integrator with events; :func:`simulate` is a pure function
   of an :class:`EntryCase`; :func:`spin_decay_along` is the Fig 19 computation.
 * :mod:`.result`: :class:`EntryResult` (histories, peaks, termination; CSV/JSON).
 * :mod:`.case`: TOML cases (``rotornet_ctrl/cases/*.toml`` or a user's file).
@@ -47,7 +47,7 @@ from rotornet_ctrl.entry.programs import (
 )
 from rotornet_ctrl.entry.result import HISTORY_FIELDS, EntryResult, Peak
 from rotornet_ctrl.entry.rotor import LeftModelRange, RotorModel, RotorSpec, net_table
-from rotornet_ctrl.entry.simulate import (
+from rotornet_ctrl.entry.runner import (
     EntrySystem,
     build_system,
     make_program,

@@ -40,7 +40,7 @@ def coning_peak(case, strength_scale):
         Peak hub coning angle (rad).  A run that ends early at the net table's
         limit or the shock-detachment event returns its largest coning angle.
     """
-    from rotornet_ctrl.entry.simulate import simulate
+    from rotornet_ctrl.entry.runner import simulate
 
     rotor = dataclasses.replace(case.rotor, strength_scale=float(strength_scale))
     # The shock-detachment event must not stop the calibration runs: lift it to 50 deg.

@@ -225,6 +225,9 @@ class SpinDecay(Program):
         super().__init__(rotor)
         self.initial_spin_rate = v.check_positive("initial_spin_rate", initial_spin_rate, "rad/s")
         self.friction = bool(friction)
+        from rotornet_ctrl import constants
+
+        self._friction_coeff = constants.FRICTION_COEFF_FACTOR
 
     def initial_state(self, flight):
         return [self.initial_spin_rate]
@@ -241,13 +244,24 @@ class SpinDecay(Program):
         return Command(beta, omega, r.cd.value(beta), 0.0, torque)
 
     def torque(self, flight, omega):
-        """Friction torque (N m) of eq (26), or 0 without friction."""
+        """Friction torque (N m) of eq (26), or 0 without friction.
+
+        The scalar fast path of ``aerothermal.friction_torque`` with the same
+        constants (its validation costs more than the formula; a test checks the
+        two agree): T_F = -(pi/2) 0.413 R^3 omega sqrt(rho u mu R), rho u the
+        free-stream mass flux, mu (Sutherland) at the mean of the stagnation and
+        wall temperatures.
+        """
         if not self.friction or flight.rho <= 0.0:
             return 0.0
-        from rotornet_ctrl import aerothermal
+        from rotornet_ctrl import aerothermal as ae
 
-        return aerothermal.friction_torque(flight.rho, flight.u, omega, self.rotor.radius,
-                                           flight.temperature)
+        r = self.rotor.radius
+        t0 = ae.T_INF_DEFAULT + flight.u * flight.u / (2.0 * ae.AIR_CP)
+        t_avg = 0.5 * (t0 + flight.temperature)
+        mu = ae.SUTHERLAND_BETA * t_avg**1.5 / (t_avg + ae.SUTHERLAND_S)
+        return (-0.5 * math.pi * self._friction_coeff * r**3 * omega
+                * math.sqrt(flight.rho * flight.u * mu * r))
 
     def omega_rate(self, beta, omega, torque, dlogrho_dt, dlogu_dt):
         """d(omega)/dt (rad/s^2) from eq (20), given ln-rates of rho and u (1/s)."""

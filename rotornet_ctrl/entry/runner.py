@@ -236,38 +236,43 @@ def _integrate(case, system, progress=None):
         if not np.all(np.isfinite(x_new)):
             raise ComputationError(f"case {case.name!r}: non-finite state at t = {t_new:.6g} s")
         dense = solver.dense_output()
-        row = system.record(t_new, x_new)
-        g_new = [g(row) for _, _, g, _ in events]
+        # histories: points inside long steps (every _DT_OUT s) and the step end; events
+        # are checked on every one of them, so that an excursion shorter than the step
+        # (coning past the limit and back) is not missed
+        n_sub = min(int((t_new - t) / _DT_OUT), 200)
+        sub_t = [t + (t_new - t) * k / (n_sub + 1) for k in range(1, n_sub + 1)]
+        new_rows = [system.record(tk, dense(tk)) for tk in sub_t]
+        new_rows.append(system.record(t_new, x_new))
         hit = None
-        for i, (ek, er, g, d) in enumerate(events):
-            a, b = g_prev[i], g_new[i]
-            if (d > 0 and a < 0 <= b) or (d < 0 and a > 0 >= b):
-                def gfun(tt, g=g):
-                    return g(system.record(tt, dense(tt)))
-                try:
-                    te = brentq(gfun, t, t_new, xtol=1e-10, rtol=1e-12)
-                except (ValueError, LeftModelRange):
-                    te = t_new
-                if hit is None or te < hit[0]:
-                    hit = (te, ek, er)
+        t_left = t
+        for row in new_rows:
+            g_new = [g(row) for _, _, g, _ in events]
+            for i, (ek, er, g, d) in enumerate(events):
+                a, b = g_prev[i], g_new[i]
+                if (d > 0 and a < 0 <= b) or (d < 0 and a > 0 >= b):
+                    def gfun(tt, g=g):
+                        return g(system.record(tt, dense(tt)))
+                    try:
+                        te = brentq(gfun, t_left, row["t"], xtol=1e-10, rtol=1e-12)
+                    except (ValueError, LeftModelRange):
+                        te = row["t"]
+                    if hit is None or te < hit[0]:
+                        hit = (te, ek, er)
+            if hit is not None:
+                break
+            rows.append(row)
+            g_prev, t_left = g_new, row["t"]
         if hit is not None:
             te = hit[0]
-            if te > t:
-                ts.append(te)
-                interps.append(dense)
+            if te > rows[-1]["t"]:
                 rows.append(system.record(te, dense(te)))
+            ts.append(max(te, t + 1e-12))
+            interps.append(dense)
             kind, reason = hit[1], hit[2]
             break
         ts.append(t_new)
         interps.append(dense)
-        # histories: the step end plus points inside long steps (every _DT_OUT s), so
-        # that plots and the stored-trajectory spin decay see a smooth trajectory
-        n_sub = min(int((t_new - t) / _DT_OUT), 200)
-        for k in range(1, n_sub + 1):
-            tk = t + (t_new - t) * k / (n_sub + 1)
-            rows.append(system.record(tk, dense(tk)))
-        rows.append(row)
-        t, x, g_prev = t_new, x_new, g_new
+        t, x = t_new, x_new
         h_probe = max(solver.step_size, _MIN_STEP) if solver.step_size else h_probe
         if max_step < np.inf:  # recovered from a probe past a boundary: free the step again
             max_step, first_step, solver = np.inf, h_probe, None
@@ -404,11 +409,11 @@ def spin_decay_along(case, trajectory, *, rotor=None, friction=True, t_start=Non
     """
     rotor = rotor or RotorModel(case.rotor)
     tr = trajectory
-    tt = tr.t
-    keep = np.concatenate([[True], np.diff(tt) > 1e-9])
-    tt = tt[keep]
-    sp = {k: CubicSpline(tt, getattr(tr, k)[keep]) for k in ("h", "u", "theta")}
-    decel = CubicSpline(tt, tr.deceleration[keep])
+    keep = np.concatenate([[True], np.diff(tr.t) > 1e-9])
+    tt = tr.t[keep]
+    # one vector-valued spline of the stored flight: h, u, theta, D/m, range
+    spline = CubicSpline(tt, np.vstack([tr.h[keep], tr.u[keep], tr.theta[keep],
+                                        tr.deceleration[keep], tr.range[keep]]), axis=1)
     t0 = tr.max_temperature.t if t_start is None else float(t_start)
     w0 = float(np.interp(t0, tt, tr.omega[keep])) if omega_start is None else float(omega_start)
     prog = pg.SpinDecay(rotor, w0, friction=friction)
@@ -417,63 +422,82 @@ def spin_decay_along(case, trajectory, *, rotor=None, friction=True, t_start=Non
                          case.curvature).gravity_at
 
     def flight(t):
-        h, u, th = float(sp["h"](t)), float(sp["u"](t)), float(sp["theta"](t))
+        h, u, th, decel, rng = (float(a) for a in spline(t))
         rho = atm.density(h)
         temp = rotor.rim_temperature(rho, u)
-        return pg.FlightPoint(t, u, th, h, 0.0, rho, atm.dlogrho_dh(h), temp,
-                              rotor.ultimate_strength(temp), g_of(h))
+        fp = pg.FlightPoint(t, u, th, h, rng, rho, atm.dlogrho_dh(h), temp,
+                            rotor.ultimate_strength(temp), g_of(h))
+        return fp, decel
+
+    dspline = spline.derivative()
 
     def rhs(t, z):
-        fp = flight(t)
+        # rates of u and h from the same spline that gives u(t), h(t) (and so beta_b(t)):
+        # then H = I_c omega is conserved to integrator tolerance without friction
+        fp, _ = flight(t)
         cmd = prog.command(fp, z)
-        du = fp.gravity * math.sin(fp.theta) - float(decel(t))
-        dh = -fp.u * math.sin(fp.theta)
+        dh, du = (float(a) for a in dspline(t)[:2])
         return [prog.omega_rate(cmd.beta, z[0], cmd.torque, fp.dlogrho_dh * dh, du / fp.u)]
 
     def beta_limit(t, z):
-        try:
-            return rotor.loading.y[-1] - rotor.loading_parameter(flight(t).rho, flight(t).u, z[0])
-        except LeftModelRange:
-            return -1.0
+        fp, _ = flight(t)
+        return rotor.loading.y[-1] - rotor.loading_parameter(fp.rho, fp.u, z[0])
     beta_limit.terminal = True
     beta_limit.direction = -1
 
-    pieces = []
+    def row(t, w):
+        fp, decel = flight(t)
+        cmd = prog.command(fp, [w])
+        s_b = rotor.hub_stress(w, cmd.beta)
+        return {"t": t, "h": fp.h, "u": fp.u, "theta": fp.theta, "range": fp.s,
+                "deceleration": decel, "q": 0.5 * fp.rho * fp.u**2,
+                "temperature": fp.temperature, "omega": w, "beta_b": cmd.beta,
+                "drag_coefficient": cmd.drag_coefficient, "hub_stress": s_b,
+                "margin": fp.ultimate_strength / s_b - 1.0,
+                "ultimate_strength": fp.ultimate_strength, "rho": fp.rho,
+                "torque": cmd.torque}
+
     reason, kind = tr.termination, tr.termination_kind
-    for t_end in (tt[0], tt[-1]):
+    rows_b, rows_f = [], []
+    sols = []
+    for t_end, out in ((tt[0], rows_b), (tt[-1], rows_f)):
         if abs(t_end - t0) < 1e-12:
-            pieces.append((np.array([t0]), np.array([w0])))
             continue
-        sol = solve_ivp(rhs, (t0, t_end), [w0], method="DOP853", rtol=1e-10, atol=1e-12,
-                        events=beta_limit, dense_output=False, max_step=np.inf)
+        sol = solve_ivp(rhs, (t0, t_end), [w0], method="DOP853", rtol=1e-11, atol=1e-12,
+                        events=beta_limit, dense_output=True)
         if sol.status == -1:
             raise ComputationError(f"spin decay along {case.name!r} failed: {sol.message}")
+        t_stop = sol.t[-1]
         if sol.t_events[0].size:
             kind = "left-model"
             reason = (f"coning left the net table (beta_b > "
-                      f"{math.degrees(rotor.beta_max):.1f} deg) at t = {sol.t_events[0][0]:.2f} s")
-        pieces.append((sol.t, sol.y[0]))
-    t_back, w_back = pieces[0]
-    t_fwd, w_fwd = pieces[1]
-    t_all = np.concatenate([t_back[::-1], t_fwd[1:]])
-    w_all = np.concatenate([w_back[::-1], w_fwd[1:]])
-    rows = []
-    for t, w in zip(t_all, w_all):
-        fp = flight(t)
-        cmd = prog.command(fp, [w])
-        s_b = rotor.hub_stress(w, cmd.beta)
-        rows.append({"t": t, "h": fp.h, "u": fp.u, "theta": fp.theta,
-                     "range": float(np.interp(t, tt, tr.range[keep])),
-                     "deceleration": float(decel(t)), "q": 0.5 * fp.rho * fp.u**2,
-                     "temperature": fp.temperature, "omega": w, "beta_b": cmd.beta,
-                     "drag_coefficient": cmd.drag_coefficient, "hub_stress": s_b,
-                     "margin": fp.ultimate_strength / s_b - 1.0,
-                     "ultimate_strength": fp.ultimate_strength, "rho": fp.rho,
-                     "torque": cmd.torque})
-
-    class _Rec:  # peaks refined on the sampled rows only (no dense output here)
-        pass
+                      f"{math.degrees(rotor.beta_max):.1f} deg) at t = {t_stop:.2f} s")
+        lo, hi = sorted((t0, t_stop))
+        grid = tt[(tt > lo) & (tt < hi)]
+        pts = np.concatenate([grid, [t_stop]]) if t_stop > t0 else np.concatenate([[t_stop], grid])
+        out.extend(row(float(t), float(sol.sol(t)[0])) for t in pts)
+        sols.append(sol)
+    rows = rows_b + [row(t0, w0)] + rows_f  # both in increasing time
     text = (f"spin-decay along the stored {tr.program} trajectory (held, Fig 19), from "
             f"t = {t0:.2f} s, omega = {w0:.4g} rad/s, " + ("friction eq 26" if friction
                                                             else "no friction"))
-    return _result(case, _Rec(), rows, None, kind, reason, program_text=text)
+    arrays = {name: np.array([r[name] for r in rows], dtype=float) for name, _ in HISTORY_FIELDS}
+    # Same flight as the stored run: its temperature and deceleration peaks carry over
+    # (the rotor columns at those times come from the spin-decay rows).
+    i_c = int(np.argmax(arrays["beta_b"]))
+
+    def peak_from(src, key, t_at):
+        r = row(t_at, float(np.interp(t_at, arrays["t"], arrays["omega"])))
+        return Peak(key, r[key] if src is None else src.value, t_at, r["h"], r["u"], r["theta"],
+                    r["deceleration"], r["temperature"], r["beta_b"], r["omega"],
+                    True if src is None else src.interior)
+    pc = rows[i_c]
+    max_coning = Peak("beta_b", pc["beta_b"], pc["t"], pc["h"], pc["u"], pc["theta"],
+                      pc["deceleration"], pc["temperature"], pc["beta_b"], pc["omega"],
+                      0 < i_c < len(rows) - 1)
+    return EntryResult(case.name, text, reason, kind, **arrays,
+                       max_temperature=peak_from(tr.max_temperature, "temperature",
+                                                 tr.max_temperature.t),
+                       max_deceleration=peak_from(tr.max_deceleration, "deceleration",
+                                                  tr.max_deceleration.t),
+                       max_coning=max_coning)
