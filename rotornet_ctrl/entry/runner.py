@@ -414,8 +414,12 @@ def spin_decay_along(case, trajectory, *, rotor=None, friction=True, t_start=Non
     # one vector-valued spline of the stored flight: h, u, theta, D/m, range
     spline = CubicSpline(tt, np.vstack([tr.h[keep], tr.u[keep], tr.theta[keep],
                                         tr.deceleration[keep], tr.range[keep]]), axis=1)
-    t0 = tr.max_temperature.t if t_start is None else float(t_start)
-    w0 = float(np.interp(t0, tt, tr.omega[keep])) if omega_start is None else float(omega_start)
+    if t_start is None:  # the peak as refined on the dense output, with its spin rate
+        t0, w_at = tr.max_temperature.t, tr.max_temperature.omega
+    else:
+        t0 = float(t_start)
+        w_at = float(np.interp(t0, tt, tr.omega[keep]))
+    w0 = w_at if omega_start is None else float(omega_start)
     prog = pg.SpinDecay(rotor, w0, friction=friction)
     atm = case.atmosphere
     g_of = VehicleParams(case.mass, case.area, case.planet, atm, case.gravity,

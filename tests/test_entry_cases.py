@@ -1,0 +1,165 @@
+"""The built-in cases against CR-247 Table 1, Figs 17 and 19 and Section XI.
+
+Calibration: ``cr247-fig17`` carries one fitted number, the glass strength scale, set
+so that the constant-margin coning peak is 33 deg (the report: the rotor is "just
+barely safe", coning peaks at 33 deg).  Every other number below is prediction; the
+tolerances are the issue's, each citing the report's value it checks.
+"""
+
+import dataclasses
+import math
+
+import pytest
+
+from rotornet_ctrl import constants
+from rotornet_ctrl import units as un
+from rotornet_ctrl.entry import RotorModel, list_cases, load_case, simulate
+from rotornet_ctrl.entry.calibration import calibrate_strength_scale, coning_peak
+from rotornet_ctrl.entry.table1 import table1_rows
+
+G = constants.G0
+
+
+@pytest.fixture(scope="module")
+def fig17():
+    return simulate(load_case("cr247-fig17"))
+
+
+def test_builtin_cases_are_listed():
+    names = [n for n, _ in list_cases()]
+    assert {"cr247-table1", "cr247-fig17", "cr247-fig19", "cr247-mars"} <= set(names)
+    assert all(d for _, d in list_cases())
+
+
+def test_case_strength_scale_reproduces_the_33_deg_coning_peak(fig17):
+    # The case's number was rounded up to 4 digits from the calibration (peak just below
+    # 33 deg); 4-digit rounding moves the peak by < 0.01 deg.
+    assert math.degrees(fig17.max_coning.value) == pytest.approx(33.0, abs=0.01)
+    assert math.degrees(fig17.max_coning.value) <= 33.0
+    assert fig17.termination_kind == "end-speed"
+
+
+def test_calibration_recomputes_the_case_number():
+    # Brent's method from scratch lands on the number written in the case file (to its
+    # 4-digit rounding: 1e-4 relative) and its peak is 33 deg to 1e-4 deg.
+    case = load_case("cr247-fig17")
+    s = calibrate_strength_scale(case, bracket=(0.3, 1.0))
+    assert s == pytest.approx(case.rotor.strength_scale, abs=1e-4)
+    assert math.degrees(coning_peak(case, s)) == pytest.approx(33.0, abs=1e-4)
+
+
+def test_fig17_table1_computer_column(fig17):
+    # Table 1 computer column (cr247.toml [table1.computer]) with the issue's tolerances.
+    pt, pn, pc = fig17.max_temperature, fig17.max_deceleration, fig17.max_coning
+    assert un.K_to_degF(pt.value) == pytest.approx(1308, abs=15)
+    assert pt.u / un.FT == pytest.approx(21500, rel=0.02)
+    assert pt.deceleration / G == pytest.approx(11.9, rel=0.05)
+    assert pn.value / G == pytest.approx(18.7, rel=0.06)
+    assert pn.u / un.FT == pytest.approx(14700, rel=0.12)
+    # Fig 17 (cr247.toml [figure17]): peak temperature at 265,000 ft, peak deceleration at
+    # 243,000 ft, within 5,000 ft each.
+    assert pt.h / un.FT == pytest.approx(265000, abs=5000)
+    assert pn.h / un.FT == pytest.approx(243000, abs=5000)
+    # Coning peaks between the two: > 1 s after the temperature peak, > 3 s before the
+    # deceleration peak.
+    assert pc.t - pt.t > 1.0
+    assert pn.t - pc.t > 3.0
+    assert pt.interior and pn.interior and pc.interior
+    # "theta is essentially constant up to the time of maximum deceleration" (Section V):
+    # within 15 % of 5 deg up to the deceleration peak.
+    before = fig17.t <= pn.t
+    assert fig17.theta[before].max() < math.radians(5.0) * 1.15
+    # Constant margin means the hub stress equals the working stress everywhere.
+    m = fig17.margin
+    assert m.min() == pytest.approx(1.0, abs=1e-9) and m.max() == pytest.approx(1.0, abs=1e-9)
+
+
+def test_table1_rows_compare_every_quantity(fig17):
+    rows = {r.quantity: r for r in table1_rows(fig17)}
+    assert len(rows) == 8
+    # temperature at maximum deceleration 1065 degF (Table 1): within 15 degF, as the
+    # maximum temperature
+    assert rows["temperature_at_max_deceleration"].ours == pytest.approx(1065, abs=15)
+    # at the idealized solution's 1120 degF the report finds 15,600 ft/s and 18.5 g: the
+    # same tolerances as at the maximum-deceleration point (12 % and 6 %)
+    assert rows["velocity_at_1120degF"].ours == pytest.approx(15600, rel=0.12)
+    assert rows["deceleration_at_1120degF"].ours == pytest.approx(18.5, rel=0.06)
+
+
+def test_fig17_spin_rate_has_a_minimum_near_the_temperature_peak(fig17):
+    # Section VI: "omega first decrease[s] to a minimum value at about the time of maximum
+    # temperature, and then increase[s]" (Fig 17b).  Within 3 s of the temperature peak.
+    import numpy as np
+
+    i = int(np.argmin(fig17.omega))
+    assert 0 < i < fig17.t.size - 1
+    assert fig17.t[i] == pytest.approx(fig17.max_temperature.t, abs=3.0)
+
+
+def test_fig19_spin_decay_exceeds_the_coning_limit():
+    # Section VI / Fig 19: the 60 lb rotor, started from the constant-margin spin rate at the
+    # temperature peak and integrated both ways along the held trajectory, cones past the
+    # 30 deg design limit.
+    res = simulate(load_case("cr247-fig19"))
+    assert "held" in res.program
+    assert math.degrees(res.max_coning.value) > math.degrees(constants.DESIGN_MAX_CONING)
+    assert res.t[0] == 0.0 and res.termination
+    # the spin rate at the temperature peak is the constant-margin one (the start point)
+    cm = simulate(load_case("cr247-fig17"))
+    import numpy as np
+
+    w = np.interp(cm.max_temperature.t, res.t, res.omega)
+    assert w == pytest.approx(cm.max_temperature.omega, rel=1e-6)
+
+
+def test_fig19_coupled_spin_decay_ends_with_a_reason():
+    case = load_case("cr247-fig19")
+    res = simulate(case, hold_trajectory=False)
+    assert "no driving torque" in res.program
+    # fed back, the coning still passes 33 deg and the shock-detachment event ends the run
+    assert res.termination_kind == "shock-detachment"
+    assert res.beta_b[-1] == pytest.approx(case.max_coning, abs=1e-6)
+
+
+def test_mars_case_runs_to_its_end_with_a_reason():
+    res = simulate(load_case("cr247-mars"))
+    assert res.termination_kind in {"end-speed", "ground", "temperature-limit",
+                                    "shock-detachment", "hub-stress-ultimate", "left-model"}
+    assert res.termination
+    # vertical entry: theta stays 90 deg (no lift, cos(theta) = 0 in eq 14)
+    assert res.theta[-1] == pytest.approx(math.pi / 2, abs=1e-9)
+
+
+def test_constant_stress_program_holds_the_hub_stress():
+    case = load_case("cr247-fig17")
+    res = simulate(case, "constant-stress")
+    import numpy as np
+
+    s = res.hub_stress[res.drag_coefficient > 0]
+    assert np.ptp(s) / s.mean() < 1e-9
+    # held at the working stress at the constant-margin peak temperature (Section VII.C);
+    # with the same strength the coning at the temperature peak equals the constant-margin
+    # one there, within the difference of the two trajectories (< 1 deg)
+    cm = simulate(case)
+    rotor = RotorModel(case.rotor)
+    assert s.mean() == pytest.approx(rotor.working_stress(cm.max_temperature.value), rel=1e-9)
+    assert res.max_temperature.beta_b == pytest.approx(cm.max_temperature.beta_b,
+                                                       abs=math.radians(1.0))
+    # Above the peak temperature the material is weaker than s_b / (1+M.S.) allows: the
+    # run ends (hub stress at ultimate or temperature) or survives, but says which.
+    assert res.termination
+
+
+def test_deceleration_is_the_aerodynamic_load_factor(fig17):
+    # D/m = 1/2 rho u^2 A C_D / m at every point (gravity not included).
+    import numpy as np
+
+    case = load_case("cr247-fig17")
+    d = 0.5 * fig17.rho * fig17.u**2 * case.area * fig17.drag_coefficient / case.mass
+    np.testing.assert_allclose(fig17.deceleration, d, rtol=1e-12)
+
+
+def test_run_is_a_pure_function_of_the_case():
+    case = load_case("cr247-table1")
+    a, b = simulate(case), simulate(dataclasses.replace(case))
+    assert a.summary() == b.summary()
