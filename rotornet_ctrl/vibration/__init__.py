@@ -17,7 +17,13 @@ from rotornet_ctrl.vibration.modes import (
     isotensoid_out_of_plane_exact,
     net_modes,
 )
-from rotornet_ctrl.vibration.sweeps import ConingSweep, HubSweep, coning_sweep, hub_radius_sweep
+from rotornet_ctrl.vibration.sweeps import (
+    ConingSweep,
+    HubSweep,
+    coning_sweep,
+    hub_radius_for_frequency,
+    hub_radius_sweep,
+)
 
 __all__ = [
     "NetModes",
@@ -31,4 +37,5 @@ __all__ = [
     "hub_radius_sweep",
     "ConingSweep",
     "coning_sweep",
+    "hub_radius_for_frequency",
 ]

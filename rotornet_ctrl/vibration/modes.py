@@ -187,6 +187,10 @@ class NetModes:
         ``lambda = +-2 pi f`` (backward +, forward -, standing either).
     on_tab : numpy.ndarray
         Boolean, per grid point: on a tip tab.
+    fibre_azimuth : numpy.ndarray
+        Per grid point, the azimuth (rad) a fibre of the + family has advanced from
+        the origin to reach it, ``l / R_ref`` on the net (pinned kinematics) and the
+        rim value on the tabs (radial strips): with it a plot draws the fibres.
     n_elements : int
         Quadratic elements along the net.
     modulus_over_stress : float
@@ -209,6 +213,7 @@ class NetModes:
     z_over_R: np.ndarray
     shapes: np.ndarray
     on_tab: np.ndarray
+    fibre_azimuth: np.ndarray
     n_elements: int
     modulus_over_stress: float
 
@@ -552,6 +557,7 @@ def _package(name, design, beta_b, B, n, coned, lam, vecs, kinds, mesh, regions,
         dirs.append(direction)
         kinds_out.append(kind)
     order = np.argsort(freqs, kind="stable")
+    on_tab = np.array([regions[k].name == "tab" for k in mesh.region_of_node])
     rr = design.effective_radius_over_Rref()
     arr = lambda seq: np.asarray(seq)[order]  # noqa: E731
     freqs_a = arr(freqs)
@@ -563,6 +569,7 @@ def _package(name, design, beta_b, B, n, coned, lam, vecs, kinds, mesh, regions,
         frequencies_per_rev=freqs_a, kinds=tuple(arr(kinds_out)), directions=tuple(arr(dirs)),
         growth_over_spin=arr(growth), normal_fraction=arr(normal_frac),
         r_over_R=mesh.r / rr, z_over_R=mesh.z / rr, shapes=np.asarray(shapes)[order],
-        on_tab=np.array([regions[k].name == "tab" for k in mesh.region_of_node]),
+        on_tab=on_tab,
+        fibre_azimuth=np.where(on_tab, regions[0].xi1, mesh.xi),
         n_elements=n_el, modulus_over_stress=float(ratio),
     )

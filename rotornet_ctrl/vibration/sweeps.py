@@ -15,7 +15,8 @@ from rotornet_ctrl.vibration.modes import (
     net_modes,
 )
 
-__all__ = ["HubSweep", "hub_radius_sweep", "ConingSweep", "coning_sweep"]
+__all__ = ["HubSweep", "hub_radius_sweep", "ConingSweep", "coning_sweep",
+           "hub_radius_for_frequency"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -138,3 +139,45 @@ def coning_sweep(coning_deg, hub_radius_over_R=0.075, n_elements=DEFAULT_N_ELEME
 
         raise ComputationError("a flapping mode of one direction was not among the 8 lowest modes")
     return ConingSweep(cd, a[:, 0], a[:, 1], a[:, 2], a[:, 3], float(hub_radius_over_R))
+
+
+def hub_radius_for_frequency(target_per_rev, net="standard", n_elements=DEFAULT_N_ELEMENTS,
+                             tol=1e-5):
+    """Return the hub radius b/R at which the flat net's first out-of-plane mode has a given frequency.
+
+    Used to ask which hub gives the 1.26 cycles/rev of the report's Fig 33 caption.
+
+    Parameters
+    ----------
+    target_per_rev : float
+        Frequency (cycles/rev, rotating frame), in (1, first frequency at b/R = 0.8).
+    net : {"standard", "isotensoid"}, optional
+        The flat net.
+    n_elements : int, optional
+        Quadratic elements along the net.
+    tol : float, optional
+        Tolerance on b/R.
+
+    Returns
+    -------
+    float
+        b/R (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If the target is not bracketed by b/R in [0, 0.8].
+    """
+    from scipy.optimize import brentq
+
+    f_t = v.check_finite("target_per_rev", target_per_rev)
+    v.check_choice("net", net, ("standard", "isotensoid"))
+
+    def f(b):
+        return net_modes(net, b, n_modes=1, n_elements=n_elements).first_out_of_plane_per_rev - f_t
+
+    hi = f(0.8)
+    if f_t <= 1.0 or hi <= 0:
+        raise ValueError(f"target_per_rev = {f_t:.6g} is outside the range (1, {hi + f_t:.6g}) "
+                         f"that b/R in [0, 0.8] gives for net {net!r}")
+    return float(brentq(f, 0.0, 0.8, xtol=tol))

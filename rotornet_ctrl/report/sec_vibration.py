@@ -1,0 +1,179 @@
+"""Report section: vibration modes of the spinning net (CR-247 Section IX, Figs 33-36, eq 62)."""
+
+import csv
+import json
+import math
+
+from rotornet_ctrl.report import Artifact
+
+TITLE = "Net vibration (Section IX, Figs 33-36, eq 62)"
+ORDER = 60
+
+#: Hub radius of the mode-shape figures: the standard net's clamp ring (Section II).
+_B = 0.075
+
+
+def _csv(path, header, rows):
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([f"{x:.10g}" if isinstance(x, float) else x for x in r])
+
+
+def _save(fig, path):
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _mode_figure(modes, index, view):
+    import matplotlib.pyplot as plt
+
+    from rotornet_ctrl.plots import vibration as pv
+
+    fig = plt.figure(figsize=(12, 4.8))
+    ax1 = fig.add_subplot(1, 2, 1)
+    ax2 = fig.add_subplot(1, 2, 2, projection="3d" if view == "3d" else None)
+    pv.plot_mode_shape(modes, index, ax=ax1)
+    pv.plot_mode_view(modes, index, ax=ax2, view=view, n_fibres=16,
+                      scale=0.3 if view == "top" else 0.15)
+    return fig
+
+
+def _mode_rows(modes, index):
+    U, V, W = modes.shapes[index]
+    return [(float(r), float(z), bool(t), float(u), float(v), float(w))
+            for r, z, t, u, v, w in zip(modes.r_over_R, modes.z_over_R, modes.on_tab, U, V, W)]
+
+
+def _modes_json(m):
+    return {
+        "net": m.net, "hub_radius_over_R": m.hub_radius_over_R, "coning_deg": m.coning_deg,
+        "loading_B": m.loading, "harmonic": m.harmonic, "n_elements": m.n_elements,
+        "modulus_over_stress": m.modulus_over_stress,
+        "modes": [{"frequency_per_rev": float(f), "kind": k, "direction": d,
+                   "normal_fraction": float(nf)}
+                  for f, k, d, nf in zip(m.frequencies_per_rev, m.kinds, m.directions,
+                                         m.normal_fraction)],
+    }
+
+
+def build(outdir, quick):
+    """Write Figs 33-36, the eq (62) comparison and the coning sweep into ``outdir``."""
+    import numpy as np
+
+    from rotornet_ctrl.plots import vibration as pv
+    from rotornet_ctrl.vibration import (
+        coning_sweep,
+        eq62_frequency_per_rev,
+        hub_radius_for_frequency,
+        hub_radius_sweep,
+        isotensoid_out_of_plane_exact,
+        net_modes,
+    )
+
+    ne = 16 if quick else 48
+    arts = []
+    header = ["r_over_R", "z_over_R", "on_tab", "U_radial", "V_tangential", "W_axial"]
+
+    def add_mode(stem, rebuilds, caption, modes, index, view):
+        png, csvp = outdir / f"{stem}.png", outdir / f"{stem}.csv"
+        _save(_mode_figure(modes, index, view), png)
+        _csv(csvp, header, _mode_rows(modes, index))
+        arts.append(Artifact(png, rebuilds, caption))
+        arts.append(Artifact(csvp, rebuilds, f"shape data of {png.name} (normalised amplitudes)"))
+
+    flat = net_modes("standard", _B, n_modes=4, n_elements=ne)
+    coned = net_modes("standard", _B, coning_deg=30.0, n_modes=8, n_elements=ne)
+    b126_std = hub_radius_for_frequency(1.26, "standard", n_elements=ne, tol=1e-3 if quick else 1e-5)
+    from scipy.optimize import brentq
+
+    b126_iso = brentq(lambda b: isotensoid_out_of_plane_exact(b) - 1.26, 0.0, 0.9, xtol=1e-10)
+
+    i = flat.index_of_first("out-of-plane")
+    add_mode("fig33_out_of_plane_mode", "Fig 33",
+             f"First out-of-plane mode (n = 1) of the flat standard net, b/R = {_B}: "
+             f"{flat.frequencies_per_rev[i]:.4f} cycles/rev in the rotating frame (eq 62: "
+             f"{eq62_frequency_per_rev(_B):.4f}). The report's caption reads 1.26: in this model "
+             f"that needs b/R = {b126_std:.3f} (standard net) or {b126_iso:.3f} (isotensoid); "
+             "in the nonrotating frame this mode is at 0.03 and 2.03/rev",
+             flat, i, "3d")
+    i = flat.index_of_first("in-plane")
+    add_mode("fig34_in_plane_mode", "Fig 34",
+             f"First in-plane mode (n = 1) of the flat standard net, b/R = {_B}: "
+             f"{flat.frequencies_per_rev[i]:.4f} cycles/rev ({flat.directions[i]} wave), top view; "
+             "the shear concentrates near the hub where the fibres are nearly radial "
+             f"(trellis freedom; E/s_ref = {flat.modulus_over_stress:g})",
+             flat, i, "top")
+    i = coned.index_of_first("flapping")
+    add_mode("fig35_coned_flapping_mode", "Fig 35",
+             f"First flapping mode of the standard net coned to {coned.coning_deg:.1f} deg at the "
+             f"hub (B = {coned.loading:.4f}): {coned.frequencies_per_rev[i]:.4f} cycles/rev "
+             f"({coned.directions[i]} wave), below 1/rev as the report says; coupled "
+             f"(normal share of kinetic energy {coned.normal_fraction[i]:.2f})",
+             coned, i, "3d")
+    i = coned.index_of_first("tangential")
+    add_mode("fig36_coned_tangential_mode", "Fig 36",
+             f"First mostly in-surface mode of the 30 deg coned standard net: "
+             f"{coned.frequencies_per_rev[i]:.4f} cycles/rev ({coned.directions[i]} wave), "
+             f"normal share {coned.normal_fraction[i]:.2f}",
+             coned, i, "3d")
+
+    # eq (62) beside the model
+    bs = np.array([0.0, 0.03, 0.075, 0.15]) if quick else np.array(
+        [0.0, 0.01, 0.02, 0.03, 0.05, 0.075, 0.1, 0.125, 0.15, 0.2])
+    sw = hub_radius_sweep(bs, n_elements=ne)
+    png, csvp = outdir / "eq62_first_mode_vs_hub_radius.png", outdir / "eq62_first_mode_vs_hub_radius.csv"
+    _save(pv.plot_hub_sweep(sw), png)
+    _csv(csvp, ["hub_radius_over_R", "eq62_per_rev", "isotensoid_exact_per_rev",
+                "isotensoid_out_of_plane_per_rev", "standard_out_of_plane_per_rev",
+                "isotensoid_in_plane_per_rev", "standard_in_plane_per_rev"],
+         [tuple(float(x) for x in row) for row in zip(
+             sw.hub_radius_over_R, sw.eq62_per_rev, sw.isotensoid_exact_per_rev,
+             sw.isotensoid_out_of_plane_per_rev, sw.standard_out_of_plane_per_rev,
+             sw.isotensoid_in_plane_per_rev, sw.standard_in_plane_per_rev)])
+    arts.append(Artifact(png, "eq 62",
+                         "First out-of-plane frequency against hub radius: eq (62) beside this "
+                         "model's exact flat-isotensoid result (slope 1/pi at b -> 0, then faster) "
+                         "and the standard truncated, tabbed net (faster still); right: first "
+                         "in-plane mode"))
+    arts.append(Artifact(csvp, "eq 62", f"data of {png.name}"))
+
+    cds = np.array([0.0, 15.0, 30.0]) if quick else np.arange(0.0, 31.0, 5.0)
+    cs = coning_sweep(cds, _B, n_elements=ne)
+    png, csvp = outdir / "vibration_vs_coning.png", outdir / "vibration_vs_coning.csv"
+    _save(pv.plot_coning_sweep(cs), png)
+    _csv(csvp, ["coning_deg", "loading_B", "flapping_backward_per_rev", "flapping_forward_per_rev",
+                "tangential_per_rev"],
+         [tuple(float(x) for x in row) for row in zip(
+             cs.coning_deg, cs.loading, cs.flapping_backward_per_rev, cs.flapping_forward_per_rev,
+             cs.tangential_per_rev)])
+    arts.append(Artifact(png, "Figs 35-36",
+                         "First modes of the standard net against hub coning: the backward "
+                         "flapping wave falls below 1/rev, the Coriolis coupling splits it from "
+                         "the forward one (which rises)"))
+    arts.append(Artifact(csvp, "Figs 35-36", f"data of {png.name}"))
+
+    summary = {
+        "flat_standard": _modes_json(flat),
+        "coned_standard_30deg": _modes_json(coned),
+        "eq62_table": [{"hub_radius_over_R": float(b), "eq62_per_rev": float(e),
+                        "isotensoid_per_rev": float(x), "standard_per_rev": float(s)}
+                       for b, e, x, s in zip(sw.hub_radius_over_R, sw.eq62_per_rev,
+                                             sw.isotensoid_out_of_plane_per_rev,
+                                             sw.standard_out_of_plane_per_rev)],
+        "fig33_caption_1_26_per_rev": {
+            "hub_radius_over_R_standard": b126_std,
+            "hub_radius_over_R_isotensoid": b126_iso,
+            "hub_radius_over_R_eq62": 0.26 * math.pi,
+        },
+    }
+    jp = outdir / "vibration_modes.json"
+    jp.write_text(json.dumps(summary, indent=2))
+    arts.append(Artifact(jp, "Figs 33-36, eq 62",
+                         "mode lists (flat and 30 deg coned standard net), eq (62) table and the "
+                         "hub radius that would give the Fig 33 caption's 1.26 cycles/rev"))
+    return arts
