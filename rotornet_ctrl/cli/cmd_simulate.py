@@ -1,0 +1,125 @@
+"""``rotornet simulate CASE``: fly an entry case and print its peaks."""
+
+import sys
+from pathlib import Path
+
+COMMAND = "simulate"
+HELP = "fly an entry case (built-in name or TOML path): peaks, histories, figures"
+
+_PROGRAMS = ("constant-cd", "constant-margin", "spin-decay", "constant-stress")
+
+
+def add_arguments(p):
+    p.add_argument("case", metavar="CASE", help="built-in case name (rotornet cases) or TOML file")
+    p.add_argument("--program", choices=_PROGRAMS, help="override the case's program")
+    traj = p.add_mutually_exclusive_group()
+    traj.add_argument("--hold-trajectory", dest="hold", action="store_const", const=True,
+                      help="spin decay along the held constant-margin trajectory (Fig 19)")
+    traj.add_argument("--coupled", dest="hold", action="store_const", const=False,
+                      help="spin decay with the drag fed back into the trajectory")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--out", metavar="DIR", help="write histories (CSV) and summary (JSON) here")
+    p.add_argument("--plot", action="store_true",
+                   help="write the Fig 17a/b-style figures (PNG) into --out (default .)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def summary_json(res):
+    """The ``--json`` object: peaks in SI and report units, and the termination."""
+    from rotornet_ctrl.cli._common import both_units
+
+    pt, pn, pc = res.max_temperature, res.max_deceleration, res.max_coning
+    out = {"case": res.case_name, "program": res.program}
+    both_units(out, "max_temperature", pt.value, "K", "degF")
+    both_units(out, "altitude_at_max_temperature", pt.h, "m", "ft")
+    both_units(out, "velocity_at_max_temperature", pt.u, "m_s", "ft_s")
+    both_units(out, "deceleration_at_max_temperature", pt.deceleration, "m_s2", "g")
+    both_units(out, "coning_at_max_temperature", pt.beta_b, "rad", "deg")
+    both_units(out, "spin_rate_at_max_temperature", pt.omega, "rad_s", "rpm")
+    out["time_at_max_temperature_s"] = float(pt.t)
+    both_units(out, "max_deceleration", pn.value, "m_s2", "g")
+    both_units(out, "altitude_at_max_deceleration", pn.h, "m", "ft")
+    both_units(out, "velocity_at_max_deceleration", pn.u, "m_s", "ft_s")
+    both_units(out, "temperature_at_max_deceleration", pn.temperature, "K", "degF")
+    out["time_at_max_deceleration_s"] = float(pn.t)
+    both_units(out, "max_coning", pc.value, "rad", "deg")
+    both_units(out, "altitude_at_max_coning", pc.h, "m", "ft")
+    both_units(out, "temperature_at_max_coning", pc.temperature, "K", "degF")
+    out["time_at_max_coning_s"] = float(pc.t)
+    out["deceleration_definition"] = "aerodynamic load factor D/m (gravity not included)"
+    out["termination"] = res.termination
+    out["termination_kind"] = res.termination_kind
+    out["final_time_s"] = float(res.t[-1])
+    both_units(out, "final_altitude", res.h[-1], "m", "ft")
+    both_units(out, "final_velocity", res.u[-1], "m_s", "ft_s")
+    return out
+
+
+def _progress(quiet):
+    if quiet or not sys.stderr.isatty():
+        return None, None
+    from tqdm import tqdm
+
+    bar = tqdm(total=1000, desc="entry", unit="", file=sys.stderr, leave=False,
+               bar_format="{desc}: {percentage:3.0f}%|{bar}| speed lost")
+
+    def update(frac):
+        n = int(frac * 1000)
+        if n > bar.n:
+            bar.update(n - bar.n)
+    return update, bar
+
+
+def run(args):
+    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.entry import load_case, simulate
+
+    case = load_case(args.case)
+    progress, bar = _progress(args.quiet)
+    opts = {} if args.hold is None else {"hold_trajectory": args.hold}
+    try:
+        res = simulate(case, args.program, progress=progress, **opts)
+    finally:
+        if bar is not None:
+            bar.close()
+    summary = summary_json(res)
+    if args.out or args.plot:
+        out = Path(args.out or ".")
+        out.mkdir(parents=True, exist_ok=True)
+        stem = f"{case.name}_{(args.program or case.program.kind)}"
+        if args.out:
+            res.to_csv(out / f"{stem}.csv")
+            import json
+
+            from rotornet_ctrl.cli._common import jsonable
+
+            (out / f"{stem}.json").write_text(json.dumps(jsonable(summary), indent=2) + "\n")
+        if args.plot:
+            import matplotlib
+
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+
+            from rotornet_ctrl.plots.entry import plot_rotor_response, plot_vehicle_motion
+
+            for tag, fn in (("motion", plot_vehicle_motion), ("rotor", plot_rotor_response)):
+                fig = fn(res)
+                fig.savefig(out / f"{stem}_{tag}.png", dpi=110)
+                plt.close(fig)
+    if args.json:
+        emit_json(summary)
+        return 0
+    s = summary
+    print(f"{res.case_name}: {res.program}")
+    print(f"  max temperature   {s['max_temperature_degF']:8.0f} degF at "
+          f"{s['altitude_at_max_temperature_ft']:9.0f} ft, "
+          f"{s['velocity_at_max_temperature_ft_s']:7.0f} ft/s, "
+          f"{s['deceleration_at_max_temperature_g']:5.1f} g")
+    print(f"  max deceleration  {s['max_deceleration_g']:8.1f} g    at "
+          f"{s['altitude_at_max_deceleration_ft']:9.0f} ft, "
+          f"{s['velocity_at_max_deceleration_ft_s']:7.0f} ft/s, "
+          f"{s['temperature_at_max_deceleration_degF']:5.0f} degF  (D/m)")
+    print(f"  max coning        {s['max_coning_deg']:8.1f} deg  at "
+          f"{s['altitude_at_max_coning_ft']:9.0f} ft")
+    print(f"  end: {res.termination}")
+    return 0
