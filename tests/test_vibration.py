@@ -227,3 +227,20 @@ def test_cli_text_and_bad_input(capsys):
     assert "out-of-plane" in text and "eq (62)" in text
     assert main(["modes", "--hub-radius", "2"]) == 2
     assert "hub_radius_over_R" in capsys.readouterr().err
+
+
+def test_sparse_shift_invert_matches_dense_eigen_solve():
+    # Two solvers for the same gyroscopic pencil: shift-invert Arnoldi (used for
+    # n_wanted) against dense QZ.  Agreement to 1e-8 (both near machine precision
+    # on well-separated real eigenvalues of a 600-state problem).
+    from rotornet_ctrl.net import STANDARD_NET, solve_coned_at_beta
+    from rotornet_ctrl.vibration import modes as vm
+    from rotornet_ctrl.vibration.fem import assemble, build_mesh, solve_quadratic
+
+    sol = solve_coned_at_beta(math.radians(20.0), STANDARD_NET)
+    regions = vm._coned_regions(sol, 24, vm.DEFAULT_MODULUS_OVER_STRESS)
+    mesh = build_mesh(regions)
+    mats = assemble(regions, mesh, 1)
+    dense, _ = solve_quadratic(mats.M, mats.H, mats.K)
+    sparse, _ = solve_quadratic(mats.M, mats.H, mats.K, n_wanted=6)
+    np.testing.assert_allclose(np.sort(sparse[:6].real), np.sort(dense[:6].real), atol=1e-8)

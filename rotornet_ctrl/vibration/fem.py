@@ -278,13 +278,18 @@ def assemble(regions, mesh, harmonic, omega=1.0, lumped=()):
     return Matrices(M[sub], H[sub], K[sub], free, nn)
 
 
-def solve_quadratic(M, H, K):
+def solve_quadratic(M, H, K, n_wanted=None):
     """Solve ``(-lambda^2 M + lambda H + K) q = 0``; return eigenvalues and vectors.
 
     Parameters
     ----------
     M, H, K : numpy.ndarray
         Square real matrices (M symmetric positive definite).
+    n_wanted : int, optional
+        Only the ``n_wanted`` eigenvalues nearest zero are needed: for a large
+        gyroscopic problem they are found by shift-invert Arnoldi
+        (``scipy.sparse.linalg.eigs``, sparse LU of the banded pencil) instead of
+        the dense QZ algorithm; the dense solve is the fallback.  ``None``: all.
 
     Returns
     -------
@@ -312,12 +317,36 @@ def solve_quadratic(M, H, K):
     eye = np.eye(nd)
     A = np.block([[np.zeros((nd, nd)), eye], [K, H]])
     B = np.block([[eye, np.zeros((nd, nd))], [np.zeros((nd, nd)), M]])
-    try:
-        lam, z = scipy.linalg.eig(A, B)
-    except (np.linalg.LinAlgError, ValueError) as exc:
-        raise ComputationError(f"quadratic eigen solve failed: {exc}") from None
+    lam = z = None
+    if n_wanted is not None and 2 * nd > 4 * n_wanted + 40:
+        lam, z = _eigs_near_zero(A, B, n_wanted)
+    if lam is None:
+        try:
+            lam, z = scipy.linalg.eig(A, B)
+        except (np.linalg.LinAlgError, ValueError) as exc:
+            raise ComputationError(f"quadratic eigen solve failed: {exc}") from None
     if not np.all(np.isfinite(lam)):
         raise ComputationError("quadratic eigen solve returned non-finite eigenvalues")
     q = z[:nd, :]
     order = np.argsort(np.abs(lam.real) + 1e-9 * lam.imag)
     return lam[order], q[:, order]
+
+
+def _eigs_near_zero(A, B, n_wanted):
+    """Eigenpairs of A z = lambda B z nearest 0 by shift-invert Arnoldi; (None, None) on failure."""
+    import scipy.sparse as sp
+    import scipy.sparse.linalg as spla
+
+    # A small real shift keeps (A - sigma B) regular when lambda = 0 is itself an
+    # eigenvalue (rotation about the axis, n = 0, no hub).
+    sigma = 1e-3
+    As, Bs = sp.csc_matrix(A), sp.csc_matrix(B)
+    try:
+        lu = spla.splu((As - sigma * Bs).tocsc())
+        op = spla.LinearOperator(A.shape, matvec=lambda x: lu.solve(Bs @ x), dtype=float)
+        k = min(n_wanted + 8, A.shape[0] - 2)
+        mu, z = spla.eigs(op, k=k, which="LM", tol=1e-12, maxiter=5000)
+    except (RuntimeError, spla.ArpackError, spla.ArpackNoConvergence, ValueError):
+        return None, None
+    lam = sigma + 1.0 / mu
+    return lam, z

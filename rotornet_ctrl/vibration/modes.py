@@ -495,7 +495,7 @@ def _solve_flat(mats, n_modes):
         raise ComputationError("flat-net matrices couple in-plane and out-of-plane motion")
     lam_w, q_w = solve_quadratic(mats.M[np.ix_(w, w)], mats.H[np.ix_(w, w)], mats.K[np.ix_(w, w)])
     lam_u, q_u = solve_quadratic(mats.M[np.ix_(uv, uv)], mats.H[np.ix_(uv, uv)],
-                                 mats.K[np.ix_(uv, uv)])
+                                 mats.K[np.ix_(uv, uv)], n_wanted=n_modes)
     nf = len(mats.free)
     out_lam, out_vec, kinds = [], [], []
     for lam, q, idx, kind in ((lam_w, q_w, w, "out-of-plane"), (lam_u, q_u, uv, "in-plane")):
@@ -509,7 +509,7 @@ def _solve_flat(mats, n_modes):
 
 
 def _solve_coned(mats, mesh, regions, n_modes):
-    lam, q = solve_quadratic(mats.M, mats.H, mats.K)
+    lam, q = solve_quadratic(mats.M, mats.H, mats.K, n_wanted=n_modes)
     lam, q = lam[:n_modes], q[:, :n_modes]
     return lam, q, [None] * len(lam)
 
