@@ -1,0 +1,39 @@
+"""The 8-DOF linear flight-stability model of the Rotornet (CR-247 Section IX).
+
+Payload lateral translation and pitch, hub tilt relative to the payload (spring,
+damper, actuator) and net tilt relative to the hub, in two planes coupled by the
+spin: 8 coordinates, 16 states.  The equations are derived symbolically by
+``derivations/derive_linear_model.py`` (SymPy, Lagrange's equations in
+multiblade coordinates, Newtonian aerodynamics, static preloads), which writes
+the generated module ``_generated.py``; this package never imports SymPy.
+
+Public API: :class:`FlightCondition` (parameters), :func:`matrices`
+(:class:`LinearMatrices`), :func:`first_order`, :func:`state_space`
+(python-control), :func:`complex_form` (:class:`ComplexModel`, numpy only),
+:func:`hub_locked`, and the names ``COORDINATES``, ``INPUTS``, ``OUTPUTS``,
+``STATE_NAMES``.  Coordinates, frames and signs: ``derivations/README.md``.
+"""
+
+from .condition import REPORT_VEHICLE, FlightCondition, net_generator_moments
+from .model import (
+    COMPLEX_COORDINATES,
+    COMPLEX_STATE_NAMES,
+    COORDINATES,
+    INPUTS,
+    OUTPUTS,
+    STATE_NAMES,
+    ComplexModel,
+    LinearMatrices,
+    complex_form,
+    first_order,
+    hub_locked,
+    matrices,
+    state_space,
+)
+
+__all__ = [
+    "FlightCondition", "net_generator_moments", "REPORT_VEHICLE",
+    "COORDINATES", "INPUTS", "OUTPUTS", "STATE_NAMES", "COMPLEX_COORDINATES",
+    "COMPLEX_STATE_NAMES", "LinearMatrices", "ComplexModel", "matrices", "first_order",
+    "state_space", "complex_form", "hub_locked",
+]

@@ -1,0 +1,400 @@
+"""The flight condition of the 8-DOF linear model: vehicle, hub, net and steady state (SI).
+
+Coordinates, frames and signs are those of ``derivations/README.md``: Z points
+along the flight direction (upstream, toward the oncoming air); the hub and net
+spin at ``spin_rate`` about +Z; the payload cg lies ``cg_height`` *aft* of the
+hub plane (toward the payload, away from the flow), so a positive ``cg_height``
+is the destabilising "column" arrangement of CR-247 Section IX.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl import units as un
+from rotornet_ctrl.constants import G0
+from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.net import STANDARD_NET, NetDesign
+
+from . import _generated as gen
+
+__all__ = ["FlightCondition", "net_generator_moments", "REPORT_VEHICLE"]
+
+
+def net_generator_moments(design, net_mass, net_radius, hub_radius):
+    """Return the net's mass moments along the generator, measured from the hub ring.
+
+    The exactly conical net keeps the flat net's radial mass distribution along
+    its generators: the material at flat radius r sits at generator distance
+    s = r - b from the hinge.  ``Mn_k = integral_b^R (r - b)^k dm`` follows from
+    the net model's radial moments by the binomial theorem.
+
+    Parameters
+    ----------
+    design : NetDesign
+        The net (mass distribution of net and tip tabs).
+    net_mass : float or array_like
+        Net mass m_R, net plus tabs, over the whole disk (kg).
+    net_radius : float or array_like
+        Effective radius R (m).
+    hub_radius : float or array_like
+        Hub ring radius b (m), 0 <= b < R.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(Mn0, Mn1, Mn2)`` in kg, kg m, kg m^2 (broadcast shape).
+
+    Examples
+    --------
+    >>> from rotornet_ctrl.net import NetDesign
+    >>> flat = NetDesign(gamma_tip=math.pi / 2, tab_radius_increase=0.0, hub_radius_over_R=0.0)
+    >>> [round(float(x), 5) for x in net_generator_moments(flat, 1.0, 1.0, 0.0)]
+    [1.0, 0.63662, 0.5]
+    """
+    mR, R, b = np.broadcast_arrays(*(np.asarray(x, dtype=float)
+                                     for x in (net_mass, net_radius, hub_radius)))
+    x = b / R
+    ux, inv = np.unique(x.ravel(), return_inverse=True)
+    mom = np.array([[design.radial_moment(k, float(xi)) for k in range(3)] for xi in ux])
+    mom = mom[inv].reshape(x.shape + (3,))
+    r0, r1, r2 = mom[..., 0], mom[..., 1], mom[..., 2]
+    m0 = mR * r0
+    m1 = mR * R * (r1 - x * r0)
+    m2 = mR * R**2 * (r2 - 2 * x * r1 + x**2 * r0)
+    return m0, m1, m2
+
+
+#: The report's manned ballistic vehicle (Fig 17 trajectory, Fig 19 rotor), SI.
+#: Each entry: value and where it comes from.
+REPORT_VEHICLE = {
+    # Fig 17 / Table 1: a 2000-lb vehicle; Fig 19: the rotor weighs 60 lb, "three
+    # percent of the payload weight", so the payload is 2000 lb (minus our hub).
+    "vehicle_weight_lb": 2000.0,
+    "net_weight_lb": 60.0,
+    # Fig 17 / Table 1: W/A = 1 lb/ft^2, A = 2000 ft^2 = pi R^2.
+    "disk_area_ft2": 2000.0,
+    # Section II: clamp ring diameter "perhaps fifteen percent" of the disk's.
+    "hub_radius_over_R": 0.075,
+    # Section VII (cr247.toml performance): constant-margin coning at peak heating.
+    "coning_deg": 25.0,
+    # Table 1 (computer column): speed and deceleration at the temperature peak.
+    "speed_ft_s": 21500.0,
+    "deceleration_g": 11.9,
+}
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class FlightCondition:
+    """One flight condition of the linear model (SI; fields may be arrays that broadcast).
+
+    Parameters
+    ----------
+    payload_mass : float or array_like
+        Payload mass m_P (kg), > 0.  Does not spin (bearing to the hub).
+    payload_inertia : float or array_like
+        Payload transverse (pitch) inertia about its own cg (kg m^2), > 0.
+    cg_height : float or array_like
+        Distance h of the payload cg aft of the hub plane, along the payload axis
+        (m).  Positive: the cg is behind the hub (the column-load arrangement).
+    hub_radius : float or array_like
+        Hub ring radius b (m), 0 <= b < ``net_radius``; the generators hinge there.
+    hub_stiffness : float or array_like
+        Hub tilt spring k_h between hub and payload (N m/rad), >= 0.
+    hub_damping : float or array_like
+        Hub tilt damper c_h (N m s/rad), >= 0.
+    hub_polar_inertia : float or array_like
+        Spinning hub's polar inertia J_h (kg m^2), >= 0.
+    hub_transverse_inertia : float or array_like
+        Hub transverse inertia about the hub centre I_h (kg m^2), >= 0.
+    hub_mass : float or array_like
+        Hub mass m_h at the hub centre (kg), >= 0.
+    net_mass : float or array_like
+        Net mass m_R, net plus tip tabs over the whole disk (kg), > 0.  The part
+        inside the hub ring (``design.radial_moment(0, b/R)`` < 1 of it outboard)
+        is taken as part of the hub clamp and carries no motion of its own.
+    net_radius : float or array_like
+        Effective net radius R (m), > 0.
+    coning : float or array_like
+        Coning angle beta of the (exactly conical) net (rad), in (0, pi/2).
+    spin_rate : float or array_like
+        Spin rate Omega of hub and net about +Z (rad/s), > 0.
+    dynamic_pressure : float or array_like
+        rho u^2 / 2 (Pa), >= 0.  Use :meth:`from_equilibrium` for a value
+        consistent with the cone (the hinge-moment balance).
+    deceleration : float or array_like
+        Axial deceleration N g (m/s^2), >= 0; consistent value drag / total mass.
+    speed : float or array_like
+        Flight speed u (m/s), > 0 (held fixed in the linear model).
+    design : NetDesign
+        Mass distribution of the net (default: the standard net of Section III).
+
+    Notes
+    -----
+    Constructed directly, ``dynamic_pressure`` and ``deceleration`` are taken as
+    given; if they do not satisfy the steady balance (see
+    :meth:`equilibrium_residuals`) the cone is held at ``coning`` by a constraint
+    and the payload cg is the axial reference.  :meth:`from_equilibrium`,
+    :meth:`report_default` and :meth:`from_trajectory_point` give consistent states.
+    """
+
+    payload_mass: object
+    payload_inertia: object
+    cg_height: object
+    hub_radius: object
+    hub_stiffness: object
+    hub_damping: object
+    hub_polar_inertia: object
+    hub_transverse_inertia: object
+    hub_mass: object
+    net_mass: object
+    net_radius: object
+    coning: object
+    spin_rate: object
+    dynamic_pressure: object
+    deceleration: object
+    speed: object
+    design: NetDesign = STANDARD_NET
+
+    def __post_init__(self):
+        chk = {
+            "payload_mass": (v.check_positive, "kg"),
+            "payload_inertia": (v.check_positive, "kg m^2"),
+            "cg_height": (v.check_finite, "m"),
+            "hub_radius": (v.check_nonnegative, "m"),
+            "hub_stiffness": (v.check_nonnegative, "N m/rad"),
+            "hub_damping": (v.check_nonnegative, "N m s/rad"),
+            "hub_polar_inertia": (v.check_nonnegative, "kg m^2"),
+            "hub_transverse_inertia": (v.check_nonnegative, "kg m^2"),
+            "hub_mass": (v.check_nonnegative, "kg"),
+            "net_mass": (v.check_positive, "kg"),
+            "net_radius": (v.check_positive, "m"),
+            "spin_rate": (v.check_positive, "rad/s"),
+            "dynamic_pressure": (v.check_nonnegative, "Pa"),
+            "deceleration": (v.check_nonnegative, "m/s^2"),
+            "speed": (v.check_positive, "m/s"),
+        }
+        for name, (fn, unit) in chk.items():
+            val = fn(name, getattr(self, name), unit)
+            object.__setattr__(self, name, val)
+        cone = v.check_range("coning", self.coning, 0.0, math.pi / 2, "rad",
+                             lo_open=True, hi_open=True)
+        object.__setattr__(self, "coning", cone)
+        if not isinstance(self.design, NetDesign):
+            raise ValueError(f"design = {self.design!r} must be a rotornet_ctrl.net.NetDesign")
+        bR = np.asarray(self.hub_radius) / np.asarray(self.net_radius)
+        if np.any(bR >= 1.0):
+            bad = float(np.ravel(bR)[np.flatnonzero(np.ravel(bR) >= 1.0)[0]])
+            raise ValueError(f"hub_radius = {bad:.6g} R must be smaller than net_radius "
+                             "(allowed: 0 <= hub_radius < net_radius)")
+        try:
+            self.shape  # noqa: B018 - broadcast check
+        except ValueError as exc:
+            raise ValueError(f"FlightCondition fields do not broadcast together: {exc}") from None
+
+    # -- derived quantities -------------------------------------------------
+    @property
+    def shape(self):
+        """Broadcast shape of the array fields (() for a single condition)."""
+        return np.broadcast_shapes(*(np.shape(getattr(self, f.name)) for f in _ARRAY_FIELDS))
+
+    @property
+    def load_factor(self):
+        """Axial deceleration in g (dimensionless)."""
+        return np.asarray(self.deceleration) / G0
+
+    @property
+    def total_mass(self):
+        """Payload + hub + net outboard of the hub ring (kg): the mass the drag decelerates."""
+        return self.payload_mass + self.hub_mass + self.net_moments[0]
+
+    @property
+    def net_moments(self):
+        """(Mn0, Mn1, Mn2): net mass moments along the generator from the hinge (kg, kg m, kg m^2)."""
+        return net_generator_moments(self.design, self.net_mass, self.net_radius, self.hub_radius)
+
+    @property
+    def area_moments(self):
+        """(A0..A3): integral_0^L s^k ds along a generator of length L = R - b (m^(k+1)).
+
+        The net surface is solid (Newtonian, as CR-247's C_D = 2 flat disk) from the
+        hub ring to the tips of the tabs.
+        """
+        L = np.asarray(self.net_radius) - np.asarray(self.hub_radius)
+        return tuple(L ** (k + 1) / (k + 1) for k in range(4))
+
+    def generated_arguments(self):
+        """Return the arguments of the generated functions, in ``_generated.ARGUMENTS`` order."""
+        mn = self.net_moments
+        am = self.area_moments
+        vals = dict(m_P=self.payload_mass, I_P=self.payload_inertia, h=self.cg_height,
+                    m_h=self.hub_mass, I_h=self.hub_transverse_inertia,
+                    J_h=self.hub_polar_inertia, k_h=self.hub_stiffness, c_h=self.hub_damping,
+                    b=self.hub_radius, beta=self.coning, Omega=self.spin_rate,
+                    qbar=self.dynamic_pressure, u=self.speed, a_d=self.deceleration,
+                    Mn0=mn[0], Mn1=mn[1], Mn2=mn[2], A0=am[0], A1=am[1], A2=am[2], A3=am[3])
+        return [np.asarray(vals[n], dtype=float) for n in gen.ARGUMENTS]
+
+    def drag(self):
+        """Newtonian drag of the steady cone (N): 2 pi * 2 qbar cos^3(beta) integral r_c ds."""
+        args = self.generated_arguments()
+        return self.dynamic_pressure * gen.equilibrium_terms(*args)[3]
+
+    def equilibrium_residuals(self):
+        """Return the relative residuals of the steady state (hinge moment, axial force).
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            ``(hinge, axial)``: collective hinge moment over the centrifugal hinge
+            moment, and (drag - total mass * deceleration) over the drag (or over
+            total mass * deceleration when the drag is 0).  Both are 0 for a state
+            from :meth:`from_equilibrium`.
+        """
+        args = self.generated_arguments()
+        cf, ha, hd, dq = gen.equilibrium_terms(*args)
+        hinge = (cf + self.dynamic_pressure * ha + self.deceleration * hd) / np.abs(cf)
+        D = self.dynamic_pressure * dq
+        ma = self.total_mass * self.deceleration
+        scale = np.where(D > 0, D, np.where(ma > 0, ma, 1.0))
+        return hinge, (D - ma) / scale
+
+    def replace(self, **changes):
+        """Return a copy with some fields changed (validated again)."""
+        return dataclasses.replace(self, **changes)
+
+    # -- constructors ------------------------------------------------------
+    @classmethod
+    def from_equilibrium(cls, coning, spin_rate, *, speed, payload_mass, payload_inertia,
+                         cg_height, hub_radius, hub_stiffness, hub_damping, hub_polar_inertia,
+                         hub_transverse_inertia, hub_mass, net_mass, net_radius,
+                         design=STANDARD_NET):
+        """Return the steady coned state of this model at a coning angle and spin rate.
+
+        The collective hinge moment of the rigid generators (centrifugal against
+        Newtonian pressure and the deceleration field) fixes the dynamic pressure,
+        and drag / total mass fixes the deceleration (both linear in qbar, so the
+        solution is explicit).  Arguments as in the class (SI).
+
+        Returns
+        -------
+        FlightCondition
+            With ``dynamic_pressure`` (Pa) and ``deceleration`` (m/s^2) filled in.
+
+        Raises
+        ------
+        ComputationError
+            If no positive dynamic pressure balances the cone (the deceleration
+            hinge moment outweighs the pressure's).
+        """
+        probe = cls(payload_mass=payload_mass, payload_inertia=payload_inertia,
+                    cg_height=cg_height, hub_radius=hub_radius, hub_stiffness=hub_stiffness,
+                    hub_damping=hub_damping, hub_polar_inertia=hub_polar_inertia,
+                    hub_transverse_inertia=hub_transverse_inertia, hub_mass=hub_mass,
+                    net_mass=net_mass, net_radius=net_radius, coning=coning,
+                    spin_rate=spin_rate, dynamic_pressure=0.0, deceleration=0.0,
+                    speed=speed, design=design)
+        cf, ha, hd, dq = gen.equilibrium_terms(*probe.generated_arguments())
+        denom = ha + hd * dq / probe.total_mass
+        if np.any(denom <= 0):
+            raise ComputationError(
+                "no steady cone: the deceleration field's hinge moment outweighs the "
+                "pressure's at this mass distribution (hinge_aero + hinge_dec D/m <= 0)")
+        q = -cf / denom
+        a = q * dq / probe.total_mass
+        return probe.replace(dynamic_pressure=q, deceleration=a)
+
+    @classmethod
+    def report_default(cls, *, cg_height=1.0, hub_stiffness=2.0e6, hub_damping=2.0e3,
+                       payload_inertia=None, coning=None):
+        """Return the report's manned vehicle (Fig 17 / Fig 19) at its temperature peak.
+
+        From the report (see ``REPORT_VEHICLE``): 2000 lb vehicle, 60 lb rotor,
+        A = 2000 ft^2 (R = 7.69 m), b = 0.075 R (Section II), coning 25 deg
+        (constant margin at peak heating, Section VII), u = 21 500 ft/s and 11.9 g
+        (Table 1, computer column).  The spin rate is the one whose equilibrium
+        gives that deceleration at that coning angle.
+
+        Our assumptions (the report gives no payload or hub data): hub mass 20 kg,
+        a ring at the clamp radius (J_h = m_h b^2, I_h = J_h / 2), taken out of the
+        2000 lb; payload a uniform cylinder of radius 0.9 m and length 3 m
+        (I_P = m (3 r^2 + L^2) / 12 = 0.94 * m_P m^2); cg 1.0 m aft of the hub
+        plane; hub spring 2e6 N m/rad and damper 2e3 N m s/rad (a stiff mount).
+
+        Parameters
+        ----------
+        cg_height : float
+            Payload cg aft of the hub plane (m).
+        hub_stiffness, hub_damping : float
+            Hub tilt spring (N m/rad) and damper (N m s/rad).
+        payload_inertia : float, optional
+            Payload pitch inertia about its cg (kg m^2); default the cylinder above.
+        coning : float, optional
+            Coning angle (rad); default 25 deg.
+
+        Returns
+        -------
+        FlightCondition
+            A consistent steady state (:meth:`from_equilibrium`).
+
+        Examples
+        --------
+        >>> c = FlightCondition.report_default()
+        >>> round(float(c.load_factor), 6)
+        11.9
+        """
+        rv = REPORT_VEHICLE
+        R = math.sqrt(rv["disk_area_ft2"] * un.FT**2 / math.pi)
+        b = rv["hub_radius_over_R"] * R
+        m_h = 20.0
+        m_P = rv["vehicle_weight_lb"] * un.LBM - m_h
+        m_R = rv["net_weight_lb"] * un.LBM
+        I_P = m_P * (3 * 0.9**2 + 3.0**2) / 12.0 if payload_inertia is None else payload_inertia
+        beta = math.radians(rv["coning_deg"]) if coning is None else coning
+        kw = dict(speed=rv["speed_ft_s"] * un.FT, payload_mass=m_P, payload_inertia=I_P,
+                  cg_height=cg_height, hub_radius=b, hub_stiffness=hub_stiffness,
+                  hub_damping=hub_damping, hub_polar_inertia=m_h * b**2,
+                  hub_transverse_inertia=0.5 * m_h * b**2, hub_mass=m_h, net_mass=m_R,
+                  net_radius=R)
+        # deceleration is proportional to Omega^2 at fixed coning: scale to the report's
+        c1 = cls.from_equilibrium(beta, 1.0, **kw)
+        omega = math.sqrt(rv["deceleration_g"] * G0 / float(c1.deceleration))
+        return cls.from_equilibrium(beta, omega, **kw)
+
+    @classmethod
+    def from_trajectory_point(cls, result, index, **vehicle):
+        """Return the steady state of this model at one point of an entry trajectory.
+
+        Takes the coning angle ``result.beta_b[index]``, spin rate
+        ``result.omega[index]`` and speed ``result.u[index]`` of an entry result
+        (:class:`rotornet_ctrl.entry.result.EntryResult` or anything with those
+        arrays) and solves this model's equilibrium for the dynamic pressure and the
+        deceleration (:meth:`from_equilibrium`).  They differ from the trajectory's
+        ``q`` and ``deceleration`` because the two use different net models (the
+        exactly conical rigid-generator cone here, the membrane solution there).
+
+        Parameters
+        ----------
+        result : object
+            With arrays ``beta_b`` (rad), ``omega`` (rad/s), ``u`` (m/s).
+        index : int
+            Index into the histories.
+        **vehicle
+            The remaining keyword arguments of :meth:`from_equilibrium` (payload,
+            hub and net data, SI).
+
+        Returns
+        -------
+        FlightCondition
+        """
+        n = len(np.asarray(result.u))
+        if not isinstance(index, (int, np.integer)) or not -n <= index < n:
+            raise ValueError(f"index = {index!r} must be an integer in [{-n}, {n})")
+        return cls.from_equilibrium(float(np.asarray(result.beta_b)[index]),
+                                    float(np.asarray(result.omega)[index]),
+                                    speed=float(np.asarray(result.u)[index]), **vehicle)
+
+
+_ARRAY_FIELDS = [f for f in dataclasses.fields(FlightCondition) if f.name != "design"]
