@@ -138,7 +138,8 @@ def test_rotor_relations_against_independent_formulas(rotor):
     hub_force = rotor.hub_stress(w, beta) * rotor.fibre_area * math.sin(beta) * rotor.cos_gamma_b
     assert hub_force == pytest.approx(drag, rel=1e-9)
     # eq (2): a_f = 2 m_R / (pi rho_e R)
-    assert rotor.fibre_area == pytest.approx(2 * rotor.mass / (math.pi * rotor.rho_e * rotor.radius))
+    a_f = 2 * rotor.mass / (math.pi * rotor.rho_e * rotor.radius)
+    assert rotor.fibre_area == pytest.approx(a_f, rel=1e-14)
 
 
 def test_friction_torque_fast_path_matches_aerothermal(rotor):
@@ -156,7 +157,8 @@ def fig17():
 
 def test_angular_momentum_conserved_without_friction(fig17):
     # Eq (20) with T = 0: H = I_c omega is constant while the coning angle (and I_c) change
-    # by tens of percent.  Held-trajectory integration at rtol 1e-11 over ~400 steps: conserved to 1e-7.
+    # by tens of percent.  Held-trajectory integration at rtol 1e-11 over ~400 steps:
+    # conserved to 1e-7.
     case, cm = fig17
     rotor = RotorModel(case.rotor)
     held = spin_decay_along(case, cm, rotor=rotor, friction=False)

@@ -92,7 +92,7 @@ class ExponentialAtmosphere(AtmosphereModel):
 
 
 def earth_exponential(scale_height, surface_density=1.225, temperature=288.15):
-    """The idealized Earth atmosphere of CR-247's closed-form trajectories.
+    """Return the idealized Earth atmosphere of CR-247's closed-form trajectories.
 
     Parameters
     ----------

@@ -25,7 +25,7 @@ def add_arguments(p):
 
 
 def summary_json(res):
-    """The ``--json`` object: peaks in SI and report units, and the termination."""
+    """Return the ``--json`` object: peaks in SI and report units, and the termination."""
     from rotornet_ctrl.cli._common import both_units
 
     pt, pn, pc = res.max_temperature, res.max_deceleration, res.max_coning

@@ -108,7 +108,7 @@ class HermiteCurve:
                 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * m1)
 
     def deriv(self, x):
-        """Derivative of the interpolant at scalar ``x``."""
+        """Return the derivative of the interpolant at scalar ``x``."""
         i, s = self._cell(x)
         y0, y1 = self.y[i], self.y[i + 1]
         m0, m1 = self.d[i] * self.dx, self.d[i + 1] * self.dx

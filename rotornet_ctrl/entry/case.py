@@ -19,7 +19,8 @@ Schema (report unit of a bare number in brackets; * = required)::
     [dynamics]    gravity = true, curvature = true
     [vehicle]     weight* [lb] (payload + rotor, W = m g0), area* [ft^2] (pi R^2)
     [rotor]       weight* [lb], material*, strength_scale = 1, margin_of_safety = 1,
-                  effective_density [slug/ft^3] (default: the material's), net = "standard"
+                  effective_density [slug/ft^3] (default: the material's), net = "standard",
+                  max_temperature [degF] (usage limit; default the zero-strength temperature)
     [entry]       velocity* [ft/s], angle* [deg] (below horizontal), altitude* [ft]
     [end]         end_speed [ft/s] = 1000 ft/s, floor_altitude [ft] = 0,
                   exit_altitude [ft] (default the entry altitude), max_time [s] = 3600
@@ -169,7 +170,7 @@ _SCHEMA = {
     "vehicle": {"weight": ("lbf", "N"), "area": ("ft^2", "m^2")},
     "rotor": {"weight": ("lbf", "N"), "material": None, "strength_scale": float,
               "margin_of_safety": float, "effective_density": ("slug/ft^3", "kg/m^3"),
-              "net": None},
+              "net": None, "max_temperature": ("degF", "K")},
     "entry": {"velocity": ("ft/s", "m/s"), "angle": ("deg", "rad"), "altitude": ("ft", "m")},
     "end": {"end_speed": ("ft/s", "m/s"), "floor_altitude": ("ft", "m"),
             "exit_altitude": ("ft", "m"), "max_time": ("s", "s")},
@@ -303,9 +304,14 @@ def _parse(path, data, name):
                           strength_scale=r.positive("rotor", "strength_scale", 1.0),
                           margin_of_safety=r.get("rotor", "margin_of_safety", 1.0),
                           effective_density=r.positive("rotor", "effective_density"),
-                          net=r.get("rotor", "net", "standard"))
+                          net=r.get("rotor", "net", "standard"),
+                          max_temperature=r.positive("rotor", "max_temperature"))
     except ValueError as exc:
         r.fail("rotor", str(exc))
+    t_zero = MATERIALS[material].zero_strength_temperature
+    if rotor.max_temperature is not None and rotor.max_temperature > t_zero:
+        r.fail("rotor.max_temperature", f"{un.K_to_degF(rotor.max_temperature):.6g} degF is above "
+               f"the zero-strength temperature of {material} ({un.K_to_degF(t_zero):.6g} degF)")
     if rotor.net != "standard":
         r.fail("rotor.net", f"{rotor.net!r} is not one of standard")
     velocity = r.positive("entry", "velocity")
@@ -368,7 +374,7 @@ def list_cases():
 
 
 def case_path(name_or_path):
-    """The file of a built-in case name, or the given path (checked to exist)."""
+    """Return the file of a built-in case name, or the given path (checked to exist)."""
     builtin = _builtin_dir() / f"{name_or_path}.toml"
     if builtin.is_file():
         return Path(str(builtin))

@@ -102,7 +102,7 @@ class Program:
         self.rotor = rotor
 
     def initial_state(self, flight):
-        """Initial program states for the first flight point (list of float)."""
+        """Return the initial program states for the first flight point (list of float)."""
         return []
 
     def command(self, flight, z):

@@ -129,7 +129,7 @@ class EntryResult:
     max_coning: Peak
 
     def histories(self):
-        """Dict name -> array of every time history (SI)."""
+        """Return a dict name -> array of every time history (SI)."""
         return {name: getattr(self, name) for name, _ in HISTORY_FIELDS}
 
     def angular_momentum(self, inertia_flat, inertia_ratio):
@@ -146,7 +146,7 @@ class EntryResult:
                          for b, w in zip(self.beta_b, self.omega)])
 
     def summary(self):
-        """The peaks and the termination as a flat dict: SI and report units.
+        """Return the peaks and the termination as a flat dict: SI and report units.
 
         Keys follow ``<quantity>_<unit>`` (``max_temperature_degF`` beside
         ``max_temperature_K``); the deceleration is the aerodynamic load factor

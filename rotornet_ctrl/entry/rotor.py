@@ -49,7 +49,7 @@ class LeftModelRange(ValueError):
 
 @functools.lru_cache(maxsize=8)
 def net_table(net_name="standard"):
-    """The coned-net table for a named net design (cached).
+    """Return the coned-net table for a named net design (cached).
 
     Parameters
     ----------
@@ -91,6 +91,9 @@ class RotorSpec:
         Emissivity times view factor (-), eq (9).
     heating_coeff_english : float
         K of eq (12) in the report's units.
+    max_temperature : float or None
+        Usage limit on the rim temperature (K), an event; None: the material's
+        zero-strength temperature.
     """
 
     mass: float
@@ -102,6 +105,7 @@ class RotorSpec:
     net: str = "standard"
     eps_vf: float = c.EPS_VF_REPORT
     heating_coeff_english: float = c.RIM_HEATING_COEFF_ENGLISH
+    max_temperature: float | None = None
 
     def __post_init__(self):
         v.check_positive("rotor mass", self.mass, "kg")
@@ -112,6 +116,8 @@ class RotorSpec:
             v.check_positive("effective_density", self.effective_density, "kg/m^3")
         v.check_positive("eps_vf", self.eps_vf)
         v.check_positive("heating_coeff_english", self.heating_coeff_english)
+        if self.max_temperature is not None:
+            v.check_positive("max_temperature", self.max_temperature, "K")
 
 
 class RotorModel:
@@ -155,6 +161,11 @@ class RotorModel:
         self.beta_max = float(self.table.beta_max)
         self.margin_of_safety = spec.margin_of_safety
         self.t_zero = float(self.material.zero_strength_temperature)
+        if spec.max_temperature is not None and spec.max_temperature > self.t_zero:
+            raise ValueError(
+                f"max_temperature = {spec.max_temperature:.6g} K is above the zero-strength "
+                f"temperature of {self.material.name} ({self.t_zero:.6g} K)")
+        self.temperature_limit = spec.max_temperature or self.t_zero
         k_si = c.lees_coefficient_si(spec.heating_coeff_english)
         self._k_temp = k_si / (c.STEFAN_BOLTZMANN * spec.eps_vf) / math.sqrt(spec.radius)
         self._build_curves()

@@ -58,7 +58,7 @@ class EntrySystem:
     max_coning: float
 
     def flight_point(self, t, x):
-        """The :class:`FlightPoint` for state ``x`` (vehicle states first)."""
+        """Return the :class:`FlightPoint` for state ``x`` (vehicle states first)."""
         u, theta, h, s = x[0], x[1], x[2], x[3]
         if not (u > 0.0):
             raise LeftModelRange(f"speed {u:.4g} m/s is not positive")
@@ -118,9 +118,11 @@ def _events(case, system):
         ("hub-stress-ultimate", "hub stress reached the ultimate strength",
          lambda r: r["hub_stress"] - r["ultimate_strength"], +1),
         ("temperature-limit",
-         f"rim temperature reached the zero-strength temperature of "
-         f"{system.rotor.material.name} ({system.rotor.t_zero:.1f} K)",
-         lambda r: r["temperature"] - system.rotor.t_zero, +1),
+         f"rim temperature reached the limit of {system.rotor.material.name} "
+         f"({system.rotor.temperature_limit:.1f} K"
+         + (", its zero-strength temperature)"
+            if system.rotor.temperature_limit == system.rotor.t_zero else ", the case's limit)"),
+         lambda r: r["temperature"] - system.rotor.temperature_limit, +1),
     ]
 
 
@@ -250,7 +252,7 @@ def _integrate(case, system, progress=None):
             for i, (ek, er, g, d) in enumerate(events):
                 a, b = g_prev[i], g_new[i]
                 if (d > 0 and a < 0 <= b) or (d < 0 and a > 0 >= b):
-                    def gfun(tt, g=g):
+                    def gfun(tt, g=g, dense=dense):
                         return g(system.record(tt, dense(tt)))
                     try:
                         te = brentq(gfun, t_left, row["t"], xtol=1e-10, rtol=1e-12)

@@ -84,7 +84,7 @@ def state_at_temperature_after_peak(result, temperature):
 
 
 def table1_rows(result):
-    """The eight Table 1 quantities of ``result`` beside the report's two columns.
+    """Return the eight Table 1 quantities of ``result`` beside the report's two columns.
 
     Parameters
     ----------
