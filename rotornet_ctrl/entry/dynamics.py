@@ -132,8 +132,10 @@ def entry_rhs(t, x, u, params):
     --------
     >>> from rotornet_ctrl.atmosphere import US1962
     >>> p = VehicleParams(907.0, 185.8, EARTH, US1962)
-    >>> xd = entry_rhs(0.0, [7900.0, 0.0, 200e3, 0.0], [0.0, 0.0], p)
-    >>> abs(xd[1]) < 2e-5   # near orbit speed, gravity and curvature balance
+    >>> r = EARTH.radius + 200e3
+    >>> u_orbit = (EARTH.surface_gravity * EARTH.radius**2 / r) ** 0.5
+    >>> xd = entry_rhs(0.0, [u_orbit, 0.0, 200e3, 0.0], [0.0, 0.0], p)
+    >>> bool(abs(xd[1]) < 1e-15)   # at orbit speed gravity and curvature balance (eq 14)
     True
     """
     p = _vehicle(params)
