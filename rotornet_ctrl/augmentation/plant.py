@@ -1,0 +1,492 @@
+"""The 8-DOF Rotornet model as the augmentation loop's plant; flight-condition sets.
+
+Connects :mod:`rotornet_ctrl.dynamics` (the linear model; the actuator input is the
+generalised moment on the hub tilt relative to the payload, gamma, in the two
+planes; the gyro output is the payload attitude alpha) and
+:mod:`rotornet_ctrl.stability` (mode naming by shape) to the loop of
+:mod:`rotornet_ctrl.augmentation.loop`:
+
+* :func:`loop_plant` - the complex form with the hub restraint split off.
+* :func:`real_loop` - the real python-control plant and its signal names.
+* :func:`case_condition` - the flight condition of a CLI ``CASE``.
+* :func:`condition_set` - flight conditions along an entry trajectory.
+* :func:`default_bounds` - the tuning bounds, stated.
+* :func:`closed_loop_modes` - closed-loop roots named after the open-loop mode
+  each one grows from.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl.augmentation.loop import (
+    LoopPlant,
+    RealLoopSpec,
+    closed_loop_eigenvalues,
+    damping_ratio,
+    open_loop_matrix,
+)
+from rotornet_ctrl.augmentation.tuning import TuningBounds
+from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.stability.tracking import track_roots
+
+__all__ = [
+    "loop_plant",
+    "real_loop",
+    "case_condition",
+    "ConditionSet",
+    "condition_set",
+    "trajectory_window",
+    "default_bounds",
+    "ClosedLoopMode",
+    "ClosedLoopModes",
+    "closed_loop_modes",
+    "open_loop_names",
+    "rn_modes",
+    "vehicle_of",
+    "VEHICLE_FIELDS",
+]
+
+
+def _dyn():
+    from rotornet_ctrl import dynamics
+
+    return dynamics
+
+
+def _coordinate_index(names, prefix):
+    hits = [i for i, n in enumerate(names) if str(n).lower().startswith(prefix)]
+    if not hits:
+        raise ComputationError(f"no coordinate starting with {prefix!r} among {list(names)}")
+    return hits[0]
+
+
+def _hub_restraint(cond):
+    return (np.asarray(cond.hub_stiffness, dtype=float),
+            np.asarray(cond.hub_damping, dtype=float))
+
+
+#: Vehicle fields of a FlightCondition (everything but the flight state).
+VEHICLE_FIELDS = ("payload_mass", "payload_inertia", "cg_height", "hub_radius", "hub_stiffness",
+                  "hub_damping", "hub_polar_inertia", "hub_transverse_inertia", "hub_mass",
+                  "net_mass", "net_radius", "design")
+
+
+def vehicle_of(cond):
+    """The vehicle keyword arguments of a flight condition (for ``from_trajectory_point``)."""
+    return {f: getattr(cond, f) for f in VEHICLE_FIELDS}
+
+
+def loop_plant(cond):
+    """The complex-form plant of a flight condition (batched like ``cond``).
+
+    Parameters
+    ----------
+    cond : rotornet_ctrl.dynamics.FlightCondition
+        Flight condition (fields scalars or arrays).
+
+    Returns
+    -------
+    LoopPlant
+        States (X_p, A, Gamma, H, and their rates): payload lateral position,
+        payload attitude, hub tilt relative to the payload, net tilt relative to
+        the hub (complex two-plane coordinates, x + i y).  ``b`` is the input
+        column of the complex form (a unit generalised moment on Gamma); ``F0``
+        the state matrix with the hub spring and damper removed; the lateral
+        position, on which nothing depends, is ignorable.
+    """
+    dyn = _dyn()
+    cm = dyn.complex_form(cond)
+    A = np.asarray(cm.A, dtype=complex)
+    B = np.asarray(cm.B, dtype=complex)
+    b = B[..., :, 0]
+    n = A.shape[-1]
+    nq = n // 2
+    names = tuple(dyn.COMPLEX_STATE_NAMES)
+    i_att = names.index("A")
+    i_hub = names.index("Gamma")
+    k_h, c_h = _hub_restraint(cond)
+    k_h = np.broadcast_to(k_h, A.shape[:-2])
+    c_h = np.broadcast_to(c_h, A.shape[:-2])
+    row = np.zeros(A.shape[:-2] + (n,))
+    row[..., i_hub] = k_h
+    row[..., nq + i_hub] = c_h
+    F0 = A + b[..., :, None] * row[..., None, :]
+    zero_cols = [j for j in range(n) if np.all(F0[..., :, j] == 0)]
+    return LoopPlant(F0=F0, b=b, k_hub=k_h, c_hub=c_h, i_att=i_att, i_rate=nq + i_att,
+                     i_hub=i_hub, i_hub_rate=nq + i_hub, state_names=names,
+                     ignorable=tuple(zero_cols))
+
+
+def real_loop(cond):
+    """The real 16-state python-control plant and its :class:`RealLoopSpec`.
+
+    Parameters
+    ----------
+    cond : rotornet_ctrl.dynamics.FlightCondition
+        One flight condition (scalar fields).
+
+    Returns
+    -------
+    (control.StateSpace, RealLoopSpec)
+    """
+    dyn = _dyn()
+    ss = dyn.state_space(cond)
+    states = set(ss.state_labels)
+    spec = RealLoopSpec(
+        actuator_inputs=tuple(dyn.INPUTS), moment_per_input=1.0,
+        attitude_states=("alpha_x", "alpha_y"), rate_states=("alpha_x_dot", "alpha_y_dot"),
+        hub_states=("gamma_x", "gamma_y"), hub_rate_states=("gamma_x_dot", "gamma_y_dot"),
+    )
+    for nm in (spec.attitude_states + spec.rate_states + spec.hub_states + spec.hub_rate_states):
+        if nm not in states:
+            raise ComputationError(f"state {nm!r} is not among the model's states {sorted(states)}")
+    return ss, spec
+
+
+def case_condition(case, **vehicle_changes):
+    """The flight condition of a CLI ``CASE``.
+
+    Parameters
+    ----------
+    case : str
+        ``"default"`` (``FlightCondition.report_default()``) or an entry case name
+        or TOML path: its trajectory is flown and frozen at the peak deceleration
+        (the largest column load on the payload).
+    **vehicle_changes
+        Keyword arguments of ``FlightCondition.report_default`` (``cg_height`` (m),
+        ``hub_stiffness`` (N m/rad) ...) changing the report's vehicle.
+
+    Returns
+    -------
+    (FlightCondition, str)
+        The condition and where it came from.
+    """
+    dyn = _dyn()
+    base = dyn.FlightCondition.report_default(**vehicle_changes)
+    extra = "".join(f", {k}={v!r}" for k, v in vehicle_changes.items())
+    if case == "default":
+        return base, f"FlightCondition.report_default({extra[2:]})"
+    from rotornet_ctrl.entry import load_case, simulate
+
+    res = simulate(load_case(case))
+    vehicle = vehicle_of(base)
+    i = int(np.argmax(res.deceleration))
+    cond = dyn.FlightCondition.from_trajectory_point(res, i, **vehicle)
+    return cond, (f"{case} at peak deceleration, t = {res.t[i]:.1f} s, "
+                  f"{res.deceleration[i] / 9.80665:.1f} g, report vehicle{extra}")
+
+
+def trajectory_window(result, start_g=1.0, end_fraction=0.5):
+    """Sample indices from the rise of the deceleration to the end of the critical phase.
+
+    Parameters
+    ----------
+    result : rotornet_ctrl.entry.EntryResult
+        An entry run.
+    start_g : float
+        The window opens where the deceleration first reaches this (g): the vehicle
+        has entered the sensible atmosphere.
+    end_fraction : float
+        It closes where, after its peak, the deceleration has fallen to this
+        fraction of the peak: the critical heating (whose peak comes first) and
+        deceleration are over.
+
+    Returns
+    -------
+    (int, int)
+        First and last index of the window.
+    """
+    v.check_positive("start_g", start_g, "g")
+    v.check_range("end_fraction", end_fraction, 0.0, 1.0, lo_open=True, hi_open=True)
+    d = np.asarray(result.deceleration) / 9.80665
+    k = int(np.argmax(d))
+    if d[k] < start_g:
+        raise ComputationError(f"the deceleration never reaches {start_g} g (peak {d[k]:.3g} g)")
+    i0 = int(np.argmax(d >= start_g))
+    after = np.flatnonzero(d[k:] <= end_fraction * d[k])
+    i1 = k + int(after[0]) if after.size else len(d) - 1
+    return i0, i1
+
+
+@dataclasses.dataclass(frozen=True)
+class ConditionSet:
+    """Flight conditions for tuning.
+
+    Attributes
+    ----------
+    plant : LoopPlant
+        Batched plant, shape (n,).
+    condition : FlightCondition
+        The batched flight condition.
+    points : numpy.ndarray
+        Scheduling variable at each condition (time, s, for a trajectory).
+    variable : str
+        Its name with unit.
+    description : str
+        Where the conditions come from.
+    details : tuple of dict
+        Per condition: index, time (s), altitude (m), speed (m/s), deceleration (g).
+    """
+
+    plant: LoopPlant
+    condition: object
+    points: np.ndarray
+    variable: str
+    description: str
+    details: tuple
+
+    def label(self, i):
+        """JSON-ready description of condition ``i``."""
+        return dict(self.details[i])
+
+
+def _stack_conditions(conds):
+    first = conds[0]
+    fields = {}
+    for f in dataclasses.fields(first):
+        vals = [getattr(c, f.name) for c in conds]
+        if all(isinstance(x, (int, float, np.floating, np.ndarray)) for x in vals):
+            fields[f.name] = np.asarray(vals, dtype=float)
+        else:
+            fields[f.name] = vals[0]
+    return first.replace(**fields)
+
+
+def condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, **vehicle_changes):
+    """Flight conditions along an entry case's trajectory (or the single default).
+
+    Parameters
+    ----------
+    case : str
+        Entry case (name or TOML path), or ``"default"`` for the one report-default
+        condition.
+    n_points : int
+        Number of conditions, evenly spaced in time over :func:`trajectory_window`.
+    start_g, end_fraction : float
+        Window limits (see :func:`trajectory_window`).
+    **vehicle_changes
+        As in :func:`case_condition`.
+
+    Returns
+    -------
+    ConditionSet
+    """
+    dyn = _dyn()
+    n_points = int(v.check_range("n_points", n_points, 1, 1000))
+    base = dyn.FlightCondition.report_default(**vehicle_changes)
+    extra = "".join(f", {k}={v!r}" for k, v in vehicle_changes.items())
+    if case == "default":
+        batched = _stack_conditions([base])
+        return ConditionSet(loop_plant(batched), batched, np.array([0.0]), "condition",
+                            f"FlightCondition.report_default({extra[2:]})", ({"index": 0},))
+    from rotornet_ctrl.entry import load_case, simulate
+
+    res = simulate(load_case(case))
+    vehicle = vehicle_of(base)
+    i0, i1 = trajectory_window(res, start_g, end_fraction)
+    targets = np.linspace(res.t[i0], res.t[i1], n_points)
+    idx = sorted({int(np.argmin(np.abs(res.t - tt))) for tt in targets})
+    conds = [dyn.FlightCondition.from_trajectory_point(res, i, **vehicle) for i in idx]
+    batched = _stack_conditions(conds)
+    details = tuple({"index": i, "t_s": float(res.t[i]), "altitude_m": float(res.h[i]),
+                     "altitude_ft": float(res.h[i]) / 0.3048,
+                     "speed_m_s": float(res.u[i]), "speed_ft_s": float(res.u[i]) / 0.3048,
+                     "deceleration_g": float(res.deceleration[i]) / 9.80665} for i in idx)
+    desc = (f"{case}: {len(idx)} points, t = {res.t[i0]:.1f}-{res.t[i1]:.1f} s "
+            f"(deceleration from {start_g:g} g to {end_fraction:g} of its peak after it), "
+            f"report vehicle{extra}")
+    return ConditionSet(loop_plant(batched), batched, res.t[idx].astype(float), "time_s", desc,
+                        details)
+
+
+def default_bounds(cond, gain_max=None, moment_authority=None, gyro_lag=0.0):
+    """The stated tuning bounds for a vehicle.
+
+    |A| <= 3 rad/rad by default: a hub tilted three times the attitude error is
+    already a large relative motion for a small-angle linear model (and the
+    report's "relative motion between rotor disk and payload is small" for the
+    spiral).  k_s and c_s span two decades either side of the vehicle's own hub
+    spring and damper (the largest-batch value).  No moment-authority limit unless
+    given.
+
+    Parameters
+    ----------
+    cond : FlightCondition
+        Flight condition(s).
+    gain_max : float, optional
+        Largest |A| (rad/rad).
+    moment_authority : float, optional
+        Largest |A| k_s (N m/rad).
+    gyro_lag : float
+        Gyro lag (s).
+
+    Returns
+    -------
+    TuningBounds
+    """
+    k_h, c_h = _hub_restraint(cond)
+    k_ref = float(np.max(k_h))
+    c_ref = float(np.max(c_h))
+    if not (k_ref > 0 and c_ref > 0):
+        raise ComputationError("the vehicle has no hub spring/damper to scale the k_s/c_s bounds")
+    return TuningBounds.around(k_ref, c_ref, gain_max=3.0 if gain_max is None else gain_max,
+                               decades=2.0,
+                               moment_authority=math.inf if moment_authority is None else moment_authority,
+                               gyro_lag=gyro_lag)
+
+
+def rn_modes(cond):
+    """The stability analysis's named modes of a flight condition (open loop)."""
+    from rotornet_ctrl.stability import rotornet as rn
+
+    return rn.analyse(cond).modes
+
+
+def open_loop_names(cond, plant, ks=None, cs=None, gyro_lag=0.0):
+    """Names of the zero-gain loop's roots, after the stability analysis's modes.
+
+    The zero-gain loop is the plant with the hub locked to the payload (stiff
+    actuator) or on the series spring/damper (series actuator); its roots lie near
+    the plant's own named modes (:func:`rotornet_ctrl.stability.rotornet.analyse`,
+    hub on its own spring), and each takes the name of the mode it is assigned to
+    by relative root distance (``scipy.optimize.linear_sum_assignment``).  The
+    neutral lateral-position root is not a state here (ignorable); the hub modes
+    vanish with the stiff actuator.  A gyro-lag root keeps the name
+    ``"gyro lag"``.
+
+    Parameters
+    ----------
+    cond : FlightCondition
+        One flight condition.
+    plant : LoopPlant
+        Its loop plant (:func:`loop_plant`).
+    ks, cs : float or None
+        Series compliance (N m/rad, N m s/rad), None for the stiff actuator.
+    gyro_lag : float
+        Gyro lag (s).
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray, tuple of str)
+        Zero-gain roots (1/s), their eigenvectors, their names.
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    from rotornet_ctrl.stability import rotornet as rn
+
+    ref = [m for m in rn_modes(cond) if m.name != rn.NEUTRAL]
+    w0, v0, _ = closed_loop_eigenvalues(plant, 0.0, 0.0, ks, cs, gyro_lag, vectors=True)
+    zr = np.array([m.eigenvalue for m in ref])
+    scale = np.maximum(np.abs(zr), 1e-3)
+    cost = np.abs(w0[:, None] - zr[None, :]) / scale[None, :]
+    names = ["gyro lag"] * len(w0)
+    rows, cols = linear_sum_assignment(cost)
+    for r_, c_ in zip(rows, cols):
+        names[r_] = ref[c_].name
+    if gyro_lag > 0:
+        # the lag root sits near -1/tau; the assignment may have given its name away
+        j = int(np.argmin(np.abs(w0 + 1.0 / gyro_lag)))
+        if names.count("gyro lag") == 0:
+            names[j] = "gyro lag"
+    return w0, v0, tuple(names)
+
+
+@dataclasses.dataclass(frozen=True)
+class ClosedLoopMode:
+    """One closed-loop root.
+
+    Attributes
+    ----------
+    name : str
+        The open-loop mode it grows from as |A| rises from 0 at the given phase.
+    eigenvalue : complex
+        Complex-form root (1/s); Im > 0 whirls with the spin.
+    growth_rate_per_s : float
+        Re (1/s).
+    frequency_rad_s : float
+        Im (rad/s, signed).
+    frequency_per_rev : float
+        Im / spin rate (cycles/rev, signed).
+    damping_ratio : float
+        -Re/|s|.
+    """
+
+    name: str
+    eigenvalue: complex
+    growth_rate_per_s: float
+    frequency_rad_s: float
+    frequency_per_rev: float
+    damping_ratio: float
+
+    def as_dict(self):
+        """JSON-ready dict."""
+        return {"name": self.name, "growth_rate_per_s": self.growth_rate_per_s,
+                "frequency_rad_s": self.frequency_rad_s,
+                "frequency_per_rev": self.frequency_per_rev, "damping_ratio": self.damping_ratio}
+
+
+@dataclasses.dataclass(frozen=True)
+class ClosedLoopModes:
+    """Closed-loop modes of one flight condition.
+
+    Attributes
+    ----------
+    modes : tuple of ClosedLoopMode
+    eigenvalues : numpy.ndarray
+        Complex-form roots (1/s).
+    stable : bool
+    worst_damping_ratio : float
+    max_growth_rate : float
+        (1/s)
+    open_loop_max_growth_rate : float
+        Of the plant's own open loop (hub on its own spring) (1/s).
+    """
+
+    modes: tuple
+    eigenvalues: np.ndarray
+    stable: bool
+    worst_damping_ratio: float
+    max_growth_rate: float
+    open_loop_max_growth_rate: float
+
+
+def closed_loop_modes(cond, gains, n_track=60):
+    """Closed-loop modes with the loop ``gains``, each named by its open-loop origin.
+
+    Parameters
+    ----------
+    cond : FlightCondition
+        One flight condition.
+    gains : AugmentationGains
+        The loop.
+    n_track : int
+        Gain steps from 0 to |A| used to follow each root.
+
+    Returns
+    -------
+    ClosedLoopModes
+    """
+    plant = loop_plant(cond)
+    g = gains
+    w0, _, names = open_loop_names(cond, plant, g.ks, g.cs, g.gyro_lag)
+    steps = np.linspace(0.0, g.gain, max(int(n_track), 2))
+    w, vec, _ = closed_loop_eigenvalues(plant, steps, g.phase, g.ks, g.cs, g.gyro_lag, vectors=True)
+    tracked, _ = track_roots(w, vec)
+    # tracked[0] and w0 are the same matrix's roots; match them up
+    order = [int(np.argmin(np.abs(tracked[0] - z))) for z in w0]
+    if len(set(order)) != len(order):
+        raise ComputationError("could not match the zero-gain roots to the tracked branches")
+    final = tracked[-1, order]
+    omega = float(np.asarray(cond.spin_rate))
+    zeta = damping_ratio(final)
+    modes = tuple(ClosedLoopMode(nm, complex(z), float(z.real), float(z.imag),
+                                 float(z.imag / omega), float(zt))
+                  for nm, z, zt in zip(names, final, zeta))
+    ol = np.linalg.eigvals(open_loop_matrix(plant))
+    # drop the ignorable states' exact zeros (one per ignorable state)
+    ol = np.sort_complex(ol)[np.argsort(np.abs(np.sort_complex(ol)))][len(plant.ignorable):]
+    return ClosedLoopModes(modes, final, bool(np.all(final.real < 0)), float(zeta.min()),
+                           float(final.real.max()), float(ol.real.max()))

@@ -1,0 +1,127 @@
+"""The augmentation loop on the 8-DOF Rotornet model (rotornet_ctrl.dynamics).
+
+Checks that do not depend on what the model predicts: the zero-gain loop is the
+model's own open loop; the hub-locked (stiff, zero gain) loop is the model's own
+``hub_locked`` reduction; the complex numpy loop and the python-control real loop
+agree; the gains file reproduces the loop; tuning beats its coarse start.  What the
+model predicts for the report's three findings is measured in
+``test_augmentation_findings.py``.
+"""
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+from rotornet_ctrl import dynamics
+from rotornet_ctrl.augmentation import plant as ap
+from rotornet_ctrl.augmentation.gains_file import read_gains, write_gains
+from rotornet_ctrl.augmentation.loop import (
+    AugmentationGains,
+    closed_loop_eigenvalues,
+    closed_loop_system,
+)
+from rotornet_ctrl.augmentation.tuning import tune
+from rotornet_ctrl.stability.modes import first_order_form
+
+COND = dynamics.FlightCondition.report_default()
+LP = ap.loop_plant(COND)
+
+
+def _match(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    assert a.shape == b.shape, (a.shape, b.shape)
+    return max(np.min(np.abs(b - x)) for x in a)
+
+
+def _drop_zeros(w, n):
+    """Drop the n roots nearest zero (the ignorable lateral position)."""
+    w = np.asarray(w)
+    return w[np.argsort(np.abs(w))][n:]
+
+
+def test_zero_gain_with_own_restraint_is_the_models_open_loop():
+    w, _ = closed_loop_eigenvalues(LP, 0.0, 0.3, ks=float(COND.hub_stiffness),
+                                   cs=float(COND.hub_damping))
+    ref = _drop_zeros(dynamics.complex_form(COND).eigenvalues(), 1)
+    scale = np.max(np.abs(ref))
+    # 1e-9 relative: the same matrix up to adding and removing the hub restraint
+    assert _match(w, ref) < 1e-9 * scale
+    real = _drop_zeros(dynamics.state_space(COND).poles(), 2)
+    assert _match(np.concatenate([w, w.conj()]), real) < 1e-8 * scale
+
+
+def test_hub_restraint_is_split_off_exactly():
+    other = ap.loop_plant(COND.replace(hub_stiffness=7.0e5, hub_damping=3.0e4))
+    # F0 carries no hub spring or damper, so it must not depend on them (1e-9 of the
+    # largest entry: the two complex forms are separate M^-1 solves)
+    np.testing.assert_allclose(other.F0, LP.F0, rtol=0, atol=1e-9 * np.abs(LP.F0).max())
+    np.testing.assert_allclose(other.b, LP.b, rtol=1e-12)
+
+
+def test_stiff_zero_gain_is_the_models_hub_locked_reduction():
+    lm = dynamics.hub_locked(dynamics.matrices(COND))
+    A = first_order_form(lm.M, lm.D, lm.K, lm.G, lm.Kc)
+    ref = _drop_zeros(np.linalg.eigvals(A), 2)
+    w, _ = closed_loop_eigenvalues(LP, 0.0, 0.0)
+    scale = np.max(np.abs(ref))
+    assert _match(np.concatenate([w, w.conj()]), ref) < 1e-8 * scale
+
+
+@pytest.mark.parametrize("series, lag", [(False, 0.0), (False, 0.05), (True, 0.0), (True, 0.05)])
+def test_python_control_loop_agrees_with_complex_numpy(series, lag):
+    ks, cs = (3.0e5, 4.0e3) if series else (None, None)
+    g = AugmentationGains(0.4, math.radians(80.0), ks, cs, lag)
+    cond = COND.replace(hub_stiffness=ks, hub_damping=cs) if series else COND
+    ss, spec = ap.real_loop(cond)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # complex data must never reach python-control
+        cl = closed_loop_system(ss, spec, g)
+    w, _ = closed_loop_eigenvalues(LP, g.gain, g.phase, ks, cs, lag)
+    real = _drop_zeros(cl.poles(), 2)
+    assert _match(np.concatenate([w, w.conj()]), real) < 1e-8 * np.max(np.abs(real))
+
+
+@pytest.mark.parametrize("gains", [AugmentationGains(0.8, math.radians(95.0)),
+                                   AugmentationGains(0.3, math.radians(-40.0), 2.0e5, 1.5e3, 0.02)])
+def test_gains_file_round_trip_gives_the_same_closed_loop(tmp_path, gains):
+    back = read_gains(write_gains(tmp_path / "gains.toml", gains))
+    cond = COND if gains.ks is None else COND.replace(hub_stiffness=gains.ks, hub_damping=gains.cs)
+    ss, spec = ap.real_loop(cond)
+    p1 = np.sort_complex(closed_loop_system(ss, spec, gains).poles())
+    p2 = np.sort_complex(closed_loop_system(ss, spec, back).poles())
+    # the file stores degrees: a few ulp of phase, far below 1e-10 relative in the poles
+    np.testing.assert_allclose(p1, p2, rtol=1e-10, atol=1e-10)
+
+
+@pytest.fixture(scope="module")
+def trajectory_set():
+    return ap.condition_set("cr247-fig17", n_points=6)
+
+
+def test_condition_set_spans_the_critical_phase(trajectory_set):
+    from rotornet_ctrl.entry import load_case, simulate
+
+    res = simulate(load_case("cr247-fig17"))
+    d = [x["deceleration_g"] for x in trajectory_set.details]
+    assert d[0] >= 1.0 - 1e-9
+    assert trajectory_set.points[0] < res.max_temperature.t < res.max_deceleration.t < trajectory_set.points[-1]
+    assert trajectory_set.plant.batch_shape == (len(d),)
+
+
+def test_tune_on_the_trajectory_beats_the_coarse_grid(trajectory_set):
+    b = ap.default_bounds(trajectory_set.condition)
+    res = tune(trajectory_set.plant, b, actuator="series", coarse=(5, 8, 4, 4), maxiter=150)
+    assert res.worst_damping_ratio >= res.coarse_worst_damping_ratio
+    assert res.worst_damping_ratio == pytest.approx(float(np.min(res.damping_ratio)))
+    assert 0 <= res.worst_condition < len(res.damping_ratio)
+
+
+def test_closed_loop_modes_names_and_zero_gain():
+    res = ap.closed_loop_modes(COND, AugmentationGains(0.0, 0.0, float(COND.hub_stiffness),
+                                                       float(COND.hub_damping)))
+    ref = {m.name: m.eigenvalue for m in ap.rn_modes(COND)}
+    for m in res.modes:
+        # zero gain with the model's own hub restraint: every root is its named mode
+        assert abs(m.eigenvalue - ref[m.name]) < 1e-8 * max(1.0, abs(ref[m.name]))
