@@ -64,7 +64,7 @@ def test_fe_matches_isotensoid_closed_form(b, n):
     # Second method: the exact solution in the fibre angle (k = (2m+1) pi/(pi - 2 gamma_b)).
     # Quadratic elements at 48 elements: eigenvalue error ~ h^4 ~ 1e-8; 1e-6 allows it.
     m = net_modes("isotensoid", b, harmonic=n, n_modes=3)
-    fe = [f for f, k in zip(m.frequencies_per_rev, m.kinds) if k == "out-of-plane"]
+    fe = [f for f, k in zip(m.frequencies_per_rev, m.kinds, strict=True) if k == "out-of-plane"]
     ex = [isotensoid_out_of_plane_exact(b, n, j) for j in range(3)]
     np.testing.assert_allclose(fe, ex, rtol=1e-6)
 
@@ -93,6 +93,11 @@ def test_mesh_convergence():
         d = np.abs(np.diff(f))
         assert d[1] * ratio < d[0] and d[2] * ratio < d[1], (attr, f)
         assert abs(f[2] - f[3]) / f[3] < 1e-4
+    # the coupled coned problem (30 deg): the default mesh within 1e-4 of 96 elements
+    c = [net_modes("standard", 0.075, coning_deg=30.0, n_modes=4, n_elements=ne)
+         .first_flapping_per_rev for ne in (12, 24, 48, 96)]
+    d = np.abs(np.diff(c))
+    assert d[2] < d[1] < d[0] and abs(c[2] - c[3]) / c[3] < 1e-4, c
 
 
 # ---------------------------------------------------------------- rigid bodies, flat/coned
@@ -155,6 +160,16 @@ def test_first_in_plane_mode_shears_at_hub_and_stiffens_with_hub_radius():
     assert r[np.argmax(np.abs(g))] < 0.2
     f = [net_modes("isotensoid", b, n_modes=1).first_in_plane_per_rev for b in (0.03, 0.075, 0.15)]
     assert f[0] < f[1] < f[2]
+
+
+def test_fibre_modulus_enters_in_plane_only():
+    # Flat net: the out-of-plane problem sees only the prestress (exactly independent
+    # of E), the in-plane one the fibre extension too: its first mode rises with
+    # E/s (the hub shear layer narrows as sqrt(s/E) but stiffens).
+    lo = net_modes("isotensoid", 0.075, n_modes=1, modulus_over_stress=100.0)
+    hi = net_modes("isotensoid", 0.075, n_modes=1, modulus_over_stress=1000.0)
+    assert lo.first_out_of_plane_per_rev == pytest.approx(hi.first_out_of_plane_per_rev, rel=1e-12)
+    assert hi.first_in_plane_per_rev > 2 * lo.first_in_plane_per_rev
 
 
 # ---------------------------------------------------------------- bad input

@@ -1,4 +1,4 @@
-"""``rotornet modes``: vibration modes of the spinning net (CR-247 Section IX, Figs 33-36, eq 62)."""
+"""``rotornet modes``: vibration modes of the spinning net (CR-247 Section IX, Figs 33-36)."""
 
 import math
 
@@ -10,6 +10,7 @@ HELP = ("net vibration modes of one circumferential harmonic (cycles/rev, rotati
 
 
 def add_arguments(p):
+    """Register the options of ``rotornet modes``."""
     p.add_argument("--net", choices=("standard", "isotensoid"), default="standard",
                    help="standard: truncated 70 deg net with 5 %% tip tabs (Section III); "
                         "isotensoid: flat untruncated disk, no tips (default: standard)")
@@ -52,7 +53,7 @@ def _result_dict(m):
         {"frequency_per_rev": f, "frequency_nonrotating_per_rev": _nonrot(f, d, m.harmonic),
          "kind": k, "direction": d, "growth_over_spin": g, "normal_fraction": nf}
         for f, k, d, g, nf in zip(m.frequencies_per_rev, m.kinds, m.directions,
-                                  m.growth_over_spin, m.normal_fraction)
+                                  m.growth_over_spin, m.normal_fraction, strict=True)
     ]
     out["shapes"] = {
         "r_over_R": m.r_over_R,
@@ -75,6 +76,7 @@ def _nonrot(f, direction, n):
 
 
 def run(args):
+    """Compute the modes and print them (table or ``--json``); return 0."""
     from rotornet_ctrl.vibration import DEFAULT_N_ELEMENTS, net_modes
 
     m = net_modes(args.net, args.hub_radius, coning_deg=math.degrees(args.coning),

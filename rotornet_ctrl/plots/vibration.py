@@ -60,11 +60,12 @@ def plot_mode_shape(modes, index, ax=None):
     U, V, W = modes.shapes[index]
     if modes.coned:
         b = _surface_normal_angle(modes)
-        comps = (("normal", -np.sin(b) * U + np.cos(b) * W), ("meridional", np.cos(b) * U + np.sin(b) * W),
+        comps = (("normal", -np.sin(b) * U + np.cos(b) * W),
+                 ("meridional", np.cos(b) * U + np.sin(b) * W),
                  ("tangential", V))
     else:
         comps = (("axial W (out-of-plane)", W), ("radial U", U), ("tangential V", V))
-    for (name, y), st in zip(comps, ("-", "--", ":")):
+    for (name, y), st in zip(comps, ("-", "--", ":"), strict=True):
         ax.plot(r, y, st, lw=1.6, label=name)
     if modes.on_tab.any():
         ax.axvspan(r[modes.on_tab].min(), r.max(), color="0.9", label="tip tabs")

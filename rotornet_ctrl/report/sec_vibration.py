@@ -46,7 +46,8 @@ def _mode_figure(modes, index, view):
 def _mode_rows(modes, index):
     U, V, W = modes.shapes[index]
     return [(float(r), float(z), bool(t), float(u), float(v), float(w))
-            for r, z, t, u, v, w in zip(modes.r_over_R, modes.z_over_R, modes.on_tab, U, V, W)]
+            for r, z, t, u, v, w in zip(modes.r_over_R, modes.z_over_R, modes.on_tab, U, V, W,
+                                        strict=True)]
 
 
 def _modes_json(m):
@@ -57,7 +58,7 @@ def _modes_json(m):
         "modes": [{"frequency_per_rev": float(f), "kind": k, "direction": d,
                    "normal_fraction": float(nf)}
                   for f, k, d, nf in zip(m.frequencies_per_rev, m.kinds, m.directions,
-                                         m.normal_fraction)],
+                                         m.normal_fraction, strict=True)],
     }
 
 
@@ -88,7 +89,8 @@ def build(outdir, quick):
 
     flat = net_modes("standard", _B, n_modes=4, n_elements=ne)
     coned = net_modes("standard", _B, coning_deg=30.0, n_modes=8, n_elements=ne)
-    b126_std = hub_radius_for_frequency(1.26, "standard", n_elements=ne, tol=1e-3 if quick else 1e-5)
+    b126_std = hub_radius_for_frequency(1.26, "standard", n_elements=ne,
+                                        tol=1e-3 if quick else 1e-5)
     from scipy.optimize import brentq
 
     b126_iso = brentq(lambda b: isotensoid_out_of_plane_exact(b) - 1.26, 0.0, 0.9, xtol=1e-10)
@@ -126,7 +128,8 @@ def build(outdir, quick):
     bs = np.array([0.0, 0.03, 0.075, 0.15]) if quick else np.array(
         [0.0, 0.01, 0.02, 0.03, 0.05, 0.075, 0.1, 0.125, 0.15, 0.2])
     sw = hub_radius_sweep(bs, n_elements=ne)
-    png, csvp = outdir / "eq62_first_mode_vs_hub_radius.png", outdir / "eq62_first_mode_vs_hub_radius.csv"
+    stem = "eq62_first_mode_vs_hub_radius"
+    png, csvp = outdir / f"{stem}.png", outdir / f"{stem}.csv"
     _save(pv.plot_hub_sweep(sw), png)
     _csv(csvp, ["hub_radius_over_R", "eq62_per_rev", "isotensoid_exact_per_rev",
                 "isotensoid_out_of_plane_per_rev", "standard_out_of_plane_per_rev",
@@ -134,7 +137,7 @@ def build(outdir, quick):
          [tuple(float(x) for x in row) for row in zip(
              sw.hub_radius_over_R, sw.eq62_per_rev, sw.isotensoid_exact_per_rev,
              sw.isotensoid_out_of_plane_per_rev, sw.standard_out_of_plane_per_rev,
-             sw.isotensoid_in_plane_per_rev, sw.standard_in_plane_per_rev)])
+             sw.isotensoid_in_plane_per_rev, sw.standard_in_plane_per_rev, strict=True)])
     arts.append(Artifact(png, "eq 62",
                          "First out-of-plane frequency against hub radius: eq (62) beside this "
                          "model's exact flat-isotensoid result (slope 1/pi at b -> 0, then faster) "
@@ -150,7 +153,7 @@ def build(outdir, quick):
                 "tangential_per_rev"],
          [tuple(float(x) for x in row) for row in zip(
              cs.coning_deg, cs.loading, cs.flapping_backward_per_rev, cs.flapping_forward_per_rev,
-             cs.tangential_per_rev)])
+             cs.tangential_per_rev, strict=True)])
     arts.append(Artifact(png, "Figs 35-36",
                          "First modes of the standard net against hub coning: the backward "
                          "flapping wave falls below 1/rev, the Coriolis coupling splits it from "
@@ -164,7 +167,7 @@ def build(outdir, quick):
                         "isotensoid_per_rev": float(x), "standard_per_rev": float(s)}
                        for b, e, x, s in zip(sw.hub_radius_over_R, sw.eq62_per_rev,
                                              sw.isotensoid_out_of_plane_per_rev,
-                                             sw.standard_out_of_plane_per_rev)],
+                                             sw.standard_out_of_plane_per_rev, strict=True)],
         "fig33_caption_1_26_per_rev": {
             "hub_radius_over_R_standard": b126_std,
             "hub_radius_over_R_isotensoid": b126_iso,

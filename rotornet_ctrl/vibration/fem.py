@@ -178,6 +178,15 @@ class Matrices:
     n_nodes: int
 
 
+def _op(fu, fv, fw):
+    """Row operators (g, 9) on the element vector [U0 V0 W0 U1 V1 W1 U2 V2 W2]."""
+    out = np.zeros((fu.shape[0], 9))
+    out[:, 0::3] = fu
+    out[:, 1::3] = fv
+    out[:, 2::3] = fw
+    return out
+
+
 def _shape(xi):
     # quadratic Lagrange on [-1, 1], nodes -1, 0, 1
     n = np.stack([0.5 * xi * (xi - 1.0), 1.0 - xi * xi, 0.5 * xi * (xi + 1.0)], axis=-1)
@@ -224,16 +233,8 @@ def assemble(regions, mesh, harmonic, omega=1.0, lumped=()):
         N = _N                      # (g, 3)
         dN = _DN / jac              # d/dxi
         Z = np.zeros_like(N)
-        # Row operators (g, 9) on the element vector [U0 V0 W0 U1 V1 W1 U2 V2 W2]
-        def op(fu, fv, fw):
-            out = np.zeros((len(xg), 9))
-            out[:, 0::3] = fu
-            out[:, 1::3] = fv
-            out[:, 2::3] = fw
-            return out
-
-        U, V, W = op(N, Z, Z), op(Z, N, Z), op(Z, Z, N)
-        Ux, Vx, Wx = op(dN, Z, Z), op(Z, dN, Z), op(Z, Z, dN)
+        U, V, W = _op(N, Z, Z), _op(Z, N, Z), _op(Z, Z, N)
+        Ux, Vx, Wx = _op(dN, Z, Z), _op(Z, dN, Z), _op(Z, Z, dN)
         al = c["alpha"][:, None]
         cc = c["c"][:, None]
         tr, tt, tz = c["t_r"][:, None], c["t_theta"][:, None], c["t_z"][:, None]

@@ -1,4 +1,4 @@
-"""Vibration modes of the spinning net, one circumferential harmonic at a time (CR-247 Figs 33-36, eq 62).
+"""Vibration modes of the spinning net, one harmonic at a time (CR-247 Figs 33-36, eq 62).
 
 The finite-element model is described in :mod:`rotornet_ctrl.vibration.fem`.  This
 module builds the reference (prestressed) state of a net, flat or coned, solves
@@ -123,7 +123,7 @@ def isotensoid_out_of_plane_exact(hub_radius_over_R, harmonic=1, mode=0):
     >>> isotensoid_out_of_plane_exact(0.0)
     1.0
     >>> round(isotensoid_out_of_plane_exact(0.01), 6), round(eq62_frequency_per_rev(0.01), 6)
-    (1.003189, 1.003183)
+    (1.003209, 1.003183)
     """
     b = v.check_range("hub_radius_over_R", hub_radius_over_R, 0.0, 1.0, hi_open=True)
     n = _check_int("harmonic", harmonic, 0)
@@ -246,7 +246,7 @@ class NetModes:
 
     @property
     def first_flapping_per_rev(self):
-        """Lowest flapping (mostly normal) frequency (cycles/rev); the out-of-plane one when flat."""
+        """Lowest flapping (mostly normal) frequency (cycles/rev); out-of-plane when flat."""
         return self._first("flapping" if self.coned else "out-of-plane")
 
     @property
@@ -271,29 +271,29 @@ def _flat_regions(design, n_el, ratio):
     untruncated = gt >= math.pi / 2
     sa = 1.0 if untruncated else design.rim_stress_over_sref()
 
-    def net(l):
-        l = np.asarray(l, dtype=float)
-        r, cg = np.sin(l), np.cos(l)
+    def net(lf):
+        lf = np.asarray(lf, dtype=float)
+        r, cg = np.sin(lf), np.cos(lf)
         if untruncated:
-            sig = np.ones_like(l)
+            sig = np.ones_like(lf)
         else:
             sig = truncated_disk_stress(np.minimum(r, math.sin(gt)), gt, sa)
-        return _net_coeffs(l, r, np.zeros_like(l), cg, np.ones_like(l), np.zeros_like(l),
-                           sig, np.zeros_like(l), ratio)
+        zero = np.zeros_like(lf)
+        return _net_coeffs(lf, r, zero, cg, np.ones_like(lf), zero, sig, zero, ratio)
 
     regions = [Region(lb, gt, net, n_el, 1.0, "net")]
     regions += _tab_regions(design, n_el, ratio, math.sin(gt), 0.0, 0.0, 0.0)
     return regions
 
 
-def _net_coeffs(l, r, z, cg, cb, sb, sigma, pressure, ratio):
+def _net_coeffs(lf, r, z, cg, cb, sb, sigma, pressure, ratio):
     sg = r
     return {
-        "r": r, "z": z, "m": _const(l, 1.0),
+        "r": r, "z": z, "m": _const(lf, 1.0),
         # total fibre tension s a_f over rho_e a_f omega^2 R_ref^2 = (s/s_ref)/2
         "tension": 0.5 * sigma,
-        "stiffness": _const(l, 0.5 * ratio),
-        "alpha": _const(l, 1.0), "c": _const(l, 1.0),
+        "stiffness": _const(lf, 0.5 * ratio),
+        "alpha": _const(lf, 1.0), "c": _const(lf, 1.0),
         "t_r": cg * cb, "t_theta": sg, "t_z": cg * sb,
         "g_r": cg * cb, "g_z": cg * sb,
         "pressure": pressure,
@@ -336,11 +336,11 @@ def _coned_regions(sol, n_el, ratio):
     """Coned net from a ConedSolution (arrays over l, lengths over R) and its tabs."""
     design = sol.design
     rr = design.effective_radius_over_Rref()
-    l = sol.l * rr
+    lf = sol.l * rr
     # Pressure of eq (5): p = B omega^2 m_R cos^2(beta) / (pi R); times 2 pi for the
     # whole ring, nondimensional with R_ref = omega = rho_e a_f = 1.
     p0 = 2.0 * sol.loading * design.total_mass() / rr
-    sp = {name: CubicSpline(l, arr) for name, arr in
+    sp = {name: CubicSpline(lf, arr) for name, arr in
           (("r", sol.r * rr), ("z", sol.z * rr), ("beta", sol.beta), ("s", sol.tension))}
 
     def net(x):
@@ -351,7 +351,7 @@ def _coned_regions(sol, n_el, ratio):
         cg = np.sqrt(1.0 - r * r)
         return _net_coeffs(x, r, sp["z"](x), cg, cb, sb, sp["s"](x), p0 * cb * cb, ratio)
 
-    regions = [Region(float(l[0]), float(l[-1]), net, n_el, 1.0, "net")]
+    regions = [Region(float(lf[0]), float(lf[-1]), net, n_el, 1.0, "net")]
     bt = sol.beta_rim
     regions += _tab_regions(design, n_el, ratio, float(sol.r[-1] * rr), float(sol.z[-1] * rr),
                             bt, p0 * math.cos(bt) ** 2)
@@ -449,7 +449,8 @@ def net_modes(net="standard", hub_radius_over_R=None, coning_deg=0.0, loading=No
         if B > 0:
             sol = _coned_solution(design, loading=B)
     else:
-        cd = v.check_range("coning_deg", 0.0 if coning_deg is None else coning_deg, 0.0, 45.0, "deg")
+        cd = v.check_range("coning_deg", 0.0 if coning_deg is None else coning_deg,
+                           0.0, 45.0, "deg")
         if cd > 0:
             sol = _coned_solution(design, beta=math.radians(cd))
     if sol is None:

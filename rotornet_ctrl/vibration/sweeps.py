@@ -68,8 +68,9 @@ def hub_radius_sweep(hub_radii_over_R, harmonic=1, n_elements=DEFAULT_N_ELEMENTS
     b = np.atleast_1d(v.check_range("hub_radii_over_R", hub_radii_over_R, 0.0, 0.8))
     rows = []
     for bi in b:
-        iso = net_modes("isotensoid", float(bi), harmonic=harmonic, n_modes=1, n_elements=n_elements)
-        std = net_modes("standard", float(bi), harmonic=harmonic, n_modes=1, n_elements=n_elements)
+        kw = {"harmonic": harmonic, "n_modes": 1, "n_elements": n_elements}
+        iso = net_modes("isotensoid", float(bi), **kw)
+        std = net_modes("standard", float(bi), **kw)
         rows.append((isotensoid_out_of_plane_exact(float(bi), harmonic),
                      iso.first_out_of_plane_per_rev, iso.first_in_plane_per_rev,
                      std.first_out_of_plane_per_rev, std.first_in_plane_per_rev))
@@ -127,9 +128,9 @@ def coning_sweep(coning_deg, hub_radius_over_R=0.075, n_elements=DEFAULT_N_ELEME
         # a flat net is the limit; a tiny coning keeps the coupled classification
         m = net_modes("standard", hub_radius_over_R, coning_deg=max(float(c), 1e-3), n_modes=8,
                       n_elements=n_elements)
-        fb = [f for f, k, d in zip(m.frequencies_per_rev, m.kinds, m.directions)
+        fb = [f for f, k, d in zip(m.frequencies_per_rev, m.kinds, m.directions, strict=True)
               if k == "flapping" and d == "backward"]
-        ff = [f for f, k, d in zip(m.frequencies_per_rev, m.kinds, m.directions)
+        ff = [f for f, k, d in zip(m.frequencies_per_rev, m.kinds, m.directions, strict=True)
               if k == "flapping" and d == "forward"]
         rows.append((m.loading, fb[0] if fb else math.nan, ff[0] if ff else math.nan,
                      m.first_tangential_per_rev))
@@ -143,7 +144,7 @@ def coning_sweep(coning_deg, hub_radius_over_R=0.075, n_elements=DEFAULT_N_ELEME
 
 def hub_radius_for_frequency(target_per_rev, net="standard", n_elements=DEFAULT_N_ELEMENTS,
                              tol=1e-5):
-    """Return the hub radius b/R at which the flat net's first out-of-plane mode has a given frequency.
+    """Return the hub radius b/R giving the flat net's first out-of-plane mode a frequency.
 
     Used to ask which hub gives the 1.26 cycles/rev of the report's Fig 33 caption.
 

@@ -48,8 +48,10 @@ def main():
         ("coned 30 deg: coned BVP only",
          lambda: solve_coned_at_beta(math.radians(30.0), STANDARD_NET)),
         ("coned 30 deg: FE assembly only", lambda: assemble(regions, mesh, 1)),
-        ("coned 30 deg: quadratic eigen solve only",
+        ("coned 30 deg: eigen, dense QZ (all modes)",
          lambda: solve_quadratic(mats.M, mats.H, mats.K)),
+        ("coned 30 deg: eigen, shift-invert (8 modes)",
+         lambda: solve_quadratic(mats.M, mats.H, mats.K, n_wanted=8)),
     ]
     res = {}
     for name, fn in rows:
@@ -57,9 +59,11 @@ def main():
         res[name] = median_time(fn, rep)
         print(f"{name:<45s} median {res[name] * 1e3:9.1f} ms")
     tot = res["coned 30 deg, net_modes (incl. coned BVP)"]
-    print(f"ratio coned BVP / coned net_modes total: {res['coned 30 deg: coned BVP only'] / tot:.2f}")
-    print(f"ratio eigen / (assembly + eigen): "
-          f"{res['coned 30 deg: quadratic eigen solve only'] / (res['coned 30 deg: FE assembly only'] + res['coned 30 deg: quadratic eigen solve only']):.2f}")
+    bvp = res["coned 30 deg: coned BVP only"]
+    print(f"ratio coned BVP / coned net_modes total: {bvp / tot:.2f}")
+    dense = res["coned 30 deg: eigen, dense QZ (all modes)"]
+    arn = res["coned 30 deg: eigen, shift-invert (8 modes)"]
+    print(f"ratio dense QZ / shift-invert eigen solve: {dense / arn:.1f}")
     print(f"free DOFs (coned): {mats.M.shape[0]}, state size {2 * mats.M.shape[0]}")
     print(f"load average after: {os.getloadavg()}")
 
