@@ -177,3 +177,15 @@ def test_cli_runs_as_a_program():
     r = subprocess.run([sys.executable, "-m", "rotornet_ctrl.cli", "simulate", "nope"],
                        capture_output=True, text=True)
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_report_section_writes_its_artifacts(tmp_path):
+    from rotornet_ctrl.report import sec_entry
+
+    arts = sec_entry.build(tmp_path, quick=True)
+    assert sec_entry.ORDER == 40
+    assert {a.rebuilds for a in arts} >= {"Fig 17a", "Fig 17b", "Fig 19", "Table 1"}
+    for a in arts:
+        assert a.path.is_file() and a.path.stat().st_size > 100
+    table = json.loads((tmp_path / "entry_table1.json").read_text())
+    assert len(table["rows"]) == 8

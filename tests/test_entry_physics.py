@@ -161,16 +161,16 @@ def test_angular_momentum_conserved_without_friction(fig17):
     # conserved to 1e-7.
     case, cm = fig17
     rotor = RotorModel(case.rotor)
-    held = spin_decay_along(case, cm, rotor=rotor, friction=False)
+    held = spin_decay_along(case, cm, rotor=rotor, friction=False, rtol=1e-11)
     h = held.angular_momentum(rotor.inertia_flat, rotor.inertia_ratio.value)
     assert np.ptp(held.beta_b) > math.radians(30)          # the coning really changes
     assert np.ptp(h) / h.mean() < 1e-7
     # omega does change (I_c decreases when the net cones): not a trivially constant state
     assert np.ptp(held.omega) / held.omega.mean() > 0.05
-    # Coupled run (drag fed back), no friction, at rtol 1e-10: the 1962 atmosphere's layer
-    # kinks make d(rho)/dt jump, so the global error is ~100 x rtol; conserved to 1e-7.
+    # Coupled run (drag fed back), no friction, at rtol 1e-11: the 1962 atmosphere's layer
+    # kinks make d(rho)/dt jump, so the global error is ~1000 x rtol; conserved to 1e-7.
     prog = SpinDecay(rotor, float(held.omega[0]), friction=False)
-    coupled = simulate(dataclasses.replace(case, rtol=1e-10), prog)
+    coupled = simulate(dataclasses.replace(case, rtol=1e-11), prog)
     hc = coupled.angular_momentum(rotor.inertia_flat, rotor.inertia_ratio.value)
     assert np.ptp(hc) / hc.mean() < 1e-7
     # No coning change: if rho u^2 is constant (rho'/rho = -2 u'/u) and omega constant, B

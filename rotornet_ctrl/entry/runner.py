@@ -380,7 +380,7 @@ def simulate(case, program=None, *, progress=None, **program_options):
 
 
 def spin_decay_along(case, trajectory, *, rotor=None, friction=True, t_start=None,
-                     omega_start=None):
+                     omega_start=None, rtol=1e-9):
     """Spin decay along a stored trajectory, integrated both ways (Fig 19).
 
     Eq (20) with the coned inertia and the friction torque of eq (26), flight
@@ -401,6 +401,9 @@ def spin_decay_along(case, trajectory, *, rotor=None, friction=True, t_start=Non
         Start time (s); default the maximum-temperature time.
     omega_start : float, optional
         Spin rate there (rad/s); default the trajectory's spin rate at ``t_start``.
+    rtol : float, optional
+        Relative tolerance of the eq (20) integration (DOP853); absolute 1e-3 of it
+        on omega (rad/s).
 
     Returns
     -------
@@ -469,7 +472,7 @@ def spin_decay_along(case, trajectory, *, rotor=None, friction=True, t_start=Non
     for t_end, out in ((tt[0], rows_b), (tt[-1], rows_f)):
         if abs(t_end - t0) < 1e-12:
             continue
-        sol = solve_ivp(rhs, (t0, t_end), [w0], method="DOP853", rtol=1e-11, atol=1e-12,
+        sol = solve_ivp(rhs, (t0, t_end), [w0], method="DOP853", rtol=rtol, atol=1e-3 * rtol,
                         events=beta_limit, dense_output=True)
         if sol.status == -1:
             raise ComputationError(f"spin decay along {case.name!r} failed: {sol.message}")
