@@ -47,8 +47,8 @@ class AugmentationFindings:
         (branch, name, first unstable |A|) of the branches the gain drives
         unstable at ``best_phase`` (stiff actuator).
     relief_gain : float or None
-        |A| at which the compliance is assessed (the first destabilising gain
-        times 1.25, capped at the grid's largest gain).
+        |A| at which the compliance is assessed: 1.5 times the least stabilising
+        gain, at least the first destabilising gain, at most the grid's largest.
     stiff_growth_at_relief_gain : float or None
         Largest growth rate there with the stiff actuator (1/s).
     series_growth_at_relief_gain : float or None
@@ -153,7 +153,10 @@ def measure_findings(plant, gains, phases, ks_grid, cs_grid, spiral_index=None,
         destab = tuple((j, names[j], loc.first_unstable_gain(j)) for j in loc.destabilised
                        if j != si)
         if destab:
-            g_rel = min(1.25 * min(x[2] for x in destab), float(g[-1]))
+            # "an actuator gain that stabilized the spiral mode": 1.5 x the least
+            # stabilising gain (a gain with some margin on the spiral), at least the
+            # gain where the higher mode crossed
+            g_rel = min(max(1.5 * gmin, min(x[2] for x in destab)), float(g[-1]))
             cm = compliance_map(plant, ks_grid, cs_grid, g_rel, best_phase, gyro_lag=gyro_lag,
                                 spiral_index=si)
             i, j = np.unravel_index(np.argmin(cm.max_growth), cm.max_growth.shape)

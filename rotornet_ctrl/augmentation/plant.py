@@ -45,6 +45,7 @@ __all__ = [
     "closed_loop_modes",
     "open_loop_names",
     "rn_modes",
+    "spiral_point",
     "vehicle_of",
     "VEHICLE_FIELDS",
 ]
@@ -490,3 +491,49 @@ def closed_loop_modes(cond, gains, n_track=60):
     ol = np.sort_complex(ol)[np.argsort(np.abs(np.sort_complex(ol)))][len(plant.ignorable):]
     return ClosedLoopModes(modes, final, bool(np.all(final.real < 0)), float(zeta.min()),
                            float(final.real.max()), float(ol.real.max()))
+
+
+def spiral_point(cset, slow_fraction=0.1):
+    """The condition of a set where the vehicle is unstable through the spiral alone.
+
+    CR-247 Section IX: besides the violent divergence at high coning, a "mild
+    spiral instability" - a slowly diverging whirl of the whole vehicle.  Here a
+    condition qualifies when its only root with a positive real part (hub locked to
+    the payload, i.e. the stiff actuator at zero gain) is a slow whirl: |s| below
+    ``slow_fraction`` of the spin rate and oscillatory, |Im s| > |Re s| (which
+    excludes the near-real root of the divergence); of those, the one with the
+    largest spiral growth rate is returned.
+
+    Parameters
+    ----------
+    cset : ConditionSet
+        Flight conditions (e.g. :func:`condition_set`).
+    slow_fraction : float
+        Largest |s| / spin rate of the spiral root.
+
+    Returns
+    -------
+    (int, int)
+        Condition index in the set and the spiral's index among the zero-gain roots
+        of :func:`~rotornet_ctrl.augmentation.loop.closed_loop_eigenvalues` there.
+
+    Raises
+    ------
+    ComputationError
+        If no condition of the set has a spiral-only instability.
+    """
+    v.check_range("slow_fraction", slow_fraction, 0.0, 1.0, lo_open=True)
+    w, _ = closed_loop_eigenvalues(cset.plant, 0.0, 0.0)
+    omega = np.broadcast_to(np.asarray(cset.condition.spin_rate, dtype=float), w.shape[:-1])
+    best = None
+    for i in range(w.shape[0]):
+        unstable = np.flatnonzero(w[i].real > 0)
+        z = w[i, unstable[0]] if unstable.size == 1 else 0j
+        if unstable.size == 1 and abs(z) < slow_fraction * omega[i] and abs(z.imag) > abs(z.real):
+            j = int(unstable[0])
+            if best is None or w[i, j].real > w[best[0], best[1]].real:
+                best = (i, j)
+    if best is None:
+        raise ComputationError("no condition of the set is unstable through a slow (spiral) "
+                               "root alone")
+    return best
