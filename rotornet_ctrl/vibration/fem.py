@@ -197,7 +197,7 @@ def _shape(xi):
 _N, _DN = _shape(_GX)
 
 
-def assemble(regions, mesh, harmonic, omega=1.0, lumped=()):
+def assemble(regions, mesh, harmonic, omega=1.0, lumped=(), clamp=True):
     """Assemble the matrices of harmonic ``harmonic`` on ``mesh``.
 
     Parameters
@@ -212,11 +212,13 @@ def assemble(regions, mesh, harmonic, omega=1.0, lumped=()):
         Spin rate (nondimensional, 1).
     lumped : sequence of (node, mass)
         Point ring masses (whole ring, nondimensional) attached at nodes.
+    clamp : bool, optional
+        Clamp the first node (the hub ring): its three DOFs are removed.  False
+        leaves the net free (for rigid-body checks).
 
     Returns
     -------
     Matrices
-        The first node (the hub ring) is clamped: its three DOFs are removed.
     """
     n = float(harmonic)
     nn = len(mesh.xi)
@@ -274,7 +276,7 @@ def assemble(regions, mesh, harmonic, omega=1.0, lumped=()):
         K[3 * node + 1, 3 * node + 1] -= omega**2 * mass
         H[3 * node, 3 * node + 1] += 2.0 * omega * mass
         H[3 * node + 1, 3 * node] += 2.0 * omega * mass
-    free = np.arange(3, ndof)
+    free = np.arange(3 if clamp else 0, ndof)
     sub = np.ix_(free, free)
     return Matrices(M[sub], H[sub], K[sub], free, nn)
 
