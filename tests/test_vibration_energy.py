@@ -109,3 +109,73 @@ def test_free_net_rigid_translation_at_one_per_rev():
     w = np.flatnonzero(mats0.free % 3 == 2)
     lam0, _ = solve_quadratic(mats0.M[np.ix_(w, w)], mats0.H[np.ix_(w, w)], mats0.K[np.ix_(w, w)])
     assert abs(lam0[0]) < 1e-6
+
+
+def test_follower_pressure_stiffness_matches_brute_force():
+    # The follower-pressure load p (x_l x x_theta) linearised in the harmonic form
+    # against its direct evaluation on a 2D grid: virtual work of the load change
+    # for two seeded random fields, Cartesian vectors, FD derivatives along l and theta.
+    import dataclasses
+
+    from rotornet_ctrl.net import STANDARD_NET, solve_coned_at_beta
+
+    sol = solve_coned_at_beta(math.radians(20.0), STANDARD_NET)
+    regions = vm._coned_regions(sol, 12, RATIO)[:1]          # the net only (no tabs)
+
+    def no_p(reg):
+        def coeffs(x):
+            c = dict(reg.coeffs(x))
+            c["pressure"] = np.zeros_like(c["pressure"])
+            return c
+        return dataclasses.replace(reg, coeffs=coeffs)
+
+    mesh = build_mesh(regions)
+    n = 1
+    F = assemble([no_p(r) for r in regions], mesh, n).K - assemble(regions, mesh, n).K
+    rng = np.random.default_rng(5)
+    nd = F.shape[0]
+    q1, q2 = rng.standard_normal(nd), rng.standard_normal(nd)
+    fe = q1 @ F @ q2
+
+    def nodal(q):
+        full = np.zeros(3 * mesh.xi.size)
+        full[3:] = q
+        return full[0::3], full[1::3], full[2::3]
+
+    c_net = regions[0].coeffs
+    gx, gw = np.polynomial.legendre.leggauss(8)
+    th = np.linspace(0, 2 * math.pi, 32, endpoint=False)
+    dth, h = 2 * math.pi / len(th), 1e-6
+
+    def cart(comp, theta):
+        # (r, theta, z) components -> Cartesian
+        cr, ct, cz = comp
+        return np.stack([cr * np.cos(theta) - ct * np.sin(theta),
+                         cr * np.sin(theta) + ct * np.cos(theta), cz])
+
+    def u_of(q, lv, theta):
+        U, V, W = nodal(q)
+        cs, sn = np.cos(n * theta), np.sin(n * theta)
+        return cart((_field(mesh, U, lv) * cs, -_field(mesh, V, lv) * sn,
+                     _field(mesh, W, lv) * cs), theta)
+
+    def x_of(lv, theta):
+        c = c_net(lv)
+        return cart((c["r"], 0 * lv, c["z"]), theta)
+
+    brute = 0.0
+    for _k, _nodes, a, b in mesh.elements:
+        lq = 0.5 * (a + b) + 0.5 * (b - a) * gx
+        wq = 0.5 * (b - a) * gw
+        L, TH = np.meshgrid(lq, th, indexing="ij")
+        Wt = wq[:, None] * dth
+        x_l = (x_of(L + h, TH) - x_of(L - h, TH)) / (2 * h)
+        x_t = (x_of(L, TH + h) - x_of(L, TH - h)) / (2 * h)
+        u_l = (u_of(q2, L + h, TH) - u_of(q2, L - h, TH)) / (2 * h)
+        u_t = (u_of(q2, L, TH + h) - u_of(q2, L, TH - h)) / (2 * h)
+        p = c_net(L.ravel())["pressure"].reshape(L.shape) / (2 * math.pi)  # stored as 2 pi p
+        df = p * (np.cross(u_l, x_t, axis=0) + np.cross(x_l, u_t, axis=0))
+        brute += np.sum(Wt * (u_of(q1, L, TH) * df).sum(0))
+    # The harmonic form is twice the theta-integral of the real fields' product over
+    # 2 pi (average of cos^2 = 1/2) times 2 pi: fe = 2 * brute.  Quadrature/FD: 1e-6.
+    assert abs(2 * brute - fe) < 1e-6 * abs(fe)
