@@ -189,3 +189,53 @@ def test_report_section_writes_its_artifacts(tmp_path):
         assert a.path.is_file() and a.path.stat().st_size > 100
     table = json.loads((tmp_path / "entry_table1.json").read_text())
     assert len(table["rows"]) == 8
+
+
+def _variant(tmp_path, name, **repl):
+    text = FIG17
+    for a, b in repl.items():
+        text = text.replace(a, b)
+    return load_case(_write(tmp_path, text, f"{name}.toml"))
+
+
+def test_skip_out_ground_end_time_and_step_budget(tmp_path):
+    from rotornet_ctrl.errors import ComputationError
+
+    strong = {"strength_scale = 0.5733": "strength_scale = 1000.0"}
+    # A lifting vehicle (L/D = 1) entering at 1 deg pulls up and leaves the atmosphere.
+    skip = _variant(tmp_path, "skip", **strong, **{
+        'angle = "5 deg"': 'angle = "1 deg"',
+        'kind = "constant-margin"': 'kind = "constant-cd"\nlift_to_drag = 1.0'})
+    res = simulate(skip)
+    assert res.termination_kind == "skip-out"
+    assert res.h[-1] == pytest.approx(skip.end.exit_altitude + 1.0, abs=1e-3)
+    # A dense vehicle (10^4 psf, terminal speed ~2200 ft/s at sea level) entering steeply at
+    # 5000 ft/s from 100,000 ft reaches the ground still fast (the rotor made absurdly
+    # strong, Rene 41 x 1e6, so that no material event comes first: this tests the event).
+    ground = _variant(tmp_path, "ground", **{
+        "strength_scale = 0.5733": "strength_scale = 1e6",
+        'material = "x37b-glass"': 'material = "rene41"',
+        'weight = "2000 lb"': 'weight = "20000000 lb"', 'angle = "5 deg"': 'angle = "60 deg"',
+        'velocity = "26000 ft/s"': 'velocity = "5000 ft/s"',
+        'altitude = "400000 ft"': 'altitude = "100000 ft"',
+        'kind = "constant-margin"': 'kind = "constant-cd"'})
+    res = simulate(ground)
+    assert res.termination_kind == "ground" and res.h[-1] == pytest.approx(0.0, abs=1e-3)
+    # A time limit shorter than the flight.
+    short = _variant(tmp_path, "short", **{"[end]": '[end]\nmax_time = "30 s"'})
+    res = simulate(short)
+    assert res.termination_kind == "end-time" and res.t[-1] == pytest.approx(30.0)
+    # A step budget too small: ComputationError (CLI exit 1), never a hang.
+    tiny = _variant(tmp_path, "tiny", **{"[program]": "[numerics]\nmax_steps = 10\n\n[program]"})
+    with pytest.raises(ComputationError, match="did not finish within 10"):
+        simulate(tiny)
+    assert main(["simulate", tiny.source, "--quiet"]) == 1
+
+
+def test_cases_pickle_for_parallel_runs():
+    # A run is a pure function of its case; cases must survive pickling (process pools).
+    import pickle
+
+    case = load_case("cr247-table1")
+    again = pickle.loads(pickle.dumps(case))
+    assert simulate(again).summary() == simulate(case).summary()
