@@ -1,0 +1,320 @@
+"""The 8-DOF linear model: structure, limiting cases, forms, constructors, bad input."""
+
+import math
+import types
+import warnings
+
+import numpy as np
+import pytest
+from scipy.optimize import linear_sum_assignment
+
+from rotornet_ctrl import dynamics as dyn
+from rotornet_ctrl.constants import G0
+from rotornet_ctrl.dynamics import _generated as gen
+from rotornet_ctrl.dynamics.model import _assemble
+
+
+@pytest.fixture(scope="module")
+def cond():
+    return dyn.FlightCondition.report_default(cg_height=0.3)
+
+
+def _match(a, b):
+    """Pair two eigenvalue sets (optimal assignment); return the paired arrays."""
+    cost = np.abs(a[:, None] - b[None, :])
+    i, j = linear_sum_assignment(cost)
+    return a[i], b[j]
+
+
+def _cx(A):
+    n = A.shape[-1] // 2
+    return A[..., :n, :n] + 1j * A[..., n:, :n]
+
+
+# -- structure ---------------------------------------------------------------
+def test_mass_matrix_symmetric_positive_definite(cond):
+    M = dyn.matrices(cond).M
+    # symmetric exactly (the generated entries are the same expressions)
+    assert np.array_equal(M, M.T)
+    assert np.linalg.eigvalsh(M).min() > 0
+
+
+def test_mass_matrix_is_the_rigid_body_inertia_when_all_tilts_agree(cond):
+    """Translate everything by x and tilt all bodies together: M gives the total mass.
+
+    A uniform lateral translation is x_p = 1 with everything else 0: kinetic
+    energy (1/2) m_tot, so M[x_p, x_p] = payload + hub + net outboard of the ring.
+    """
+    M = dyn.matrices(cond).M
+    assert M[0, 0] == pytest.approx(float(cond.total_mass), rel=1e-13)
+
+
+def test_gyroscopic_matrix_skew_and_proportional_to_spin(cond):
+    G1 = dyn.matrices(cond).G
+    G2 = dyn.matrices(cond.replace(spin_rate=2 * cond.spin_rate)).G
+    assert np.array_equal(G1, -G1.T)
+    assert np.abs(G1).max() > 0
+    # rounding only: the generated G is linear in Omega
+    assert np.allclose(G2, 2 * G1, rtol=1e-13, atol=1e-13 * np.abs(G1).max())
+
+
+def test_two_plane_block_structure(cond):
+    """Real matrices have the form [[P, -Q], [Q, P]] (tilt vectors keep the planes symmetric)."""
+    lm = dyn.matrices(cond)
+    for A in (lm.M, lm.D, lm.G, lm.K, lm.Kc):
+        np.testing.assert_array_equal(A[4:, 4:], A[:4, :4])
+        np.testing.assert_array_equal(A[:4, 4:], -A[4:, :4])
+
+
+# -- limiting cases ---------------------------------------------------------
+def _net_block_eigs(lm):
+    """Eigenvalues of the net tilt alone (payload and hub clamped), complex form."""
+    i = dyn.COORDINATES.index("eta_x")
+    M = _cx(lm.M)[..., i, i]
+    C = _cx(lm.velocity)[..., i, i]
+    K = _cx(lm.stiffness)[..., i, i]
+    disc = np.sqrt(C * C - 4 * M * K + 0j)
+    return np.array([(-C + disc) / (2 * M), (-C - disc) / (2 * M)])
+
+
+def test_flat_net_flaps_at_exactly_one_per_rev():
+    """Aerodynamics and preloads off, b = 0, flat, hub and payload held: 0 and 2/rev.
+
+    A rigid generator hinged on the spin axis flaps at exactly 1/rev in the rotating
+    frame; seen from the non-rotating frame the tilt has roots 0 and 2i Omega.
+    beta = 0 lies outside FlightCondition's range, so the generated arguments are
+    built directly.
+    """
+    c = dyn.FlightCondition.report_default()
+    args = dict(zip(gen.ARGUMENTS, c.generated_arguments()))
+    args.update(b=0.0, beta=0.0, qbar=0.0, a_d=0.0)
+    args.update(zip(("Mn0", "Mn1", "Mn2"),
+                    dyn.net_generator_moments(c.design, c.net_mass, c.net_radius, 0.0)))
+    lm = _assemble([np.asarray(args[n]) for n in gen.ARGUMENTS])
+    lam = np.sort_complex(_net_block_eigs(lm))
+    Om = args["Omega"]
+    assert np.abs(lam - np.array([0.0, 2j * Om])).max() < 1e-9 * Om
+    rotating = lam - 1j * Om  # X_rot = X e^{-i Omega t}
+    assert np.allclose(np.abs(rotating.imag), Om, rtol=1e-9)
+
+
+@pytest.mark.parametrize("beta_deg, b_over_R", [(10.0, 0.0), (25.0, 0.075), (40.0, 0.2)])
+def test_coned_net_flap_frequency_closed_form(beta_deg, b_over_R):
+    """Cone held at beta, no aerodynamics or deceleration, hub and payload clamped.
+
+    Each generator flaps independently in the rotating frame with
+    nu^2 = cos(2 beta) + b cos(beta) Mn1 / Mn2 (centrifugal stiffness of a rigid
+    rod hinged at radius b), so the non-rotating roots are i Omega (1 +/- nu).
+    cos(2 beta) < 1: the coned net's first flap frequency falls below 1/rev (Fig 35).
+    """
+    c0 = dyn.FlightCondition.report_default()
+    c = c0.replace(coning=math.radians(beta_deg), hub_radius=b_over_R * c0.net_radius,
+                   dynamic_pressure=0.0, deceleration=0.0)
+    Mn0, Mn1, Mn2 = c.net_moments
+    nu = math.sqrt(math.cos(2 * c.coning) + c.hub_radius * math.cos(c.coning) * Mn1 / Mn2)
+    lam = np.sort_complex(_net_block_eigs(dyn.matrices(c)))
+    Om = c.spin_rate
+    expect = np.sort_complex(np.array([1j * Om * (1 - nu), 1j * Om * (1 + nu)]))
+    assert np.abs(lam - expect).max() < 1e-9 * Om
+
+
+def test_hub_stiffness_to_infinity_gives_hub_locked_model(cond):
+    """Eigenvalues converge to those of the model without hub tilt, error ~ 1/k_h."""
+    locked = dyn.hub_locked(dyn.matrices(cond))
+    M, C, K = _cx(locked.M), _cx(locked.velocity), _cx(locked.stiffness)
+    n = M.shape[0]
+    A = np.block([[np.zeros((n, n)), np.eye(n)],
+                  [-np.linalg.solve(M, K), -np.linalg.solve(M, C)]])
+    ref = np.linalg.eigvals(A)
+    errs = []
+    for k in (1e10, 1e11, 1e12):
+        ev = dyn.complex_form(cond.replace(hub_stiffness=k, hub_damping=0.0)).eigenvalues()
+        ev = ev[np.argsort(np.abs(ev))][:n * 2]  # drop the hub mode (|lambda| ~ sqrt(k))
+        a, b = _match(ev, ref)
+        errs.append(np.abs(a - b).max() / np.abs(ref).max())
+    assert errs[-1] < 1e-7
+    # first-order convergence in 1/k_h: each decade of k cuts the error 10x
+    # (measured 0.1000 +/- 1e-4; the bounds allow for rounding at k = 1e12)
+    assert 0.08 < errs[1] / errs[0] < 0.12 and 0.08 < errs[2] / errs[1] < 0.12
+
+
+def test_translation_root_and_path_root(cond):
+    """An exact zero root (lateral position) and the real 'path' root near -N g / u.
+
+    With the flight speed held fixed a sideslip decays as the drag turns with the
+    relative wind, lambda ~ -D / (m u) = -a_d / u: an artefact of the fixed
+    speed, not a mode.  1 % tolerance: the gyroscopic coupling to the slow modes
+    moves it slightly (measured 0.14 %, mostly a tiny whirl frequency).
+    """
+    ev = dyn.complex_form(cond).eigenvalues()
+    assert np.abs(ev).min() < 1e-9
+    target = -float(cond.deceleration) / float(cond.speed)
+    near = ev[np.argmin(np.abs(ev - target))]
+    assert abs(near - target) < 1e-2 * abs(target)
+
+
+# -- real and complex forms --------------------------------------------------
+def test_complex_eigenvalues_with_conjugates_equal_real_ones(cond):
+    A, _, _ = dyn.first_order(cond)
+    real = np.linalg.eigvals(A)
+    cplx = dyn.complex_form(cond).real_eigenvalues()
+    a, b = _match(real, cplx)
+    scale = np.maximum(np.abs(a), 1e-3 * np.abs(a).max())
+    assert (np.abs(a - b) / scale).max() < 1e-9
+
+
+def test_complex_transfer_equals_real_transfer(cond):
+    """Gyro response to a hub moment: the complex form's G(s) matches the real MIMO one.
+
+    For the rotationally symmetric plant, U = u_x + i u_y gives Y = G_c(s) U; the
+    real 2x2 block is [[Re, -Im], [Im, Re]] of G_c(s) at real s (here s = 0.3i... is
+    avoided: compare at a real s, where both are real-analytic).
+    """
+    A, B, C = dyn.first_order(cond)
+    cm = dyn.complex_form(cond)
+    s = 0.7
+    Gr = C[:2] @ np.linalg.solve(s * np.eye(16) - A, B)
+    Gc = (cm.C @ np.linalg.solve(s * np.eye(8) - cm.A, cm.B))[0, 0]
+    expect = np.array([[Gc.real, -Gc.imag], [Gc.imag, Gc.real]])
+    assert np.allclose(Gr, expect, rtol=1e-9, atol=1e-12 * np.abs(expect).max())
+
+
+def test_complex_form_never_handed_to_python_control(cond):
+    """python-control 0.10 drops imaginary parts with only a ComplexWarning."""
+    import control
+
+    cm = dyn.complex_form(cond)
+    assert isinstance(cm.A, np.ndarray) and np.iscomplexobj(cm.A)
+    assert np.abs(cm.A.imag).max() > 0
+    # the hazard the design avoids: complex -> StateSpace warns and loses Im
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(np.exceptions.ComplexWarning):
+            control.ss(cm.A, cm.B, cm.C, np.zeros((1, 1)))
+    sys = dyn.state_space(cond)
+    assert not np.iscomplexobj(sys.A)
+    assert np.allclose(np.sort_complex(sys.poles()), np.sort_complex(np.linalg.eigvals(
+        dyn.first_order(cond)[0])))
+
+
+def test_state_space_names(cond):
+    sys = dyn.state_space(cond)
+    assert tuple(sys.state_labels) == dyn.STATE_NAMES
+    assert tuple(sys.input_labels) == dyn.INPUTS
+    assert tuple(sys.output_labels) == dyn.OUTPUTS + dyn.STATE_NAMES
+    assert sys.nstates == 16 and len(dyn.STATE_NAMES) == 16
+    # the gyro reads the payload tilt
+    C = np.asarray(sys.C)
+    assert C[0, dyn.STATE_NAMES.index("alpha_x")] == 1.0
+    assert C[1, dyn.STATE_NAMES.index("alpha_y")] == 1.0
+
+
+def test_state_space_rejects_batches(cond):
+    with pytest.raises(ValueError, match="single flight condition"):
+        dyn.state_space(cond.replace(cg_height=np.array([0.1, 0.2])))
+
+
+def test_vectorised_build_equals_loop(cond):
+    hs = np.linspace(-0.5, 1.5, 5)
+    bs = np.array([0.3, 0.5, 0.7, 0.9, 1.1])
+    batch = cond.replace(cg_height=hs, hub_radius=bs)
+    lmb = dyn.matrices(batch)
+    A, B, C = dyn.first_order(batch)
+    cm = dyn.complex_form(batch)
+    assert lmb.M.shape == (5, 8, 8) and A.shape == (5, 16, 16) and cm.A.shape == (5, 8, 8)
+    for i in range(5):
+        one = cond.replace(cg_height=float(hs[i]), hub_radius=float(bs[i]))
+        np.testing.assert_allclose(lmb.K[i], dyn.matrices(one).K, rtol=1e-14, atol=0)
+        np.testing.assert_allclose(A[i], dyn.first_order(one)[0], rtol=1e-12, atol=1e-12)
+
+
+# -- constructors ------------------------------------------------------------
+def test_report_default_is_consistent():
+    c = dyn.FlightCondition.report_default()
+    hinge, axial = c.equilibrium_residuals()
+    assert abs(hinge) < 1e-12 and abs(axial) < 1e-12
+    # Table 1 (computer): 11.9 g at the temperature peak, u = 21 500 ft/s
+    assert float(c.load_factor) == pytest.approx(11.9, rel=1e-12)
+    assert float(c.speed) == pytest.approx(21500 * 0.3048, rel=1e-12)
+    # W/A = 1 lb/ft^2 with A = 2000 ft^2: R = sqrt(2000/pi) ft
+    assert float(c.net_radius) == pytest.approx(math.sqrt(2000 / math.pi) * 0.3048, rel=1e-12)
+    # drag / total mass = the deceleration (the axial balance)
+    assert float(c.drag()) == pytest.approx(float(c.total_mass * c.deceleration), rel=1e-12)
+
+
+def test_from_equilibrium_hinge_balance_closed_form():
+    """Rigid-generator hinge balance, written out by hand (per unit azimuth):
+
+    2 qbar cos^2(b) int s (b + s cos beta) ds = Omega^2 sin(beta) int s (b + s cos beta) dm
+    + a_d cos(beta) int s dm, each per 2 pi of azimuth.
+    """
+    c = dyn.FlightCondition.report_default(coning=math.radians(18.0))
+    Mn0, Mn1, Mn2 = c.net_moments
+    A0, A1, A2, A3 = c.area_moments
+    b, be, Om = c.hub_radius, c.coning, c.spin_rate
+    lhs = 2 * c.dynamic_pressure * math.cos(be) ** 2 * (b * A1 + math.cos(be) * A2) * 2 * math.pi
+    rhs = Om**2 * math.sin(be) * (b * Mn1 + math.cos(be) * Mn2) + c.deceleration * math.cos(be) * Mn1
+    assert lhs == pytest.approx(rhs, rel=1e-12)
+
+
+def test_from_trajectory_point_uses_coning_spin_speed():
+    res = types.SimpleNamespace(beta_b=np.radians([10.0, 20.0, 30.0]),
+                                omega=np.array([30.0, 40.0, 50.0]),
+                                u=np.array([7000.0, 6500.0, 5000.0]))
+    d = dyn.FlightCondition.report_default()
+    veh = dict(payload_mass=d.payload_mass, payload_inertia=d.payload_inertia,
+               cg_height=0.2, hub_radius=d.hub_radius, hub_stiffness=d.hub_stiffness,
+               hub_damping=d.hub_damping, hub_polar_inertia=d.hub_polar_inertia,
+               hub_transverse_inertia=d.hub_transverse_inertia, hub_mass=d.hub_mass,
+               net_mass=d.net_mass, net_radius=d.net_radius)
+    c = dyn.FlightCondition.from_trajectory_point(res, 1, **veh)
+    assert float(c.coning) == res.beta_b[1] and float(c.spin_rate) == 40.0
+    assert float(c.speed) == 6500.0
+    assert max(abs(x) for x in c.equilibrium_residuals()) < 1e-12
+    with pytest.raises(ValueError, match="index"):
+        dyn.FlightCondition.from_trajectory_point(res, 3, **veh)
+
+
+def test_net_moments_from_the_net_model():
+    """Mn_k = m_R R^k sum_j C(k,j) (-b/R)^(k-j) radial_moment(j, b/R)."""
+    c = dyn.FlightCondition.report_default()
+    R, b, m = c.net_radius, c.hub_radius, c.net_mass
+    from scipy.integrate import quad
+
+    x_a = c.design.truncation_radius_over_Rref() / c.design.effective_radius_over_Rref()
+    for k, Mk in enumerate(c.net_moments):
+        # direct quadrature of (r - b)^k dm/dr over [b, a] and [a, R] (the tab jump)
+        f = lambda x: ((x * R - b) ** k) * c.design.mass_per_radius(x) * m  # noqa: E731
+        direct = quad(f, b / R, x_a, limit=200)[0] + quad(f, x_a, 1.0)[0]
+        assert Mk == pytest.approx(direct, rel=1e-7)  # quad tolerance at the sqrt-like rise
+
+
+def test_load_factor_property():
+    c = dyn.FlightCondition.report_default()
+    assert float(c.load_factor) == pytest.approx(float(c.deceleration) / G0)
+
+
+# -- bad input ---------------------------------------------------------------
+@pytest.mark.parametrize("field, value", [
+    ("payload_mass", -1.0), ("payload_inertia", -5.0), ("hub_polar_inertia", -1.0),
+    ("hub_transverse_inertia", -1.0), ("hub_mass", -2.0), ("net_mass", 0.0),
+    ("coning", 0.0), ("coning", math.pi / 2), ("coning", -0.1), ("spin_rate", 0.0),
+    ("dynamic_pressure", -1.0), ("speed", 0.0), ("hub_stiffness", -1.0),
+    ("cg_height", float("nan")),
+])
+def test_bad_input_names_the_parameter(field, value):
+    c = dyn.FlightCondition.report_default()
+    with pytest.raises(ValueError, match=field):
+        c.replace(**{field: value})
+
+
+def test_bad_array_element_is_reported():
+    c = dyn.FlightCondition.report_default()
+    with pytest.raises(ValueError, match="spin_rate"):
+        c.replace(spin_rate=np.array([10.0, 0.0]))
+
+
+def test_hub_radius_must_be_inside_net():
+    c = dyn.FlightCondition.report_default()
+    with pytest.raises(ValueError, match="hub_radius"):
+        c.replace(hub_radius=float(c.net_radius) * 1.01)
