@@ -123,3 +123,16 @@ def test_mars_mean_model_parameters_and_range():
     assert custom.density(9e3) == pytest.approx(0.04 / math.e)
     with pytest.raises(ValueError, match="Mars"):
         MARS_MEAN.density(400e3)
+
+
+# Above 51 km the standards differ.  sources.md gives the 1962/1976 density ratio [C]; with
+# 1976 densities (NOAA-S/T 76-1562 Table I, recalled to 4-5 digits) our 1962 model must give
+# those ratios.  Tolerance 0.002: the ratios are quoted to 3 digits.
+RATIO_1962_1976 = {70: (8.2829e-5, 1.057), 80: (1.8458e-5, 1.083), 90: (3.416e-6, 0.928),
+                   100: (5.604e-7, 0.888), 120: (2.222e-8, 1.097), 150: (2.076e-9, 0.885)}
+
+
+@pytest.mark.parametrize("z_km, pair", sorted(RATIO_1962_1976.items()))
+def test_1962_differs_from_1976_above_51_km_as_published(z_km, pair):
+    rho76, ratio = pair
+    assert US1962.density(z_km * 1e3) / rho76 == pytest.approx(ratio, abs=0.002)
