@@ -94,6 +94,9 @@ class ParameterLocus:
         Step at which the branches were named.
     spin_rate : numpy.ndarray, shape (n_v,) or None
         Spin rate (rad/s) at each step, for cycles/rev; None if not spinning.
+    complex_form : bool
+        The roots are of a complex (one-plane) form: the sign of ``Im`` is the
+        whirl direction (forward with the spin when it has the spin's sign).
     """
 
     parameter: str
@@ -103,6 +106,7 @@ class ParameterLocus:
     names: tuple
     reference_index: int
     spin_rate: np.ndarray | None
+    complex_form: bool = False
 
     @property
     def frequency_per_rev(self):
@@ -288,7 +292,7 @@ def siso_root_locus(sys, gains, input, output):
 
 
 def parameter_locus(build, values, parameter, unit, spin_rate=None, namer=None,
-                    reference_index=0):
+                    reference_index=0, complex_form=False):
     """Roots of ``build(values)`` against a parameter, tracked branch by branch.
 
     Parameters
@@ -310,6 +314,8 @@ def parameter_locus(build, values, parameter, unit, spin_rate=None, namer=None,
         branches.  Default ``"branch k"``.
     reference_index : int, optional
         Step at which to name the branches.
+    complex_form : bool, optional
+        ``build`` returns complex (one-plane) state matrices.
 
     Returns
     -------
@@ -335,10 +341,11 @@ def parameter_locus(build, values, parameter, unit, spin_rate=None, namer=None,
     if spin_rate is not None:
         omega = np.broadcast_to(np.asarray(check_finite("spin_rate", spin_rate), float),
                                 vals.shape).copy()
-    return ParameterLocus(parameter, unit, vals, tracked, names, reference_index, omega)
+    return ParameterLocus(parameter, unit, vals, tracked, names, reference_index, omega,
+                          bool(complex_form))
 
 
-def campbell(build, spin_rates, namer=None, reference_index=0):
+def campbell(build, spin_rates, namer=None, reference_index=0, complex_form=False):
     """Campbell sweep: roots against spin rate, for frequency and damping plots.
 
     Parameters
@@ -351,6 +358,8 @@ def campbell(build, spin_rates, namer=None, reference_index=0):
         As in :func:`parameter_locus`.
     reference_index : int, optional
         Step at which branches are named.
+    complex_form : bool, optional
+        ``build`` returns complex (one-plane) state matrices.
 
     Returns
     -------
@@ -361,5 +370,5 @@ def campbell(build, spin_rates, namer=None, reference_index=0):
     if np.any(om == 0):
         raise ValueError("spin_rates contains 0 rad/s; a Campbell sweep needs nonzero spin rates")
     return parameter_locus(build, om, "spin rate", "rad/s", spin_rate=om, namer=namer,
-                           reference_index=reference_index)
+                           reference_index=reference_index, complex_form=complex_form)
 

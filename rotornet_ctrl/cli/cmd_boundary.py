@@ -1,0 +1,88 @@
+"""``rotornet boundary CASE``: the divergence boundary of CR-247 Fig 37.
+
+For each hub radius b/R, the critical payload cg height above the hub plane (h/R)
+against the net's coning angle (deg): above it the vehicle diverges violently.
+CASE fixes everything else exactly as for ``rotornet stability`` (``default`` or a
+built-in entry case's peak-deceleration point); along the coning axis the flight
+condition is re-balanced at each coning angle (see
+:func:`rotornet_ctrl.stability.rotornet.divergence_boundaries`).  ``--out DIR``
+writes ``fig37_boundary.csv``, ``fig37_boundary.json`` and ``fig37_boundary.png``.
+"""
+
+COMMAND = "boundary"
+HELP = ("divergence ('catastrophic flutter') boundary of Fig 37: critical cg height vs "
+        "coning angle, one curve per hub radius b/R")
+
+DEFAULT_HUB_RADII = (0.05, 0.075, 0.10, 0.15)
+
+
+def add_arguments(p):
+    p.add_argument("case", metavar="CASE",
+                   help="'default' (FlightCondition.report_default) or a built-in entry case")
+    p.add_argument("--hub-radii", nargs="+", type=float, metavar="B", default=None,
+                   help="hub radii as b/R (default 0.05 0.075 0.10 0.15)")
+    p.add_argument("--quick", action="store_true", help="coarser grid (same tolerances)")
+    p.add_argument("--out", metavar="DIR", default=None, help="write CSV, JSON and PNG here")
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+
+
+def run(args):
+    from pathlib import Path
+
+    from rotornet_ctrl import _validate as v
+    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.cli.cmd_stability import condition_for
+    from rotornet_ctrl.stability import rotornet as rn
+
+    radii = tuple(args.hub_radii) if args.hub_radii else DEFAULT_HUB_RADII
+    for r in radii:
+        v.check_range("hub_radii", r, 0.0, 0.5, lo_open=True)
+    base, where = condition_for(args.case)
+    res = rn.divergence_boundaries(base, radii, quick=args.quick)
+    out = {"case": args.case, "condition_source": where}
+    out.update(res.as_dict())
+    if args.out:
+        outdir = Path(args.out)
+        outdir.mkdir(parents=True, exist_ok=True)
+        files = write_outputs(res, outdir)
+        out["files"] = [str(f) for f in files]
+    if args.json:
+        emit_json(out)
+        return 0
+    print(f"Fig 37 divergence boundary: {args.case} ({where})")
+    print(f"  tolerance {res.coning_tol_deg} deg in coning, {res.cg_tol_over_R} R in cg height")
+    for c in res.curves:
+        print(f"  b/R = {c.hub_radius_over_R:g}: critical h/R (unstable above)")
+        for a, h in zip(c.coning_deg, c.cg_height_over_R):
+            print(f"    coning {a:6.2f} deg  h/R {h:8.4f}")
+    if args.out:
+        print("wrote " + ", ".join(out["files"]))
+    return 0
+
+
+def write_outputs(res, outdir, stem="fig37_boundary"):
+    """Write the boundary as CSV, JSON and PNG into ``outdir``; return the paths."""
+    import csv
+    import json
+
+    from rotornet_ctrl.cli._common import jsonable
+    from rotornet_ctrl.plots.stability import plot_divergence_boundary
+
+    csv_path = outdir / f"{stem}.csv"
+    with open(csv_path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["hub_radius_over_R", "kind", "coning_deg", "cg_height_over_R"])
+        for c in res.curves:
+            for a, h in zip(c.coning_deg, c.cg_height_over_R):
+                w.writerow([c.hub_radius_over_R, "8-dof", f"{a:.6g}", f"{h:.6g}"])
+            for a, h in zip(c.static_coning_deg, c.static_cg_height_over_R):
+                w.writerow([c.hub_radius_over_R, "static-estimate", f"{a:.6g}", f"{h:.6g}"])
+    json_path = outdir / f"{stem}.json"
+    json_path.write_text(json.dumps(jsonable(res.as_dict()), indent=2) + "\n")
+    png_path = outdir / f"{stem}.png"
+    fig = plot_divergence_boundary(res)
+    fig.savefig(png_path, dpi=120)
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+    return [csv_path, json_path, png_path]

@@ -1,0 +1,156 @@
+"""``rotornet stability CASE``: the modes of one flight condition of the 8-DOF model.
+
+CASE fixes the flight condition:
+
+``default``
+    ``dynamics.FlightCondition.report_default()``: the report's nominal vehicle
+    and flight condition (see that constructor for its sources).
+a built-in entry case (``cr247-fig17`` ...)
+    the case's constant-margin entry is flown and the condition at its peak
+    deceleration (largest column load on the payload) is frozen with
+    ``dynamics.FlightCondition.from_trajectory_point``.
+
+The options then change one field each (the rest held): ``--beta`` the coning
+angle (deg), ``--spin`` the spin rate (rpm), ``--cg-height`` the payload cg height
+above the hub plane and ``--hub-radius`` the hub radius, both as fractions of the
+net radius R when bare numbers ("0.05") or as lengths with a unit ("3 ft", "1 m").
+"""
+
+import math
+
+COMMAND = "stability"
+HELP = ("modes of a flight condition (8-DOF linear model): frequencies, damping, "
+        "shapes, named spiral/nutation/net flapping/hub modes")
+
+
+def add_arguments(p):
+    p.add_argument("case", metavar="CASE",
+                   help="'default' (FlightCondition.report_default) or a built-in entry case "
+                        "(its peak-deceleration point)")
+    p.add_argument("--beta", metavar="DEG", default=None, help="coning angle at the hub (deg)")
+    p.add_argument("--spin", metavar="RPM", default=None, help="spin rate (rpm, or '30 rad/s')")
+    p.add_argument("--cg-height", metavar="H", default=None,
+                   help="payload cg height above the hub plane: h/R, or a length ('3 ft')")
+    p.add_argument("--hub-radius", metavar="B", default=None,
+                   help="hub radius: b/R, or a length ('2 ft')")
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+
+
+def fraction_or_length(text, R, name):
+    """Parse "0.05" (a fraction of R) or "3 ft" (a length) into metres.
+
+    Parameters
+    ----------
+    text : str
+        The option's text.
+    R : float
+        Net radius (m).
+    name : str
+        Option name for messages.
+
+    Returns
+    -------
+    float
+        Length (m).
+    """
+    from rotornet_ctrl import units as u
+
+    s = str(text).strip()
+    try:
+        return float(s) * R
+    except ValueError:
+        return u.parse_quantity(s, "ft", "m", name)
+
+
+def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None):
+    """Build the FlightCondition for CASE and the option texts (see module doc).
+
+    Changed parameters are rebalanced (``stability.rotornet.rebalanced``): the
+    dynamic pressure and deceleration are solved again for the new cone.
+
+    Returns
+    -------
+    (FlightCondition, str)
+        The condition and a one-line description of where it came from.
+    """
+    from rotornet_ctrl import _validate as v
+    from rotornet_ctrl import dynamics
+    from rotornet_ctrl import units as u
+    from rotornet_ctrl.stability import rotornet as rn
+
+    if case == "default":
+        cond = dynamics.FlightCondition.report_default()
+        where = "FlightCondition.report_default()"
+    else:
+        from rotornet_ctrl.entry import list_cases
+        from rotornet_ctrl.stability import cases
+
+        known = [n for n, _ in list_cases()]
+        if case not in known:
+            raise ValueError(f"case = {case!r} is not 'default' or a built-in entry case "
+                             f"({', '.join(known)})")
+        cond, where = cases.peak_deceleration_condition(case)
+    R = float(cond.net_radius)
+    changes = {}
+    if beta is not None:
+        deg = v.check_range("beta", math.degrees(u.parse_quantity(beta, "deg", "rad", "beta")),
+                            0.0, 60.0, "deg", lo_open=True)
+        changes["coning"] = math.radians(deg)
+    if spin is not None:
+        changes["spin_rate"] = v.check_positive(
+            "spin", u.parse_quantity(spin, "rpm", "rad/s", "spin"), "rad/s")
+    if cg_height is not None:
+        changes["cg_height"] = v.check_range(
+            "cg_height", fraction_or_length(cg_height, R, "cg_height"), -R, R, "m")
+    if hub_radius is not None:
+        changes["hub_radius"] = v.check_range(
+            "hub_radius", fraction_or_length(hub_radius, R, "hub_radius"), 0.0, 0.5 * R, "m",
+            lo_open=True)
+    if changes:
+        cond = rn.rebalanced(cond, **changes)
+        where += " with " + ", ".join(sorted(changes)) + " changed (rebalanced)"
+    return cond, where
+
+
+def run(args):
+    from rotornet_ctrl.cli._common import both_units, emit_json
+    from rotornet_ctrl.stability import rotornet as rn
+
+    cond, where = condition_for(args.case, args.beta, args.spin, args.cg_height, args.hub_radius)
+    res = rn.analyse(cond)
+    R = float(cond.net_radius)
+    out = {"case": args.case, "condition_source": where}
+    both_units(out, "coning", float(cond.coning), "rad", "deg")
+    both_units(out, "spin_rate", float(cond.spin_rate), "rad_s", "rpm")
+    both_units(out, "cg_height", float(cond.cg_height), "m", "ft")
+    out["cg_height_over_R"] = float(cond.cg_height) / R
+    both_units(out, "hub_radius", float(cond.hub_radius), "m", "ft")
+    out["hub_radius_over_R"] = float(cond.hub_radius) / R
+    both_units(out, "net_radius", R, "m", "ft")
+    both_units(out, "dynamic_pressure", float(cond.dynamic_pressure), "Pa", "psf")
+    both_units(out, "deceleration", float(cond.deceleration), "m_s2", "g")
+    both_units(out, "speed", float(cond.speed), "m_s", "ft_s")
+    out["eigenvalues"] = [[float(z.real), float(z.imag)] for z in res.eigenvalues]
+    out["eigenvalues_complex_form"] = [[float(z.real), float(z.imag)]
+                                       for z in res.eigenvalues_complex_form]
+    out["forms_agree_per_s"] = res.forms_agree
+    out["modes"] = [m.as_dict() for m in res.modes]
+    out["unstable_modes"] = [m.name for m in res.unstable]
+    if args.json:
+        emit_json(out)
+        return 0
+    print(f"Rotornet modes: {args.case} ({where})")
+    print(f"  coning {out['coning_deg']:.2f} deg, spin {out['spin_rate_rpm']:.1f} rpm, "
+          f"h/R {out['cg_height_over_R']:.4f}, b/R {out['hub_radius_over_R']:.4f}, "
+          f"q {out['dynamic_pressure_psf']:.2f} psf, {out['deceleration_g']:.2f} g")
+    print(f"  {'mode':28s} {'growth 1/s':>11s} {'freq /rev':>10s} {'freq rad/s':>11s} "
+          f"{'zeta':>8s} {'whirl':>9s}  t2 or t1/2 (s)")
+    for m in res.modes:
+        t = (f"doubles {m.time_to_double_s:.3g}" if m.time_to_double_s
+             else (f"halves {m.time_to_half_s:.3g}" if m.time_to_half_s else "neutral"))
+        fpr = "-" if m.frequency_per_rev is None else f"{m.frequency_per_rev:.4f}"
+        print(f"  {m.name:28s} {m.growth_rate_per_s:11.4g} {fpr:>10s} {m.frequency_rad_s:11.4g} "
+              f"{m.damping_ratio:8.4f} {m.whirl:>9s}  {t}")
+    if res.unstable:
+        print("  unstable: " + ", ".join(m.name for m in res.unstable))
+    return 0

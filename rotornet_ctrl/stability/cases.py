@@ -1,0 +1,112 @@
+"""Flight conditions of the stability analysis taken from entry cases.
+
+A built-in entry case (``rotornet_ctrl/cases/*.toml``, e.g. ``cr247-fig17``) is
+flown with the constant-margin program (:func:`rotornet_ctrl.entry.simulate`); a
+point of the trajectory fixes the coning angle, spin rate and speed, and the
+linear model's own equilibrium gives the dynamic pressure and deceleration
+(``FlightCondition.from_trajectory_point``).  The payload, hub and net data the
+trajectory does not carry (payload pitch inertia, cg height, hub spring, damper
+and inertias) are those of ``FlightCondition.report_default`` (the report's
+2000-lb vehicle with the stated assumptions), so that ``default`` and a case
+differ only in the flight condition.
+"""
+
+import functools
+
+import numpy as np
+
+from rotornet_ctrl import dynamics
+from rotornet_ctrl.errors import ComputationError
+
+__all__ = ["entry_trajectory", "vehicle_data", "peak_deceleration_condition",
+           "trajectory_condition"]
+
+
+@functools.lru_cache(maxsize=8)
+def entry_trajectory(case_name):
+    """The constant-margin entry of a built-in case (cached per process).
+
+    Parameters
+    ----------
+    case_name : str
+        Built-in case name (``rotornet_ctrl.entry.list_cases``).
+
+    Returns
+    -------
+    rotornet_ctrl.entry.EntryResult
+    """
+    from rotornet_ctrl import entry
+
+    case = entry.load_case(case_name)
+    return entry.simulate(case, "constant-margin")
+
+
+def vehicle_data(base=None):
+    """``from_trajectory_point`` keyword arguments: the vehicle of ``base`` (no speed).
+
+    Parameters
+    ----------
+    base : FlightCondition, optional
+        Default ``FlightCondition.report_default()``.
+
+    Returns
+    -------
+    dict
+        Payload, hub and net data (SI).
+    """
+    base = base or dynamics.FlightCondition.report_default()
+    return dict(payload_mass=base.payload_mass, payload_inertia=base.payload_inertia,
+                cg_height=base.cg_height, hub_radius=base.hub_radius,
+                hub_stiffness=base.hub_stiffness, hub_damping=base.hub_damping,
+                hub_polar_inertia=base.hub_polar_inertia,
+                hub_transverse_inertia=base.hub_transverse_inertia, hub_mass=base.hub_mass,
+                net_mass=base.net_mass, net_radius=base.net_radius, design=base.design)
+
+
+def trajectory_condition(result, index, base=None):
+    """The flight condition at one trajectory point, with the vehicle of ``base``.
+
+    Parameters
+    ----------
+    result : rotornet_ctrl.entry.EntryResult
+        The trajectory.
+    index : int
+        Sample index.
+    base : FlightCondition, optional
+        Vehicle data (default ``report_default``).
+
+    Returns
+    -------
+    FlightCondition
+    """
+    return dynamics.FlightCondition.from_trajectory_point(result, int(index), **vehicle_data(base))
+
+
+def peak_deceleration_condition(case_name, base=None):
+    """The condition at the peak deceleration of a case's constant-margin entry.
+
+    The peak deceleration is where the column load on the payload (the cause of
+    the Fig 37 divergence) is largest.
+
+    Parameters
+    ----------
+    case_name : str
+        Built-in entry case.
+    base : FlightCondition, optional
+        Vehicle data (default ``report_default``).
+
+    Returns
+    -------
+    (FlightCondition, str)
+        The condition and a description of the point (time, altitude, g).
+    """
+    res = entry_trajectory(case_name)
+    dec = np.asarray(res.deceleration, float)
+    if dec.size == 0 or not np.all(np.isfinite(dec)):
+        raise ComputationError(f"case {case_name!r}: the trajectory has no deceleration history")
+    i = int(np.argmax(dec))
+    cond = trajectory_condition(res, i, base)
+    where = (f"{case_name} constant-margin entry at peak deceleration: t = {res.t[i]:.1f} s, "
+             f"h = {res.h[i] / 1000:.1f} km, {dec[i] / 9.80665:.1f} g on the trajectory, "
+             f"coning {np.degrees(res.beta_b[i]):.1f} deg")
+    return cond, where
