@@ -198,3 +198,39 @@ def test_constant_drag_program_holds_cd(rotor):
     assert rotor.cd.value(prog.beta) == pytest.approx(1.75, rel=1e-12)
     with pytest.raises(ValueError, match="drag_coefficient"):
         ConstantDrag(rotor, 2.5)
+
+
+def test_a_drive_torque_hook_spins_the_rotor_up(fig17):
+    # A controller subclass adding a constant drive torque: dH/dt = T_drive exactly (no
+    # friction), the second path being H(t1) - H(t0) = T_drive (t1 - t0).  1e-6 relative.
+    case, cm = fig17
+    rotor = RotorModel(case.rotor)
+
+    class Drive(SpinDecay):
+        def drive_torque(self, flight, z):
+            return 200.0
+
+    prog = Drive(rotor, float(cm.omega[0]), friction=False)
+    res = simulate(dataclasses.replace(case, rtol=1e-11, max_coning=math.radians(49.0)), prog)
+    h = res.angular_momentum(rotor.inertia_flat, rotor.inertia_ratio.value)
+    assert h[-1] - h[0] == pytest.approx(200.0 * (res.t[-1] - res.t[0]), rel=1e-6)
+
+
+def test_hermite_curve_inverse_round_trip():
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from rotornet_ctrl.entry._curves import HermiteCurve
+
+    x = np.linspace(0.0, 2.0, 41)
+    curve = HermiteCurve(0.0, 2.0, np.sinh(x) + x, np.cosh(x) + 1.0, "test")
+
+    @settings(max_examples=200, deadline=None)
+    @given(st.floats(0.0, 2.0))
+    def check(xx):
+        # Newton on the cubic to 1e-15: round trip exact to 1e-12
+        assert curve.inverse(curve.value(xx)) == pytest.approx(xx, abs=1e-12)
+
+    check()
+    with pytest.raises(ValueError, match="outside the tabulated range"):
+        curve.value(2.5)

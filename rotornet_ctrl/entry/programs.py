@@ -10,7 +10,11 @@ declares ``state_names`` and returns their rates from :meth:`Program.state_rates
 which also receives the vehicle's rates.
 
 Later closed-loop controllers (spin-rate torque control, lifting-glide L/D
-modulation) are further subclasses; nothing else changes.
+modulation) are further subclasses; nothing else changes.  A spin-rate controller,
+for example, subclasses :class:`SpinDecay` and overrides :meth:`SpinDecay.drive_torque`
+(and ``state_names``/``initial_state``/``state_rates`` for integrator states); a glide
+controller returns its L/D in the :class:`Command`.  Pass the object to
+:func:`rotornet_ctrl.entry.simulate` in place of a program name.
 """
 
 import dataclasses
@@ -240,8 +244,16 @@ class SpinDecay(Program):
 
             raise LeftModelRange(f"spin rate {omega:.4g} rad/s fell to zero")
         beta = r.beta_from_loading(r.loading_parameter(flight.rho, flight.u, omega))
-        torque = self.torque(flight, omega)
+        torque = self.torque(flight, omega) + self.drive_torque(flight, z)
         return Command(beta, omega, r.cd.value(beta), 0.0, torque)
+
+    def drive_torque(self, flight, z):
+        """Return the driving torque about the spin axis (N m): none for spin decay.
+
+        The hook a closed-loop spin-rate controller overrides (with its own states
+        appended to ``z`` and their rates from :meth:`state_rates`).
+        """
+        return 0.0
 
     def torque(self, flight, omega):
         """Friction torque (N m) of eq (26), or 0 without friction.
