@@ -61,6 +61,12 @@ def build(outdir, quick):
                          "the temperature-peak spin rate (trajectory held, as the report; and "
                          "coupled, ended by the 33 deg shock-detachment event)"))
 
+    p = outdir / "entry_fig19_summary.json"
+    p.write_text(json.dumps({"constant_margin": cm.summary(), "spin_decay_held": held.summary(),
+                             "spin_decay_coupled": coupled.summary()}, indent=2) + "\n")
+    arts.append(Artifact(p, "Fig 19", "peaks of the three programs (coning peak of the held "
+                         "spin decay: max_coning_deg)"))
+
     rows = table1_rows(cm)
     t1 = load_case("cr247-table1")
     cd = simulate(t1)
