@@ -138,6 +138,16 @@ def test_coned_30_first_flapping_below_one_per_rev(coned30):
     assert np.all(coned30.growth_over_spin == pytest.approx(0.0, abs=1e-6))
 
 
+def test_newtonian_pressure_stiffness_raises_flapping(coned30):
+    # p ~ cos^2(beta) (eq 4) falls as a generator tilts back: a restoring
+    # aerodynamic stiffness that the fixed-magnitude follower preload lacks, so the
+    # first flapping frequency must rise (at 30 deg it then exceeds 1/rev: the
+    # sub-1/rev result of Fig 35 belongs to the preload-only vibration analysis).
+    newt = net_modes("standard", 0.075, coning_deg=30.0, n_modes=8, pressure_model="newtonian")
+    assert newt.first_flapping_per_rev > coned30.first_flapping_per_rev
+    assert newt.pressure_model == "newtonian"
+
+
 # ---------------------------------------------------------------- in-plane (Fig 34)
 
 
@@ -189,6 +199,7 @@ def test_fibre_modulus_enters_in_plane_only():
     ({"modulus_over_stress": 0.5}, "modulus_over_stress"),
     ({"coning_deg": 10.0, "loading": 0.1}, "loading"),
     ({"net": "isotensoid", "coning_deg": 10.0}, "isotensoid"),
+    ({"pressure_model": "piston"}, "pressure_model"),
 ])
 def test_bad_input_names_parameter(kw, word):
     with pytest.raises(ValueError, match=word):

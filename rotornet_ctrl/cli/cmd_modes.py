@@ -25,6 +25,9 @@ def add_arguments(p):
                    help="modes listed (flat: of each kind; coned: in all; default 4)")
     p.add_argument("--elements", type=int, default=None, metavar="NE",
                    help="quadratic elements along the net (default 48)")
+    p.add_argument("--pressure", choices=("follower", "newtonian"), default="follower",
+                   help="coned net: static pressure as a fixed-magnitude follower preload "
+                        "(default, Section IX) or with the Newtonian cos^2 stiffness added")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 
 
@@ -41,6 +44,7 @@ def _result_dict(m):
         "coned": m.coned,
         "n_elements": m.n_elements,
         "modulus_over_stress": m.modulus_over_stress,
+        "pressure_model": m.pressure_model,
         "eq62_per_rev": eq62_frequency_per_rev(m.hub_radius_over_R),
     }
     if m.coned:
@@ -81,7 +85,8 @@ def run(args):
 
     m = net_modes(args.net, args.hub_radius, coning_deg=math.degrees(args.coning),
                   harmonic=args.harmonic, n_modes=args.modes,
-                  n_elements=DEFAULT_N_ELEMENTS if args.elements is None else args.elements)
+                  n_elements=DEFAULT_N_ELEMENTS if args.elements is None else args.elements,
+                  pressure_model=args.pressure)
     res = _result_dict(m)
     if args.json:
         emit_json(res)

@@ -27,6 +27,8 @@ for a coned net, the work of the static pressure as a follower load of fixed
 magnitude per unit current area (``p`` along the current normal; Section IX
 lists the static aerodynamic force among the preloads, and the vibration analysis
 uses no aerodynamic influence coefficients, which enter only the stability analysis).
+Optionally the quasi-steady Newtonian change of the pressure magnitude with the
+tilt of the normal (``p ~ cos^2 beta``, eq 4) is added as a (nonsymmetric) stiffness.
 
 The net has no shear stiffness of its own: the in-plane stiffness is the fibre
 extension (``E A``), which resists only two of the three membrane strains, plus
@@ -85,7 +87,10 @@ class Region:
         (``E A`` of the same fibres), ``alpha``, ``c`` (the family derivative
         ``alpha d/dxi +- c d/dtheta``), ``t_r, t_theta, t_z`` (fibre unit tangent,
         family +), ``g_r, g_z`` (d(position)/d(xi)) and ``pressure`` (static
-        pressure times 2 pi, positive pushing along ``+z`` on a flat net).
+        pressure times 2 pi, positive pushing along ``+z`` on a flat net);
+        optionally ``dpressure`` (``2 tan(beta)`` times that: the Newtonian
+        magnitude change with the normal's tilt, absent for a follower load of
+        fixed magnitude).
     n_elements : int
         Number of quadratic elements on the stretch.
     grading : float
@@ -265,6 +270,15 @@ def assemble(regions, mesh, harmonic, omega=1.0, lumped=(), clamp=True):
             ft = gz * A1 - gr * C1
             fz = r * Ux + gr * B1
             ke -= U.T @ (fr * pw) + V.T @ (ft * pw) + W.T @ (fz * pw)
+            dpw = (w * c.get("dpressure", np.zeros_like(xg)))[:, None]
+            if np.any(dpw):
+                # Newtonian magnitude p ~ (n . e_z)^2: dp/p = 2 d(n_z)/n_z, and
+                # d(n_z) = sin(beta) e_s . d(x_xi x x_theta) / |x_xi x x_theta|, so the
+                # extra load is dpressure (e_s . f) n with dpressure = 2 p tan(beta).
+                gn = np.sqrt(gr * gr + gz * gz)
+                es_r, es_z = gr / gn, gz / gn
+                X = es_r * fr + es_z * fz
+                ke -= U.T @ (-es_z * X * dpw) + W.T @ (es_r * X * dpw)
         idx = (3 * nodes[:, None] + np.arange(3)[None, :]).ravel()
         M[np.ix_(idx, idx)] += me
         H[np.ix_(idx, idx)] += he

@@ -195,6 +195,8 @@ class NetModes:
         Quadratic elements along the net.
     modulus_over_stress : float
         Fibre modulus over s_ref, E/s_ref.
+    pressure_model : str
+        "follower" or "newtonian" (see :func:`net_modes`; no effect on a flat net).
     """
 
     net: str
@@ -216,6 +218,7 @@ class NetModes:
     fibre_azimuth: np.ndarray
     n_elements: int
     modulus_over_stress: float
+    pressure_model: str = "follower"
 
     def _first(self, kind):
         sel = [i for i, k in enumerate(self.kinds) if k == kind]
@@ -286,9 +289,10 @@ def _flat_regions(design, n_el, ratio):
     return regions
 
 
-def _net_coeffs(lf, r, z, cg, cb, sb, sigma, pressure, ratio):
+def _net_coeffs(lf, r, z, cg, cb, sb, sigma, pressure, ratio, dpressure=None):
     sg = r
     return {
+        "dpressure": np.zeros_like(lf) if dpressure is None else dpressure,
         "r": r, "z": z, "m": _const(lf, 1.0),
         # total fibre tension s a_f over rho_e a_f omega^2 R_ref^2 = (s/s_ref)/2
         "tension": 0.5 * sigma,
@@ -300,7 +304,7 @@ def _net_coeffs(lf, r, z, cg, cb, sb, sigma, pressure, ratio):
     }
 
 
-def _tab_regions(design, n_el, ratio, x_t, z_t, beta_t, p_tab):
+def _tab_regions(design, n_el, ratio, x_t, z_t, beta_t, p_tab, newtonian=False):
     """Tip tabs: straight strips from the rim along its tangent (angle beta_t)."""
     if design.tab_radius_increase == 0.0:
         return []
@@ -326,13 +330,14 @@ def _tab_regions(design, n_el, ratio, x_t, z_t, beta_t, p_tab):
             "t_r": _const(zeta, cb), "t_theta": _const(zeta, 0.0), "t_z": _const(zeta, sb),
             "g_r": _const(zeta, cb), "g_z": _const(zeta, sb),
             "pressure": _const(zeta, p_tab),
+            "dpressure": _const(zeta, 2.0 * p_tab * math.tan(beta_t) if newtonian else 0.0),
         }
 
     n_tab = max(2, int(round(n_el * L / (design.gamma_tip - design.hub_fibre_angle()))) + 1)
     return [Region(0.0, L, tab, n_tab, 1.0, "tab")]
 
 
-def _coned_regions(sol, n_el, ratio):
+def _coned_regions(sol, n_el, ratio, newtonian=False):
     """Coned net from a ConedSolution (arrays over l, lengths over R) and its tabs."""
     design = sol.design
     rr = design.effective_radius_over_Rref()
@@ -349,12 +354,14 @@ def _coned_regions(sol, n_el, ratio):
         beta = sp["beta"](x)
         cb, sb = np.cos(beta), np.sin(beta)
         cg = np.sqrt(1.0 - r * r)
-        return _net_coeffs(x, r, sp["z"](x), cg, cb, sb, sp["s"](x), p0 * cb * cb, ratio)
+        p = p0 * cb * cb
+        dp = 2.0 * p * np.tan(beta) if newtonian else None
+        return _net_coeffs(x, r, sp["z"](x), cg, cb, sb, sp["s"](x), p, ratio, dp)
 
     regions = [Region(float(lf[0]), float(lf[-1]), net, n_el, 1.0, "net")]
     bt = sol.beta_rim
     regions += _tab_regions(design, n_el, ratio, float(sol.r[-1] * rr), float(sol.z[-1] * rr),
-                            bt, p0 * math.cos(bt) ** 2)
+                            bt, p0 * math.cos(bt) ** 2, newtonian)
     return regions
 
 
@@ -389,7 +396,7 @@ def _resolve_net(net, hub_radius_over_R):
 
 def net_modes(net="standard", hub_radius_over_R=None, coning_deg=0.0, loading=None, harmonic=1,
               n_modes=6, n_elements=DEFAULT_N_ELEMENTS,
-              modulus_over_stress=DEFAULT_MODULUS_OVER_STRESS):
+              modulus_over_stress=DEFAULT_MODULUS_OVER_STRESS, pressure_model="follower"):
     """Compute the vibration modes of the spinning net for one circumferential harmonic.
 
     Parameters
@@ -416,6 +423,13 @@ def net_modes(net="standard", hub_radius_over_R=None, coning_deg=0.0, loading=No
         Quadratic elements along the net (>= 4).
     modulus_over_stress : float, optional
         Fibre modulus over the reference stress s_ref (dimensionless, > 1).
+    pressure_model : {"follower", "newtonian"}, optional
+        Coned net only.  "follower" (default): the static pressure is a preload of
+        fixed magnitude along the moving normal (Section IX's "work done against
+        static preloads"; the report's vibration analysis has no aerodynamic
+        influence coefficients).  "newtonian": adds the quasi-steady change of the
+        Newtonian pressure with the tilt of the normal (eq 4), a nonsymmetric
+        aerodynamic stiffness (no aerodynamic damping).
 
     Returns
     -------
@@ -441,6 +455,7 @@ def net_modes(net="standard", hub_radius_over_R=None, coning_deg=0.0, loading=No
     n_modes = _check_int("n_modes", n_modes, 1)
     n_el = _check_int("n_elements", n_elements, 4)
     ratio = v.check_range("modulus_over_stress", modulus_over_stress, 1.0, math.inf, lo_open=True)
+    v.check_choice("pressure_model", pressure_model, ("follower", "newtonian"))
     if loading is not None and coning_deg not in (0, 0.0, None):
         raise ValueError(f"coning_deg = {coning_deg!r} and loading = {loading!r}: give one of them")
     sol = None
@@ -457,7 +472,7 @@ def net_modes(net="standard", hub_radius_over_R=None, coning_deg=0.0, loading=No
         regions = _flat_regions(design, n_el, ratio)
         beta_b, B = 0.0, 0.0
     else:
-        regions = _coned_regions(sol, n_el, ratio)
+        regions = _coned_regions(sol, n_el, ratio, pressure_model == "newtonian")
         beta_b, B = sol.beta_hub, sol.loading
     mesh = build_mesh(regions)
     mats = assemble(regions, mesh, n, 1.0, _lumped(design, mesh))
@@ -465,8 +480,9 @@ def net_modes(net="standard", hub_radius_over_R=None, coning_deg=0.0, loading=No
         lam, vecs, kinds = _solve_flat(mats, n_modes)
     else:
         lam, vecs, kinds = _solve_coned(mats, mesh, regions, n_modes)
-    return _package(name, design, beta_b, B, n, sol is not None, lam, vecs, kinds, mesh, regions,
-                    n_el, ratio, mats)
+    out = _package(name, design, beta_b, B, n, sol is not None, lam, vecs, kinds, mesh, regions,
+                   n_el, ratio, mats)
+    return dataclasses.replace(out, pressure_model=pressure_model)
 
 
 def _coned_solution(design, beta=None, loading=None):
