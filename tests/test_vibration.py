@@ -182,6 +182,20 @@ def test_fibre_modulus_enters_in_plane_only():
     assert hi.first_in_plane_per_rev > 2 * lo.first_in_plane_per_rev
 
 
+def test_hub_radius_for_fig33_caption_frequency():
+    # Inverse problem used for the Fig 33 caption (1.26 cycles/rev): the FE root
+    # against the closed form inverted by hand, k = sqrt(2 f^2 - 1),
+    # gamma_b = (pi/2)(1 - 1/k), b/R = sin(gamma_b); tolerance = the root tolerance.
+    from rotornet_ctrl.vibration import hub_radius_for_frequency
+
+    k = math.sqrt(2 * 1.26**2 - 1)
+    exact = math.sin(math.pi / 2 * (1 - 1 / k))
+    assert hub_radius_for_frequency(1.26, "isotensoid", n_elements=16, tol=1e-7) == \
+        pytest.approx(exact, abs=1e-6)
+    with pytest.raises(ValueError, match="target_per_rev"):
+        hub_radius_for_frequency(0.9, "isotensoid", n_elements=8)
+
+
 # ---------------------------------------------------------------- bad input
 
 

@@ -54,7 +54,7 @@ def _modes_json(m):
     return {
         "net": m.net, "hub_radius_over_R": m.hub_radius_over_R, "coning_deg": m.coning_deg,
         "loading_B": m.loading, "harmonic": m.harmonic, "n_elements": m.n_elements,
-        "modulus_over_stress": m.modulus_over_stress,
+        "modulus_over_stress": m.modulus_over_stress, "pressure_model": m.pressure_model,
         "modes": [{"frequency_per_rev": float(f), "kind": k, "direction": d,
                    "normal_fraction": float(nf)}
                   for f, k, d, nf in zip(m.frequencies_per_rev, m.kinds, m.directions,
@@ -89,6 +89,8 @@ def build(outdir, quick):
 
     flat = net_modes("standard", _B, n_modes=4, n_elements=ne)
     coned = net_modes("standard", _B, coning_deg=30.0, n_modes=8, n_elements=ne)
+    coned_newt = net_modes("standard", _B, coning_deg=30.0, n_modes=8, n_elements=ne,
+                           pressure_model="newtonian")
     b126_std = hub_radius_for_frequency(1.26, "standard", n_elements=ne,
                                         tol=1e-3 if quick else 1e-5)
     from scipy.optimize import brentq
@@ -115,7 +117,9 @@ def build(outdir, quick):
              f"First flapping mode of the standard net coned to {coned.coning_deg:.1f} deg at the "
              f"hub (B = {coned.loading:.4f}): {coned.frequencies_per_rev[i]:.4f} cycles/rev "
              f"({coned.directions[i]} wave), below 1/rev as the report says; coupled "
-             f"(normal share of kinetic energy {coned.normal_fraction[i]:.2f})",
+             f"(normal share of kinetic energy {coned.normal_fraction[i]:.2f}); pressure a "
+             f"fixed-magnitude follower preload (with the Newtonian cos^2 stiffness added: "
+             f"{coned_newt.first_flapping_per_rev:.4f})",
              coned, i, "3d")
     i = coned.index_of_first("tangential")
     add_mode("fig36_coned_tangential_mode", "Fig 36",
@@ -163,6 +167,7 @@ def build(outdir, quick):
     summary = {
         "flat_standard": _modes_json(flat),
         "coned_standard_30deg": _modes_json(coned),
+        "coned_standard_30deg_newtonian_pressure": _modes_json(coned_newt),
         "eq62_table": [{"hub_radius_over_R": float(b), "eq62_per_rev": float(e),
                         "isotensoid_per_rev": float(x), "standard_per_rev": float(s)}
                        for b, e, x, s in zip(sw.hub_radius_over_R, sw.eq62_per_rev,

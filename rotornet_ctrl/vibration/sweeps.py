@@ -112,7 +112,9 @@ def coning_sweep(coning_deg, hub_radius_over_R=0.075, n_elements=DEFAULT_N_ELEME
     Parameters
     ----------
     coning_deg : array_like
-        Hub coning angles (deg), each in [0, 45].
+        Hub coning angles (deg), each in [0, 45]; 0 is computed at 0.001 deg so
+        that the modes keep the coned classification (flapping/tangential, each
+        split into backward and forward waves) continuous with the rest.
     hub_radius_over_R : float, optional
         b/R (dimensionless).
     n_elements : int, optional
