@@ -5,10 +5,12 @@ HELP = "list the built-in entry cases (rotornet simulate CASE)"
 
 
 def add_arguments(p):
+    """Register the arguments."""
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
 def run(args):
+    """Run the command; return the exit code."""
     from rotornet_ctrl.cli._common import emit_json
     from rotornet_ctrl.entry import list_cases
 

@@ -10,6 +10,7 @@ _PROGRAMS = ("constant-cd", "constant-margin", "spin-decay", "constant-stress")
 
 
 def add_arguments(p):
+    """Register the arguments."""
     p.add_argument("case", metavar="CASE", help="built-in case name (rotornet cases) or TOML file")
     p.add_argument("--program", choices=_PROGRAMS, help="override the case's program")
     traj = p.add_mutually_exclusive_group()
@@ -71,6 +72,7 @@ def _progress(quiet):
 
 
 def run(args):
+    """Run the command; return the exit code."""
     from rotornet_ctrl.cli._common import emit_json
     from rotornet_ctrl.entry import load_case, simulate
 

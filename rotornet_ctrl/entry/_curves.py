@@ -53,7 +53,7 @@ class HermiteCurve:
             raise ValueError(f"curve {name!r}: non-finite tabulated values")
         self.dx = (self.x1 - self.x0) / self.n
         self.name = name
-        self.increasing = all(b > a for a, b in zip(self.y, self.y[1:]))
+        self.increasing = all(b > a for a, b in zip(self.y, self.y[1:], strict=False))
 
     @classmethod
     def from_function(cls, f, x0, x1, n, name, df=None, fd_step=None):

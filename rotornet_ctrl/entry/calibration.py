@@ -48,7 +48,10 @@ def coning_peak(case, strength_scale):
     return simulate(c2, "constant-margin").max_coning.value
 
 
-def calibrate_strength_scale(case, target=math.radians(33.0), bracket=(0.05, 5.0), xtol=1e-6):
+_TARGET = math.radians(33.0)
+
+
+def calibrate_strength_scale(case, target=_TARGET, bracket=(0.05, 5.0), xtol=1e-6):
     """Strength scale (-) that makes the constant-margin coning peak equal ``target`` (rad).
 
     Parameters

@@ -147,11 +147,13 @@ class ConstantDrag(Program):
         self.beta = rotor.beta_from_drag_coefficient(self.drag_coefficient)
 
     def command(self, flight, z):
+        """Return the :class:`Command` for this flight point."""
         omega = self.rotor.omega_from_loading(flight.rho, flight.u, self.beta) \
             if flight.rho > 0 else 0.0
         return Command(self.beta, omega, self.drag_coefficient, self.lift_to_drag)
 
     def describe(self):
+        """Return a one-line description of the program."""
         return f"constant-cd (C_D = {self.drag_coefficient:g})"
 
 
@@ -165,12 +167,14 @@ class ConstantMargin(Program):
     name = "constant-margin"
 
     def command(self, flight, z):
+        """Return the :class:`Command` for this flight point."""
         r = self.rotor
         s_w = flight.ultimate_strength / (1.0 + r.margin_of_safety)
         beta = r.balance_beta(flight.rho, flight.u, s_w)
         return Command(beta, r.omega_for_stress(beta, s_w), r.cd.value(beta))
 
     def describe(self):
+        """Return a one-line description of the program."""
         return f"constant-margin (M.S. = {self.rotor.margin_of_safety:g})"
 
 
@@ -192,11 +196,13 @@ class ConstantHubStress(Program):
         self.hub_stress = v.check_positive("hub_stress", hub_stress, "Pa")
 
     def command(self, flight, z):
+        """Return the :class:`Command` for this flight point."""
         r = self.rotor
         beta = r.balance_beta(flight.rho, flight.u, self.hub_stress)
         return Command(beta, r.omega_for_stress(beta, self.hub_stress), r.cd.value(beta))
 
     def describe(self):
+        """Return a one-line description of the program."""
         return f"constant-stress (s_b = {self.hub_stress / 1e6:.1f} MPa)"
 
 
@@ -234,9 +240,11 @@ class SpinDecay(Program):
         self._friction_coeff = constants.FRICTION_COEFF_FACTOR
 
     def initial_state(self, flight):
+        """Return the initial program states ([omega])."""
         return [self.initial_spin_rate]
 
     def command(self, flight, z):
+        """Return the :class:`Command` for this flight point."""
         r = self.rotor
         omega = z[0]
         if not omega > 0.0:
@@ -284,10 +292,12 @@ class SpinDecay(Program):
         return (torque / r.inertia_flat - omega * k * (dlogrho_dt + 2.0 * dlogu_dt)) / (j - 2 * k)
 
     def state_rates(self, flight, z, command, vehicle_rates):
+        """Return the program state rates ([d omega/dt], rad/s^2)."""
         du, _, dh, _ = vehicle_rates
         return [self.omega_rate(command.beta, z[0], command.torque,
                                 flight.dlogrho_dh * dh, du / flight.u)]
 
     def describe(self):
+        """Return a one-line description of the program."""
         return ("spin-decay (no driving torque, "
                 + ("friction eq 26)" if self.friction else "no friction)"))

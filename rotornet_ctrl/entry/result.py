@@ -143,7 +143,7 @@ class EntryResult:
             Scalar I_c/I as a function of beta_b (rad).
         """
         return np.array([inertia_flat * inertia_ratio(b) * w
-                         for b, w in zip(self.beta_b, self.omega)])
+                         for b, w in zip(self.beta_b, self.omega, strict=True)])
 
     def summary(self):
         """Return the peaks and the termination as a flat dict: SI and report units.
@@ -202,6 +202,6 @@ class EntryResult:
         with open(path, "w", newline="") as fh:
             w = csv.writer(fh)
             w.writerow([f"{n} [{unit}]" for n, unit in HISTORY_FIELDS])
-            for row in zip(*cols):
+            for row in zip(*cols, strict=True):
                 w.writerow([f"{x:.10g}" for x in row])
         return Path(path)

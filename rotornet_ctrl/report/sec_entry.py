@@ -1,4 +1,4 @@
-"""Report section: entry trajectories and spin decay (CR-247 Sections V-VI, Table 1, Figs 17, 19)."""
+"""Report section: entry trajectories and spin decay (CR-247 V-VI, Table 1, Figs 17, 19)."""
 
 import csv
 import json
