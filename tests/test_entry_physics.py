@@ -234,3 +234,27 @@ def test_hermite_curve_inverse_round_trip():
     check()
     with pytest.raises(ValueError, match="outside the tabulated range"):
         curve.value(2.5)
+
+
+def test_rhs_jacobian_via_control_linearize():
+    # The nlsys wrapper is usable with control.linearize; its numerical Jacobian must match
+    # the analytic partial derivatives of eqs 13-15 (independent path).  Finite differences
+    # in python-control (eps ~1e-6 relative) give ~1e-5 relative accuracy: tolerance 1e-4.
+    import control
+
+    p = VehicleParams(907.0, 185.8, EARTH, US1962)
+    x0 = np.array([6500.0, 0.09, 80e3, 1e5])
+    u0 = np.array([1.75, 0.0])
+    lin = control.linearize(entry_nlsys(p), x0, u0)
+    rho = US1962.density(80e3)
+    a_d = 0.5 * rho * x0[0] ** 2 * p.area * 1.75 / p.mass
+    # d(du/dt)/du = -2 D/(m u); d(dh/dt)/dtheta = -u cos(theta); d(du/dt)/dC_D = -D/(m C_D)
+    assert lin.A[0, 0] == pytest.approx(-2 * a_d / x0[0], rel=1e-4)
+    assert lin.A[2, 1] == pytest.approx(-x0[0] * math.cos(x0[1]), rel=1e-4)
+    assert lin.B[0, 0] == pytest.approx(-a_d / 1.75, rel=1e-4)
+    # d(du/dt)/dh = -(D/m) dln(rho)/dh + (dg/dh) sin(theta); two nearly cancelling terms
+    # of different size make this entry less accurate by finite differences: 1e-3
+    g0, r0 = EARTH.surface_gravity, EARTH.radius
+    dg = -2 * g0 * r0**2 / (r0 + 80e3) ** 3
+    assert lin.A[0, 2] == pytest.approx(-a_d * US1962.dlogrho_dh(80e3) + dg * math.sin(0.09),
+                                        rel=1e-3)
