@@ -147,15 +147,19 @@ def real_loop(cond):
     return ss, spec
 
 
-def case_condition(case, **vehicle_changes):
+def case_condition(case, at="peak-deceleration", **vehicle_changes):
     """The flight condition of a CLI ``CASE``.
 
     Parameters
     ----------
     case : str
         ``"default"`` (``FlightCondition.report_default()``) or an entry case name
-        or TOML path: its trajectory is flown and frozen at the peak deceleration
-        (the largest column load on the payload).
+        or TOML path, whose trajectory is flown and frozen at one point.
+    at : str or float
+        Which point of an entry case: ``"peak-deceleration"`` (the largest column
+        load on the payload), ``"spiral"`` (:func:`spiral_point` of a 16-point
+        :func:`condition_set`), or a time (s): the sample nearest it.  Ignored for
+        ``"default"``.
     **vehicle_changes
         Keyword arguments of ``FlightCondition.report_default`` (``cg_height`` (m),
         ``hub_stiffness`` (N m/rad) ...) changing the report's vehicle.
@@ -170,14 +174,44 @@ def case_condition(case, **vehicle_changes):
     extra = "".join(f", {k}={v!r}" for k, v in vehicle_changes.items())
     if case == "default":
         return base, f"FlightCondition.report_default({extra[2:]})"
+    if at == "spiral":
+        cset = condition_set(case, n_points=16, **vehicle_changes)
+        i, _ = spiral_point(cset)
+        d = cset.details[i]
+        cond = dyn.FlightCondition.from_trajectory_point(_simulate(case), d["index"],
+                                                         **vehicle_of(base))
+        return cond, (f"{case} at its spiral-only point, t = {d['t_s']:.1f} s, "
+                      f"{d['deceleration_g']:.1f} g, report vehicle{extra}")
+    res = _simulate(case)
+    if at == "peak-deceleration":
+        i = int(np.argmax(res.deceleration))
+        what = "peak deceleration"
+    else:
+        try:
+            t = float(at)
+        except (TypeError, ValueError):
+            raise ValueError(f"at = {at!r} is not one of 'peak-deceleration', 'spiral' "
+                             "or a time in s") from None
+        v.check_range("at", t, float(res.t[0]), float(res.t[-1]), "s")
+        i = int(np.argmin(np.abs(res.t - t)))
+        what = f"the sample nearest t = {t:g} s"
+    cond = dyn.FlightCondition.from_trajectory_point(res, i, **vehicle_of(base))
+    return cond, (f"{case} at {what}, t = {res.t[i]:.1f} s, "
+                  f"{res.deceleration[i] / 9.80665:.1f} g, report vehicle{extra}")
+
+
+_SIM_CACHE = {}
+
+
+def _simulate(case):
+    """Fly an entry case once per process (the result is immutable)."""
     from rotornet_ctrl.entry import load_case, simulate
 
-    res = simulate(load_case(case))
-    vehicle = vehicle_of(base)
-    i = int(np.argmax(res.deceleration))
-    cond = dyn.FlightCondition.from_trajectory_point(res, i, **vehicle)
-    return cond, (f"{case} at peak deceleration, t = {res.t[i]:.1f} s, "
-                  f"{res.deceleration[i] / 9.80665:.1f} g, report vehicle{extra}")
+    c = load_case(case)
+    key = str(case)
+    if key not in _SIM_CACHE:
+        _SIM_CACHE[key] = simulate(c)
+    return _SIM_CACHE[key]
 
 
 def trajectory_window(result, start_g=1.0, end_fraction=0.5):
@@ -243,6 +277,33 @@ class ConditionSet:
         """JSON-ready description of condition ``i``."""
         return dict(self.details[i])
 
+    def subset(self, indices, note=""):
+        """The conditions at ``indices`` (a new :class:`ConditionSet`)."""
+        idx = [int(i) for i in indices]
+        if not idx:
+            raise ValueError("indices is empty; at least one condition is required")
+        cond = self.condition.replace(**{
+            f.name: np.asarray(getattr(self.condition, f.name))[idx]
+            for f in dataclasses.fields(self.condition)
+            if f.name != "design" and np.ndim(getattr(self.condition, f.name)) > 0})
+        return ConditionSet(self.plant.take(np.array(idx)), cond, self.points[idx], self.variable,
+                            self.description + note, tuple(self.details[i] for i in idx))
+
+    def mild_only(self, max_growth=0.2):
+        """The conditions whose hub-locked open loop grows slower than ``max_growth`` (1/s).
+
+        Drops the violent divergence of CR-247 Section IX (Fig 37), which the report
+        treats as a design constraint (cg height against hub radius), not as a task
+        for the augmentation; 0.2 1/s is a time to double of 3.5 s.
+        """
+        v.check_positive("max_growth", max_growth, "1/s")
+        w, _ = closed_loop_eigenvalues(self.plant, 0.0, 0.0)
+        keep = np.flatnonzero(w.real.max(axis=-1) < max_growth)
+        if keep.size == 0:
+            raise ComputationError(f"every condition grows faster than {max_growth} 1/s")
+        return self.subset(keep, f"; only the {keep.size} with hub-locked growth < "
+                                 f"{max_growth:g} 1/s (the divergence excluded)")
+
 
 def _stack_conditions(conds):
     first = conds[0]
@@ -283,9 +344,7 @@ def condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, **vehicle_ch
         batched = _stack_conditions([base])
         return ConditionSet(loop_plant(batched), batched, np.array([0.0]), "condition",
                             f"FlightCondition.report_default({extra[2:]})", ({"index": 0},))
-    from rotornet_ctrl.entry import load_case, simulate
-
-    res = simulate(load_case(case))
+    res = _simulate(case)
     vehicle = vehicle_of(base)
     i0, i1 = trajectory_window(res, start_g, end_fraction)
     targets = np.linspace(res.t[i0], res.t[i1], n_points)

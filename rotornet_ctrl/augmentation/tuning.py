@@ -163,6 +163,13 @@ class TuneResult:
         The bounds used.
     n_evaluations : int
         Objective evaluations of the local search.
+    score : float
+        The maximised (robust) score: worst damping ratio (or minus the largest
+        real part, 1/s) over conditions and the gain/phase perturbations.
+    coarse_score : float
+        The same at the best coarse-grid point (``score >= coarse_score``).
+    gain_tolerance, phase_tolerance : float
+        Robustness asked for (factor; rad).
     """
 
     gains: AugmentationGains
@@ -177,6 +184,10 @@ class TuneResult:
     objective: str
     bounds: TuningBounds
     n_evaluations: int
+    score: float
+    coarse_score: float
+    gain_tolerance: float
+    phase_tolerance: float
 
 
 def _score(w, objective):
@@ -187,7 +198,7 @@ def _score(w, objective):
 
 
 def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7, 7),
-         maxiter=400):
+         maxiter=400, gain_tolerance=1.0, phase_tolerance=0.0):
     """Tune the loop for the worst case over a set of flight conditions.
 
     Parameters
@@ -207,10 +218,18 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
         log-spaced over their ranges.
     maxiter : int
         Nelder-Mead iteration limit.
+    gain_tolerance : float
+        Robustness in gain (>= 1): each design is scored at the worst of |A|,
+        |A| x gain_tolerance and |A| / gain_tolerance, so the tuned loop keeps at
+        least that gain margin.  1 for none.
+    phase_tolerance : float
+        Robustness in phase (rad, >= 0): scored also at phi +- phase_tolerance.
 
     Returns
     -------
     TuneResult
+        ``worst_damping_ratio`` and the per-condition arrays are those of the
+        nominal design; the robust score is what was maximised.
 
     Raises
     ------
@@ -227,6 +246,16 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
     if min(nG, nP) < 2 or (series and min(nK, nC) < 2):
         raise ValueError(f"coarse = {coarse!r}: every grid size must be >= 2")
     tau = bounds.gyro_lag
+    gtol = float(v.check_range("gain_tolerance", gain_tolerance, 1.0, 100.0))
+    ptol = float(v.check_range("phase_tolerance", phase_tolerance, 0.0, math.pi / 2, "rad"))
+    # (gain factor, phase offset) of the robust score: nominal first
+    perturb = [(1.0, 0.0)]
+    if gtol > 1.0:
+        perturb += [(gtol, 0.0), (1.0 / gtol, 0.0)]
+    if ptol > 0.0:
+        perturb += [(1.0, ptol), (1.0, -ptol)]
+    gf = np.array([p_[0] for p_ in perturb])
+    po = np.array([p_[1] for p_ in perturb])
     g = np.linspace(bounds.gain_max / nG, bounds.gain_max, nG)
     p = np.linspace(-math.pi, math.pi, nP, endpoint=False)
     if series:
@@ -237,12 +266,16 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
         G, P = np.meshgrid(g, p, indexing="ij")
         K = C = None
     grid_shape = G.shape
-    ex = (...,) + (None,) * nb
+
+    exp = (...,) + (None,) * (nb + 1)
 
     def batch_eval(Gv, Pv, Kv, Cv):
-        kv = None if Kv is None else Kv[ex]
-        cv = None if Cv is None else Cv[ex]
-        w, _ = closed_loop_eigenvalues(plant, Gv[ex], Pv[ex], kv, cv, tau)
+        # axes: grid..., perturbation, conditions...
+        kv = None if Kv is None else Kv[exp]
+        cv = None if Cv is None else Cv[exp]
+        gp = Gv[exp] * gf.reshape((-1,) + (1,) * nb)
+        pp = Pv[exp] + po.reshape((-1,) + (1,) * nb)
+        w, _ = closed_loop_eigenvalues(plant, gp, pp, kv, cv, tau)
         s = _score(w, objective)
         return s.reshape(s.shape[: Gv.ndim] + (-1,)).min(axis=-1)
 
@@ -271,7 +304,11 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
         a, ph, ks, cs = unpack(x)
         if a < 0 or a > bounds.gain_max:
             return 1e6
-        w, _ = closed_loop_eigenvalues(plant, a, ph, ks, cs, tau)
+        if a * gtol > 1e6:
+            return 1e6
+        gp = (a * gf).reshape((-1,) + (1,) * nb)
+        pp = (ph + po).reshape((-1,) + (1,) * nb)
+        w, _ = closed_loop_eigenvalues(plant, gp, pp, ks, cs, tau)
         val = float(np.min(_score(w, objective)))
         if series and a * ks > bounds.moment_authority:
             val -= 10.0 * (a * ks / bounds.moment_authority - 1.0) + 1.0
@@ -288,6 +325,8 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
                    options=dict(initial_simplex=np.array(simplex), maxiter=maxiter,
                                 xatol=1e-4, fatol=1e-6))
     x = res.x if res.fun <= f0 else np.array(x0)
+    score = -float(min(res.fun, f0))
+    coarse_score = -float(f0)
     a, ph, ks, cs = unpack(x)
     ph = math.remainder(ph, 2.0 * math.pi)
     gains = AugmentationGains(float(a), float(ph), ks, cs, tau)
@@ -307,6 +346,7 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
         coarse_gains=coarse_gains, coarse_worst_damping_ratio=float(
             np.min(evaluate(plant, coarse_gains)[0])),
         margins=margins, objective=objective, bounds=bounds, n_evaluations=n_eval[0],
+        score=score, coarse_score=coarse_score, gain_tolerance=gtol, phase_tolerance=ptol,
     )
 
 

@@ -74,7 +74,7 @@ def plot_gain_phase_map(gp_map, ax=None, title=None):
     return fig
 
 
-def plot_gain_loci(loci, ax=None, branch_names=None, title=None):
+def plot_gain_loci(loci, ax=None, branch_names=None, title=None, zoom=True):
     """Root loci against |A| at several phases, the spiral and destabilised branches marked.
 
     Parameters
@@ -87,6 +87,9 @@ def plot_gain_loci(loci, ax=None, branch_names=None, title=None):
         Names of the branches (open-loop modes), for the legend.
     title : str, optional
         Figure title.
+    zoom : bool
+        Limit the axes to the spiral and destabilised branches (padded), so that
+        fast, well-damped roots far away do not squeeze them.
 
     Returns
     -------
@@ -109,6 +112,13 @@ def plot_gain_loci(loci, ax=None, branch_names=None, title=None):
             a.plot(r.real[0], r.imag[0], "x", color=style["color"])
             a.plot(r.real[-1], r.imag[-1], "o", ms=3, color=style["color"])
         a.axvline(0.0, color="k", lw=0.8)
+        if zoom:
+            keep = [loc.spiral_index, *loc.destabilised]
+            pts = loc.roots[:, keep].ravel()
+            xr = max(np.ptp(pts.real), 0.05 * max(np.abs(pts).max(), 1e-3))
+            yr = max(np.ptp(pts.imag), 0.05 * max(np.abs(pts).max(), 1e-3))
+            a.set_xlim(min(pts.real.min(), 0.0) - 0.3 * xr, max(pts.real.max(), 0.0) + 0.3 * xr)
+            a.set_ylim(pts.imag.min() - 0.3 * yr, pts.imag.max() + 0.3 * yr)
         a.set_xlabel("Re s (1/s)")
         a.set_ylabel("Im s (rad/s, + whirls with the spin)")
         a.set_title(f"phase {math.degrees(loc.phase):.0f} deg, |A| 0..{loc.gains[-1]:.3g}",

@@ -1,0 +1,131 @@
+"""``rotornet tune CASE [--out gains.toml] [--json]``: tune the augmentation loop.
+
+The flight conditions are points of CASE's constant-margin entry (``cr247-fig17``
+by default in the report) from the rise of the deceleration to the end of the
+critical heating and deceleration (:func:`rotornet_ctrl.augmentation.plant.
+trajectory_conditions`); ``default`` tunes for the single report-default condition.
+The loop (stiff, or series spring/damper with ``--actuator series``, the default)
+is tuned to maximise the worst damping ratio over every mode of every condition
+within the stated bounds, and written to a gains TOML file that
+``rotornet augment --gains`` and the simulator read.
+"""
+
+import math
+
+COMMAND = "tune"
+HELP = "tune |A|, phase, k_s, c_s for the worst-case damping along an entry; write gains.toml"
+
+
+def add_arguments(p):
+    from rotornet_ctrl.cli._common import quantity
+
+    p.add_argument("case", metavar="CASE", help="a built-in entry case, or 'default'")
+    p.add_argument("--out", default=None, help="gains file to write (e.g. gains.toml)")
+    p.add_argument("--actuator", choices=("series", "stiff"), default="series")
+    p.add_argument("--objective", choices=("damping", "real_part"), default="damping")
+    p.add_argument("--points", type=int, default=12, help="flight conditions along the entry")
+    p.add_argument("--gain-max", type=float, default=None, help="largest |A| (rad/rad)")
+    p.add_argument("--moment-authority", type=quantity("ft*lbf/radian", "N*m/radian", "moment_authority"),
+                   default=None, help="largest |A| k_s (ft lbf per rad of error, or with a unit)")
+    p.add_argument("--gyro-lag", type=quantity("s", "s", "gyro_lag"), default=0.0,
+                   help="gyro lag time constant (s)")
+    p.add_argument("--gain-tolerance", type=float, default=1.0,
+                   help="robustness: score each design also at |A| x/÷ this factor (default 1: none)")
+    p.add_argument("--phase-tolerance", type=quantity("deg", "rad", "phase_tolerance"), default=0.0,
+                   help="robustness: score each design also at phase +- this (deg; default 0)")
+    p.add_argument("--mild-only", action="store_true",
+                   help="keep only the conditions whose hub-locked open loop doubles slower "
+                        "than 3.5 s (drops the violent divergence, a design constraint: Fig 37)")
+    p.add_argument("--schedule", type=int, default=0, metavar="N",
+                   help="also tune a schedule at N nodes and compare it with the fixed set")
+    from rotornet_ctrl.cli.cmd_augment import add_condition_arguments
+
+    add_condition_arguments(p, None)
+    p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+
+
+def run(args):
+    from rotornet_ctrl import _validate as v
+    from rotornet_ctrl.augmentation import plant as ap
+    from rotornet_ctrl.augmentation.gains_file import write_gains
+    from rotornet_ctrl.augmentation.tuning import compare_schedule, tune, tune_schedule
+    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.cli.cmd_augment import gains_json
+
+    v.check_range("points", args.points, 1, 500)
+    from rotornet_ctrl.cli.cmd_augment import vehicle_changes
+
+    cset = ap.condition_set(args.case, n_points=args.points, **vehicle_changes(args))
+    if args.mild_only:
+        cset = cset.mild_only()
+    bounds = ap.default_bounds(cset.condition, gain_max=args.gain_max,
+                               moment_authority=args.moment_authority, gyro_lag=args.gyro_lag)
+    res = tune(cset.plant, bounds, actuator=args.actuator, objective=args.objective,
+               gain_tolerance=args.gain_tolerance, phase_tolerance=args.phase_tolerance)
+    out = {"case": args.case, "condition_source": cset.description}
+    gains_json(out, res.gains)
+    out["worst_damping_ratio"] = res.worst_damping_ratio
+    out["worst_condition"] = cset.label(res.worst_condition)
+    out["all_stable"] = res.all_stable
+    out["coarse_worst_damping_ratio"] = res.coarse_worst_damping_ratio
+    out["score"] = res.score
+    out["coarse_score"] = res.coarse_score
+    out["conditions"] = [
+        {**cset.label(i), "worst_damping_ratio": float(res.damping_ratio[i]),
+         "max_growth_rate_per_s": float(res.growth_rate[i])}
+        for i in range(len(res.damping_ratio))
+    ]
+    m = res.margins
+    if m is not None:
+        out["margins"] = {
+            "gain_up_factor": m.gain_up if math.isfinite(m.gain_up) else None,
+            "gain_down_factor": m.gain_down if math.isfinite(m.gain_down) else None,
+            "gain_up_dB": m.gain_up_db if math.isfinite(m.gain_up) else None,
+            "gain_down_dB": m.gain_down_db if math.isfinite(m.gain_down) else None,
+            "phase_lead_deg": math.degrees(m.phase_lead),
+            "phase_lag_deg": math.degrees(m.phase_lag),
+        }
+    else:
+        out["margins"] = None
+    out["bounds"] = {"gain_max": bounds.gain_max,
+                     "ks_range_N_m_per_rad": list(bounds.ks_range),
+                     "cs_range_N_m_s_per_rad": list(bounds.cs_range),
+                     "moment_authority_N_m_per_rad": (bounds.moment_authority
+                                                      if math.isfinite(bounds.moment_authority) else None)}
+    schedule = None
+    if args.schedule:
+        n = len(res.damping_ratio)
+        v.check_range("schedule", args.schedule, 2, n)
+        nodes = sorted({round(k * (n - 1) / (args.schedule - 1)) for k in range(args.schedule)})
+        schedule = tune_schedule(cset.plant, cset.points, nodes, bounds, variable=cset.variable,
+                                 actuator=args.actuator, objective=args.objective)
+        cmp = compare_schedule(cset.plant, cset.points, schedule, res.gains)
+        out["schedule"] = {
+            "variable": cset.variable, "points": list(map(float, schedule.points)),
+            "worst_damping_ratio_scheduled": float(cmp.scheduled_damping_ratio.min()),
+            "worst_damping_ratio_fixed": float(cmp.fixed_damping_ratio.min()),
+        }
+    if args.out:
+        write_gains(args.out, res.gains, schedule=schedule,
+                    comment=f"rotornet tune {args.case}: worst damping ratio "
+                            f"{res.worst_damping_ratio:.4f} over {len(res.damping_ratio)} conditions")
+        out["gains_file"] = str(args.out)
+    if args.json:
+        emit_json(out)
+        return 0
+    g = res.gains
+    print(f"Tuned augmentation for {args.case} ({cset.description})")
+    extra = "" if g.ks is None else f", k_s {g.ks:.4g} N m/rad, c_s {g.cs:.4g} N m s/rad"
+    print(f"  {g.actuator}: |A| {g.gain:.4g}, phase {math.degrees(g.phase):.2f} deg{extra}")
+    print(f"  worst damping ratio {res.worst_damping_ratio:.4f} at {out['worst_condition']}"
+          f" (coarse grid best {res.coarse_worst_damping_ratio:.4f}); all stable: {res.all_stable}")
+    if m is not None:
+        print(f"  margins: gain x{m.gain_up:.3g} / /{m.gain_down:.3g}, phase +{math.degrees(m.phase_lead):.1f}"
+              f" / -{math.degrees(m.phase_lag):.1f} deg")
+    if "schedule" in out:
+        s = out["schedule"]
+        print(f"  schedule ({len(s['points'])} nodes): worst damping {s['worst_damping_ratio_scheduled']:.4f}"
+              f" against fixed {s['worst_damping_ratio_fixed']:.4f}")
+    if args.out:
+        print(f"  wrote {args.out}")
+    return 0

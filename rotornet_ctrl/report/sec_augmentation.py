@@ -1,0 +1,254 @@
+"""Report section: gyro/actuator stability augmentation (CR-247 Section IX, Figs 38-39).
+
+Fig 38: the spiral mode's growth rate (and the least-damped other mode's) over the
+magnitude and phase of the actuator gain A, stiff actuator, at the point of the
+``cr247-fig17`` entry where the report vehicle is unstable through the spiral alone
+(:func:`rotornet_ctrl.augmentation.plant.spiral_point`); root loci against |A| at several phases.  Fig 39: the same with
+the series spring/damper compliance, and the (k_s, c_s) map at a gain that
+destabilises a higher mode with the stiff actuator.  Then the loop tuned for the
+worst case along the ``cr247-fig17`` entry: worst damping per condition, the
+worst-case table, the tuned-gain loci and a gain schedule against the fixed set.
+"""
+
+import csv
+import json
+import math
+
+import numpy as np
+
+from rotornet_ctrl.report import Artifact
+
+TITLE = "Stability augmentation: gyro + hub-tilt actuator (Section IX, Figs 38-39)"
+ORDER = 80
+
+__all__ = ["TITLE", "ORDER", "build", "write_maps"]
+
+
+def _csv(path, header, rows):
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([f"{x:.10g}" if isinstance(x, float) else x for x in r])
+    return path
+
+
+def _map_csv(path, m):
+    rows = []
+    for i, g in enumerate(m.gains):
+        for j, p in enumerate(m.phases):
+            rows.append([float(g), math.degrees(p), float(m.spiral_growth[i, j]),
+                         float(m.other_growth[i, j]), float(m.worst_damping_ratio[i, j]),
+                         int(m.stable[i, j])])
+    return _csv(path, ["gain", "phase_deg", "spiral_growth_per_s", "other_growth_per_s",
+                       "worst_damping_ratio", "all_stable"], rows)
+
+
+def _loci_csv(path, loci, names):
+    rows = []
+    for loc in loci:
+        for i, g in enumerate(loc.gains):
+            for j in range(loc.roots.shape[1]):
+                z = loc.roots[i, j]
+                rows.append([math.degrees(loc.phase), float(g), names[j], float(z.real),
+                             float(z.imag)])
+    return _csv(path, ["phase_deg", "gain", "branch", "re_per_s", "im_rad_s"], rows)
+
+
+def _jsonable(x):
+    from rotornet_ctrl.cli._common import jsonable
+
+    def clean(o):
+        if isinstance(o, float) and not math.isfinite(o):
+            return None
+        if isinstance(o, dict):
+            return {k: clean(v) for k, v in o.items()}
+        if isinstance(o, (list, tuple)):
+            return [clean(v) for v in o]
+        return o
+
+    return jsonable(clean(x))
+
+
+def write_maps(outdir, cond, quick=False):
+    """Write the Fig 38/39 maps and loci for one flight condition.
+
+    Parameters
+    ----------
+    outdir : pathlib.Path
+        Output folder.
+    cond : rotornet_ctrl.dynamics.FlightCondition
+        The flight condition.
+    quick : bool
+        Coarse grids.
+
+    Returns
+    -------
+    (list of Artifact, dict)
+        Files written and a summary of the findings (JSON-ready).
+    """
+    import matplotlib.pyplot as plt
+
+    from rotornet_ctrl.augmentation import plant as ap
+    from rotornet_ctrl.augmentation.findings import measure_findings
+    from rotornet_ctrl.augmentation.maps import gain_locus, gain_phase_map
+    from rotornet_ctrl.plots import augmentation as pa
+
+    plant = ap.loop_plant(cond)
+    _, _, names = ap.open_loop_names(cond, plant)
+    si = names.index("spiral") if "spiral" in names else None
+    bounds = ap.default_bounds(cond)
+    nG, nP = (31, 36) if quick else (101, 120)
+    phases = np.radians(np.linspace(-180.0, 180.0, nP, endpoint=False))
+    # The map's gain range: up to 8 x the least gain that stabilises the spiral
+    # (found on a geometric pre-scan), so that the stable region is resolved.
+    pre = np.concatenate([[0.0], np.geomspace(1e-4, bounds.gain_max, 60)])
+    pm = gain_phase_map(plant, pre, phases[:: max(1, nP // 36)], spiral_index=si)
+    ok = pm.spiral_growth < 0
+    g_least = float(pre[np.argmax(ok.any(axis=1))]) if ok.any() else bounds.gain_max
+    # (a spiral already stable without augmentation: the whole gain range)
+    g_top = min(bounds.gain_max, 8.0 * g_least) if g_least > 0 else bounds.gain_max
+    gains = np.linspace(0.0, g_top, nG)
+    nk = 6 if quick else 24
+    ks = np.geomspace(*bounds.ks_range, nk)
+    cs = np.geomspace(*bounds.cs_range, nk)
+    arts = []
+
+    f = measure_findings(plant, gains, phases, ks, cs, spiral_index=si, branch_names=names)
+    m = gain_phase_map(plant, gains, phases, spiral_index=si)
+    fig = pa.plot_gain_phase_map(m, title="Fig 38: spiral and least-damped other mode, stiff actuator")
+    p = outdir / "fig38_gain_phase_map.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    arts.append(Artifact(p, "Fig 38", "spiral growth (left) and least-damped other mode (right) "
+                         "over |A| and phase, stiff actuator; hatched: all stable"))
+    arts.append(Artifact(_map_csv(outdir / "fig38_gain_phase_map.csv", m), "Fig 38",
+                         "the map's numbers"))
+
+    loc_phases = [90.0, 45.0, 135.0, 0.0]
+    if f.best_phase is not None and abs(math.degrees(f.best_phase) - 90.0) > 5.0:
+        loc_phases[1] = round(math.degrees(f.best_phase), 1)
+    lg = np.linspace(0.0, g_top, 41 if quick else 151)
+    loci = [gain_locus(plant, lg, math.radians(d), spiral_index=si) for d in loc_phases]
+    fig = pa.plot_gain_loci(loci, branch_names=names,
+                            title="Fig 38: roots against |A| (stiff actuator)")
+    p = outdir / "fig38_gain_loci.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    arts.append(Artifact(p, "Fig 38", "root loci against |A| at several phases; the spiral "
+                         "(red) and any mode the gain destabilises (orange)"))
+    arts.append(Artifact(_loci_csv(outdir / "fig38_gain_loci.csv", loci, names), "Fig 38",
+                         "the loci's roots"))
+
+    from rotornet_ctrl.augmentation.maps import compliance_map
+
+    g_rel = f.relief_gain if f.relief_gain is not None else float(bounds.gain_max)
+    ph_rel = f.best_phase if f.best_phase is not None else math.pi / 2
+    cm = compliance_map(plant, ks, cs, g_rel, ph_rel, spiral_index=si)
+    fig = pa.plot_compliance_map(cm)
+    p = outdir / "fig39_compliance_map.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    arts.append(Artifact(p, "Fig 39", f"growth over the series compliance (k_s, c_s) at |A| = "
+                         f"{g_rel:.3g}, phase {math.degrees(ph_rel):.0f} deg, against the stiff "
+                         "actuator's"))
+    rows = [[float(ks[i]), float(cs[j]), float(cm.spiral_growth[i, j]), float(cm.max_growth[i, j]),
+             int(cm.stable[i, j])] for i in range(len(ks)) for j in range(len(cs))]
+    arts.append(Artifact(_csv(outdir / "fig39_compliance_map.csv",
+                              ["ks_N_m_per_rad", "cs_N_m_s_per_rad", "spiral_growth_per_s",
+                               "max_growth_per_s", "all_stable"], rows), "Fig 39",
+                         "the compliance map's numbers"))
+    i, j = np.unravel_index(np.argmin(cm.max_growth), cm.max_growth.shape)
+    k_best, c_best = float(ks[i]), float(cs[j])
+    _, _, snames = ap.open_loop_names(cond, plant, ks=k_best, cs=c_best)
+    ssi = snames.index("spiral") if "spiral" in snames else None
+    ms = gain_phase_map(plant, gains, phases, ks=k_best, cs=c_best, spiral_index=ssi)
+    fig = pa.plot_gain_phase_map(ms, title=(f"Fig 39: series compliance k_s {k_best:.3g} N m/rad, "
+                                            f"c_s {c_best:.3g} N m s/rad"))
+    p = outdir / "fig39_gain_phase_map_series.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    arts.append(Artifact(p, "Fig 39", "the Fig 38 map with the best series compliance of the "
+                         "(k_s, c_s) map"))
+    sloci = [gain_locus(plant, lg, math.radians(d), ks=k_best, cs=c_best, spiral_index=ssi)
+             for d in loc_phases[:2]]
+    fig = pa.plot_gain_loci(sloci, branch_names=snames,
+                            title="Fig 39: roots against |A| with the series compliance")
+    p = outdir / "fig39_gain_loci_series.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    arts.append(Artifact(p, "Fig 39", "root loci with the series compliance"))
+    summary = {"findings": f.as_dict(), "branch_names": list(names),
+               "series_map_best_ks_N_m_per_rad": k_best, "series_map_best_cs_N_m_s_per_rad": c_best}
+    p = outdir / "augmentation_findings.json"
+    p.write_text(json.dumps(_jsonable(summary), indent=2))
+    arts.append(Artifact(p, "Figs 38-39", "the report's three findings measured on the model"))
+    return arts, summary
+
+
+def build(outdir, quick):
+    """Build the section (see the module docstring)."""
+    import matplotlib.pyplot as plt
+
+    from rotornet_ctrl.augmentation import plant as ap
+    from rotornet_ctrl.augmentation.gains_file import write_gains
+    from rotornet_ctrl.augmentation.maps import gain_locus
+    from rotornet_ctrl.augmentation.tuning import compare_schedule, tune, tune_schedule
+    from rotornet_ctrl.plots import augmentation as pa
+
+    cond, where = ap.case_condition("cr247-fig17", at="spiral")
+    arts, _ = write_maps(outdir, cond, quick)
+
+    # Tuned over the entry from 1 g to the end of the critical phase, the violent
+    # divergence near peak coning excluded (mild_only): no gain within the bounds
+    # stabilises it (a design constraint, Fig 37), and a tuning that includes it
+    # only chases it to the gain bound.
+    cset = ap.condition_set("cr247-fig17", n_points=6 if quick else 16).mild_only()
+    bounds = ap.default_bounds(cset.condition)
+    coarse = (4, 8, 3, 3) if quick else (9, 16, 7, 7)
+    res = tune(cset.plant, bounds, actuator="series", coarse=coarse)
+    fig = pa.plot_tuning(res, cset.points, xlabel="time along cr247-fig17 (s)")
+    p = outdir / "augmentation_tuned_damping.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    arts.append(Artifact(p, "", "tuned loop (series actuator): smallest damping ratio at each "
+                         "flight condition along the cr247-fig17 entry"))
+    rows = []
+    for i in range(len(res.damping_ratio)):
+        d = cset.label(i)
+        rows.append([d.get("t_s", 0.0), d.get("altitude_ft", 0.0), d.get("speed_ft_s", 0.0),
+                     d.get("deceleration_g", 0.0), float(res.damping_ratio[i]),
+                     float(res.growth_rate[i]), "worst" if i == res.worst_condition else ""])
+    arts.append(Artifact(_csv(outdir / "augmentation_worst_case.csv",
+                              ["t_s", "altitude_ft", "speed_ft_s", "deceleration_g",
+                               "worst_damping_ratio", "max_growth_per_s", "note"], rows), "",
+                         "worst-case table: damping and growth per condition with the tuned gains"))
+    p = write_gains(outdir / "augmentation_gains.toml", res.gains,
+                    comment=f"tuned by rotornet report over {cset.description}")
+    arts.append(Artifact(p, "", "the tuned gains file (read by rotornet augment --gains)"))
+
+    worst = cset.plant.take(res.worst_condition)
+    g = res.gains
+    tl = [gain_locus(worst, np.linspace(0.0, max(2.0 * g.gain, 1e-3), 41 if quick else 121),
+                     g.phase, ks=g.ks, cs=g.cs)]
+    fig = pa.plot_gain_loci(tl, title=(f"tuned loop at the worst condition "
+                                       f"(t = {cset.label(res.worst_condition).get('t_s', 0):.1f} s): "
+                                       f"|A| 0..2x tuned"))
+    p = outdir / "augmentation_tuned_loci.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    arts.append(Artifact(p, "", "tuned-gain root locus at the worst condition, |A| from 0 to twice "
+                         "the tuned value at the tuned phase and compliance"))
+
+    n = len(res.damping_ratio)
+    nodes = [0, n // 2, n - 1] if n >= 3 else list(range(n))
+    sched = tune_schedule(cset.plant, cset.points, nodes, bounds, variable=cset.variable,
+                          actuator="series", coarse=coarse)
+    cmp = compare_schedule(cset.plant, cset.points, sched, res.gains)
+    fig = pa.plot_schedule_comparison(cmp, xlabel="time along cr247-fig17 (s)")
+    p = outdir / "augmentation_schedule.png"
+    fig.savefig(p, dpi=110)
+    plt.close(fig)
+    arts.append(Artifact(p, "", f"gains tuned at {len(nodes)} points and interpolated in time, "
+                         "against the one fixed set"))
+    return arts
