@@ -145,7 +145,7 @@ def plot_divergence_boundary(res, ax=None, title=None):
                     color=line.get_color())
     ax.plot([], [], "k--", lw=1.0, label="static estimate")
     ax.set_xlabel("coning angle (deg)")
-    ax.set_ylabel("cg height above hub plane, h/R")
+    ax.set_ylabel("cg height aft of the hub plane (payload side), h/R")
     ax.set_title(title or "divergence boundary (unstable above each curve)")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)

@@ -14,9 +14,18 @@ import dataclasses
 
 import numpy as np
 
+from scipy.optimize import linear_sum_assignment
+
 from rotornet_ctrl import dynamics
 from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.stability import cases as _cases
+from rotornet_ctrl.stability import modes as _modes
 from rotornet_ctrl.stability import rotornet as _rn
+from rotornet_ctrl.stability import tracking as _tracking
+
+_COALESCED = ("divergence (growing)", "divergence (decaying)")
+# A coalesced pair is the nutation/precession pair past their collision.
+_UNCOALESCE = {"divergence (growing)": "nutation", "divergence (decaying)": "precession"}
 
 __all__ = ["TrajectoryStability", "trajectory_modes"]
 
@@ -34,10 +43,11 @@ class TrajectoryStability:
     h : numpy.ndarray
         Altitude (m).
     names : tuple of str
-        Mode names (columns of the arrays below), vehicle modes first.
+        Branch names (columns of the arrays below), vehicle modes first.  Each
+        root is followed continuously along the entry (MAC tracking) and the
+        branch takes the shape name it has at most points.
     eigenvalues : numpy.ndarray, shape (n_points, n_modes), complex
-        Complex-form root of each named mode (1/s); NaN where a point has no
-        root of that name (recorded in ``missing``).
+        Complex-form root of each branch (1/s).
     growth_rate_per_s : numpy.ndarray, shape (n_points, n_modes)
         ``Re`` of the roots (1/s).
     frequency_per_rev : numpy.ndarray, shape (n_points, n_modes)
@@ -47,11 +57,13 @@ class TrajectoryStability:
     least_stable_index : int
         Position (in ``indices``) of the largest ``max_growth_rate_per_s``.
     least_stable_mode : str
-        The mode that has it.
+        The shape name of the root that has it at that point (for example
+        ``"divergence (growing)"`` once nutation and precession have coalesced).
     q_e_folding_time_s : numpy.ndarray, shape (n_points,)
         ``q / |dq/dt|`` (s): how fast the frozen condition changes.
     missing : tuple of (int, str)
-        (point, mode name) pairs where the naming did not find that mode.
+        (point, branch name) pairs where the root's own shape name at that point
+        differs from its branch name (veering; coalescence is not counted).
     """
 
     indices: np.ndarray
@@ -104,8 +116,10 @@ def trajectory_modes(result, indices=None, n_points=60, condition=None):
         Number of points when ``indices`` is not given.
     condition : callable, optional
         ``condition(result, index) -> FlightCondition`` (default
-        ``dynamics.FlightCondition.from_trajectory_point``); lets a caller
-        change a design parameter (hub radius, cg height) along the whole entry.
+        :func:`rotornet_ctrl.stability.cases.trajectory_condition`: the
+        trajectory's coning, spin and speed with ``report_default``'s vehicle);
+        lets a caller change a design parameter (hub radius, cg height) along
+        the whole entry.
 
     Returns
     -------
@@ -130,33 +144,64 @@ def trajectory_modes(result, indices=None, n_points=60, condition=None):
         if idx.ndim != 1 or idx.size < 1 or idx.min() < -n or idx.max() >= n:
             raise ValueError(f"indices must be 1-D within 0..{n - 1}")
         idx = idx % n
-    build = condition or dynamics.FlightCondition.from_trajectory_point
-    results = [_rn.analyse(build(result, int(i))) for i in idx]
-    names = [m for m in _rn.MODE_NAMES if m not in _rn.NOT_MODES]
-    names += [m for m in _rn.NOT_MODES]
-    seen = {m.name for r in results for m in r.modes}
-    names = tuple(m for m in names if m in seen)
-    E = np.full((idx.size, len(names)), np.nan + 1j * np.nan)
-    F = np.full((idx.size, len(names)), np.nan)
-    missing = []
-    for i, r in enumerate(results):
-        by = {m.name: m for m in r.modes}
-        for j, nm in enumerate(names):
-            if nm in by:
-                E[i, j] = by[nm].eigenvalue
-                F[i, j] = by[nm].eigenvalue.imag / r.spin_rate
-            else:
-                missing.append((i, nm))
+    build = condition or _cases.trajectory_condition
+    conds = [build(result, int(i)) for i in idx]
+    fam = _rn.complex_families()
+    cnames = tuple(dynamics.COMPLEX_COORDINATES)
+    W, V, point_names, omegas = [], [], [], []
+    for c in conds:
+        A, mdiag = _rn.complex_matrix(c)
+        w, v = _modes.eigen(A)
+        om = float(c.spin_rate)
+        recs = [_modes.mode_record(w[k], v[:, k], cnames, om, mdiag, complex_form=True,
+                                   name=f"mode {k + 1}") for k in range(w.size)]
+        named = _rn.name_modes(recs, fam, path_root=float(_rn.path_root(c)))
+        W.append(w)
+        V.append(v)
+        point_names.append([m.name for m in named])
+        omegas.append(om)
+    W = np.array(W)
+    V = np.array(V)
+    omegas = np.array(omegas)
+    # Follow each root continuously along the entry (MAC + root distance), then give
+    # each branch the name its shape has at most points (an assignment, so names stay
+    # unique): where modes veer (hub and net flap exchange character at high coning)
+    # a point-by-point naming would jump between branches.
+    tracked, perm = _tracking.track_roots(W, V)
+    labels = sorted(n for n in {n for row in point_names for n in row} - set(_COALESCED)
+                    if n in _rn.MODE_NAMES)
+    counts = np.zeros((W.shape[1], len(labels)))
+    for i, row in enumerate(point_names):
+        for j in range(W.shape[1]):
+            nm = row[perm[i, j]]
+            nm = _UNCOALESCE.get(nm, nm)
+            if nm in labels:
+                counts[j, labels.index(nm)] += 1
+    r_, c_ = linear_sum_assignment(-counts)
+    branch = [f"unnamed branch {j + 1}" for j in range(W.shape[1])]
+    for j, k in zip(r_, c_):
+        branch[j] = labels[k]
+    order = [n for n in _rn.MODE_NAMES if n in branch and n not in _rn.NOT_MODES]
+    order += [n for n in branch if n not in order and n not in _rn.NOT_MODES]
+    order += [n for n in _rn.NOT_MODES if n in branch]
+    cols = [branch.index(n) for n in order]
+    names = tuple(order)
+    E = tracked[:, cols]
+    F = E.imag / omegas[:, None]
+    G = E.real
     vehicle = [j for j, nm in enumerate(names) if nm not in _rn.NOT_MODES]
     if not vehicle:
-        raise ComputationError("no vehicle mode was named at any trajectory point")
-    G = E.real
-    Gv = np.where(np.isfinite(G[:, vehicle]), G[:, vehicle], -np.inf)
+        raise ComputationError("no vehicle mode was named along the trajectory")
+    Gv = G[:, vehicle]
     gmax = Gv.max(axis=1)
-    if not np.all(np.isfinite(gmax)):
-        raise ComputationError("a trajectory point has no named vehicle mode")
     k = int(np.argmax(gmax))
-    worst = names[vehicle[int(np.argmax(Gv[k]))]]
+    worst_col = vehicle[int(np.argmax(Gv[k]))]
+    # the point's own shape name of that root (e.g. "divergence (growing)")
+    worst = point_names[k][perm[k, cols[worst_col]]]
+    # points where the shape names disagree with the branch names
+    missing = tuple((i, names[j]) for i in range(len(idx)) for j in range(len(names))
+                    if _UNCOALESCE.get(point_names[i][perm[i, cols[j]]],
+                                       point_names[i][perm[i, cols[j]]]) != names[j])
     q = np.asarray(result.q, float)
     dq = np.gradient(q, t_all)
     with np.errstate(divide="ignore"):

@@ -32,19 +32,22 @@ from rotornet_ctrl.stability import modes
 
 def _model_stack(n):
     from rotornet_ctrl import dynamics
+    from rotornet_ctrl.stability import rotornet as rn
 
     base = dynamics.FlightCondition.report_default()
+    R = float(base.net_radius)
     beta = np.radians(np.linspace(5.0, 35.0, n))[:, None]
-    R = float(np.asarray(base.R))
-    h = (np.linspace(-0.1, 0.1, n) * R)[None, :]
+    h = (np.linspace(-0.25, 0.45, n) * R)[None, :]
     beta, h = np.broadcast_arrays(beta, h)
-    cond = base.replace(beta=beta, h=h)
 
     def build():
+        # the Fig 37 plane: every point rebalanced (from_equilibrium), then 16 states
+        cond = rn.rebalanced(base, coning=beta, cg_height=h)
         A, _, _ = dynamics.first_order(cond)
         return np.asarray(A)
 
-    return build, "dynamics.first_order on a FlightCondition grid (coning x cg height)"
+    return build, ("dynamics.first_order on a rebalanced FlightCondition grid "
+                   "(coning 5-35 deg x cg height -0.25..0.45 R)")
 
 
 def _generic_stack(n):
