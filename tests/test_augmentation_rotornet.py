@@ -118,6 +118,18 @@ def test_tune_on_the_trajectory_beats_the_coarse_grid(trajectory_set):
     assert 0 <= res.worst_condition < len(res.damping_ratio)
 
 
+def test_tune_over_the_mild_conditions_stabilises_every_one():
+    # Without the violent divergence (which no bounded gain removes: package
+    # docstring), the tuned loop makes every condition of the set stable.
+    cset = ap.condition_set("cr247-fig17", n_points=12).mild_only()
+    assert len(cset.points) >= 4
+    res = tune(cset.plant, ap.default_bounds(cset.condition), actuator="series")
+    assert res.all_stable
+    assert res.worst_damping_ratio > 0
+    assert res.worst_damping_ratio >= res.coarse_worst_damping_ratio
+    assert res.margins is not None and res.margins.gain_up > 1 and res.margins.phase_lead > 0
+
+
 def test_closed_loop_modes_names_and_zero_gain():
     res = ap.closed_loop_modes(COND, AugmentationGains(0.0, 0.0, float(COND.hub_stiffness),
                                                        float(COND.hub_damping)))

@@ -289,6 +289,14 @@ class ConditionSet:
         return ConditionSet(self.plant.take(np.array(idx)), cond, self.points[idx], self.variable,
                             self.description + note, tuple(self.details[i] for i in idx))
 
+    def condition_at(self, i):
+        """The scalar FlightCondition of condition ``i``."""
+        i = int(i)
+        return self.condition.replace(**{
+            f.name: float(np.asarray(getattr(self.condition, f.name))[i])
+            for f in dataclasses.fields(self.condition)
+            if f.name != "design" and np.ndim(getattr(self.condition, f.name)) > 0})
+
     def mild_only(self, max_growth=0.2):
         """The conditions whose hub-locked open loop grows slower than ``max_growth`` (1/s).
 

@@ -229,11 +229,14 @@ def build(outdir, quick):
 
     worst = cset.plant.take(res.worst_condition)
     g = res.gains
+    _, _, wnames = ap.open_loop_names(cset.condition_at(res.worst_condition), worst, g.ks, g.cs,
+                                      g.gyro_lag)
+    wsi = wnames.index("spiral") if "spiral" in wnames else None
     tl = [gain_locus(worst, np.linspace(0.0, max(2.0 * g.gain, 1e-3), 41 if quick else 121),
-                     g.phase, ks=g.ks, cs=g.cs)]
-    fig = pa.plot_gain_loci(tl, title=(f"tuned loop at the worst condition "
-                                       f"(t = {cset.label(res.worst_condition).get('t_s', 0):.1f} s): "
-                                       f"|A| 0..2x tuned"))
+                     g.phase, ks=g.ks, cs=g.cs, spiral_index=wsi)]
+    t_w = cset.label(res.worst_condition).get("t_s", 0.0)
+    fig = pa.plot_gain_loci(tl, branch_names=wnames,
+                            title=f"tuned loop, worst condition t = {t_w:.1f} s")
     p = outdir / "augmentation_tuned_loci.png"
     fig.savefig(p, dpi=110)
     plt.close(fig)
