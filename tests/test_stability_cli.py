@@ -1,4 +1,4 @@
-"""`rotornet stability` / `rotornet boundary`, the trajectory modes, plots and the report section."""
+"""`rotornet stability` / `rotornet boundary`, trajectory modes, plots, the report section."""
 
 import json
 import math

@@ -229,7 +229,7 @@ def test_column_divergence_boundary_and_brute_force(spin_coupling):
     assert np.all(np.diff(Pc) > 0)
     # Brute-force fine grid: first crossing of the sampled indicator.
     P_fine = np.linspace(0.0, 1.0, 2001)
-    for kb, pc in zip(kb_grid, Pc):
+    for kb, pc in zip(kb_grid, Pc, strict=False):
         pb = bd.first_crossing(P_fine, indicator(np.full_like(P_fine, kb), P_fine))
         # Fine step 5e-4; linear interpolation of a kinked max-real-part is good to
         # about one step.
@@ -288,7 +288,7 @@ def test_root_locus_zero_gain_is_open_loop_and_matches_closed_form():
     rl = loci.gain_root_locus(sys, g)
     assert same_roots(rl.poles[0], sys.poles(), 1e-12)
     # m s^2 + g s + k = 0
-    for gi, row in zip(g, rl.poles):
+    for gi, row in zip(g, rl.poles, strict=False):
         exact = np.roots([1.0, gi, 4.0])
         # 1e-6: a double root at g = 4 is only determined to sqrt(eps) ~ 1e-8 by
         # either route, times the root's scale (2 rad/s), with margin.
@@ -317,7 +317,7 @@ def test_two_plane_rotated_gain_is_complex_gain():
     phi = math.radians(90.0)
     gains = np.array([0.0, 1.0, 3.0])
     rl = loci.gain_root_locus(sys, gains, loci.plane_rotation(phi))
-    for k, row in zip(gains, rl.poles):
+    for k, row in zip(gains, rl.poles, strict=False):
         # complex loop: It Th'' - i Ip om Th' + (ks + k e^{i phi}) Th = 0
         Acl = np.array([[0.0, 1.0], [-(ks + k * np.exp(1j * phi)) / It, 1j * Ip * om / It]])
         wc = modes.eigenvalues(Acl)

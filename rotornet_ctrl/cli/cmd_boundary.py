@@ -17,6 +17,7 @@ DEFAULT_HUB_RADII = (0.05, 0.075, 0.10, 0.15)
 
 
 def add_arguments(p):
+    """Register the subcommand's arguments on parser ``p``."""
     p.add_argument("case", metavar="CASE",
                    help="'default' (FlightCondition.report_default) or a built-in entry case")
     p.add_argument("--hub-radii", nargs="+", type=float, metavar="B", default=None,
@@ -27,6 +28,7 @@ def add_arguments(p):
 
 
 def run(args):
+    """Run the subcommand; return the exit code."""
     from pathlib import Path
 
     from rotornet_ctrl import _validate as v
@@ -53,7 +55,7 @@ def run(args):
     print(f"  tolerance {res.coning_tol_deg} deg in coning, {res.cg_tol_over_R} R in cg height")
     for c in res.curves:
         print(f"  b/R = {c.hub_radius_over_R:g}: critical h/R (unstable above)")
-        for a, h in zip(c.coning_deg, c.cg_height_over_R):
+        for a, h in zip(c.coning_deg, c.cg_height_over_R, strict=False):
             print(f"    coning {a:6.2f} deg  h/R {h:8.4f}")
     if args.out:
         print("wrote " + ", ".join(out["files"]))
@@ -73,9 +75,9 @@ def write_outputs(res, outdir, stem="fig37_boundary"):
         w = csv.writer(fh)
         w.writerow(["hub_radius_over_R", "kind", "coning_deg", "cg_height_over_R"])
         for c in res.curves:
-            for a, h in zip(c.coning_deg, c.cg_height_over_R):
+            for a, h in zip(c.coning_deg, c.cg_height_over_R, strict=False):
                 w.writerow([c.hub_radius_over_R, "8-dof", f"{a:.6g}", f"{h:.6g}"])
-            for a, h in zip(c.static_coning_deg, c.static_cg_height_over_R):
+            for a, h in zip(c.static_coning_deg, c.static_cg_height_over_R, strict=False):
                 w.writerow([c.hub_radius_over_R, "static-estimate", f"{a:.6g}", f"{h:.6g}"])
     json_path = outdir / f"{stem}.json"
     json_path.write_text(json.dumps(jsonable(res.as_dict()), indent=2) + "\n")

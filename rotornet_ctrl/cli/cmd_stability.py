@@ -24,6 +24,7 @@ HELP = ("modes of a flight condition (8-DOF linear model): frequencies, damping,
 
 
 def add_arguments(p):
+    """Register the subcommand's arguments on parser ``p``."""
     p.add_argument("case", metavar="CASE",
                    help="'default' (FlightCondition.report_default) or a built-in entry case "
                         "(its peak-deceleration point)")
@@ -113,6 +114,7 @@ def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None):
 
 
 def run(args):
+    """Run the subcommand; return the exit code."""
     from rotornet_ctrl.cli._common import both_units, emit_json
     from rotornet_ctrl.stability import rotornet as rn
 

@@ -115,7 +115,8 @@ def plot_campbell(pl, fig=None, x_scale=1.0, x_label=None, skip=()):
         f = (r.imag if pl.complex_form else np.abs(r.imag)) / om
         line, = ax1.plot(x, f, lw=1.2, label=name)
         ax2.plot(x, pl.damping_ratio[:, j], lw=1.2, color=line.get_color())
-    ax1.set_ylabel("frequency (cycles/rev)" + ("\n+ forward, - backward" if pl.complex_form else ""))
+    sign_note = "\n+ forward, - backward" if pl.complex_form else ""
+    ax1.set_ylabel("frequency (cycles/rev)" + sign_note)
     ax2.set_ylabel("damping ratio")
     ax2.axhline(0.0, color="0.5", lw=0.8)
     ax2.set_xlabel(x_label or f"spin rate ({pl.unit})")
@@ -127,7 +128,7 @@ def plot_campbell(pl, fig=None, x_scale=1.0, x_label=None, skip=()):
 
 
 def plot_divergence_boundary(res, ax=None, title=None):
-    """The divergence boundary of Fig 37: critical cg height against coning angle.
+    """Plot the divergence boundary of Fig 37: critical cg height against coning angle.
 
     One solid curve per hub radius from the 8-DOF roots, the static estimate
     dashed in the same colour; the unstable side is above each curve.

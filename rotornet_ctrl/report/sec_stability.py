@@ -95,10 +95,11 @@ def build(outdir, quick):
     # -- root locus against actuator gain ---------------------------------------------
     gains = np.linspace(0.0, 2.0e5 if quick else 4.0e5, 21 if quick else 81)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.6))
-    for ax, ph in zip(axes, (0.0, 90.0)):
+    for ax, ph in zip(axes, (0.0, 90.0), strict=False):
         rl = rn.gain_locus(stable, gains, math.radians(ph))
         pst.plot_root_locus(rl, ax=ax, xlim=(-6, 1), ylim=(-30, 30),
-                            title=f"gyro -> hub moment, phase {ph:g} deg, k 0-{gains[-1]:.0e} N m/rad")
+                            title=f"gyro -> hub moment, phase {ph:g} deg, "
+                                  f"k 0-{gains[-1]:.0e} N m/rad")
     fig.tight_layout()
     arts.append(Artifact(_save(fig, outdir / "stability_root_locus_gain.png"), "Fig 38 (loci)",
                          "root locus of the attitude-gyro -> hub-moment loop at the stable "
@@ -113,7 +114,7 @@ def build(outdir, quick):
         "hub_radius": np.linspace(0.03, 0.2, n),
     }
     fig, axes = plt.subplots(2, 2, figsize=(11, 9))
-    for ax, (par, vals) in zip(axes.ravel(), sweeps.items()):
+    for ax, (par, vals) in zip(axes.ravel(), sweeps.items(), strict=False):
         pl = rn.parameter_sweep(stable, par, vals)
         pst.plot_parameter_locus(pl, ax=ax, xlim=(-3, 3), ylim=(-25, 25),
                                  skip=(rn.NEUTRAL,))
@@ -144,7 +145,8 @@ def build(outdir, quick):
             sw = rn.mode_sweep(cond, par, vals, "spiral")
             if tag == "default":
                 spiral.append(sw)
-            for v_, g, f in zip(sw.values, sw.growth_rate_per_s, sw.frequency_per_rev):
+            for v_, g, f in zip(sw.values, sw.growth_rate_per_s, sw.frequency_per_rev,
+                                strict=True):
                 rows.append({"base": tag, "parameter": par, "unit": sw.unit, "value": float(v_),
                              "growth_rate_per_s": float(g), "frequency_per_rev": float(f)})
     arts.append(Artifact(_write_csv(outdir / "stability_spiral.csv", rows), "",
@@ -169,7 +171,7 @@ def build(outdir, quick):
                                np.arange(-0.25, 0.45 + 1e-9, 0.02 if quick else 0.005),
                                0.1, 0.001, "coning", "cg height", "deg", "h/R", lines="y")
         ax.plot(res.x, res.y, ".", ms=4, label=f"b/R = {bR:g}")
-        for x, y, up in zip(res.x, res.y, res.unstable_above):
+        for x, y, up in zip(res.x, res.y, res.unstable_above, strict=False):
             other.append({"hub_radius_over_R": bR, "coning_deg": float(x),
                           "cg_height_over_R": float(y),
                           "unstable_side": "larger h" if up else "smaller h"})

@@ -104,7 +104,7 @@ class StabilityBoundary:
 
 
 def kth_largest_real_part(w, k=1, neutral_tol=None):
-    """The k-th largest real part of each row of roots (1/s).
+    """Return the k-th largest real part of each row of roots (1/s).
 
     Positive exactly when at least ``k`` roots are in the right half-plane, so
     it indicates "more than ``k - 1`` unstable roots": with a known mild
@@ -258,7 +258,9 @@ def find_boundary(indicator, x_grid, y_grid, x_tol, y_tol, x_name="x", y_name="y
             ys.append(yg[j])
             along.append(np.full(i.size, "x"))
             up.append(F[i + 1, j] > F[i, j])
-    cat = (lambda parts, dt: np.concatenate(parts) if parts else np.zeros(0, dt))
+    def cat(parts, dt):
+        return np.concatenate(parts) if parts else np.zeros(0, dt)
+
     return StabilityBoundary(
         x_name, y_name, x_unit, y_unit,
         cat(xs, float), cat(ys, float), cat(along, "<U1"), cat(up, bool),

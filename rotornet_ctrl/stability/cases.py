@@ -24,7 +24,7 @@ __all__ = ["entry_trajectory", "vehicle_data", "peak_deceleration_condition",
 
 @functools.lru_cache(maxsize=8)
 def entry_trajectory(case_name):
-    """The constant-margin entry of a built-in case (cached per process).
+    """Fly the constant-margin entry of a built-in case (cached per process).
 
     Parameters
     ----------
@@ -64,7 +64,7 @@ def vehicle_data(base=None):
 
 
 def trajectory_condition(result, index, base=None):
-    """The flight condition at one trajectory point, with the vehicle of ``base``.
+    """Return the flight condition at one trajectory point, with the vehicle of ``base``.
 
     Parameters
     ----------
@@ -83,7 +83,7 @@ def trajectory_condition(result, index, base=None):
 
 
 def peak_deceleration_condition(case_name, base=None):
-    """The condition at the peak deceleration of a case's constant-margin entry.
+    """Return the condition at the peak deceleration of a case's constant-margin entry.
 
     The peak deceleration is where the column load on the payload (the cause of
     the Fig 37 divergence) is largest.

@@ -210,7 +210,8 @@ def closed_loop_matrix(A, B, C, D, K):
     try:
         F = np.linalg.solve(lhs, K @ C)
     except np.linalg.LinAlgError:
-        raise ComputationError("the loop is algebraically singular (I + K D not invertible)") from None
+        raise ComputationError("the loop is algebraically singular "
+                               "(I + K D not invertible)") from None
     return A - B @ F
 
 
@@ -245,7 +246,8 @@ def gain_root_locus(sys, gains, feedback_matrix=None, inputs=None, outputs=None)
     m, p = B.shape[1], C.shape[0]
     if feedback_matrix is None:
         if m != p:
-            raise ValueError(f"feedback_matrix is required: the loop has {m} inputs and {p} outputs")
+            raise ValueError(f"feedback_matrix is required: the loop has {m} inputs and "
+                             f"{p} outputs")
         K0 = np.eye(m)
     else:
         K0 = np.asarray(check_finite("feedback_matrix", feedback_matrix), float).reshape(

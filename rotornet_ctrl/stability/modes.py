@@ -47,7 +47,8 @@ _REAL_ROOT_RTOL = 1e-7
 def _as_stack(A, name="A"):
     a = np.asarray(A)
     if a.ndim < 2 or a.shape[-1] != a.shape[-2]:
-        raise ValueError(f"{name} has shape {a.shape}; a square matrix or a stack (..., n, n) is required")
+        raise ValueError(f"{name} has shape {a.shape}; a square matrix or a stack (..., n, n) "
+                         "is required")
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{name} contains a non-finite entry; finite matrices are required")
     return a
@@ -309,7 +310,7 @@ class Mode:
         return self.growth_rate_per_s < 0.0
 
     def energy(self, coordinates):
-        """Summed energy fraction of the named coordinates (0 to 1)."""
+        """Return the summed energy fraction of the named coordinates (0 to 1)."""
         want = set(coordinates)
         return float(sum(e.energy_fraction for e in self.shape if e.coordinate in want))
 

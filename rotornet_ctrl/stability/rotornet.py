@@ -43,7 +43,6 @@ from scipy.optimize import linear_sum_assignment
 
 from rotornet_ctrl import dynamics
 from rotornet_ctrl._validate import check_finite, check_positive
-from rotornet_ctrl.constants import G0
 from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.stability import boundary as _bd
 from rotornet_ctrl.stability import loci as _loci
@@ -64,8 +63,18 @@ __all__ = [
     "gain_locus",
     "parameter_sweep",
     "campbell_sweep",
-    "divergence_indicator",
+    "whirl_growth",
+    "static_divergence_cg_height",
     "divergence_boundaries",
+    "rebalanced",
+    "conditions_along",
+    "path_root",
+    "vehicle_kwargs",
+    "energy_fractions",
+    "complex_families",
+    "SWEEP_PARAMETERS",
+    "DIVERGENCE_GROWTH_THRESHOLD",
+    "NOT_MODES",
     "mode_sweep",
 ]
 
@@ -116,7 +125,7 @@ class RotornetModes:
     forms_agree: float
 
     def mode(self, name):
-        """The mode called ``name``."""
+        """Return the mode called ``name``."""
         for m in self.modes:
             if m.name == name:
                 return m
@@ -194,11 +203,12 @@ class DivergenceBoundaries:
                     "hub_radius_over_R": c.hub_radius_over_R,
                     "points": [
                         {"coning_deg": float(a), "cg_height_over_R": float(h)}
-                        for a, h in zip(c.coning_deg, c.cg_height_over_R)
+                        for a, h in zip(c.coning_deg, c.cg_height_over_R, strict=False)
                     ],
                     "static_estimate": [
                         {"coning_deg": float(a), "cg_height_over_R": float(h)}
-                        for a, h in zip(c.static_coning_deg, c.static_cg_height_over_R)
+                        for a, h in zip(c.static_coning_deg, c.static_cg_height_over_R,
+                                        strict=True)
                     ],
                 }
                 for c in self.curves
@@ -390,7 +400,7 @@ def name_modes(recs, families, path_root=None, neutral_tol=None):
     S = np.stack([sc[k] for k in labels], axis=1)  # (n_roots, n_labels)
     rows, cols = linear_sum_assignment(-S)
     out = list(recs)
-    for r, c in zip(rows, cols):
+    for r, c in zip(rows, cols, strict=False):
         if S[r, c] > -50.0:
             out[r] = dataclasses.replace(recs[r], name=labels[c])
     out = _coalesced(out)
@@ -477,7 +487,7 @@ def complex_matrix(cond):
 
 
 def path_root(cond):
-    """The path-artefact root ``-a_d / u`` (1/s) of a flight condition (vectorised).
+    """Return the path-artefact root ``-a_d / u`` (1/s) of a flight condition (vectorised).
 
     With the flight speed ``u`` held fixed in the linear model, a lateral
     velocity perturbation decays as the deceleration ``a_d = N g`` turns the
@@ -494,7 +504,7 @@ def _scalar(x, name):
 
 
 def vehicle_kwargs(cond):
-    """The ``from_equilibrium`` keyword arguments that describe ``cond``'s vehicle (SI)."""
+    """Return the ``from_equilibrium`` keyword arguments of ``cond``'s vehicle (SI)."""
     return dict(speed=cond.speed, payload_mass=cond.payload_mass,
                 payload_inertia=cond.payload_inertia, cg_height=cond.cg_height,
                 hub_radius=cond.hub_radius, hub_stiffness=cond.hub_stiffness,
@@ -504,7 +514,7 @@ def vehicle_kwargs(cond):
 
 
 def rebalanced(cond, coning=None, spin_rate=None, cg_height=None, hub_radius=None):
-    """The steady state with some parameters changed and the rest of ``cond`` kept.
+    """Return the steady state with some parameters changed, the rest of ``cond`` kept.
 
     The dynamic pressure and deceleration are solved again for the new cone
     (``FlightCondition.from_equilibrium``): at a fixed spin rate a larger coning
@@ -758,7 +768,7 @@ def whirl_growth(conds, direction, threshold=DIVERGENCE_GROWTH_THRESHOLD):
 
 
 def static_divergence_cg_height(conds):
-    """Static estimate of the critical cg height (m): column load against hub stiffness.
+    """Estimate the critical cg height (m) statically: column load against hub stiffness.
 
     Our derivation (no estimate was exposed by :mod:`rotornet_ctrl.dynamics`): in
     the slow divergence the spinning net keeps its plane (gyroscopic rigidity, the
@@ -799,7 +809,7 @@ def static_divergence_cg_height(conds):
 def divergence_boundaries(base, hub_radii_over_R=(0.05, 0.075, 0.10, 0.15), quick=False,
                           coning_deg=None, cg_height_over_R=None, coning_tol_deg=0.1,
                           cg_tol_over_R=0.001, threshold=DIVERGENCE_GROWTH_THRESHOLD):
-    """The Fig 37 family: critical cg height against coning angle per hub radius.
+    """Find the Fig 37 family: critical cg height against coning angle per hub radius.
 
     For each hub radius, the plane of coning angle (deg) and cg height aft of the
     hub plane (fraction of R) is searched (:func:`find_boundary`) for the

@@ -13,7 +13,6 @@ dynamic pressure by a factor e.
 import dataclasses
 
 import numpy as np
-
 from scipy.optimize import linear_sum_assignment
 
 from rotornet_ctrl import dynamics
@@ -179,7 +178,7 @@ def trajectory_modes(result, indices=None, n_points=60, condition=None):
                 counts[j, labels.index(nm)] += 1
     r_, c_ = linear_sum_assignment(-counts)
     branch = [f"unnamed branch {j + 1}" for j in range(W.shape[1])]
-    for j, k in zip(r_, c_):
+    for j, k in zip(r_, c_, strict=False):
         branch[j] = labels[k]
     order = [n for n in _rn.MODE_NAMES if n in branch and n not in _rn.NOT_MODES]
     order += [n for n in branch if n not in order and n not in _rn.NOT_MODES]

@@ -55,7 +55,8 @@ def _generic_stack(n):
     rng = np.random.default_rng(1)
     Ms = rng.uniform(0.5, 2.0, size=4)
     M1 = np.diag(Ms)
-    K1 = np.array([[3.0, -1.0, 0, 0], [-1.0, 2.0, -1.0, 0], [0, -1.0, 2.0, -1.0], [0, 0, -1.0, 1.0]])
+    K1 = np.array([[3.0, -1.0, 0, 0], [-1.0, 2.0, -1.0, 0],
+                   [0, -1.0, 2.0, -1.0], [0, 0, -1.0, 1.0]])
 
     def build():
         p = np.linspace(0.0, 0.8, n)[:, None, None, None]
