@@ -145,7 +145,7 @@ def test_gains_file_with_schedule(tmp_path):
     path = write_gains(tmp_path / "g.toml", sched.gains[0], schedule=sched)
     back = read_schedule(path)
     np.testing.assert_array_equal(back.points, sched.points)
-    for a, b in zip(back.gains, sched.gains):
+    for a, b in zip(back.gains, sched.gains, strict=True):
         assert a.gain == b.gain and a.ks == b.ks and a.cs == b.cs
         assert a.phase == pytest.approx(b.phase, abs=1e-15)
 

@@ -74,7 +74,9 @@ class AugmentationFindings:
 
     def as_dict(self):
         """JSON-ready dict (angles in degrees)."""
-        deg = (lambda x: None if x is None else math.degrees(x))
+        def deg(x):
+            return None if x is None else math.degrees(x)
+
         return {
             "open_loop_spiral_per_s": [self.open_loop_spiral.real, self.open_loop_spiral.imag],
             "best_phase_deg": deg(self.best_phase),

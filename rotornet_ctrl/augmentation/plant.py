@@ -76,12 +76,12 @@ VEHICLE_FIELDS = ("payload_mass", "payload_inertia", "cg_height", "hub_radius", 
 
 
 def vehicle_of(cond):
-    """The vehicle keyword arguments of a flight condition (for ``from_trajectory_point``)."""
+    """Return the vehicle keyword arguments of a flight condition (for ``from_trajectory_point``)."""
     return {f: getattr(cond, f) for f in VEHICLE_FIELDS}
 
 
 def loop_plant(cond):
-    """The complex-form plant of a flight condition (batched like ``cond``).
+    """Return the complex-form plant of a flight condition (batched like ``cond``).
 
     Parameters
     ----------
@@ -122,7 +122,7 @@ def loop_plant(cond):
 
 
 def real_loop(cond):
-    """The real 16-state python-control plant and its :class:`RealLoopSpec`.
+    """Return the real 16-state python-control plant and its :class:`RealLoopSpec`.
 
     Parameters
     ----------
@@ -148,7 +148,7 @@ def real_loop(cond):
 
 
 def case_condition(case, at="peak-deceleration", **vehicle_changes):
-    """The flight condition of a CLI ``CASE``.
+    """Return the flight condition of a CLI ``CASE``.
 
     Parameters
     ----------
@@ -278,7 +278,7 @@ class ConditionSet:
         return dict(self.details[i])
 
     def subset(self, indices, note=""):
-        """The conditions at ``indices`` (a new :class:`ConditionSet`)."""
+        """Return the conditions at ``indices`` (a new :class:`ConditionSet`)."""
         idx = [int(i) for i in indices]
         if not idx:
             raise ValueError("indices is empty; at least one condition is required")
@@ -290,7 +290,7 @@ class ConditionSet:
                             self.description + note, tuple(self.details[i] for i in idx))
 
     def condition_at(self, i):
-        """The scalar FlightCondition of condition ``i``."""
+        """Return the scalar FlightCondition of condition ``i``."""
         i = int(i)
         return self.condition.replace(**{
             f.name: float(np.asarray(getattr(self.condition, f.name))[i])
@@ -298,7 +298,7 @@ class ConditionSet:
             if f.name != "design" and np.ndim(getattr(self.condition, f.name)) > 0})
 
     def mild_only(self, max_growth=0.2):
-        """The conditions whose hub-locked open loop grows slower than ``max_growth`` (1/s).
+        """Return the conditions whose hub-locked open loop grows slower than ``max_growth`` (1/s).
 
         Drops the violent divergence of CR-247 Section IX (Fig 37), which the report
         treats as a design constraint (cg height against hub radius), not as a task
@@ -371,7 +371,7 @@ def condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, **vehicle_ch
 
 
 def default_bounds(cond, gain_max=None, moment_authority=None, gyro_lag=0.0):
-    """The stated tuning bounds for a vehicle.
+    """Return the stated tuning bounds for a vehicle.
 
     |A| <= 3 rad/rad by default: a hub tilted three times the attitude error is
     already a large relative motion for a small-angle linear model (and the
@@ -407,7 +407,7 @@ def default_bounds(cond, gain_max=None, moment_authority=None, gyro_lag=0.0):
 
 
 def rn_modes(cond):
-    """The stability analysis's named modes of a flight condition (open loop)."""
+    """Return the stability analysis's named modes of a flight condition (open loop)."""
     from rotornet_ctrl.stability import rotornet as rn
 
     return rn.analyse(cond).modes
@@ -452,7 +452,7 @@ def open_loop_names(cond, plant, ks=None, cs=None, gyro_lag=0.0):
     cost = np.abs(w0[:, None] - zr[None, :]) / scale[None, :]
     names = ["gyro lag"] * len(w0)
     rows, cols = linear_sum_assignment(cost)
-    for r_, c_ in zip(rows, cols):
+    for r_, c_ in zip(rows, cols, strict=True):
         names[r_] = ref[c_].name
     if gyro_lag > 0:
         # the lag root sits near -1/tau; the assignment may have given its name away
@@ -552,7 +552,7 @@ def closed_loop_modes(cond, gains, n_track=60):
     zeta = damping_ratio(final)
     modes = tuple(ClosedLoopMode(nm, complex(z), float(z.real), float(z.imag),
                                  float(z.imag / omega), float(zt))
-                  for nm, z, zt in zip(names, final, zeta))
+                  for nm, z, zt in zip(names, final, zeta, strict=True))
     ol = np.linalg.eigvals(open_loop_matrix(plant))
     # drop the ignorable states' exact zeros (one per ignorable state)
     ol = np.sort_complex(ol)[np.argsort(np.abs(np.sort_complex(ol)))][len(plant.ignorable):]
@@ -561,7 +561,7 @@ def closed_loop_modes(cond, gains, n_track=60):
 
 
 def spiral_point(cset, slow_fraction=0.1):
-    """The condition of a set where the vehicle is unstable through the spiral alone.
+    """Return the condition of a set where the vehicle is unstable through the spiral alone.
 
     CR-247 Section IX: besides the violent divergence at high coning, a "mild
     spiral instability" - a slowly diverging whirl of the whole vehicle.  Here a

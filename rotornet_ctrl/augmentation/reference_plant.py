@@ -153,7 +153,7 @@ class GyroTwoBodyPlant:
 
     @staticmethod
     def real_spec():
-        """The :class:`RealLoopSpec` for :meth:`state_space` (moment input)."""
+        """Return the :class:`RealLoopSpec` for :meth:`state_space` (moment input)."""
         return RealLoopSpec(
             actuator_inputs=("M_hub_1", "M_hub_2"), moment_per_input=1.0,
             attitude_states=("theta_p_1", "theta_p_2"), rate_states=("dtheta_p_1", "dtheta_p_2"),

@@ -321,7 +321,7 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
         xj = np.array(x0, dtype=float)
         xj[j] += steps[j] if xj[j] + steps[j] <= hi[j] else -steps[j]
         simplex.append(xj)
-    res = minimize(f, x0, method="Nelder-Mead", bounds=list(zip(lo, hi)),
+    res = minimize(f, x0, method="Nelder-Mead", bounds=list(zip(lo, hi, strict=True)),
                    options=dict(initial_simplex=np.array(simplex), maxiter=maxiter,
                                 xatol=1e-4, fatol=1e-6))
     x = res.x if res.fun <= f0 else np.array(x0)

@@ -22,6 +22,7 @@ _CS_UNITS = ("ft*lbf*s/radian", "N*m*s/radian")
 
 
 def add_arguments(p):
+    """Register the options."""
     from rotornet_ctrl.cli._common import quantity
 
     p.add_argument("case", metavar="CASE", help="'default' or a built-in entry case (peak deceleration)")
@@ -54,12 +55,12 @@ def add_condition_arguments(p, default_at):
 
 
 def vehicle_changes(args):
-    """The report-vehicle changes the options ask for."""
+    """Return the report-vehicle changes the options ask for."""
     return {} if args.cg_height is None else {"cg_height": args.cg_height}
 
 
 def gains_from_args(args):
-    """The :class:`AugmentationGains` the options describe (ValueError if inconsistent)."""
+    """Return the :class:`AugmentationGains` the options describe (ValueError if inconsistent)."""
     from rotornet_ctrl.augmentation.gains_file import read_gains
     from rotornet_ctrl.augmentation.loop import AugmentationGains
 
@@ -92,6 +93,7 @@ def gains_json(out, g):
 
 
 def run(args):
+    """Print the closed-loop modes; return the exit code."""
     from rotornet_ctrl.augmentation import plant as ap
     from rotornet_ctrl.cli._common import emit_json
 

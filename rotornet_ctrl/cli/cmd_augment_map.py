@@ -14,6 +14,7 @@ HELP = "Fig 38/39 maps: spiral and higher-mode growth over gain/phase and series
 
 
 def add_arguments(p):
+    """Register the options."""
     p.add_argument("case", metavar="CASE", help="'default' or a built-in entry case (peak deceleration)")
     p.add_argument("--out", default="augment-map", help="output folder (default: augment-map)")
     from rotornet_ctrl.cli.cmd_augment import add_condition_arguments
@@ -24,13 +25,13 @@ def add_arguments(p):
 
 
 def run(args):
+    """Write the maps; return the exit code."""
     from pathlib import Path
 
     from rotornet_ctrl.augmentation import plant as ap
     from rotornet_ctrl.cli._common import emit_json
-    from rotornet_ctrl.report.sec_augmentation import write_maps
-
     from rotornet_ctrl.cli.cmd_augment import vehicle_changes
+    from rotornet_ctrl.report.sec_augmentation import write_maps
 
     cond, where = ap.case_condition(args.case, at=args.at, **vehicle_changes(args))
     out = Path(args.out)

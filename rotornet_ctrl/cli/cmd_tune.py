@@ -17,6 +17,7 @@ HELP = "tune |A|, phase, k_s, c_s for the worst-case damping along an entry; wri
 
 
 def add_arguments(p):
+    """Register the options."""
     from rotornet_ctrl.cli._common import quantity
 
     p.add_argument("case", metavar="CASE", help="a built-in entry case, or 'default'")
@@ -45,6 +46,7 @@ def add_arguments(p):
 
 
 def run(args):
+    """Tune, report and write the gains file; return the exit code."""
     from rotornet_ctrl import _validate as v
     from rotornet_ctrl.augmentation import plant as ap
     from rotornet_ctrl.augmentation.gains_file import write_gains

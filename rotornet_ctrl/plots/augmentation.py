@@ -97,7 +97,7 @@ def plot_gain_loci(loci, ax=None, branch_names=None, title=None, zoom=True):
     """
     loci = list(loci)
     fig, axes = _axes(ax, len(loci), figsize=(4.6 * len(loci), 4.4))
-    for a, loc in zip(axes, loci):
+    for a, loc in zip(axes, loci, strict=True):
         n = loc.roots.shape[1]
         for j in range(n):
             r = loc.roots[:, j]
