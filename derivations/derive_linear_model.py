@@ -321,8 +321,24 @@ def derive():
         K_spring=K_spr, K_aero=K_aero, B=Bmat, C=Cmat,
         hinge_cf=hinge_cf, hinge_aero=hinge_aero, hinge_dec=hinge_dec, drag=sp.expand(drag),
     )
+    # canonical trigonometric form: reduce every entry modulo sin^2 + cos^2 = 1
+    # (at most linear in sin(beta)), which shortens the LaTeX and the generated code
+    for key, val in res.items():
+        res[key] = val.applyfunc(_trig_reduce) if hasattr(val, "applyfunc") else _trig_reduce(val)
     _structure_checks(res)
     return res
+
+
+_S, _C = sp.symbols("S_beta C_beta")
+
+
+def _trig_reduce(expr):
+    """Rewrite a polynomial in sin(beta), cos(beta) with sin(beta) to at most the first power."""
+    e = sp.expand(sp.sympify(expr).subs({sp.sin(beta): _S, sp.cos(beta): _C}))
+    if e == 0:
+        return e
+    rem = sp.reduced(e, [_S**2 + _C**2 - 1], _S, _C)[1]
+    return sp.expand(rem).subs({_S: sp.sin(beta), _C: sp.cos(beta)})
 
 
 def _cross(a, b_):
@@ -357,7 +373,9 @@ MATRIX_DOC = {
     "D_aero": "Newtonian aerodynamic rate terms (lateral velocity, pitch rate, hub and net tilt rates)",
     "K_inertia": "displacement terms of the kinetic energy (centrifugal stiffening in the "
                  "non-rotating frame: the centrifugal tension preload)",
-    "K_decel": "work against the deceleration field a_d on every mass (the column load)",
+    "K_decel": "work against the deceleration field a_d on hub and net masses (the payload cg "
+               "is the axial reference; the column load -a_d m_P h is this plus the drag's "
+               "share of K_aero, since D = a_d (m_P + m_h + Mn0))",
     "K_spring": "hub tilt spring",
     "K_aero": "Newtonian aerodynamic displacement terms (static aerodynamic load and the "
               "pressure change with attitude and net tilt)",
