@@ -137,3 +137,22 @@ def test_closed_loop_modes_names_and_zero_gain():
     for m in res.modes:
         # zero gain with the model's own hub restraint: every root is its named mode
         assert abs(m.eigenvalue - ref[m.name]) < 1e-8 * max(1.0, abs(ref[m.name]))
+
+
+def test_margins_two_ways_on_the_model():
+    from rotornet_ctrl.augmentation.maps import frequency_margins, loop_margins
+
+    c, _ = ap.case_condition("cr247-fig17", at="spiral")
+    p = ap.loop_plant(c)
+    # the Fig 39 relief design (package docstring): stable, so margins exist
+    g = AugmentationGains(0.039, math.radians(-86.0), 6.3e5, 9.3e3)
+    m1 = loop_margins(p, g.gain, g.phase, g.ks, g.cs)
+    m2 = frequency_margins(p, g)
+    # 1e-3: bisection tolerance 1e-4 (relative / rad) in loop_margins
+    assert m1.phase_lead == pytest.approx(m2.phase_lead, abs=1e-3)
+    assert m1.phase_lag == pytest.approx(m2.phase_lag, abs=1e-3)
+    assert m1.gain_down == pytest.approx(m2.gain_down, rel=1e-3)
+    if math.isfinite(m1.gain_up):
+        assert m1.gain_up == pytest.approx(m2.gain_up, rel=1e-3)
+    else:  # loop_margins searches factors up to 100 only
+        assert m2.gain_up > 100

@@ -196,3 +196,20 @@ def test_findings_on_the_closed_form_plant():
     assert f.stabilising_gain_at_90 == f.least_stabilising_gain
     assert f.stabilising_gain_at_minus_90 is None
     assert f.open_loop_spiral == pytest.approx(ol[si])
+
+
+@pytest.mark.parametrize("ks, cs, gain, phase_deg, lag", [
+    (5e4, 500.0, 0.5, 90.0, 0.0), (5e4, 500.0, 0.5, 90.0, 0.05), (1e5, 2000.0, 1.0, 60.0, 0.0)])
+def test_margins_two_ways(ks, cs, gain, phase_deg, lag):
+    # on the (|A|, phi) axes by bisection on the roots, and from the loop transfer
+    # A G(i omega) broken at the actuator (crossovers of |A G| = 1 and arg A G = 0)
+    from rotornet_ctrl.augmentation.maps import frequency_margins
+
+    ph = math.radians(phase_deg)
+    m1 = loop_margins(LP, gain, ph, ks, cs, lag)
+    m2 = frequency_margins(LP, AugmentationGains(gain, ph, ks, cs, lag))
+    # 1e-3: the bisection stops at 1e-4 (relative / rad); brentq is exact to 1e-12
+    for a, b in ((m1.gain_up, m2.gain_up), (m1.gain_down, m2.gain_down)):
+        assert a == b or a == pytest.approx(b, rel=1e-3)
+    assert m1.phase_lead == pytest.approx(m2.phase_lead, abs=1e-3)
+    assert m1.phase_lag == pytest.approx(m2.phase_lag, abs=1e-3)

@@ -40,6 +40,8 @@ __all__ = [
     "compliance_map",
     "gain_locus",
     "loop_margins",
+    "loop_transfer",
+    "frequency_margins",
     "max_growth",
     "worst_damping",
 ]
@@ -477,3 +479,105 @@ def loop_margins(plant, gain, phase, ks=None, cs=None, gyro_lag=0.0, max_factor=
         phase_lag=math.pi if lag is None else float(lag),
     )
 
+
+
+def loop_transfer(plant, gains, omega):
+    """Loop transfer A G(i omega) of the series-actuator loop broken at the actuator.
+
+    With the loop open at the actuator command delta, the plant with its series
+    restraint (k_s, c_s) responds to delta through the moment k_s delta + c_s s delta,
+    the gyro (and its lag) measures e, and the loop returns A e: the closed loop is
+    1 - A G(s) = 0 (positive feedback in this sign convention).  The complex form
+    makes it one complex SISO loop; omega runs over negative frequencies too (a
+    complex loop is not conjugate-symmetric).
+
+    Parameters
+    ----------
+    plant : LoopPlant
+        One plant.
+    gains : AugmentationGains
+        Series-actuator gains.
+    omega : array_like
+        Frequencies (rad/s), any sign.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex A G(i omega), same shape as ``omega``.
+    """
+    if gains.ks is None:
+        raise ValueError("loop_transfer is for the series actuator (ks, cs given)")
+    w = np.atleast_1d(v.check_finite("omega", omega, "rad/s")).astype(float)
+    n = plant.n
+    F = plant.F0.copy()
+    e_h = np.zeros(n)
+    e_h[plant.i_hub] = 1.0
+    e_hr = np.zeros(n)
+    e_hr[plant.i_hub_rate] = 1.0
+    F = F - np.outer(plant.b, gains.ks * e_h + gains.cs * e_hr)
+    s = 1j * w
+    eye = np.eye(n)
+    X = np.linalg.solve(s[:, None, None] * eye - F, np.broadcast_to(plant.b, (len(w), n))[..., None])
+    G = X[:, plant.i_att, 0] * (gains.ks + gains.cs * s)
+    if gains.gyro_lag > 0:
+        G = G / (1.0 + gains.gyro_lag * s)
+    return gains.complex_gain * G
+
+
+def frequency_margins(plant, gains, omega_max=1.0e4, n=20001):
+    """Gain and phase margins from the loop transfer (second method to :func:`loop_margins`).
+
+    A rotation of A by dphi puts a closed-loop root on the imaginary axis at
+    i omega exactly when e^{i dphi} A G(i omega) = 1: at the crossovers
+    |A G| = 1, dphi = -arg(A G).  A gain factor k does so where arg(A G) = 0,
+    k = 1 / |A G|.  The crossings are located on a grid of +-omega (log-spaced
+    from 1e-5 to ``omega_max`` rad/s) and refined with ``scipy.optimize.brentq``.
+
+    Parameters
+    ----------
+    plant : LoopPlant
+        One plant.
+    gains : AugmentationGains
+        Series-actuator gains (stable nominal loop).
+    omega_max : float
+        Largest |omega| searched (rad/s).
+    n : int
+        Grid points per sign of omega.
+
+    Returns
+    -------
+    LoopMargins
+    """
+    from scipy.optimize import brentq
+
+    half = np.geomspace(1e-5, float(omega_max), int(n))
+    grid = np.concatenate([-half[::-1], half])
+    L = loop_transfer(plant, gains, grid)
+
+    def refine(f, a, b):
+        return brentq(f, a, b, xtol=1e-12, rtol=1e-12)
+
+    lead, lag = math.pi, math.pi
+    mag = np.abs(L) - 1.0
+    for k in np.flatnonzero(np.sign(mag[:-1]) != np.sign(mag[1:])):
+        if grid[k] * grid[k + 1] <= 0:
+            continue
+        wc = refine(lambda x: abs(loop_transfer(plant, gains, x)[0]) - 1.0, grid[k], grid[k + 1])
+        dphi = -np.angle(loop_transfer(plant, gains, wc)[0])  # in (-pi, pi]
+        if dphi >= 0:
+            lead = min(lead, dphi)
+        else:
+            lag = min(lag, -dphi)
+    up, down = math.inf, math.inf
+    ang = np.angle(L)
+    for k in np.flatnonzero(np.sign(ang[:-1]) != np.sign(ang[1:])):
+        if grid[k] * grid[k + 1] <= 0 or abs(ang[k] - ang[k + 1]) > math.pi:
+            continue  # the jump of arg through +-pi is not a crossing of 0
+        wc = refine(lambda x: np.angle(loop_transfer(plant, gains, x)[0]), grid[k], grid[k + 1])
+        kappa = 1.0 / abs(loop_transfer(plant, gains, wc)[0])
+        if kappa > 1:
+            up = min(up, kappa)
+        else:
+            down = min(down, 1.0 / kappa)
+    return LoopMargins(gain_up=float(up), gain_down=float(down), phase_lead=float(lead),
+                       phase_lag=float(lag))
