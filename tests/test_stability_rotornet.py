@@ -117,6 +117,20 @@ def test_default_condition_is_beyond_the_divergence(base, fig37):
     assert h25 < float(base.cg_height / base.net_radius)
 
 
+def test_divergence_pair_named_past_the_boundary(base):
+    # 10 deg, b/R = 0.075: critical h/R ~ 0.13; at 0.25 the attitude roots have
+    # coalesced into a real pair +-sigma (a static divergence): named as such, and the
+    # slow translation whirl keeps the name spiral (not the growing root).
+    c = rn.rebalanced(base, coning=math.radians(10.0), cg_height=0.25 * base.net_radius)
+    r = rn.analyse(c)
+    g, d = r.mode("divergence (growing)"), r.mode("divergence (decaying)")
+    assert g.growth_rate_per_s > 1.0
+    assert g.growth_rate_per_s == pytest.approx(-d.growth_rate_per_s, rel=0.01)
+    assert abs(r.mode("spiral").growth_rate_per_s) < 0.05
+    names = [m.name for m in r.modes]
+    assert "nutation" not in names and "precession" not in names
+
+
 def test_boundary_moves_to_larger_cg_height_with_hub_radius(fig37):
     # CR-247 Section IX / Fig 37: "the deleterious effect of cg height may be offset
     # by increased hub radius".

@@ -61,6 +61,9 @@ def plot_parameter_locus(pl, ax=None, title=None, xlim=None, ylim=None, skip=())
 
     Each named branch is a line in the root plane; its start (first parameter
     value) a circle, its end a square.  Branches named in ``skip`` are left out.
+    Names are those of the shapes at the locus's reference value; past a
+    coalescence (an exceptional point, where two eigenvectors become parallel)
+    the identity of the two branches is not defined.
     """
     fig, ax = _ax(ax)
     for j, name in enumerate(pl.names):
@@ -73,8 +76,8 @@ def plot_parameter_locus(pl, ax=None, title=None, xlim=None, ylim=None, skip=())
     ax.axvline(0.0, color="0.5", lw=0.8)
     ax.set_xlabel("real part (1/s)")
     ax.set_ylabel("imaginary part (rad/s)" + ("  (+: forward whirl)" if pl.complex_form else ""))
-    ax.set_title(title or f"roots vs {pl.parameter} ({pl.values[0]:.3g} o to "
-                 f"{pl.values[-1]:.3g} s {pl.unit})")
+    ax.set_title(title or f"roots vs {pl.parameter}: {pl.values[0]:.3g} (o) to "
+                 f"{pl.values[-1]:.3g} (s) {pl.unit}")
     if xlim:
         ax.set_xlim(xlim)
     if ylim:

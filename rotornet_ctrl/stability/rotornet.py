@@ -28,7 +28,9 @@ Mode names (by shape, not by list position; see :func:`name_modes`)
     not a separate root.
 ``divergence (growing)``, ``divergence (decaying)``
     the same two attitude roots once they have coalesced (equal frequency, real
-    parts of opposite sign): the violent divergence of CR-247 Fig 37.
+    parts of opposite sign and equal size, often with the spiral's branch passing
+    through zero frequency first): the violent divergence of CR-247 Fig 37.  They
+    replace the names nutation and precession at such a condition.
 ``net flapping progressive``, ``net flapping regressive``
     net tilt relative to the hub, forward and backward whirl.
 ``hub tilt forward``, ``hub tilt backward``
@@ -395,43 +397,56 @@ def name_modes(recs, families, path_root=None, neutral_tol=None):
         "real": nonosc,
         "f": np.array([m.frequency_per_rev or 0.0 for m in recs]),
     }
+    pair = _coalesced_pair(lam, neutral_tol)
     sc = _scores(feat, path_root, neutral_tol)
+    if pair is not None:
+        # the coalesced pair is the nutation/precession pair past its collision
+        sc.pop("nutation")
+        sc.pop("precession")
+        for k in sc:
+            sc[k] = sc[k].copy()
+            sc[k][list(pair)] = -100.0
     labels = list(sc)
     S = np.stack([sc[k] for k in labels], axis=1)  # (n_roots, n_labels)
     rows, cols = linear_sum_assignment(-S)
     out = list(recs)
-    for r, c in zip(rows, cols, strict=False):
+    for r, c in zip(rows, cols, strict=True):
         if S[r, c] > -50.0:
             out[r] = dataclasses.replace(recs[r], name=labels[c])
-    out = _coalesced(out)
+    if pair is not None:
+        g, d = pair
+        out[g] = dataclasses.replace(recs[g], name="divergence (growing)")
+        out[d] = dataclasses.replace(recs[d], name="divergence (decaying)")
     # A non-oscillating root has no whirl direction, whatever the sign of its small Im.
     return [dataclasses.replace(m, whirl="real") if nonosc[i] else m for i, m in enumerate(out)]
 
 
-def _coalesced(recs):
-    """Rename nutation/precession once coalesced: the divergence pair.
+def _coalesced_pair(lam, neutral_tol):
+    """Return the indices (growing, decaying) of a coalesced root pair, or None.
 
     After two roots of a (nearly) Hamiltonian system collide they share one
-    frequency and split into ``+sigma`` and ``-sigma``: same whirl, ``|Im|``
-    equal within 5 %, real parts of opposite sign, ``|Re|`` above the
-    divergence threshold.
+    frequency and split into ``+sigma`` and ``-sigma``: ``Im`` equal within 5 %
+    of the pair's modulus, real parts of opposite sign and nearly equal size
+    (within 10 %), ``|Re|`` above the divergence threshold.  The largest such
+    split is returned.
     """
-    by = {m.name: i for i, m in enumerate(recs)}
-    if "nutation" not in by or "precession" not in by:
-        return recs
-    a, b = recs[by["nutation"]], recs[by["precession"]]
-    fa, fb = a.frequency_rad_s, b.frequency_rad_s
-    same_f = abs(fa - fb) <= 0.05 * max(fa, fb) and a.whirl == b.whirl
-    split = (a.growth_rate_per_s * b.growth_rate_per_s < 0
-             and min(abs(a.growth_rate_per_s), abs(b.growth_rate_per_s))
-             > DIVERGENCE_GROWTH_THRESHOLD)
-    if not (same_f and split):
-        return recs
-    out = list(recs)
-    grow, decay = (a, b) if a.growth_rate_per_s > 0 else (b, a)
-    out[by[grow.name]] = dataclasses.replace(grow, name="divergence (growing)")
-    out[by[decay.name]] = dataclasses.replace(decay, name="divergence (decaying)")
-    return out
+    best = None
+    n = lam.size
+    for i in range(n):
+        for j in range(n):
+            a, b = lam[i], lam[j]
+            if i == j or a.real <= 0 or b.real >= 0 or min(abs(a), abs(b)) <= neutral_tol:
+                continue
+            mod = max(abs(a), abs(b))
+            if abs(a.imag - b.imag) > 0.05 * mod:
+                continue
+            if abs(a.real + b.real) > 0.1 * max(a.real, -b.real):
+                continue
+            if min(a.real, -b.real) <= DIVERGENCE_GROWTH_THRESHOLD:
+                continue
+            if best is None or a.real > lam[best[0]].real:
+                best = (i, j)
+    return best
 
 
 # --- the model's complex form ---------------------------------------------------------
