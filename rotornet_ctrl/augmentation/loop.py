@@ -488,8 +488,9 @@ def closed_loop_system(plant_ss, spec, gains):
     -------
     control.StateSpace
         Series: ``control.interconnect`` of plant, gyro (with its lag state
-        ``gyro_lag_1``, ``gyro_lag_2`` if any) and the rotation-gain actuator law
-        u = (k_s delta + c_s d delta/dt) / moment_per_input, delta = |A| R(phi) e;
+        ``gyro_lag_1``, ``gyro_lag_2`` if any), the gain block (delta = |A| R(phi) e
+        and its rate) and the series spring/damper actuator
+        u = (k_s delta + c_s d delta/dt) / moment_per_input;
         inputs are additive actuator disturbances ``d_1``, ``d_2`` (plant input
         units).  Stiff: the exact constrained reduction (hub tilt and rate
         eliminated, theta_h = |A| R(phi) e), whose inputs ``d_1``, ``d_2`` are
@@ -521,10 +522,19 @@ def closed_loop_system(plant_ss, spec, gains):
                            "gyro.gyro_in_2": f"plant.x_{spec.attitude_states[1]}"}
         else:
             gyro = None
-        law = np.hstack([ks * K, cs * K]) / spec.moment_per_input
+        # the complex gain A as a rotation-matrix block acting on e and de/dt
+        gain_blk = control.StateSpace(
+            np.zeros((0, 0)), np.zeros((0, 4)), np.zeros((4, 0)), np.kron(np.eye(2), K),
+            inputs=["e_1", "e_2", "edot_1", "edot_2"],
+            outputs=["delta_1", "delta_2", "deltadot_1", "deltadot_2"], name="gain",
+        )
+        # the series spring/damper: moment k_s delta + c_s d(delta)/dt on the hub (the
+        # -k_s theta_h - c_s theta_h' part is the plant's own hub restraint)
         act = control.StateSpace(
-            np.zeros((0, 0)), np.zeros((0, 4)), np.zeros((2, 0)), law,
-            inputs=["e_1", "e_2", "edot_1", "edot_2"], outputs=["u_1", "u_2"], name="actuator",
+            np.zeros((0, 0)), np.zeros((0, 4)), np.zeros((2, 0)),
+            np.hstack([ks * np.eye(2), cs * np.eye(2)]) / spec.moment_per_input,
+            inputs=["delta_1", "delta_2", "deltadot_1", "deltadot_2"], outputs=["u_1", "u_2"],
+            name="actuator",
         )
         summer = control.summing_junction(inputs=["u", "d"], output="v", dimension=2, name="sum")
         conns = [
@@ -533,17 +543,19 @@ def closed_loop_system(plant_ss, spec, gains):
             ["sum.u[0]", "actuator.u_1"],
             ["sum.u[1]", "actuator.u_2"],
         ]
-        systems = [plant, act, summer]
+        systems = [plant, gain_blk, act, summer]
+        for nm in ("delta_1", "delta_2", "deltadot_1", "deltadot_2"):
+            conns.append([f"actuator.{nm}", f"gain.{nm}"])
         if gyro is None:
             for j in range(2):
-                conns.append([f"actuator.e_{j + 1}", f"plant.x_{spec.attitude_states[j]}"])
-                conns.append([f"actuator.edot_{j + 1}", f"plant.x_{spec.rate_states[j]}"])
+                conns.append([f"gain.e_{j + 1}", f"plant.x_{spec.attitude_states[j]}"])
+                conns.append([f"gain.edot_{j + 1}", f"plant.x_{spec.rate_states[j]}"])
         else:
             systems.append(gyro)
             for k, src in gyro_inputs.items():
                 conns.append([k, src])
             for nm in ("e_1", "e_2", "edot_1", "edot_2"):
-                conns.append([f"actuator.{nm}", f"gyro.{nm}"])
+                conns.append([f"gain.{nm}", f"gyro.{nm}"])
         outs = [f"plant.x_{s}" for s in plant_ss.state_labels]
         return control.interconnect(
             systems, connections=conns, inplist=["sum.d[0]", "sum.d[1]"], inputs=["d_1", "d_2"],
