@@ -79,6 +79,8 @@ def write_outputs(res, outdir, stem="fig37_boundary"):
                 w.writerow([c.hub_radius_over_R, "8-dof", f"{a:.6g}", f"{h:.6g}"])
             for a, h in zip(c.static_coning_deg, c.static_cg_height_over_R, strict=False):
                 w.writerow([c.hub_radius_over_R, "static-estimate", f"{a:.6g}", f"{h:.6g}"])
+            for a, h in zip(c.formula_coning_deg, c.formula_cg_height_over_R, strict=False):
+                w.writerow([c.hub_radius_over_R, "half-b-cot-beta", f"{a:.6g}", f"{h:.6g}"])
     json_path = outdir / f"{stem}.json"
     json_path.write_text(json.dumps(jsonable(res.as_dict()), indent=2) + "\n")
     png_path = outdir / f"{stem}.png"

@@ -133,8 +133,10 @@ def plot_campbell(pl, fig=None, x_scale=1.0, x_label=None, skip=()):
 def plot_divergence_boundary(res, ax=None, title=None):
     """Plot the divergence boundary of Fig 37: critical cg height against coning angle.
 
-    One solid curve per hub radius from the 8-DOF roots, the static estimate
-    dashed in the same colour; the unstable side is above each curve.
+    One solid curve per hub radius from the 8-DOF roots, our static estimate
+    from the model's stiffness dashed and the closed form ``(1/2) b cot(beta)``
+    of ``derivations/README.md`` dotted, in the same colour; the unstable side
+    is above each curve.
 
     Parameters
     ----------
@@ -147,7 +149,11 @@ def plot_divergence_boundary(res, ax=None, title=None):
         if c.static_coning_deg.size:
             ax.plot(c.static_coning_deg, c.static_cg_height_over_R, "--", lw=1.0,
                     color=line.get_color())
-    ax.plot([], [], "k--", lw=1.0, label="static estimate")
+        if c.formula_coning_deg.size:
+            ax.plot(c.formula_coning_deg, c.formula_cg_height_over_R, ":", lw=1.0,
+                    color=line.get_color())
+    ax.plot([], [], "k--", lw=1.0, label="static estimate (model stiffness)")
+    ax.plot([], [], "k:", lw=1.0, label="(1/2) b cot(beta)")
     ax.set_xlabel("coning angle (deg)")
     ax.set_ylabel("cg height aft of the hub plane (payload side), h/R")
     ax.set_title(title or "divergence boundary (unstable above each curve)")

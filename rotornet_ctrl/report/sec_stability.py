@@ -132,7 +132,7 @@ def build(outdir, quick):
                          "whirl) and damping ratio of every mode against spin rate"))
 
     # -- spiral ---------------------------------------------------------------------------
-    spiral = []
+    spiral = {"default": [], "stable": []}
     rows = []
     sp_vals = {
         "coning": np.linspace(4.0, 35.0, 9 if quick else 32),
@@ -143,8 +143,7 @@ def build(outdir, quick):
     for cond, tag in ((base, "default"), (stable, "stable")):
         for par, vals in sp_vals.items():
             sw = rn.mode_sweep(cond, par, vals, "spiral")
-            if tag == "default":
-                spiral.append(sw)
+            spiral[tag].append(sw)
             for v_, g, f in zip(sw.values, sw.growth_rate_per_s, sw.frequency_per_rev,
                                 strict=True):
                 rows.append({"base": tag, "parameter": par, "unit": sw.unit, "value": float(v_),
@@ -153,10 +152,14 @@ def build(outdir, quick):
                          "spiral-mode growth rate (1/s) and frequency (cycles/rev) against "
                          "coning, spin, cg height, hub radius about report_default and the "
                          "stable 10 deg condition"))
-    fig = pst.plot_spiral(spiral)
+    fig = pst.plot_spiral(spiral["default"])
     arts.append(Artifact(_save(fig, outdir / "stability_spiral.png"), "",
                          "spiral mode about report_default (dotted: nominal value): growth "
                          "rate against each parameter (> 0 diverges)"))
+    fig = pst.plot_spiral(spiral["stable"])
+    arts.append(Artifact(_save(fig, outdir / "stability_spiral_low_coning.png"), "",
+                         "spiral mode about the 10 deg, cg-on-hub-plane condition: mildly "
+                         "unstable (~+0.003 1/s) at low coning and with the cg aft"))
 
     # -- other instability: backward whirl -----------------------------------------------
     other = []

@@ -158,7 +158,12 @@ class DivergenceCurve:
         Critical cg height above the hub plane h/R (unstable above), within
         ``cg_tol_over_R`` of the indicator's zero.
     static_coning_deg, static_cg_height_over_R : numpy.ndarray
-        The static (column load against hub stiffness) estimate (deg, h/R).
+        Our static estimate from the model's stiffness (column load against the
+        net's hub stiffness, :func:`static_divergence_cg_height`) (deg, h/R).
+    formula_coning_deg, formula_cg_height_over_R : numpy.ndarray
+        The closed-form estimate of ``derivations/README.md``,
+        ``h_c = (1/2) b cot(beta)`` (ring tension against column load, no coning
+        softening) (deg, h/R), where it falls inside the searched range.
     boundary : StabilityBoundary
         The full search result (grid, both line families).
     """
@@ -168,6 +173,8 @@ class DivergenceCurve:
     cg_height_over_R: np.ndarray
     static_coning_deg: np.ndarray
     static_cg_height_over_R: np.ndarray
+    formula_coning_deg: np.ndarray
+    formula_cg_height_over_R: np.ndarray
     boundary: object
 
 
@@ -210,6 +217,11 @@ class DivergenceBoundaries:
                     "static_estimate": [
                         {"coning_deg": float(a), "cg_height_over_R": float(h)}
                         for a, h in zip(c.static_coning_deg, c.static_cg_height_over_R,
+                                        strict=True)
+                    ],
+                    "half_b_cot_beta_estimate": [
+                        {"coning_deg": float(a), "cg_height_over_R": float(h)}
+                        for a, h in zip(c.formula_coning_deg, c.formula_cg_height_over_R,
                                         strict=True)
                     ],
                 }
@@ -876,8 +888,13 @@ def divergence_boundaries(base, hub_radii_over_R=(0.05, 0.075, 0.10, 0.15), quic
         sb = np.asarray(coning_deg, float)
         sc = rebalanced(base, coning=np.radians(sb), hub_radius=np.full(sb.shape, bR * R))
         sh = static_divergence_cg_height(sc) / R
-        inside = (sh >= np.min(cg_height_over_R)) & (sh <= np.max(cg_height_over_R))
-        curves.append(DivergenceCurve(bR, xs, ys, sb[inside], sh[inside], res))
+        lo, hi = np.min(cg_height_over_R), np.max(cg_height_over_R)
+        inside = (sh >= lo) & (sh <= hi)
+        # derivations/README.md: h_c = (1/2) b cot(beta) (ring tension F_t b cos(beta)/2
+        # against N m_P g h with F_t sin(beta) = N m_P g)
+        fh = 0.5 * bR / np.tan(np.radians(sb))
+        fin = (fh >= lo) & (fh <= hi)
+        curves.append(DivergenceCurve(bR, xs, ys, sb[inside], sh[inside], sb[fin], fh[fin], res))
     return DivergenceBoundaries(
         tuple(curves), float(coning_tol_deg), float(cg_tol_over_R),
         f"largest growth rate of forward-whirl and non-oscillating roots > {threshold:g} 1/s",
