@@ -34,9 +34,9 @@ class AugmentationFindings:
     ----------
     open_loop_spiral : complex
         The spiral root without augmentation (1/s).
-    best_phase : float
-        Phase that stabilises the spiral with the least gain (rad), or NaN-free
-        ``None`` if no phase of the grid stabilises it.
+    best_phase : float or None
+        Phase that stabilises the spiral with the least gain (rad); ``None`` if no
+        phase of the grid stabilises it.
     least_stabilising_gain : float or None
         That least |A| (rad/rad).
     stabilising_gain_at_90 : float or None

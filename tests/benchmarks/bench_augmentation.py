@@ -51,7 +51,7 @@ def main(argv=None):
         many = cset.plant
         bounds = ap_.default_bounds(cset.condition)
         print(f"condition set: {many.batch_shape[0]} conditions built in {t_set:.2f} s "
-              "(entry simulation included; not part of the tune timing)")
+              "(entry simulation, possibly cached by the entry package; not in the tune timing)")
     else:
         from rotornet_ctrl.augmentation.reference_plant import GyroTwoBodyPlant
 
