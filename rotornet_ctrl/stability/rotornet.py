@@ -177,6 +177,22 @@ class DivergenceCurve:
     formula_cg_height_over_R: np.ndarray
     boundary: object
 
+    def along_coning(self):
+        """Return boundary points bisected along coning (within ``0.1 deg``).
+
+        On each cg-height grid line, every stable-to-unstable crossing with
+        increasing coning angle.
+
+        Returns
+        -------
+        (numpy.ndarray, numpy.ndarray)
+            Coning angles (deg) and cg heights (h/R), sorted by cg height.
+        """
+        b = self.boundary
+        sel = (b.along == "x") & b.unstable_above
+        order = np.argsort(b.y[sel], kind="stable")
+        return b.x[sel][order], b.y[sel][order]
+
 
 @dataclasses.dataclass(frozen=True)
 class DivergenceBoundaries:
@@ -218,6 +234,10 @@ class DivergenceBoundaries:
                         {"coning_deg": float(a), "cg_height_over_R": float(h)}
                         for a, h in zip(c.static_coning_deg, c.static_cg_height_over_R,
                                         strict=True)
+                    ],
+                    "points_along_coning": [
+                        {"coning_deg": float(a), "cg_height_over_R": float(h)}
+                        for a, h in zip(*c.along_coning(), strict=True)
                     ],
                     "half_b_cot_beta_estimate": [
                         {"coning_deg": float(a), "cg_height_over_R": float(h)}
