@@ -164,6 +164,18 @@ def test_refined_boundary_agrees_with_brute_force_fine_grid(base, fig37):
         assert brute == pytest.approx(c.cg_height_over_R[k[0]], abs=0.0015)
         checked += 1
     assert checked == 3
+    # and along coning at fixed cg height (bisected to 0.1 deg)
+    xa, ya = c.along_coning()
+    beta_fine = np.arange(3.0, 40.0, 0.02)
+    for h_target in (0.0, 0.1):
+        j = int(np.argmin(np.abs(ya - h_target)))
+        assert abs(ya[j] - h_target) < 1e-9
+        conds = rn.rebalanced(base, coning=np.radians(beta_fine),
+                              cg_height=np.full(beta_fine.shape, ya[j] * R),
+                              hub_radius=np.full(beta_fine.shape, 0.075 * R))
+        brute = bd.first_crossing(beta_fine, rn.whirl_growth(conds, "forward"))
+        # fine step 0.02 deg plus the 0.1 deg tolerance
+        assert brute == pytest.approx(xa[j], abs=0.12)
 
 
 def test_boundary_tolerance_and_threshold_insensitivity(base):
