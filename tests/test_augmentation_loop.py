@@ -177,3 +177,23 @@ def test_bad_plant_signal_names():
     bad = type(spec)(**{**spec.__dict__, "attitude_states": ("nope", "theta_p_2")})
     with pytest.raises(ValueError, match="nope"):
         closed_loop_system(PLANT.state_space(), bad, AugmentationGains(1.0, 0.0))
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=25, deadline=None)
+@given(gain=st.floats(0.0, 3.0), phase=st.floats(-math.pi, math.pi),
+       ks=st.floats(1e3, 1e6), cs=st.floats(0.0, 1e3), lag=st.sampled_from([0.0, 0.02, 0.2]),
+       stiff=st.booleans())
+def test_real_and_complex_agree_for_any_gains(gain, phase, ks, cs, lag, stiff):
+    ks_, cs_ = (None, None) if stiff else (ks, cs)
+    g = AugmentationGains(gain, phase, ks_, cs_, lag)
+    plant = PLANT if stiff else PLANT.replace(k_h=ks, c_h=cs)
+    cl = closed_loop_system(plant.state_space(), PLANT.real_spec(), g)
+    w, _ = closed_loop_eigenvalues(PLANT.loop_plant(), gain, phase, ks_, cs_, lag)
+    both = _with_conjugates(w)
+    # relative 1e-7 of the largest root: eigenvalues of different but equivalent
+    # matrices whose entries span up to ~1e6 (k_s / I_r)
+    assert _match(both, cl.poles()) < 1e-7 * max(1.0, np.max(np.abs(both)))

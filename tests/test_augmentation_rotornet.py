@@ -156,3 +156,12 @@ def test_margins_two_ways_on_the_model():
         assert m1.gain_up == pytest.approx(m2.gain_up, rel=1e-3)
     else:  # loop_margins searches factors up to 100 only
         assert m2.gain_up > 100
+
+
+def test_augmented_state_space_from_a_gains_file(tmp_path):
+    g = AugmentationGains(0.039, math.radians(-86.0), 6.3e5, 9.3e3)
+    sys = ap.augmented_state_space(COND, read_gains(write_gains(tmp_path / "g.toml", g)))
+    w, _ = closed_loop_eigenvalues(LP, g.gain, g.phase, g.ks, g.cs)
+    real = _drop_zeros(sys.poles(), 2)
+    assert _match(np.concatenate([w, w.conj()]), real) < 1e-8 * np.max(np.abs(real))
+    assert "alpha_x" in sys.state_labels and sys.input_labels == ["d_1", "d_2"]

@@ -557,10 +557,17 @@ def closed_loop_system(plant_ss, spec, gains):
             for nm in ("e_1", "e_2", "edot_1", "edot_2"):
                 conns.append([f"gain.{nm}", f"gyro.{nm}"])
         outs = [f"plant.x_{s}" for s in plant_ss.state_labels]
-        return control.interconnect(
+        sys = control.interconnect(
             systems, connections=conns, inplist=["sum.d[0]", "sum.d[1]"], inputs=["d_1", "d_2"],
             outlist=outs, outputs=list(plant_ss.state_labels), name="augmented",
         )
+        # interconnect prefixes states with their subsystem ("plant_alpha_x"): give the
+        # plant's and the gyro's states their own names back, as in the stiff case
+        states = [lab.split("_", 1)[1] if lab.startswith(("plant_", "gyro_")) else lab
+                  for lab in sys.state_labels]
+        return control.StateSpace(sys.A, sys.B, sys.C, sys.D, states=states,
+                                  inputs=list(sys.input_labels), outputs=list(sys.output_labels),
+                                  name="augmented")
 
     # Stiff actuator: exact constrained reduction in the real form.
     ih = _state_index(plant_ss, spec.hub_states)

@@ -46,6 +46,7 @@ __all__ = [
     "open_loop_names",
     "rn_modes",
     "spiral_point",
+    "augmented_state_space",
     "vehicle_of",
     "VEHICLE_FIELDS",
 ]
@@ -145,6 +146,35 @@ def real_loop(cond):
         if nm not in states:
             raise ComputationError(f"state {nm!r} is not among the model's states {sorted(states)}")
     return ss, spec
+
+
+def augmented_state_space(cond, gains):
+    """Return the augmented vehicle as a python-control ``StateSpace`` (for simulators).
+
+    The 8-DOF model of ``cond`` with the loop ``gains`` closed (for the series
+    actuator the model's hub restraint is replaced by the series k_s, c_s), built by
+    :func:`~rotornet_ctrl.augmentation.loop.closed_loop_system`.
+
+    Parameters
+    ----------
+    cond : FlightCondition
+        One flight condition.
+    gains : AugmentationGains
+        The loop, e.g. from :func:`~rotornet_ctrl.augmentation.gains_file.read_gains`.
+
+    Returns
+    -------
+    control.StateSpace
+        Named states (the model's, less the hub tilt for the stiff actuator, plus
+        gyro-lag states), inputs ``d_1``, ``d_2`` (hub-moment disturbances, N m) and
+        all states as outputs.
+    """
+    from rotornet_ctrl.augmentation.loop import closed_loop_system
+
+    if gains.ks is not None:
+        cond = cond.replace(hub_stiffness=gains.ks, hub_damping=gains.cs)
+    ss, spec = real_loop(cond)
+    return closed_loop_system(ss, spec, gains)
 
 
 def case_condition(case, at="peak-deceleration", **vehicle_changes):
