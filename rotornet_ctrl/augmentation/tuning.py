@@ -10,6 +10,12 @@ grid point at every condition), then Nelder-Mead (``scipy.optimize.minimize``, w
 bounds) from the best grid point.  Nelder-Mead keeps its best vertex, and the
 starting point is a vertex, so the tuned worst case is never below the grid's best.
 
+Roots counted: every closed-loop root except the exact zeros of ignorable states
+(the free lateral position).  The flight-path root of the model (real, near
+-N g / u, an artefact of holding the speed fixed) is kept: it is real and stable,
+so it never sets the worst damping ratio (1 for a stable real root), but with
+``objective="real_part"`` it bounds what can be reached at about -N g / u.
+
 :func:`tune_schedule` tunes at several scheduling points and interpolates;
 :func:`compare_schedule` sets a schedule against one fixed gain set.
 """
