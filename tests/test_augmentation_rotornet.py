@@ -165,3 +165,18 @@ def test_augmented_state_space_from_a_gains_file(tmp_path):
     real = _drop_zeros(sys.poles(), 2)
     assert _match(np.concatenate([w, w.conj()]), real) < 1e-8 * np.max(np.abs(real))
     assert "alpha_x" in sys.state_labels and sys.input_labels == ["d_1", "d_2"]
+
+
+def test_stiff_actuator_is_the_stiff_spring_limit_on_the_model():
+    # Independent of the constrained reduction: a series spring k_s -> infinity (damper
+    # in proportion) holds the hub to the command; the roots that stay finite converge
+    # to the stiff actuator's, the error falling like 1/k_s.
+    gain, phase = 0.03, math.radians(-90.0)
+    stiff, _ = closed_loop_eigenvalues(LP, gain, phase)
+    errs = []
+    for ks in (1e9, 1e10, 1e11):
+        w, _ = closed_loop_eigenvalues(LP, gain, phase, ks=ks, cs=ks * 1e-3)
+        slow = w[np.argsort(np.abs(w))][: len(stiff)]
+        errs.append(_match(stiff, slow))
+    assert errs[0] > errs[1] > errs[2]
+    assert errs[2] < 1e-3 * np.max(np.abs(stiff))
