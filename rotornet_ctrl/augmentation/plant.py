@@ -479,16 +479,20 @@ def open_loop_names(cond, plant, ks=None, cs=None, gyro_lag=0.0):
     w0, v0, _ = closed_loop_eigenvalues(plant, 0.0, 0.0, ks, cs, gyro_lag, vectors=True)
     zr = np.array([m.eigenvalue for m in ref])
     scale = np.maximum(np.abs(zr), 1e-3)
-    cost = np.abs(w0[:, None] - zr[None, :]) / scale[None, :]
-    names = ["gyro lag"] * len(w0)
+    names = [""] * len(w0)
+    free = list(range(len(w0)))
+    if gyro_lag > 0:
+        # the lag's own root, near -1/tau (exactly there at zero gain, where the
+        # gyro state is driven by the plant but feeds nothing back)
+        j = int(np.argmin(np.abs(w0 + 1.0 / gyro_lag)))
+        names[j] = "gyro lag"
+        free.remove(j)
+    cost = np.abs(w0[free][:, None] - zr[None, :]) / scale[None, :]
     rows, cols = linear_sum_assignment(cost)
     for r_, c_ in zip(rows, cols, strict=True):
-        names[r_] = ref[c_].name
-    if gyro_lag > 0:
-        # the lag root sits near -1/tau; the assignment may have given its name away
-        j = int(np.argmin(np.abs(w0 + 1.0 / gyro_lag)))
-        if names.count("gyro lag") == 0:
-            names[j] = "gyro lag"
+        names[free[r_]] = ref[c_].name
+    if "" in names:
+        raise ComputationError("more zero-gain roots than named modes: the naming failed")
     return w0, v0, tuple(names)
 
 
