@@ -180,3 +180,12 @@ def test_stiff_actuator_is_the_stiff_spring_limit_on_the_model():
         errs.append(_match(stiff, slow))
     assert errs[0] > errs[1] > errs[2]
     assert errs[2] < 1e-3 * np.max(np.abs(stiff))
+
+
+def test_gyro_lag_root_is_named():
+    res = ap.closed_loop_modes(COND, AugmentationGains(0.0, 0.0, gyro_lag=0.05))
+    lag = [m for m in res.modes if m.name == "gyro lag"]
+    assert len(lag) == 1
+    # at zero gain the lag state feeds nothing back: its root is exactly -1/tau
+    assert lag[0].eigenvalue == pytest.approx(-20.0, abs=1e-9)
+    assert len({m.name for m in res.modes}) == len(res.modes)
