@@ -60,7 +60,9 @@ At the point of the ``cr247-fig17`` entry where the report vehicle
 
 Along the whole entry window (1 g to half the peak deceleration after it) the
 report vehicle also has the violent divergence near peak coning (Section IX's first
-instability, Fig 37), growing at up to ~20 1/s; no gain within the bounds
+instability, Fig 37; ``derivations/README.md``: at 25 deg coning with the 15 % hub
+the model is violently unstable for any cg height in [-6, 6] m), growing at up to
+~20 1/s; no gain within the bounds
 (|A| <= 3) stabilises it, so ``rotornet tune`` over the full window returns an
 unstable worst case (reported, not hidden), and ``--mild-only`` tunes over the
 conditions without it.  There, the best worst-case design found is stable but has
