@@ -156,10 +156,8 @@ def derive():
     sth = sp.sin(beta) + delta * sp.cos(beta) - delta**2 / 2 * sp.sin(beta)
     r_el = hub.pos_from(O_N) + (b + s * cth) * er - s * sth * H.z
 
-    sub_d = {}
-    for qi, qdi, Qi, Qdi in zip(qf, qd, Q, Qd):
-        sub_d[qdi] = eps * Qdi
-    sub_q = {qi: eps * Qi for qi, Qi in zip(qf, Q)}
+    sub_d = {qdi: eps * Qdi for qdi, Qdi in zip(qd, Qd, strict=True)}
+    sub_q = {qi: eps * Qi for qi, Qi in zip(qf, Q, strict=True)}
     sub_q[zeta] = eps * Z_
     sub_d[zeta.diff(t)] = 0
 
@@ -192,7 +190,7 @@ def derive():
 
     def rate(R, spin):
         out = sp.zeros(3, 1)
-        for Qi, Qdi in zip(Q, Qd):
+        for Qi, Qdi in zip(Q, Qd, strict=True):
             out += R.diff(Qi) * Qdi
         if spin:
             out += Omega * R.diff(psi)
@@ -244,7 +242,7 @@ def derive():
     V0 = sp.Matrix([0, 0, -u])
     # element velocity at fixed psi (first order), without the tangential spin part
     vfix = sp.zeros(3, 1)
-    for Qi, Qdi in zip(list(Q) + [Z_], list(Qd) + [0]):
+    for Qi, Qdi in zip(list(Q) + [Z_], list(Qd) + [0], strict=True):
         vfix += R_el.diff(Qi) * Qdi
     V1 = -vfix.applyfunc(lambda e: _coeff(e, 1))
     Vn0 = (V0.T * n0)[0]
@@ -278,7 +276,8 @@ def derive():
     assert sp.expand(hinge - hinge_cf - hinge_aero - hinge_dec) == 0
 
     # -- quadratic Lagrangian -> LagrangesMethod --------------------------------
-    back = {Qi: qi for Qi, qi in zip(Q, qf)} | {Qdi: qdi for Qdi, qdi in zip(Qd, qd)}
+    back = {Qi: qi for Qi, qi in zip(Q, qf, strict=True)}
+    back |= {Qdi: qdi for Qdi, qdi in zip(Qd, qd, strict=True)}
     back[Z_] = 0
 
     def second(expr):
@@ -370,7 +369,8 @@ MATRIX_DOC = {
     "M": "mass matrix (from the kinetic energy)",
     "G": "gyroscopic matrix (velocity terms of the kinetic energy; skew, proportional to Omega)",
     "D_hub": "hub tilt damper",
-    "D_aero": "Newtonian aerodynamic rate terms (lateral velocity, pitch rate, hub and net tilt rates)",
+    "D_aero": "Newtonian aerodynamic rate terms (lateral velocity, pitch rate, hub and net "
+              "tilt rates)",
     "K_inertia": "displacement terms of the kinetic energy (centrifugal stiffening in the "
                  "non-rotating frame: the centrifugal tension preload)",
     "K_decel": "work against the deceleration field a_d on hub and net masses (the payload cg "
@@ -410,8 +410,9 @@ def render_tex(res):
         lines.append(f"% {name}: {MATRIX_DOC[name]}")
         tex = sp.latex(blk, symbol_names=names, mat_delim="[", mat_str="matrix")
         lines.append(r"\[ " + _tex_name(name) + " = " + tex + r" \]")
-    for key, label in (("hinge_cf", r"\mathcal{H}_{\Omega}"), ("hinge_aero", r"\mathcal{H}_{\bar q}"),
-                       ("hinge_dec", r"\mathcal{H}_{a}"), ("drag", "D")):
+    labels = (("hinge_cf", r"\mathcal{H}_{\Omega}"), ("hinge_aero", r"\mathcal{H}_{\bar q}"),
+              ("hinge_dec", r"\mathcal{H}_{a}"), ("drag", "D"))
+    for key, label in labels:
         expr = sp.factor_terms(sp.simplify(res[key]))
         lines.append(f"% {key}")
         lines.append(r"\[ " + label + " = " + sp.latex(expr, symbol_names=names) + r" \]")
@@ -477,7 +478,7 @@ def render_py(res):
             lines.append(f"    {sym} = {printer.doprint(e)}")
         k = 0
         outs = []
-        for A, shp, nm in zip(exprs, shapes, [n for n in doc_names[fname]]):
+        for shp, nm in zip(shapes, doc_names[fname], strict=True):
             if shp == ():
                 lines.append(f"    {nm} = numpy.broadcast_to({printer.doprint(red[k])}, _shape) "
                              "* 1.0")

@@ -99,6 +99,7 @@ def default_modes(cond):
 
 
 def main():
+    """Compute the boundaries and the default modes; write the outputs; print the tables."""
     out = ROOT / "derivations" / "out"
     base = dyn.FlightCondition.report_default(cg_height=0.0)
     rows = [boundary(base, math.radians(bd), bR)
@@ -135,7 +136,7 @@ def main():
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 5))
-    for bd, col in zip((10.0, 15.0, 20.0, 25.0), ("C0", "C1", "C2", "C3")):
+    for bd, col in zip((10.0, 15.0, 20.0, 25.0), ("C0", "C1", "C2", "C3"), strict=True):
         sel = [r for r in rows if r["beta_deg"] == bd]
         bR = [r["b_over_R"] for r in sel]
         ax.plot(bR, [r["h_dyn_m"] if r["onset_freq_over_omega"] > 0 else np.nan

@@ -86,10 +86,11 @@ def test_flat_net_flaps_at_exactly_one_per_rev():
     built directly.
     """
     c = dyn.FlightCondition.report_default()
-    args = dict(zip(gen.ARGUMENTS, c.generated_arguments()))
+    args = dict(zip(gen.ARGUMENTS, c.generated_arguments(), strict=True))
     args.update(b=0.0, beta=0.0, qbar=0.0, a_d=0.0)
     args.update(zip(("Mn0", "Mn1", "Mn2"),
-                    dyn.net_generator_moments(c.design, c.net_mass, c.net_radius, 0.0)))
+                    dyn.net_generator_moments(c.design, c.net_mass, c.net_radius, 0.0),
+                    strict=True))
     lm = _assemble([np.asarray(args[n]) for n in gen.ARGUMENTS])
     lam = np.sort_complex(_net_block_eigs(lm))
     Om = args["Omega"]
@@ -253,7 +254,8 @@ def test_from_equilibrium_hinge_balance_closed_form():
     A0, A1, A2, A3 = c.area_moments
     b, be, Om = c.hub_radius, c.coning, c.spin_rate
     lhs = 2 * c.dynamic_pressure * math.cos(be) ** 2 * (b * A1 + math.cos(be) * A2) * 2 * math.pi
-    rhs = Om**2 * math.sin(be) * (b * Mn1 + math.cos(be) * Mn2) + c.deceleration * math.cos(be) * Mn1
+    rhs = (Om**2 * math.sin(be) * (b * Mn1 + math.cos(be) * Mn2)
+           + c.deceleration * math.cos(be) * Mn1)
     assert lhs == pytest.approx(rhs, rel=1e-12)
 
 
@@ -284,7 +286,9 @@ def test_net_moments_from_the_net_model():
     x_a = c.design.truncation_radius_over_Rref() / c.design.effective_radius_over_Rref()
     for k, Mk in enumerate(c.net_moments):
         # direct quadrature of (r - b)^k dm/dr over [b, a] and [a, R] (the tab jump)
-        f = lambda x: ((x * R - b) ** k) * c.design.mass_per_radius(x) * m  # noqa: E731
+        def f(x, k=k):
+            return ((x * R - b) ** k) * c.design.mass_per_radius(x) * m
+
         direct = quad(f, b / R, x_a, limit=200)[0] + quad(f, x_a, 1.0)[0]
         assert Mk == pytest.approx(direct, rel=1e-7)  # quad tolerance at the sqrt-like rise
 

@@ -24,6 +24,7 @@ FIGURE_SCRIPT = "derivations/schematic.py"
 
 
 def add_arguments(p):
+    """Register --check, --root and --no-figure."""
     p.add_argument("--check", action="store_true",
                    help="compare the committed outputs with a fresh derivation; write nothing")
     p.add_argument("--root", default=None,
@@ -58,6 +59,7 @@ def load_script(root, rel=SCRIPT):
 
 
 def run(args):
+    """Derive; write the outputs, or with --check compare them (exit 1 if stale)."""
     root = repo_root(args.root)
     script = load_script(root)
     outs = script.outputs()

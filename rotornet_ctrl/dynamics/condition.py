@@ -212,7 +212,10 @@ class FlightCondition:
 
     @property
     def net_moments(self):
-        """(Mn0, Mn1, Mn2): net mass moments along the generator from the hinge (kg, kg m, kg m^2)."""
+        """(Mn0, Mn1, Mn2): net mass moments along the generator from the hinge.
+
+        Units kg, kg m, kg m^2; from the net model (:func:`net_generator_moments`).
+        """
         return net_generator_moments(self.design, self.net_mass, self.net_radius, self.hub_radius)
 
     @property

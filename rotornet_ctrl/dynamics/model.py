@@ -131,7 +131,7 @@ class ComplexModel:
 
 def _assemble(args):
     """Build LinearMatrices from generated-function arguments (no validation)."""
-    parts = dict(zip(gen.MATRICES, gen.linear_matrices(*args)))
+    parts = dict(zip(gen.MATRICES, gen.linear_matrices(*args), strict=True))
     Ktot = parts["K_inertia"] + parts["K_decel"] + parts["K_spring"] + parts["K_aero"]
     Kt = np.swapaxes(Ktot, -1, -2)
     shape = Ktot.shape[:-2]
