@@ -86,9 +86,8 @@ def eigenvalues(A):
         w = np.linalg.eigvals(a)
     except np.linalg.LinAlgError as exc:
         raise ComputationError(f"eigenvalue solve did not converge: {exc}") from None
-    w = np.asarray(w, dtype=complex)
-    order = np.lexsort((w.imag, w.real), axis=-1)
-    return np.take_along_axis(w, order, axis=-1)
+    # numpy orders complex numbers by real part, then imaginary part
+    return np.sort(np.asarray(w, dtype=complex), axis=-1)
 
 
 def eigen(A):
@@ -226,8 +225,12 @@ def max_real_part(A, exclude_zero_tol=None):
     >>> float(max_real_part([[-1.0, 0.0], [0.0, 0.5]]))
     0.5
     """
-    w = eigenvalues(A)
-    re = w.real.copy()
+    a = _as_stack(A)
+    try:
+        w = np.linalg.eigvals(a)
+    except np.linalg.LinAlgError as exc:
+        raise ComputationError(f"eigenvalue solve did not converge: {exc}") from None
+    re = np.real(w).copy()
     if exclude_zero_tol is not None:
         re[np.abs(w) < exclude_zero_tol] = -np.inf
     out = re.max(axis=-1)

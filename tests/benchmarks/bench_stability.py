@@ -72,15 +72,6 @@ def _generic_stack(n):
     return build, "generic 16-state two-plane spinning column (dynamics not importable)"
 
 
-def _median_time(fn, repeat):
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts), min(ts)
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=200, help="grid points per axis")
@@ -95,22 +86,29 @@ def main():
     print(f"stack: {A.shape} {A.dtype}  ({what})")
     print(f"load: {os.getloadavg()[0]:.2f} {os.getloadavg()[1]:.2f} {os.getloadavg()[2]:.2f} "
           f"(1/5/15 min) on {os.cpu_count()} cores")
-    # Interleave so that load changes hit each measurement alike.
-    rows = {}
-    for name, fn in [
+    steps = [
         ("bare numpy.linalg.eigvals", lambda: np.linalg.eigvals(A)),
         ("stability.modes.eigenvalues", lambda: modes.eigenvalues(A)),
         ("stability.modes.max_real_part", lambda: modes.max_real_part(A)),
         ("build stack (first_order)", build),
         ("build + max_real_part", lambda: modes.max_real_part(build())),
-    ]:
-        rows[name] = _median_time(fn, args.repeat)
-    bare = rows["bare numpy.linalg.eigvals"][0]
-    print(f"{'step':34s} {'median s':>9s} {'min s':>8s} {'ratio':>7s}")
-    for name, (med, mn) in rows.items():
-        print(f"{name:34s} {med:9.3f} {mn:8.3f} {med / bare:7.2f}")
+    ]
+    # Round-robin: every repeat times every step once, so that load changes from the
+    # other users of the machine hit all the steps alike.
+    times = {name: [] for name, _ in steps}
+    for _ in range(args.repeat):
+        for name, fn in steps:
+            t0 = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - t0)
+    bare_med = statistics.median(times["bare numpy.linalg.eigvals"])
+    bare_min = min(times["bare numpy.linalg.eigvals"])
+    print(f"{'step':34s} {'median s':>9s} {'min s':>8s} {'ratio med':>10s} {'ratio min':>10s}")
+    for name, ts in times.items():
+        med, mn = statistics.median(ts), min(ts)
+        print(f"{name:34s} {med:9.3f} {mn:8.3f} {med / bare_med:10.2f} {mn / bare_min:10.2f}")
     n_solves = A.shape[0] * A.shape[1]
-    print(f"{n_solves} eigen-solves; per solve (bare): {1e6 * bare / n_solves:.1f} us")
+    print(f"{n_solves} eigen-solves; per solve (bare): {1e6 * bare_med / n_solves:.1f} us (median)")
 
 
 if __name__ == "__main__":
