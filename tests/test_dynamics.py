@@ -322,3 +322,48 @@ def test_hub_radius_must_be_inside_net():
     c = dyn.FlightCondition.report_default()
     with pytest.raises(ValueError, match="hub_radius"):
         c.replace(hub_radius=float(c.net_radius) * 1.01)
+
+
+def test_column_load_about_the_hub(cond):
+    """Tilting payload and hub together about the hub centre: the stiffness falls by N m_P g h.
+
+    The motion v = (x_p = -h theta, alpha = theta) keeps the hub centre fixed.  Its
+    stiffness v^T K_tot v is linear in the cg height h with slope exactly
+    -a_d m_P (the column load of CR-247 Section IX): the deceleration field on hub
+    and net, +a_d (m_h + Mn0), plus the Newtonian forces, -D, with D = a_d m_tot.
+    """
+    hs = np.array([-1.0, 0.0, 0.7, 1.9])
+    lm = dyn.matrices(cond.replace(cg_height=hs))
+    K = lm.stiffness
+    i_x, i_a = dyn.COORDINATES.index("x_p"), dyn.COORDINATES.index("alpha_x")
+    kv = K[:, i_a, i_a] - hs * (K[:, i_x, i_a] + K[:, i_a, i_x]) + hs**2 * K[:, i_x, i_x]
+    slope = np.polyfit(hs, kv, 1)[0]
+    curv = np.polyfit(hs, kv, 2)[0]
+    expect = -float(cond.deceleration) * float(cond.payload_mass)
+    assert slope == pytest.approx(expect, rel=1e-9)
+    assert abs(curv) < 1e-9 * abs(expect)
+
+
+def test_without_aerodynamics_the_system_is_conservative(cond):
+    """No pressure, no damper: no circulatory terms, and the eigenvalues of the complex
+    form come in pairs (lambda, -conj(lambda)) (gyroscopic conservative system)."""
+    c = cond.replace(dynamic_pressure=0.0, hub_damping=0.0)
+    lm = dyn.matrices(c)
+    assert np.abs(lm.Kc).max() == 0.0 and np.abs(lm.D).max() == 0.0
+    ev = dyn.complex_form(c).eigenvalues()
+    a, b = _match(ev, -np.conj(ev))
+    assert np.abs(a - b).max() < 1e-9 * np.abs(ev).max()
+
+
+def test_aerodynamic_damping_of_lateral_velocity(cond):
+    """Newtonian cone in sideslip: lateral force per lateral velocity = D tan^2(beta) / u.
+
+    The pressure on a cone element depends on the normal velocity; a sideslip v
+    changes V.n by -v sin(beta) cos(psi); integrated, the lateral force is
+    -(D / u) tan^2(beta) v.  (The path root -a_d/u also involves the vehicle
+    turning into the relative wind, through the attitude terms.)
+    """
+    lm = dyn.matrices(cond)
+    D = float(cond.drag())
+    expect = D * math.tan(float(cond.coning)) ** 2 / float(cond.speed)
+    assert lm.D[0, 0] == pytest.approx(expect, rel=1e-12)

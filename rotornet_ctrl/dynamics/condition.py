@@ -8,6 +8,7 @@ is the destabilising "column" arrangement of CR-247 Section IX.
 """
 
 import dataclasses
+import functools
 import math
 
 import numpy as np
@@ -58,13 +59,19 @@ def net_generator_moments(design, net_mass, net_radius, hub_radius):
                                      for x in (net_mass, net_radius, hub_radius)))
     x = b / R
     ux, inv = np.unique(x.ravel(), return_inverse=True)
-    mom = np.array([[design.radial_moment(k, float(xi)) for k in range(3)] for xi in ux])
+    mom = np.array([_radial_moments(design, float(xi)) for xi in ux])
     mom = mom[inv].reshape(x.shape + (3,))
     r0, r1, r2 = mom[..., 0], mom[..., 1], mom[..., 2]
     m0 = mR * r0
     m1 = mR * R * (r1 - x * r0)
     m2 = mR * R**2 * (r2 - 2 * x * r1 + x**2 * r0)
     return m0, m1, m2
+
+
+@functools.lru_cache(maxsize=65536)
+def _radial_moments(design, b_over_R):
+    """(k = 0, 1, 2) radial moments of the net outboard of b/R (cached: sweeps repeat b)."""
+    return tuple(design.radial_moment(k, b_over_R) for k in range(3))
 
 
 #: The report's manned ballistic vehicle (Fig 17 trajectory, Fig 19 rotor), SI.
