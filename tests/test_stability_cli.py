@@ -111,6 +111,32 @@ def test_trajectory_modes_along_fig17():
         tr.trajectory_modes(res, indices=[10_000])
 
 
+def test_vehicle_for_case_scaling():
+    from rotornet_ctrl import dynamics
+    from rotornet_ctrl.constants import G0
+    from rotornet_ctrl.entry import load_case
+
+    base = dynamics.FlightCondition.report_default()
+    for name in ("cr247-fig17", "cr247-mars"):
+        case = load_case(name)
+        v = cases.vehicle_for_case(name)
+        total = float(v.payload_mass + v.hub_mass + v.net_mass)
+        assert total == pytest.approx(case.weight / G0, rel=1e-12)
+        assert float(v.net_radius) == pytest.approx(case.rotor.radius, rel=1e-12)
+        lam = float(v.net_radius / base.net_radius)
+        # lengths scale with R: the same h/R and b/R as report_default
+        assert float(v.cg_height / v.net_radius) == pytest.approx(
+            float(base.cg_height / base.net_radius), rel=1e-12)
+        assert float(v.hub_radius / v.net_radius) == pytest.approx(0.075, rel=1e-12)
+        mu = total / float(base.payload_mass + base.hub_mass + base.net_mass)
+        assert float(v.payload_inertia) == pytest.approx(
+            float(base.payload_inertia) * mu * lam**2, rel=1e-12)
+    # the Fig 17 case flies the report's vehicle: same radius, 3 % lighter (its
+    # 2000 lb include the 60 lb rotor)
+    v = cases.vehicle_for_case("cr247-fig17")
+    assert float(v.net_radius) == pytest.approx(float(base.net_radius), rel=1e-12)
+
+
 def test_plots_return_figures(tmp_path):
     from rotornet_ctrl import dynamics
     from rotornet_ctrl.plots import stability as pst

@@ -194,8 +194,9 @@ def build(outdir, quick):
 
     # -- along the entry --------------------------------------------------------------------
     res = cases.entry_trajectory("cr247-fig17")
+    veh = cases.vehicle_for_case("cr247-fig17")
     ts = tr.trajectory_modes(res, n_points=25 if quick else 120,
-                             condition=lambda r_, i: cases.trajectory_condition(r_, i, base))
+                             condition=lambda r_, i: cases.trajectory_condition(r_, i, veh))
     for against in ("time", "altitude"):
         fig = pst.plot_trajectory_stability(ts, against=against,
                                             skip=(rn.NEUTRAL, rn.PATH, "hub tilt forward",
@@ -203,7 +204,8 @@ def build(outdir, quick):
         arts.append(Artifact(_save(fig, outdir / f"stability_trajectory_{against}.png"), "",
                              "frozen-time growth rates and frequencies of the modes along the "
                              f"cr247-fig17 constant-margin entry, against {against} "
-                             "(report_default vehicle, h = 1 m aft); star: least stable point"))
+                             "(the case's vehicle, report_default's assumptions: h = 0.13 R "
+                             "aft); star: least stable point"))
     p = outdir / "stability_trajectory.json"
     p.write_text(json.dumps(jsonable(ts.as_dict()), indent=1) + "\n")
     arts.append(Artifact(p, "", "the frozen-time mode series along the entry (JSON)"))
