@@ -367,3 +367,27 @@ def test_aerodynamic_damping_of_lateral_velocity(cond):
     D = float(cond.drag())
     expect = D * math.tan(float(cond.coning)) ** 2 / float(cond.speed)
     assert lm.D[0, 0] == pytest.approx(expect, rel=1e-12)
+
+
+def test_flat_cone_drag_coefficient_is_newtonian():
+    """beta -> 0: C_D = 2 on the annulus b..R (Newtonian flat disk, CR-247 eq 4)."""
+    c = dyn.FlightCondition.report_default(coning=1e-6)
+    R, b = float(c.net_radius), float(c.hub_radius)
+    cd = float(c.drag()) / (float(c.dynamic_pressure) * math.pi * R**2)
+    assert cd == pytest.approx(2 * (1 - (b / R) ** 2), rel=1e-10)
+
+
+def test_no_steady_cone_is_a_computation_error():
+    """A net-dominated vehicle with its mass at the rim: the deceleration field's hinge
+    moment outweighs the pressure's, so no dynamic pressure holds the cone."""
+    from rotornet_ctrl.errors import ComputationError
+    from rotornet_ctrl.net import NetDesign
+
+    d = dyn.FlightCondition.report_default()
+    heavy_rim = NetDesign(tip_mass_ratio=50.0)
+    with pytest.raises(ComputationError, match="no steady cone"):
+        dyn.FlightCondition.from_equilibrium(
+            math.radians(5.0), 40.0, speed=6000.0, payload_mass=1e-3, payload_inertia=1e-3,
+            cg_height=0.0, hub_radius=d.hub_radius, hub_stiffness=1e6, hub_damping=0.0,
+            hub_polar_inertia=0.0, hub_transverse_inertia=0.0, hub_mass=0.0,
+            net_mass=d.net_mass, net_radius=d.net_radius, design=heavy_rim)
