@@ -8,7 +8,12 @@ CASE fixes the flight condition:
 a built-in entry case (``cr247-fig17`` ...)
     the case's constant-margin entry is flown and the condition at its peak
     deceleration (largest column load on the payload) is frozen with
-    ``dynamics.FlightCondition.from_trajectory_point``.
+    ``dynamics.FlightCondition.from_trajectory_point``: coning, spin and speed
+    from the trajectory, dynamic pressure and deceleration from the linear
+    model's own equilibrium (they differ from the trajectory's: another net
+    model), the vehicle from the case (mass, net mass, radius) with
+    report_default's assumptions scaled to it
+    (:func:`rotornet_ctrl.stability.cases.vehicle_for_case`).
 
 The options then change one field each (the rest held): ``--beta`` the coning
 angle (deg), ``--spin`` the spin rate (rpm), ``--cg-height`` the payload cg height

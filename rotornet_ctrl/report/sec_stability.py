@@ -206,6 +206,15 @@ def build(outdir, quick):
                              f"cr247-fig17 constant-margin entry, against {against} "
                              "(the case's vehicle, report_default's assumptions: h = 0.13 R "
                              "aft); star: least stable point"))
+    veh0 = veh.replace(cg_height=0.0)
+    ts0 = tr.trajectory_modes(res, n_points=25 if quick else 120,
+                              condition=lambda r_, i: cases.trajectory_condition(r_, i, veh0))
+    fig = pst.plot_trajectory_stability(ts0, against="time",
+                                        skip=(rn.NEUTRAL, rn.PATH, "hub tilt forward",
+                                              "hub tilt backward"))
+    arts.append(Artifact(_save(fig, outdir / "stability_trajectory_time_cg0.png"), "",
+                         "the same entry with the payload cg on the hub plane (h = 0): the "
+                         "divergence shrinks to the high-coning middle of the entry"))
     p = outdir / "stability_trajectory.json"
     p.write_text(json.dumps(jsonable(ts.as_dict()), indent=1) + "\n")
     arts.append(Artifact(p, "", "the frozen-time mode series along the entry (JSON)"))
