@@ -31,12 +31,15 @@ HELP = ("modes of a flight condition (8-DOF linear model): frequencies, damping,
 def add_arguments(p):
     """Register the subcommand's arguments on parser ``p``."""
     p.add_argument("case", metavar="CASE",
-                   help="'default' (FlightCondition.report_default) or a built-in entry case "
-                        "(its peak-deceleration point)")
-    p.add_argument("--beta", metavar="DEG", default=None, help="coning angle at the hub (deg)")
+                   help="'default' (FlightCondition.report_default: 25 deg coning, 11.9 g, "
+                        "cg 0.13 R aft) or a built-in entry case (cr247-fig17 ...): its "
+                        "constant-margin entry at peak deceleration, the case's vehicle")
+    p.add_argument("--beta", metavar="DEG", default=None,
+                   help="coning angle (deg); q and deceleration are rebalanced")
     p.add_argument("--spin", metavar="RPM", default=None, help="spin rate (rpm, or '30 rad/s')")
     p.add_argument("--cg-height", metavar="H", default=None,
-                   help="payload cg height above the hub plane: h/R, or a length ('3 ft')")
+                   help="payload cg height above (aft of, on the payload side of) the hub "
+                        "plane: h/R, or a length ('3 ft'); > 0 is the column-load side")
     p.add_argument("--hub-radius", metavar="B", default=None,
                    help="hub radius: b/R, or a length ('2 ft')")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
