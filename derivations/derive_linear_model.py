@@ -299,10 +299,9 @@ def derive():
     K_dec = (K_T.subs({k_h: 0}) - K_T_inertia).applyfunc(sp.expand)
     K_spr = (K_T - K_T_inertia - K_dec).applyfunc(sp.expand)
 
-    # damper, actuator and aerodynamics: generalised forces Q = -D q' - K_a q + B u
-    Qa_lin = sp.Matrix([_coeff(Qaero[i], 1) / eps**0 for i in range(8)]).applyfunc(
-        lambda e: sp.expand(e))
-    Qa_lin = Qa_lin.xreplace(back)
+    # damper, actuator and aerodynamics: generalised forces Q = -D q' - K_a q + B u;
+    # the linear aerodynamic forces are the eps^1 terms (eps^0 vanish: checked above)
+    Qa_lin = sp.Matrix([_coeff(Qaero[i], 1) for i in range(8)]).xreplace(back)
     D_aero = -Qa_lin.jacobian(qd).applyfunc(sp.expand)
     K_aero = -Qa_lin.jacobian(qf).applyfunc(sp.expand)
     D_hub = sp.zeros(8, 8)
