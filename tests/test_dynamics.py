@@ -391,3 +391,9 @@ def test_no_steady_cone_is_a_computation_error():
             cg_height=0.0, hub_radius=d.hub_radius, hub_stiffness=1e6, hub_damping=0.0,
             hub_polar_inertia=0.0, hub_transverse_inertia=0.0, hub_mass=0.0,
             net_mass=d.net_mass, net_radius=d.net_radius, design=heavy_rim)
+
+
+def test_fields_that_do_not_broadcast_are_rejected():
+    c = dyn.FlightCondition.report_default()
+    with pytest.raises(ValueError, match="broadcast"):
+        c.replace(cg_height=np.zeros(3), hub_radius=np.full(4, 0.5))
