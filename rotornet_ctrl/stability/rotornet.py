@@ -31,8 +31,9 @@ Mode names (by shape, not by list position; see :func:`name_modes`)
     parts of opposite sign and equal size, often with the spiral's branch passing
     through zero frequency first): the violent divergence of CR-247 Fig 37.  They
     replace the names nutation and precession at such a condition.
-``net flapping progressive``, ``net flapping regressive``
-    net tilt relative to the hub, forward and backward whirl.
+``net flapping progressive``
+    net tilt relative to the hub, forward whirl (the ``(1 + nu)`` flap whirl,
+    ~2 cycles/rev in the non-rotating frame).
 ``hub tilt forward``, ``hub tilt backward``
     hub tilt relative to the payload on its spring.
 """
@@ -72,7 +73,6 @@ __all__ = [
     "conditions_along",
     "path_root",
     "vehicle_kwargs",
-    "energy_fractions",
     "complex_families",
     "SWEEP_PARAMETERS",
     "DIVERGENCE_GROWTH_THRESHOLD",
@@ -330,31 +330,6 @@ def coordinate_families(names):
     if empty:
         raise ComputationError(f"no coordinate found for {', '.join(empty)} among {list(names)}")
     return fam
-
-
-def energy_fractions(v, mass_diag, n):
-    """Kinetic-energy share of each coordinate in each eigenvector (vectorised).
-
-    Parameters
-    ----------
-    v : array_like, shape (..., 2n, k)
-        Eigenvectors in columns (first-order form, ``[q, q']``).
-    mass_diag : array_like, shape (..., n)
-        Mass-matrix diagonal (kg, kg m^2).
-    n : int
-        Number of coordinates.
-
-    Returns
-    -------
-    numpy.ndarray, shape (..., n, k)
-        ``|q_j|^2 M_jj`` normalised over ``j`` (columns sum to 1).
-    """
-    q = np.asarray(v)[..., :n, :]
-    e = np.abs(q) ** 2 * np.abs(np.asarray(mass_diag))[..., :, None]
-    tot = e.sum(axis=-2, keepdims=True)
-    if np.any(tot <= 0):
-        raise ComputationError("an eigenvector has no displacement part")
-    return e / tot
 
 
 # Scores of each name for a root with features (shares of translation T, attitude A,
