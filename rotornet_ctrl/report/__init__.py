@@ -13,13 +13,14 @@ page ``reports/README.md`` lists every artifact beside the CR-247 figure or tabl
 it rebuilds.  matplotlib is used with the Agg backend and every figure is closed.
 """
 
+import csv
 import dataclasses
 import importlib
 import pkgutil
 import time
 from pathlib import Path
 
-__all__ = ["Artifact", "Section", "sections", "build_report"]
+__all__ = ["Artifact", "Section", "sections", "build_report", "write_csv", "save_figure"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -40,6 +41,32 @@ class Artifact:
     path: Path
     rebuilds: str
     caption: str
+
+
+def write_csv(path, header, rows):
+    """Write ``rows`` under ``header`` to ``path`` (floats to 10 significant digits).
+
+    Returns
+    -------
+    pathlib.Path or str
+        ``path``, for chaining into an :class:`Artifact`.
+    """
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([f"{x:.10g}" if isinstance(x, float) else x for x in r])
+    return path
+
+
+def save_figure(fig, path, dpi=110):
+    """Lay out, save and close a matplotlib figure; return ``path``."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path
 
 
 @dataclasses.dataclass(frozen=True)

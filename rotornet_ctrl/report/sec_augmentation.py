@@ -10,27 +10,18 @@ worst case along the ``cr247-fig17`` entry: worst damping per condition, the
 worst-case table, the tuned-gain loci and a gain schedule against the fixed set.
 """
 
-import csv
 import json
 import math
 
 import numpy as np
 
-from rotornet_ctrl.report import Artifact
+from rotornet_ctrl.report import Artifact, write_csv as _csv
 
 TITLE = "Stability augmentation: gyro + hub-tilt actuator (Section IX, Figs 38-39)"
 ORDER = 80
 
 __all__ = ["TITLE", "ORDER", "build", "write_maps"]
 
-
-def _csv(path, header, rows):
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(header)
-        for r in rows:
-            w.writerow([f"{x:.10g}" if isinstance(x, float) else x for x in r])
-    return path
 
 
 def _map_csv(path, m):

@@ -3,18 +3,11 @@
 import csv
 import json
 
-from rotornet_ctrl.report import Artifact
+from rotornet_ctrl.report import Artifact, save_figure as _save
 
 TITLE = "Entry trajectories and spin decay (Sections V-VI)"
 ORDER = 40
 
-
-def _save(fig, path):
-    import matplotlib.pyplot as plt
-
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def build(outdir, quick):

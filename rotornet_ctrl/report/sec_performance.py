@@ -1,12 +1,11 @@
 """Report section: performance relations (CR-247 Section VII; Tables 1-2, Figs 18, 20-30)."""
 
-import csv
 import json
 import math
 
 import numpy as np
 
-from rotornet_ctrl.report import Artifact
+from rotornet_ctrl.report import Artifact, write_csv as _csv, save_figure as _save
 
 TITLE = "Performance relations (Section VII)"
 ORDER = 30
@@ -22,20 +21,6 @@ _TABLE1_REPORT = [
 ]
 
 
-def _csv(path, header, rows):
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(header)
-        for r in rows:
-            w.writerow([f"{x:.10g}" if isinstance(x, float) else x for x in r])
-
-
-def _save(fig, path):
-    import matplotlib.pyplot as plt
-
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def _size_csv(path, xname, x, s):

@@ -1,30 +1,15 @@
 """Report section: heating and materials (CR-247 Sections IV and VIII; Figs 13, 31, 32)."""
 
-import csv
 import json
 
 import numpy as np
 
-from rotornet_ctrl.report import Artifact
+from rotornet_ctrl.report import Artifact, write_csv as _csv, save_figure as _save
 
 TITLE = "Heating and materials (Sections IV, VIII)"
 ORDER = 25
 
 
-def _csv(path, header, rows):
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(header)
-        for r in rows:
-            w.writerow([f"{x:.10g}" if isinstance(x, float) else x for x in r])
-
-
-def _save(fig, path):
-    import matplotlib.pyplot as plt
-
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def build(outdir, quick):

@@ -1,10 +1,9 @@
 """Report section: vibration modes of the spinning net (CR-247 Section IX, Figs 33-36, eq 62)."""
 
-import csv
 import json
 import math
 
-from rotornet_ctrl.report import Artifact
+from rotornet_ctrl.report import Artifact, write_csv as _csv, save_figure as _save
 
 TITLE = "Net vibration (Section IX, Figs 33-36, eq 62)"
 ORDER = 60
@@ -13,20 +12,6 @@ ORDER = 60
 _B = 0.075
 
 
-def _csv(path, header, rows):
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(header)
-        for r in rows:
-            w.writerow([f"{x:.10g}" if isinstance(x, float) else x for x in r])
-
-
-def _save(fig, path):
-    import matplotlib.pyplot as plt
-
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def _mode_figure(modes, index, view):
