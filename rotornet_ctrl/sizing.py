@@ -582,10 +582,8 @@ def thickness_square_packing(rotor_weight, radius, density):
     float or numpy.ndarray
         t_sq = 8 / (pi^2 rho_f g) W_R / (pi R^2) (m).
     """
-    wr = np.asarray(v.check_positive("rotor_weight", rotor_weight, "N"))
-    r = np.asarray(v.check_positive("radius", radius, "m"))
-    rho = v.check_positive("density", density, "kg/m^3")
-    return _out(8.0 / (math.pi**2 * rho * c.G0) * wr / (math.pi * r**2))
+    # eq (48): square packing of round fibres, t_sq = (4/pi) t_e.
+    return _out(4.0 / math.pi * np.asarray(effective_thickness(rotor_weight, radius, density)))
 
 
 def effective_thickness(rotor_weight, radius, density):
