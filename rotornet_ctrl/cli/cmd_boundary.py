@@ -34,6 +34,7 @@ def run(args):
     from rotornet_ctrl import _validate as v
     from rotornet_ctrl.cli._common import emit_json
     from rotornet_ctrl.cli.cmd_stability import condition_for
+    from rotornet_ctrl.plots.stability import write_divergence_boundary_files
     from rotornet_ctrl.stability import rotornet as rn
 
     radii = tuple(args.hub_radii) if args.hub_radii else DEFAULT_HUB_RADII
@@ -46,7 +47,7 @@ def run(args):
     if args.out:
         outdir = Path(args.out)
         outdir.mkdir(parents=True, exist_ok=True)
-        files = write_outputs(res, outdir)
+        files = write_divergence_boundary_files(res, outdir)
         out["files"] = [str(f) for f in files]
     if args.json:
         emit_json(out)
@@ -61,32 +62,3 @@ def run(args):
         print("wrote " + ", ".join(out["files"]))
     return 0
 
-
-def write_outputs(res, outdir, stem="fig37_boundary"):
-    """Write the boundary as CSV, JSON and PNG into ``outdir``; return the paths."""
-    import csv
-    import json
-
-    from rotornet_ctrl.cli._common import jsonable
-    from rotornet_ctrl.plots.stability import plot_divergence_boundary
-
-    csv_path = outdir / f"{stem}.csv"
-    with open(csv_path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["hub_radius_over_R", "kind", "coning_deg", "cg_height_over_R"])
-        for c in res.curves:
-            for a, h in zip(c.coning_deg, c.cg_height_over_R, strict=False):
-                w.writerow([c.hub_radius_over_R, "8-dof", f"{a:.6g}", f"{h:.6g}"])
-            for a, h in zip(c.static_coning_deg, c.static_cg_height_over_R, strict=False):
-                w.writerow([c.hub_radius_over_R, "static-estimate", f"{a:.6g}", f"{h:.6g}"])
-            for a, h in zip(c.formula_coning_deg, c.formula_cg_height_over_R, strict=False):
-                w.writerow([c.hub_radius_over_R, "half-b-cot-beta", f"{a:.6g}", f"{h:.6g}"])
-    json_path = outdir / f"{stem}.json"
-    json_path.write_text(json.dumps(jsonable(res.as_dict()), indent=2) + "\n")
-    png_path = outdir / f"{stem}.png"
-    fig = plot_divergence_boundary(res)
-    fig.savefig(png_path, dpi=120)
-    import matplotlib.pyplot as plt
-
-    plt.close(fig)
-    return [csv_path, json_path, png_path]

@@ -12,6 +12,7 @@ __all__ = [
     "plot_parameter_locus",
     "plot_campbell",
     "plot_divergence_boundary",
+    "write_divergence_boundary_files",
     "plot_spiral",
     "plot_trajectory_stability",
 ]
@@ -160,6 +161,47 @@ def plot_divergence_boundary(res, ax=None, title=None):
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     return fig
+
+
+def write_divergence_boundary_files(res, outdir, stem="fig37_boundary", dpi=120):
+    """Write the Fig 37 boundary as CSV, JSON and PNG into ``outdir``.
+
+    The CSV and JSON come from :mod:`rotornet_ctrl.stability.export`; the PNG is
+    :func:`plot_divergence_boundary`, saved and closed.  ``rotornet boundary --out``
+    and the report's stability section both call this.
+
+    Parameters
+    ----------
+    res : rotornet_ctrl.stability.rotornet.DivergenceBoundaries
+        The Fig 37 family.
+    outdir : str or pathlib.Path
+        Existing directory.
+    stem : str
+        File name stem.
+    dpi : int
+        PNG resolution (dots per inch).
+
+    Returns
+    -------
+    list of pathlib.Path
+        The CSV, JSON and PNG paths.
+    """
+    from pathlib import Path
+
+    import matplotlib.pyplot as plt
+
+    from rotornet_ctrl.stability.export import write_boundary_csv, write_boundary_json
+
+    outdir = Path(outdir)
+    csv_path = write_boundary_csv(res, outdir / f"{stem}.csv")
+    json_path = write_boundary_json(res, outdir / f"{stem}.json")
+    png_path = outdir / f"{stem}.png"
+    fig = plot_divergence_boundary(res)
+    try:
+        fig.savefig(png_path, dpi=dpi)
+    finally:
+        plt.close(fig)
+    return [csv_path, json_path, png_path]
 
 
 def plot_spiral(res, fig=None):

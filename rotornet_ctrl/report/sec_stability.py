@@ -63,7 +63,6 @@ def build(outdir, quick):
 
     from rotornet_ctrl import dynamics
     from rotornet_ctrl.cli._common import jsonable
-    from rotornet_ctrl.cli.cmd_boundary import write_outputs
     from rotornet_ctrl.plots import stability as pst
     from rotornet_ctrl.stability import boundary as bd
     from rotornet_ctrl.stability import cases
@@ -77,7 +76,7 @@ def build(outdir, quick):
 
     # -- Fig 37 ---------------------------------------------------------------------
     fig37 = rn.divergence_boundaries(base, (0.05, 0.075, 0.10, 0.15), quick=quick)
-    for p in write_outputs(fig37, outdir):
+    for p in pst.write_divergence_boundary_files(fig37, outdir):
         arts.append(Artifact(p, "Fig 37", (
             "divergence boundary: critical payload cg height aft of the hub plane (h/R) vs "
             "coning, per hub radius b/R (solid), static column-load estimate (dashed); "

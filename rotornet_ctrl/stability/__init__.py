@@ -19,6 +19,9 @@ is imported only inside the functions that use it):
     flight conditions from the built-in entry cases (constant-margin runs).
 ``trajectory``
     frozen-time modes along an entry trajectory.
+``export``
+    CSV and JSON files of the Fig 37 boundary (the PNG beside them:
+    :func:`rotornet_ctrl.plots.stability.write_divergence_boundary_files`).
 
 What the model shows (``report_default`` vehicle: 2000 lb, 60 lb net, R = 7.69 m,
 k_h = 2e6 N m/rad; numbers from ``rotornet stability`` / ``rotornet boundary`` /
