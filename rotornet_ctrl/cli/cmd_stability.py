@@ -19,6 +19,20 @@ The options then change one field each (the rest held): ``--beta`` the coning
 angle (deg), ``--spin`` the spin rate (rpm), ``--cg-height`` the payload cg height
 above the hub plane and ``--hub-radius`` the hub radius, both as fractions of the
 net radius R when bare numbers ("0.05") or as lengths with a unit ("3 ft", "1 m").
+
+``--gains FILE`` closes the gyro/actuator augmentation loop of
+:mod:`rotornet_ctrl.augmentation` with the gains of a TOML gains file
+(:func:`rotornet_ctrl.augmentation.gains_file.read_gains`, as ``rotornet tune
+--out`` writes it): the modes shown are then the closed-loop modes of the
+augmented vehicle, each named after the open-loop mode it grows from as |A|
+rises from 0 (:func:`rotornet_ctrl.augmentation.plant.closed_loop_modes`), with
+the shape of the closed-loop eigenvector.  ``eigenvalues`` are then the roots of
+the real augmented system (:func:`rotornet_ctrl.augmentation.plant.
+augmented_state_space`), ``eigenvalues_complex_form`` those of the complex
+closed loop, and ``open_loop_eigenvalues`` the real roots without the loop.
+With the stiff actuator at zero gain the loop is not the open loop: the hub is
+held on the payload (its tilt and rate are no states); with the series actuator
+at zero gain and k_s, c_s equal to the vehicle's own hub spring and damper it is.
 """
 
 import math
@@ -42,6 +56,9 @@ def add_arguments(p):
                         "plane: h/R, or a length ('3 ft'); > 0 is the column-load side")
     p.add_argument("--hub-radius", metavar="B", default=None,
                    help="hub radius: b/R, or a length ('2 ft')")
+    p.add_argument("--gains", metavar="FILE", default=None,
+                   help="TOML gains file (rotornet tune --out): show the closed-loop modes "
+                        "of the augmented vehicle (gyro -> gain -> hub-tilt actuator)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 
 
@@ -121,11 +138,116 @@ def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None):
     return cond, where
 
 
+def closed_loop_analysis(cond, gains):
+    """Closed-loop modes of a flight condition with the augmentation loop closed.
+
+    Two paths, checked against each other: the complex closed loop of
+    :mod:`rotornet_ctrl.augmentation` (roots tracked from zero gain and named by
+    :func:`~rotornet_ctrl.augmentation.plant.closed_loop_modes`) and the real
+    python-control ``StateSpace`` of
+    :func:`~rotornet_ctrl.augmentation.plant.augmented_state_space`.
+
+    Parameters
+    ----------
+    cond : rotornet_ctrl.dynamics.FlightCondition
+        One flight condition (SI).
+    gains : rotornet_ctrl.augmentation.loop.AugmentationGains
+        The loop (|A| rad/rad, phase rad, k_s N m/rad, c_s N m s/rad, lag s).
+
+    Returns
+    -------
+    dict
+        ``eigenvalues`` (real-form roots, 1/s, sorted), ``eigenvalues_complex_form``
+        (complex-form roots, 1/s, sorted), ``modes`` (tuple of
+        :class:`rotornet_ctrl.stability.modes.Mode`, named, with the closed-loop
+        shape over the retained coordinates), ``forms_agree`` (largest distance
+        between the two root sets, 1/s, the ignorable lateral position's exact
+        zeros included) and ``closed_loop`` (the ``ClosedLoopModes``).
+
+    Raises
+    ------
+    ComputationError
+        If the two forms disagree by more than ``1e-6`` of the largest root.
+    """
+    import dataclasses
+
+    import numpy as np
+    from scipy.optimize import linear_sum_assignment
+
+    from rotornet_ctrl.augmentation import loop as al
+    from rotornet_ctrl.augmentation import plant as ap
+    from rotornet_ctrl.dynamics import COMPLEX_COORDINATES
+    from rotornet_ctrl.errors import ComputationError
+    from rotornet_ctrl.stability import modes as md
+    from rotornet_ctrl.stability import rotornet as rn
+
+    cl = ap.closed_loop_modes(cond, gains)
+    ss = ap.augmented_state_space(cond, gains)
+    w_real = np.sort_complex(np.linalg.eigvals(np.asarray(ss.A, dtype=float)))
+    w_cl = np.array([m.eigenvalue for m in cl.modes])
+    scale = float(np.abs(w_real).max())
+    # The real form also holds the ignorable lateral position (exact zero roots,
+    # one per plane), which the complex closed loop drops.
+    n_zero = len(w_real) - 2 * len(w_cl)
+    if n_zero < 0:
+        raise ComputationError(f"{len(w_cl)} complex-form roots cannot be half of "
+                               f"{len(w_real)} real-form roots")
+    both = np.concatenate([w_cl, w_cl.conj(), np.zeros(n_zero)])
+    cost = np.abs(w_real[:, None] - both[None, :])
+    r, c = linear_sum_assignment(cost)
+    agree = float(cost[r, c].max())
+    # as in stability.rotornet.analyse: eigenvalues of these matrices are good to
+    # ~1e-10 of the largest root; 1e-6 flags a genuine mismatch, never roundoff
+    if agree > 1e-6 * scale:
+        raise ComputationError(f"real and complex closed loops disagree by {agree:.3g} 1/s")
+    # eigenvectors of the complex closed loop at the final gain, for the shapes
+    w, vec, names = al.closed_loop_eigenvalues(ap.loop_plant(cond), gains.gain, gains.phase,
+                                               gains.ks, gains.cs, gains.gyro_lag, vectors=True)
+    cost = np.abs(w_cl[:, None] - w[None, :])
+    r, c = linear_sum_assignment(cost)
+    if float(cost[r, c].max()) > 1e-6 * scale:
+        raise ComputationError("the tracked closed-loop roots do not match the eigenvalues "
+                               "of the closed-loop matrix")
+    coords = [nm for nm in names if nm in COMPLEX_COORDINATES]
+    if list(names[:len(coords)]) != coords:
+        raise ComputationError(f"closed-loop states {names} do not start with the coordinates")
+    _, mdiag = rn.complex_matrix(cond)
+    mdiag = np.asarray(mdiag, dtype=float)
+    mass = [mdiag[..., list(COMPLEX_COORDINATES).index(nm)] for nm in coords]
+    omega = float(cond.spin_rate)
+    recs = [md.mode_record(cl.modes[i].eigenvalue, vec[:, j], coords, omega=omega,
+                           mass_diag=mass, complex_form=True, name=cl.modes[i].name)
+            for i, j in zip(r, c, strict=True)]
+    # as stability.rotornet.name_modes does: a non-oscillating root (|Im| <= 0.1 |Re|)
+    # has no whirl direction, whatever the sign of its small Im
+    recs = [dataclasses.replace(m, whirl="real")
+            if abs(m.eigenvalue.imag) <= 0.1 * abs(m.eigenvalue.real) else m for m in recs]
+    order = {n: i for i, n in enumerate(rn.MODE_NAMES)}
+    recs.sort(key=lambda m: (order.get(m.name, len(order)), m.frequency_rad_s))
+    return {"eigenvalues": w_real, "eigenvalues_complex_form": np.sort_complex(w_cl),
+            "modes": tuple(recs), "forms_agree": agree, "closed_loop": cl}
+
+
+def gains_dict(gains):
+    """JSON-ready dict of the gains as read (|A| rad/rad, phase deg, k_s, c_s, lag s)."""
+    ks = None if gains.ks is None else float(gains.ks)
+    cs = None if gains.cs is None else float(gains.cs)
+    return {"actuator": gains.actuator, "gain": float(gains.gain),
+            "phase_deg": math.degrees(gains.phase), "ks": ks, "cs": cs,
+            "ks_N_m_per_rad": ks, "cs_N_m_s_per_rad": cs, "gyro_lag_s": float(gains.gyro_lag)}
+
+
 def run(args):
     """Run the subcommand; return the exit code."""
     from rotornet_ctrl.cli._common import both_units, emit_json
     from rotornet_ctrl.stability import rotornet as rn
 
+    gains = None
+    if args.gains is not None:
+        from rotornet_ctrl.augmentation.gains_file import read_gains
+
+        # read first: a bad file is bad input (ValueError, exit 2) before any work
+        gains = read_gains(args.gains)
     cond, where = condition_for(args.case, args.beta, args.spin, args.cg_height, args.hub_radius)
     res = rn.analyse(cond)
     R = float(cond.net_radius)
@@ -140,12 +262,31 @@ def run(args):
     both_units(out, "dynamic_pressure", float(cond.dynamic_pressure), "Pa", "psf")
     both_units(out, "deceleration", float(cond.deceleration), "m_s2", "g")
     both_units(out, "speed", float(cond.speed), "m_s", "ft_s")
-    out["eigenvalues"] = [[float(z.real), float(z.imag)] for z in res.eigenvalues]
-    out["eigenvalues_complex_form"] = [[float(z.real), float(z.imag)]
-                                       for z in res.eigenvalues_complex_form]
-    out["forms_agree_per_s"] = res.forms_agree
-    out["modes"] = [m.as_dict() for m in res.modes]
-    out["unstable_modes"] = [m.name for m in res.unstable]
+    def pairs(zs):
+        return [[float(z.real), float(z.imag)] for z in zs]
+
+    if gains is None:
+        eig, eig_c, modes, agree = (res.eigenvalues, res.eigenvalues_complex_form, res.modes,
+                                    res.forms_agree)
+        unstable = [m.name for m in res.unstable]
+    else:
+        cla = closed_loop_analysis(cond, gains)
+        eig, eig_c, modes, agree = (cla["eigenvalues"], cla["eigenvalues_complex_form"],
+                                    cla["modes"], cla["forms_agree"])
+        unstable = [m.name for m in modes
+                    if m.name not in rn.NOT_MODES and m.growth_rate_per_s > 0]
+        out["gains_file"] = str(args.gains)
+        out["gains"] = gains_dict(gains)
+    out["eigenvalues"] = pairs(eig)
+    out["eigenvalues_complex_form"] = pairs(eig_c)
+    out["forms_agree_per_s"] = agree
+    out["modes"] = [m.as_dict() for m in modes]
+    out["unstable_modes"] = unstable
+    if gains is not None:
+        out["open_loop_eigenvalues"] = pairs(res.eigenvalues)
+        out["open_loop_eigenvalues_complex_form"] = pairs(res.eigenvalues_complex_form)
+        out["open_loop_unstable_modes"] = [m.name for m in res.unstable]
+        out["closed_loop_stable"] = not unstable
     if args.json:
         emit_json(out)
         return 0
@@ -153,14 +294,21 @@ def run(args):
     print(f"  coning {out['coning_deg']:.2f} deg, spin {out['spin_rate_rpm']:.1f} rpm, "
           f"h/R {out['cg_height_over_R']:.4f}, b/R {out['hub_radius_over_R']:.4f}, "
           f"q {out['dynamic_pressure_psf']:.2f} psf, {out['deceleration_g']:.2f} g")
+    if gains is not None:
+        extra = ("" if gains.ks is None else
+                 f", k_s {gains.ks:.4g} N m/rad, c_s {gains.cs:.4g} N m s/rad")
+        print(f"  closed loop ({args.gains}): {gains.actuator} actuator, |A| {gains.gain:.4g} "
+              f"rad/rad, phase {out['gains']['phase_deg']:.2f} deg{extra}, gyro lag "
+              f"{gains.gyro_lag:.3g} s")
+        print("  open loop unstable: " + (", ".join(out["open_loop_unstable_modes"]) or "none"))
     print(f"  {'mode':28s} {'growth 1/s':>11s} {'freq /rev':>10s} {'freq rad/s':>11s} "
           f"{'zeta':>8s} {'whirl':>9s}  t2 or t1/2 (s)")
-    for m in res.modes:
+    for m in modes:
         t = (f"doubles {m.time_to_double_s:.3g}" if m.time_to_double_s
              else (f"halves {m.time_to_half_s:.3g}" if m.time_to_half_s else "neutral"))
         fpr = "-" if m.frequency_per_rev is None else f"{m.frequency_per_rev:.4f}"
         print(f"  {m.name:28s} {m.growth_rate_per_s:11.4g} {fpr:>10s} {m.frequency_rad_s:11.4g} "
               f"{m.damping_ratio:8.4f} {m.whirl:>9s}  {t}")
-    if res.unstable:
-        print("  unstable: " + ", ".join(m.name for m in res.unstable))
+    if unstable:
+        print("  unstable: " + ", ".join(unstable))
     return 0
