@@ -56,3 +56,16 @@ def test_import_package_is_light():
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == ""
+
+
+def test_report_and_plots_do_not_import_the_cli():
+    # The CLI sits on top: report and plots are called by it, never the reverse.
+    offenders = []
+    for path in PKG.rglob("*.py"):
+        name = _module_name(path)
+        if name.split(".")[0] not in ("report", "plots"):
+            continue
+        for imp in _imports(path):
+            if imp.startswith("rotornet_ctrl.cli"):
+                offenders.append(f"{name} imports {imp}")
+    assert offenders == []

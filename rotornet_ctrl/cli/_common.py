@@ -6,14 +6,12 @@ report's units and SI are present (``max_temperature_degF`` beside
 """
 
 import json
-import math
 import sys
 
-import numpy as np
-
 from rotornet_ctrl import units as u
+from rotornet_ctrl._json import jsonable
 
-__all__ = ["quantity", "emit_json", "both_units", "jsonable"]
+__all__ = ["quantity", "emit_json", "both_units"]
 
 
 def quantity(report_unit, si_unit, name):
@@ -82,30 +80,6 @@ def both_units(out, quantity_name, si_value, si_suffix, report_suffix):
     out[f"{quantity_name}_{si_suffix}"] = float(si_value)
     out[f"{quantity_name}_{report_suffix}"] = float(_FROM_SI[report_suffix](si_value))
     return out
-
-
-def jsonable(obj):
-    """Convert numpy scalars/arrays and dataclass-like objects to JSON types.
-
-    Non-finite floats are an error: a result that contains NaN has not been
-    computed, and the caller must say why instead.
-    """
-    if isinstance(obj, dict):
-        return {str(k): jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [jsonable(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return jsonable(obj.tolist())
-    if isinstance(obj, (np.floating, float)):
-        x = float(obj)
-        if not math.isfinite(x):
-            raise ValueError(f"refusing to write a non-finite number ({x}) to JSON")
-        return x
-    if isinstance(obj, (np.integer,)):
-        return int(obj)
-    if isinstance(obj, (np.bool_,)):
-        return bool(obj)
-    return obj
 
 
 def emit_json(obj, stream=None):

@@ -93,7 +93,7 @@ def run(args):
             res.to_csv(out / f"{stem}.csv")
             import json
 
-            from rotornet_ctrl.cli._common import jsonable
+            from rotornet_ctrl._json import jsonable
 
             (out / f"{stem}.json").write_text(json.dumps(jsonable(summary), indent=2) + "\n")
         if args.plot:

@@ -138,96 +138,6 @@ def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None):
     return cond, where
 
 
-def closed_loop_analysis(cond, gains):
-    """Closed-loop modes of a flight condition with the augmentation loop closed.
-
-    Two paths, checked against each other: the complex closed loop of
-    :mod:`rotornet_ctrl.augmentation` (roots tracked from zero gain and named by
-    :func:`~rotornet_ctrl.augmentation.plant.closed_loop_modes`) and the real
-    python-control ``StateSpace`` of
-    :func:`~rotornet_ctrl.augmentation.plant.augmented_state_space`.
-
-    Parameters
-    ----------
-    cond : rotornet_ctrl.dynamics.FlightCondition
-        One flight condition (SI).
-    gains : rotornet_ctrl.augmentation.loop.AugmentationGains
-        The loop (|A| rad/rad, phase rad, k_s N m/rad, c_s N m s/rad, lag s).
-
-    Returns
-    -------
-    dict
-        ``eigenvalues`` (real-form roots, 1/s, sorted), ``eigenvalues_complex_form``
-        (complex-form roots, 1/s, sorted), ``modes`` (tuple of
-        :class:`rotornet_ctrl.stability.modes.Mode`, named, with the closed-loop
-        shape over the retained coordinates), ``forms_agree`` (largest distance
-        between the two root sets, 1/s, the ignorable lateral position's exact
-        zeros included) and ``closed_loop`` (the ``ClosedLoopModes``).
-
-    Raises
-    ------
-    ComputationError
-        If the two forms disagree by more than ``1e-6`` of the largest root.
-    """
-    import dataclasses
-
-    import numpy as np
-    from scipy.optimize import linear_sum_assignment
-
-    from rotornet_ctrl.augmentation import loop as al
-    from rotornet_ctrl.augmentation import plant as ap
-    from rotornet_ctrl.dynamics import COMPLEX_COORDINATES
-    from rotornet_ctrl.errors import ComputationError
-    from rotornet_ctrl.stability import modes as md
-    from rotornet_ctrl.stability import rotornet as rn
-
-    cl = ap.closed_loop_modes(cond, gains)
-    ss = ap.augmented_state_space(cond, gains)
-    w_real = np.sort_complex(np.linalg.eigvals(np.asarray(ss.A, dtype=float)))
-    w_cl = np.array([m.eigenvalue for m in cl.modes])
-    scale = float(np.abs(w_real).max())
-    # The real form also holds the ignorable lateral position (exact zero roots,
-    # one per plane), which the complex closed loop drops.
-    n_zero = len(w_real) - 2 * len(w_cl)
-    if n_zero < 0:
-        raise ComputationError(f"{len(w_cl)} complex-form roots cannot be half of "
-                               f"{len(w_real)} real-form roots")
-    both = np.concatenate([w_cl, w_cl.conj(), np.zeros(n_zero)])
-    cost = np.abs(w_real[:, None] - both[None, :])
-    r, c = linear_sum_assignment(cost)
-    agree = float(cost[r, c].max())
-    # as in stability.rotornet.analyse: eigenvalues of these matrices are good to
-    # ~1e-10 of the largest root; 1e-6 flags a genuine mismatch, never roundoff
-    if agree > 1e-6 * scale:
-        raise ComputationError(f"real and complex closed loops disagree by {agree:.3g} 1/s")
-    # eigenvectors of the complex closed loop at the final gain, for the shapes
-    w, vec, names = al.closed_loop_eigenvalues(ap.loop_plant(cond), gains.gain, gains.phase,
-                                               gains.ks, gains.cs, gains.gyro_lag, vectors=True)
-    cost = np.abs(w_cl[:, None] - w[None, :])
-    r, c = linear_sum_assignment(cost)
-    if float(cost[r, c].max()) > 1e-6 * scale:
-        raise ComputationError("the tracked closed-loop roots do not match the eigenvalues "
-                               "of the closed-loop matrix")
-    coords = [nm for nm in names if nm in COMPLEX_COORDINATES]
-    if list(names[:len(coords)]) != coords:
-        raise ComputationError(f"closed-loop states {names} do not start with the coordinates")
-    _, mdiag = rn.complex_matrix(cond)
-    mdiag = np.asarray(mdiag, dtype=float)
-    mass = [mdiag[..., list(COMPLEX_COORDINATES).index(nm)] for nm in coords]
-    omega = float(cond.spin_rate)
-    recs = [md.mode_record(cl.modes[i].eigenvalue, vec[:, j], coords, omega=omega,
-                           mass_diag=mass, complex_form=True, name=cl.modes[i].name)
-            for i, j in zip(r, c, strict=True)]
-    # as stability.rotornet.name_modes does: a non-oscillating root (|Im| <= 0.1 |Re|)
-    # has no whirl direction, whatever the sign of its small Im
-    recs = [dataclasses.replace(m, whirl="real")
-            if abs(m.eigenvalue.imag) <= 0.1 * abs(m.eigenvalue.real) else m for m in recs]
-    order = {n: i for i, n in enumerate(rn.MODE_NAMES)}
-    recs.sort(key=lambda m: (order.get(m.name, len(order)), m.frequency_rad_s))
-    return {"eigenvalues": w_real, "eigenvalues_complex_form": np.sort_complex(w_cl),
-            "modes": tuple(recs), "forms_agree": agree, "closed_loop": cl}
-
-
 def gains_dict(gains):
     """JSON-ready dict of the gains as read (|A| rad/rad, phase deg, k_s, c_s, lag s)."""
     ks = None if gains.ks is None else float(gains.ks)
@@ -270,6 +180,8 @@ def run(args):
                                     res.forms_agree)
         unstable = [m.name for m in res.unstable]
     else:
+        from rotornet_ctrl.augmentation.analysis import closed_loop_analysis
+
         cla = closed_loop_analysis(cond, gains)
         eig, eig_c, modes, agree = (cla["eigenvalues"], cla["eigenvalues_complex_form"],
                                     cla["modes"], cla["forms_agree"])

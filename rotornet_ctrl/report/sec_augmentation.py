@@ -47,7 +47,7 @@ def _loci_csv(path, loci, names):
 
 
 def _jsonable(x):
-    from rotornet_ctrl.cli._common import jsonable
+    from rotornet_ctrl._json import jsonable
 
     def clean(o):
         if isinstance(o, float) and not math.isfinite(o):

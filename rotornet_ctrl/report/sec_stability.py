@@ -62,7 +62,7 @@ def build(outdir, quick):
     import matplotlib.pyplot as plt
 
     from rotornet_ctrl import dynamics
-    from rotornet_ctrl.cli._common import jsonable
+    from rotornet_ctrl._json import jsonable
     from rotornet_ctrl.plots import stability as pst
     from rotornet_ctrl.stability import boundary as bd
     from rotornet_ctrl.stability import cases
