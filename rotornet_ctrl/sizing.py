@@ -50,6 +50,7 @@ import numpy as np
 
 from rotornet_ctrl import _validate as v
 from rotornet_ctrl import constants as c
+from rotornet_ctrl import units as _u
 from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.materials import Material, get_material
 
@@ -68,6 +69,7 @@ __all__ = [
     "RotorSize",
     "ballistic_velocity",
     "idealized_ballistic",
+    "idealized_summary",
     "max_load_factor",
     "exponential_altitude",
     "heating_parameter",
@@ -890,3 +892,68 @@ def size_rotor(weight, entry_velocity, load_factor, temperature, material, safet
         entry_angle=_out(entry_angle),
         altitude=_out(altitude),
     )
+
+
+def idealized_summary(result, weight, area, drag_coefficient, entry_velocity, entry_angle,
+                      scale_height, eps_vf):
+    """Flat dictionary of the inputs and a Table 2 result, in SI and the report's units.
+
+    Keys are ``<quantity>_<unit>`` (``max_temperature_K`` beside
+    ``max_temperature_degF``), as ``rotornet idealized --json`` prints them.
+
+    Parameters
+    ----------
+    result : IdealizedTrajectory
+        What :func:`idealized_ballistic` returned for these inputs.
+    weight : float
+        W (N).
+    area : float
+        A (m^2).
+    drag_coefficient : float
+        C_D (-).
+    entry_velocity : float
+        u_i (m/s).
+    entry_angle : float
+        theta_i (rad).
+    scale_height : float
+        h_s (m).
+    eps_vf : float
+        Emissivity times view factor (-).
+
+    Returns
+    -------
+    dict
+        Inputs and results, both unit systems.
+    """
+    r = result
+    out = {}
+    _u.both_units(out, "weight", weight, "N", "lb")
+    _u.both_units(out, "area", area, "m2", "ft2")
+    out["drag_coefficient"] = float(drag_coefficient)
+    _u.both_units(out, "entry_velocity", entry_velocity, "m_s", "ft_s")
+    _u.both_units(out, "entry_angle", entry_angle, "rad", "deg")
+    _u.both_units(out, "scale_height", scale_height, "m", "ft")
+    out["eps_vf"] = float(eps_vf)
+    pairs = [
+        ("radius", r.radius, "m", "ft"),
+        ("max_temperature", r.max_temperature, "K", "degF"),
+        ("max_heating_rate", r.max_heating_rate, "W_m2", "btu_ft2_s"),
+        ("velocity_at_max_temperature", r.velocity_at_max_temperature, "m_s", "ft_s"),
+        ("density_at_max_temperature", r.density_at_max_temperature, "kg_m3", "slug_ft3"),
+        ("deceleration_at_max_temperature", r.deceleration_at_max_temperature, "m_s2", "g"),
+        ("max_deceleration", r.max_deceleration, "m_s2", "g"),
+        ("velocity_at_max_deceleration", r.velocity_at_max_deceleration, "m_s", "ft_s"),
+        ("density_at_max_deceleration", r.density_at_max_deceleration, "kg_m3", "slug_ft3"),
+        ("temperature_at_max_deceleration", r.temperature_at_max_deceleration, "K", "degF"),
+        ("heating_rate_at_max_deceleration", r.heating_rate_at_max_deceleration, "W_m2",
+         "btu_ft2_s"),
+    ]
+    for name, value, si, rep in pairs:
+        _u.both_units(out, name, value, si, rep)
+    out["heating_parameter_m3_N"] = float(r.heating_parameter)
+    out["heating_parameter_ft3_lb"] = float(r.heating_parameter * _u.LBF / _u.FT**3)
+    if r.altitude_at_max_temperature is not None:
+        _u.both_units(out, "altitude_at_max_temperature", r.altitude_at_max_temperature, "m", "ft")
+        _u.both_units(out, "altitude_at_max_deceleration", r.altitude_at_max_deceleration, "m",
+                      "ft")
+    return out

@@ -32,6 +32,7 @@ __all__ = [
     "degR_to_K",
     "K_to_degR",
     "parse_quantity",
+    "both_units",
 ]
 
 #: metre per foot (exact).
@@ -186,3 +187,52 @@ def parse_quantity(value, report_unit, si_unit, name):
             f"{name} = {value!r}: unit {unit!r} is not a {ureg.Quantity(1, target).dimensionality}"
             f" quantity (expected something convertible to {si_unit}, e.g. {report_unit})"
         ) from None
+
+
+# Conversions from SI to the report's unit, keyed by the report-unit suffix; used by
+# both_units so that every command spells its keys the same way.
+_FROM_SI = {
+    "ft": lambda x: x / FT,
+    "ft_s": lambda x: x / FT,
+    "ft2": lambda x: x / FT**2,
+    "in": lambda x: x / INCH,
+    "lb": lambda x: x / LBF,
+    "slug": lambda x: x / SLUG,
+    "slug_ft2": lambda x: x / (SLUG * FT**2),
+    "slug_ft3": lambda x: x / SLUG_PER_FT3,
+    "degF": K_to_degF,
+    "degR": K_to_degR,
+    "deg": lambda x: x / DEG,
+    "psf": lambda x: x / PSF,
+    "psi": lambda x: x / PSI,
+    "ksi": lambda x: x / KSI,
+    "rpm": lambda x: x / RPM,
+    "btu_ft2_s": lambda x: x / (BTU / FT**2),
+    "g": lambda x: x / 9.80665,
+}
+
+
+def both_units(out, quantity_name, si_value, si_suffix, report_suffix):
+    """Add ``<q>_<si_suffix>`` and ``<q>_<report_suffix>`` to ``out``.
+
+    Parameters
+    ----------
+    out : dict
+        Mapping to add to (modified in place and returned).
+    quantity_name : str
+        Key stem, e.g. ``"max_temperature"``.
+    si_value : float
+        The value in SI.
+    si_suffix : str
+        SI unit suffix, e.g. ``"K"``, ``"m_s"``, ``"m_s2"``.
+    report_suffix : str
+        One of the report-unit suffixes (``"degF"``, ``"ft"``, ``"ft_s"``, ``"g"``...).
+
+    Examples
+    --------
+    >>> both_units({}, "altitude", 3048.0, "m", "ft")
+    {'altitude_m': 3048.0, 'altitude_ft': 10000.0}
+    """
+    out[f"{quantity_name}_{si_suffix}"] = float(si_value)
+    out[f"{quantity_name}_{report_suffix}"] = float(_FROM_SI[report_suffix](si_value))
+    return out

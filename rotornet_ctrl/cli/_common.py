@@ -2,7 +2,7 @@
 
 JSON output is one object; numeric keys are ``<quantity>_<unit>`` and both the
 report's units and SI are present (``max_temperature_degF`` beside
-``max_temperature_K``).  Use :func:`both_units` to add such a pair.
+``max_temperature_K``).  Use :func:`rotornet_ctrl.units.both_units` to add such a pair.
 """
 
 import json
@@ -11,7 +11,7 @@ import sys
 from rotornet_ctrl import units as u
 from rotornet_ctrl._json import jsonable
 
-__all__ = ["quantity", "emit_json", "both_units"]
+__all__ = ["quantity", "emit_json"]
 
 
 def quantity(report_unit, si_unit, name):
@@ -31,55 +31,6 @@ def quantity(report_unit, si_unit, name):
 
     _parse.__name__ = name
     return _parse
-
-
-# Conversions from SI to the report's unit, keyed by the report-unit suffix; used by
-# both_units so that every command spells its keys the same way.
-_FROM_SI = {
-    "ft": lambda x: x / u.FT,
-    "ft_s": lambda x: x / u.FT,
-    "ft2": lambda x: x / u.FT**2,
-    "in": lambda x: x / u.INCH,
-    "lb": lambda x: x / u.LBF,
-    "slug": lambda x: x / u.SLUG,
-    "slug_ft2": lambda x: x / (u.SLUG * u.FT**2),
-    "slug_ft3": lambda x: x / u.SLUG_PER_FT3,
-    "degF": u.K_to_degF,
-    "degR": u.K_to_degR,
-    "deg": lambda x: x / u.DEG,
-    "psf": lambda x: x / u.PSF,
-    "psi": lambda x: x / u.PSI,
-    "ksi": lambda x: x / u.KSI,
-    "rpm": lambda x: x / u.RPM,
-    "btu_ft2_s": lambda x: x / (u.BTU / u.FT**2),
-    "g": lambda x: x / 9.80665,
-}
-
-
-def both_units(out, quantity_name, si_value, si_suffix, report_suffix):
-    """Add ``<q>_<si_suffix>`` and ``<q>_<report_suffix>`` to ``out``.
-
-    Parameters
-    ----------
-    out : dict
-        Mapping to add to (modified in place and returned).
-    quantity_name : str
-        Key stem, e.g. ``"max_temperature"``.
-    si_value : float
-        The value in SI.
-    si_suffix : str
-        SI unit suffix, e.g. ``"K"``, ``"m_s"``, ``"m_s2"``.
-    report_suffix : str
-        One of the report-unit suffixes (``"degF"``, ``"ft"``, ``"ft_s"``, ``"g"``...).
-
-    Examples
-    --------
-    >>> both_units({}, "altitude", 3048.0, "m", "ft")
-    {'altitude_m': 3048.0, 'altitude_ft': 10000.0}
-    """
-    out[f"{quantity_name}_{si_suffix}"] = float(si_value)
-    out[f"{quantity_name}_{report_suffix}"] = float(_FROM_SI[report_suffix](si_value))
-    return out
 
 
 def emit_json(obj, stream=None):

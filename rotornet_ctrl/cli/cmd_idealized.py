@@ -41,55 +41,17 @@ def add_arguments(p):
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 
 
-def result_dict(args, r):
-    """Both-unit dictionary of the inputs and the Table 2 result."""
-    from rotornet_ctrl import units as u
-    from rotornet_ctrl.cli._common import both_units
-
-    out = {}
-    both_units(out, "weight", args.weight, "N", "lb")
-    both_units(out, "area", args.area, "m2", "ft2")
-    out["drag_coefficient"] = float(args.cd)
-    both_units(out, "entry_velocity", args.velocity, "m_s", "ft_s")
-    out["entry_angle_deg"] = float(args.angle)
-    out["entry_angle_rad"] = math.radians(args.angle)
-    both_units(out, "scale_height", args.scale_height, "m", "ft")
-    out["eps_vf"] = float(args.eps_vf)
-    both_units(out, "radius", r.radius, "m", "ft")
-    both_units(out, "max_temperature", r.max_temperature, "K", "degF")
-    both_units(out, "max_heating_rate", r.max_heating_rate, "W_m2", "btu_ft2_s")
-    both_units(out, "velocity_at_max_temperature", r.velocity_at_max_temperature, "m_s", "ft_s")
-    both_units(out, "density_at_max_temperature", r.density_at_max_temperature, "kg_m3",
-               "slug_ft3")
-    both_units(out, "deceleration_at_max_temperature", r.deceleration_at_max_temperature,
-               "m_s2", "g")
-    both_units(out, "max_deceleration", r.max_deceleration, "m_s2", "g")
-    both_units(out, "velocity_at_max_deceleration", r.velocity_at_max_deceleration, "m_s", "ft_s")
-    both_units(out, "density_at_max_deceleration", r.density_at_max_deceleration, "kg_m3",
-               "slug_ft3")
-    both_units(out, "temperature_at_max_deceleration", r.temperature_at_max_deceleration, "K",
-               "degF")
-    both_units(out, "heating_rate_at_max_deceleration", r.heating_rate_at_max_deceleration,
-               "W_m2", "btu_ft2_s")
-    out["heating_parameter_m3_N"] = float(r.heating_parameter)
-    out["heating_parameter_ft3_lb"] = float(r.heating_parameter * u.LBF / u.FT**3)
-    if r.altitude_at_max_temperature is not None:
-        both_units(out, "altitude_at_max_temperature", r.altitude_at_max_temperature, "m", "ft")
-        both_units(out, "altitude_at_max_deceleration", r.altitude_at_max_deceleration, "m",
-                   "ft")
-    return out
-
-
 def run(args):
     from rotornet_ctrl.cli._common import emit_json
-    from rotornet_ctrl.sizing import idealized_ballistic
+    from rotornet_ctrl.sizing import idealized_ballistic, idealized_summary
 
     angle = v.check_range("angle", args.angle, 0.0, 90.0, "deg", lo_open=True)
     cd = v.check_positive("cd", args.cd)
     r = idealized_ballistic(args.weight, args.area, cd, args.velocity, math.radians(angle),
                             args.scale_height, radius=args.radius, eps_vf=args.eps_vf,
                             surface_density=args.surface_density)
-    out = result_dict(args, r)
+    out = idealized_summary(r, args.weight, args.area, cd, args.velocity, math.radians(angle),
+                            args.scale_height, args.eps_vf)
     if args.json:
         emit_json(out)
         return 0

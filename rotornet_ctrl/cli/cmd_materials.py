@@ -18,7 +18,8 @@ def add_arguments(p):
 
 
 def run(args):
-    from rotornet_ctrl.cli._common import both_units, emit_json
+    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.units import both_units
     from rotornet_ctrl.materials import MATERIALS
 
     items = []

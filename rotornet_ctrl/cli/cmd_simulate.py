@@ -27,7 +27,7 @@ def add_arguments(p):
 
 def summary_json(res):
     """Return the ``--json`` object: peaks in SI and report units, and the termination."""
-    from rotornet_ctrl.cli._common import both_units
+    from rotornet_ctrl.units import both_units
 
     pt, pn, pc = res.max_temperature, res.max_deceleration, res.max_coning
     out = {"case": res.case_name, "program": res.program}

@@ -50,7 +50,7 @@ def add_arguments(p):
 def result_dict(res, weight):
     """Both-unit dictionary of a :class:`~rotornet_ctrl.sizing.RotorSize`."""
     from rotornet_ctrl import units as u
-    from rotornet_ctrl.cli._common import both_units
+    from rotornet_ctrl.units import both_units
 
     out = {"program": res.program, "material": res.material,
            "safety_factor": res.safety_factor}

@@ -149,7 +149,8 @@ def gains_dict(gains):
 
 def run(args):
     """Run the subcommand; return the exit code."""
-    from rotornet_ctrl.cli._common import both_units, emit_json
+    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.units import both_units
     from rotornet_ctrl.stability import rotornet as rn
 
     gains = None

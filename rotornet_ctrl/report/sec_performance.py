@@ -36,7 +36,6 @@ def build(outdir, quick):
     from rotornet_ctrl import constants as c
     from rotornet_ctrl import sizing as sz
     from rotornet_ctrl import units as u
-    from rotornet_ctrl.cli.cmd_idealized import result_dict
     from rotornet_ctrl.plots import performance as pp
 
     arts = []
@@ -46,11 +45,8 @@ def build(outdir, quick):
     # Table 1 idealized column and Table 2
     r = sz.idealized_ballistic(2000 * u.LBF, 2000 * u.FT**2, 1.75, 26000 * u.FT, 5 * u.DEG, hs)
 
-    class _Args:
-        weight, area, cd, velocity, angle = 2000 * u.LBF, 2000 * u.FT**2, 1.75, 26000 * u.FT, 5.0
-        scale_height, eps_vf = hs, 1.4
-
-    ours = result_dict(_Args, r)
+    ours = sz.idealized_summary(r, 2000 * u.LBF, 2000 * u.FT**2, 1.75, 26000 * u.FT,
+                                5 * u.DEG, hs, 1.4)
     csvp, jp = outdir / "table1_idealized.csv", outdir / "table1_idealized.json"
     rows = [[k, comp, ideal, ours[k]] for k, comp, ideal in _TABLE1_REPORT]
     _csv(csvp, ["quantity", "report_computer", "report_idealized", "rotornet_ctrl_idealized"],
