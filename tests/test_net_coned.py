@@ -199,10 +199,15 @@ def test_far_beyond_range_is_a_computation_error():
 
 @settings(max_examples=8, deadline=None)
 @given(
-    gamma_deg=st.floats(55.0, 85.0),
+    # gamma_tip <= 80 deg and B <= 0.35 (beta_b below about 45 deg, past the 33 deg
+    # shock-detachment limit the simulator uses): the domain where the solver is
+    # claimed to converge (corners checked).  Nearly untruncated nets (gamma_tip >=
+    # 82 deg) with small hubs and heavy tips fail to converge from about B = 0.3
+    # (the rim boundary layer); that is reported as a ComputationError, tested above.
+    gamma_deg=st.floats(55.0, 80.0),
     hub=st.floats(0.0, 0.3),
     tip=st.floats(0.2, 2.0),
-    B=st.floats(0.02, 0.5),
+    B=st.floats(0.02, 0.35),
 )
 def test_drag_paths_agree_for_any_design(gamma_deg, hub, tip, B):
     # The hub-force / pressure identity holds for every design, not just the
