@@ -17,10 +17,14 @@ frames, signs and assumptions):
 2. The net is a continuum of rigid generators hinged on the hub ring (radius b) at
    the coning angle beta; the generator at non-rotating azimuth psi flaps by
    ``eta_x cos(psi) + eta_y sin(psi)`` (multiblade coordinates, Coleman & Feingold,
-   NACA Rep. 1351).  Every quantity is expanded to second order in a bookkeeping
-   parameter epsilon (the linearisation), averaged over psi exactly, and integrated
-   along the generator by replacing s**k with the mass moments ``Mn_k`` (kinetic
-   energy, deceleration field) or the area moments ``A_k`` (Newtonian pressure).
+   NACA Rep. 1351); with the lead-lag participation ``kappa`` it also turns about the
+   cone normal by ``kappa sin(beta) (eta_x sin(psi) - eta_y cos(psi))``, so that
+   ``kappa = 1`` is the (nearly) rigid tilt of the cone that CR-247 Section IX states
+   and ``kappa = 0`` a flap-only mode; both are generated.  Every quantity is
+   expanded to second order in a bookkeeping parameter epsilon (the
+   linearisation), averaged over psi exactly, and integrated along the generator
+   by replacing s**k with the mass moments ``Mn_k`` (kinetic energy, deceleration
+   field) or the area moments ``A_k`` (Newtonian pressure).
 3. Lagrange's equations of the quadratic Lagrangian (``LagrangesMethod``) plus the
    generalised forces of the hub damper, the actuator and the linearised Newtonian
    pressure give M q'' + (D + G) q' + K_tot q = B u.  The steady coned state is
@@ -89,6 +93,15 @@ COORD_TEX = [r"x_p", r"\alpha_x", r"\gamma_x", r"\eta_x",
              r"y_p", r"\alpha_y", r"\gamma_y", r"\eta_y"]
 
 eps = sp.Symbol("epsilon")
+# Lead-lag participation of the net tilt mode.  kappa = 0: every generator only flaps
+# about the hinge tangent (tangentially rigid generators).  kappa = 1: the generator
+# also turns about the local cone normal by sin(beta) (eta_x sin psi - eta_y cos psi),
+# which makes the mode the rigid tilt of the cone for b = 0 and a (nearly) rigid tilt
+# for b > 0 -- the mode CR-247 Section IX states ("each generator ... rotates as a rigid
+# body about its intersection point with the hub ... the Rotornet was permitted to tilt
+# as a (nearly) rigid body with respect to the hub").  Both are generated.
+KAPPA = sp.Symbol("kappa", real=True)
+NET_TILT = {"flap": 0, "rigid": 1}
 s, psi = sp.symbols("s psi", real=True)
 t = me.dynamicsymbols._t
 Cpsi, Spsi = sp.symbols("C_psi S_psi", real=True)
@@ -154,7 +167,12 @@ def derive():
     er = sp.cos(psi) * H.x + sp.sin(psi) * H.y
     cth = sp.cos(beta) - delta * sp.sin(beta) - delta**2 / 2 * sp.cos(beta)  # 2nd order
     sth = sp.sin(beta) + delta * sp.cos(beta) - delta**2 / 2 * sp.sin(beta)
-    r_el = hub.pos_from(O_N) + (b + s * cth) * er - s * sth * H.z
+    # tangential (lead-lag) turn of the generator about the cone normal, first order in
+    # eta; its second-order form does not matter (each generator is in equilibrium)
+    e_psi = -sp.sin(psi) * H.x + sp.cos(psi) * H.y
+    lag = KAPPA * sp.sin(beta) * (ex * sp.sin(psi) - ey * sp.cos(psi))
+    r_el = (hub.pos_from(O_N) + b * er
+            + s * ((1 - lag**2 / 2) * (cth * er - sth * H.z) + lag * e_psi))
 
     sub_d = {qdi: eps * Qdi for qdi, Qdi in zip(qd, Qd, strict=True)}
     sub_q = {qi: eps * Qi for qi, Qi in zip(qf, Q, strict=True)}
@@ -347,6 +365,12 @@ def _cross(a, b_):
 
 def _structure_checks(res):
     """Symmetry of the two planes, symmetric M, skew G proportional to Omega."""
+    for kap in NET_TILT.values():
+        _structure_checks_at({k: (v.subs(KAPPA, kap) if hasattr(v, "subs") else v)
+                              for k, v in res.items()})
+
+
+def _structure_checks_at(res):
     for name in ("M", "G", "D_hub", "D_aero", "K_inertia", "K_decel", "K_spring", "K_aero"):
         A = res[name]
         P_ = A[0:4, 0:4]
@@ -390,7 +414,7 @@ def _tex_symbols():
             m_h: "m_h", I_h: "I_h", J_h: "J_h", k_h: "k_h", c_h: "c_h",
             Mn0: r"\mathcal{M}_0", Mn1: r"\mathcal{M}_1", Mn2: r"\mathcal{M}_2",
             A0: r"\mathcal{A}_0", A1: r"\mathcal{A}_1", A2: r"\mathcal{A}_2",
-            A3: r"\mathcal{A}_3"}
+            A3: r"\mathcal{A}_3", KAPPA: r"\kappa"}
 
 
 def render_tex(res):
@@ -402,7 +426,9 @@ def render_tex(res):
         "% (" + ", ".join(COORDS) + "); each is given here as the complex 4x4 P + iQ acting on",
         "% (X_p, A, Gamma, H) = (x_p + i y_p, alpha_x + i alpha_y, gamma_x + i gamma_y,",
         "% eta_x + i eta_y).  Equation: M q'' + (D_hub + D_aero + G) q' + (K_inertia + K_decel",
-        "% + K_spring + K_aero) q = B u.",
+        "% + K_spring + K_aero) q = B u.  kappa: lead-lag participation of the net tilt mode",
+        "% (0: generators flap only, linear_matrices; 1: (nearly) rigid tilt of the cone,",
+        "% linear_matrices_rigid_tilt).",
     ]
     for name in MATRIX_ORDER:
         blk = _complex_block(res[name])
@@ -435,7 +461,9 @@ def render_md(tex):
            "[[P, -Q], [Q, P]] over the coordinates (" + ", ".join(f"`{c}`" for c in COORDS)
            + "); shown here is the complex 4x4 P + iQ acting on "
            "(X_p, A, Gamma, H) = (x_p + i y_p, alpha_x + i alpha_y, gamma_x + i gamma_y, "
-           "eta_x + i eta_y). Symbols: `derivations/README.md`.", ""]
+           "eta_x + i eta_y). $\\kappa$ is the lead-lag participation of the net tilt mode "
+           "(0: generators flap only; 1: (nearly) rigid tilt of the cone, CR-247 Section IX). "
+           "Symbols: `derivations/README.md`.", ""]
     for line in tex.splitlines():
         if line.startswith("% "):
             if line[2:].split(":")[0] in MATRIX_ORDER or line[2:] in (
@@ -494,15 +522,22 @@ def render_py(res):
         lines.append(f"    return {', '.join(outs)}")
         return "\n".join(lines)
 
-    mats = [res[n] for n in MATRIX_ORDER]
+    mats = [res[n].subs(KAPPA, NET_TILT["flap"]) for n in MATRIX_ORDER]
+    mats_rigid = [res[n].subs(KAPPA, NET_TILT["rigid"]) for n in MATRIX_ORDER]
     doc_names = {
         "linear_matrices": MATRIX_ORDER,
+        "linear_matrices_rigid_tilt": MATRIX_ORDER,
         "equilibrium_terms": ["hinge_cf", "hinge_aero_per_qbar", "hinge_dec_per_a_d",
                               "drag_per_qbar"],
     }
     f1 = func("linear_matrices",
               "Return " + ", ".join(MATRIX_ORDER) + " (each (..., 8, 8)).",
               mats, [(8, 8)] * len(mats))
+    f1r = func("linear_matrices_rigid_tilt",
+               "Return " + ", ".join(MATRIX_ORDER) + " (each (..., 8, 8)), rigid-tilt net.\n\n"
+               "    The net mode with the lead-lag turn (kappa = 1): the cone tilts (nearly)\n"
+               "    rigidly relative to the hub, as CR-247 Section IX states.",
+               mats_rigid, [(8, 8)] * len(mats_rigid))
     eq_exprs = [res["hinge_cf"], sp.expand(res["hinge_aero"] / qbar),
                 sp.expand(res["hinge_dec"] / a_d), sp.expand(res["drag"] / qbar)]
     for e in eq_exprs[1:]:
@@ -523,6 +558,9 @@ def render_py(res):
         "",
         "Equation: M q'' + (D_hub + D_aero + G) q' + (K_inertia + K_decel + K_spring + K_aero) q",
         "= B u with q = COORDINATES, u = the generalised moments on (gamma_x, gamma_y).",
+        "``linear_matrices``: the net tilt mode flaps every generator about its hinge tangent",
+        "only (kappa = 0); ``linear_matrices_rigid_tilt``: with the lead-lag turn that makes",
+        "it the (nearly) rigid tilt of the cone of CR-247 Section IX (kappa = 1).",
         "",
         "Argument order of every function (SI):",
         "",
@@ -531,11 +569,11 @@ def render_py(res):
         header.append(f"- ``{p_}``: {d}")
     header += ['"""', "", "import numpy", "",
                "__all__ = [\"ARGUMENTS\", \"COORDINATES\", \"MATRICES\", \"linear_matrices\", "
-               "\"equilibrium_terms\"]", "",
+               "\"linear_matrices_rigid_tilt\", \"equilibrium_terms\"]", "",
                f"ARGUMENTS = {tuple(arg_names)!r}",
                f"COORDINATES = {tuple(COORDS)!r}",
                f"MATRICES = {tuple(MATRIX_ORDER)!r}", "", ""]
-    body = "\n".join(header) + f1 + "\n\n\n" + f2 + "\n"
+    body = "\n".join(header) + f1 + "\n\n\n" + f1r + "\n\n\n" + f2 + "\n"
     return body
 
 

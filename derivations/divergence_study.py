@@ -1,9 +1,10 @@
 """The violent instability of the 8-DOF model against the static column-load estimate.
 
-Run ``python derivations/divergence_study.py`` from the repository root.  Writes
-``derivations/out/divergence_boundary.csv``, ``divergence_boundary.png`` and
-``default_eigenvalues.csv``, and prints the Markdown tables quoted in
-``derivations/README.md``.  (Numeric only: uses the generated model, no SymPy.)
+Run ``python derivations/divergence_study.py [--net-tilt flap|rigid]`` from the
+repository root.  Writes ``derivations/out/divergence_boundary.csv``,
+``divergence_boundary.png`` and ``default_eigenvalues.csv`` (with ``--net-tilt rigid``:
+the same names with ``_rigid`` before the suffix), and prints the Markdown tables
+quoted in ``derivations/README.md``.  (Numeric only: uses the generated model, no SymPy.)
 
 For each coning angle beta and hub radius b (the report's vehicle otherwise, at
 its spin rate; q and N from the cone's equilibrium) it finds
@@ -18,6 +19,7 @@ its spin rate; q and N from the cone's equilibrium) it finds
   (1/2) b cot(beta) - Omega^2 Mn2 sin^2(beta) / (N g m_P).
 """
 
+import argparse
 import csv
 import math
 import sys
@@ -37,7 +39,7 @@ def _cond(base, beta, bR, h):
     kw = {f: getattr(base, f) for f in (
         "payload_mass", "payload_inertia", "hub_stiffness", "hub_damping",
         "hub_polar_inertia", "hub_transverse_inertia", "hub_mass", "net_mass",
-        "net_radius", "design")}
+        "net_radius", "design", "net_tilt")}
     return dyn.FlightCondition.from_equilibrium(beta, base.spin_rate, speed=base.speed,
                                                 hub_radius=bR * base.net_radius,
                                                 cg_height=h, **kw)
@@ -98,13 +100,18 @@ def default_modes(cond):
     return rows
 
 
-def main():
+def main(argv=None):
     """Compute the boundaries and the default modes; write the outputs; print the tables."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--net-tilt", choices=dyn.NET_TILT_CHOICES, default="flap",
+                    help="kinematics of the net tilt mode (default flap)")
+    net_tilt = ap.parse_args(argv).net_tilt
+    sfx = "" if net_tilt == "flap" else "_" + net_tilt
     out = ROOT / "derivations" / "out"
-    base = dyn.FlightCondition.report_default(cg_height=0.0)
+    base = dyn.FlightCondition.report_default(cg_height=0.0, net_tilt=net_tilt)
     rows = [boundary(base, math.radians(bd), bR)
             for bd in (10.0, 15.0, 20.0, 25.0) for bR in (0.075, 0.1, 0.15, 0.2, 0.25, 0.3)]
-    with open(out / "divergence_boundary.csv", "w", newline="") as f:
+    with open(out / f"divergence_boundary{sfx}.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         for r in rows:
@@ -146,17 +153,18 @@ def main():
         ax.plot(bR, [r["h_est2_m"] for r in sel], ":", color=col, lw=1)
     ax.set_xlabel("hub radius b/R")
     ax.set_ylabel("critical cg height aft of the hub plane h_c (m)")
-    ax.set_title("Violent instability boundary (unstable above each curve)\n"
+    ax.set_title(f"Violent instability boundary, net tilt '{net_tilt}' (unstable above "
+                 "each curve)\n"
                  "dashed: (1/2) b cot(beta); dotted: less the coning softening")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out / "divergence_boundary.png", dpi=110)
+    fig.savefig(out / f"divergence_boundary{sfx}.png", dpi=110)
     plt.close(fig)
 
-    cond = dyn.FlightCondition.report_default()
+    cond = dyn.FlightCondition.report_default(net_tilt=net_tilt)
     modes = default_modes(cond)
-    with open(out / "default_eigenvalues.csv", "w", newline="") as f:
+    with open(out / f"default_eigenvalues{sfx}.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(modes[0]))
         w.writeheader()
         for r in modes:

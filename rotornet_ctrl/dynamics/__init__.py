@@ -10,11 +10,12 @@ the generated module ``_generated.py``; this package never imports SymPy.
 Public API: :class:`FlightCondition` (parameters), :func:`matrices`
 (:class:`LinearMatrices`), :func:`first_order`, :func:`state_space`
 (python-control), :func:`complex_form` (:class:`ComplexModel`, numpy only),
-:func:`hub_locked`, and the names ``COORDINATES``, ``INPUTS``, ``OUTPUTS``,
-``STATE_NAMES``.  Coordinates, frames and signs: ``derivations/README.md``.
+:func:`hub_locked`, ``NET_TILT_CHOICES`` (kinematics of the net tilt mode), and
+the names ``COORDINATES``, ``INPUTS``, ``OUTPUTS``, ``STATE_NAMES``.
+Coordinates, frames and signs: ``derivations/README.md``.
 """
 
-from .condition import REPORT_VEHICLE, FlightCondition, net_generator_moments
+from .condition import NET_TILT_CHOICES, REPORT_VEHICLE, FlightCondition, net_generator_moments
 from .model import (
     COMPLEX_COORDINATES,
     COMPLEX_STATE_NAMES,
@@ -32,7 +33,7 @@ from .model import (
 )
 
 __all__ = [
-    "FlightCondition", "net_generator_moments", "REPORT_VEHICLE",
+    "FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES",
     "COORDINATES", "INPUTS", "OUTPUTS", "STATE_NAMES", "COMPLEX_COORDINATES",
     "COMPLEX_STATE_NAMES", "LinearMatrices", "ComplexModel", "matrices", "first_order",
     "state_space", "complex_form", "hub_locked",

@@ -21,7 +21,11 @@ from rotornet_ctrl.net import STANDARD_NET, NetDesign
 
 from . import _generated as gen
 
-__all__ = ["FlightCondition", "net_generator_moments", "REPORT_VEHICLE"]
+__all__ = ["FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES"]
+
+#: Kinematics of the net tilt mode: generators flapping only, or the (nearly) rigid
+#: tilt of the cone (CR-247 Section IX); see ``derivations/README.md``.
+NET_TILT_CHOICES = ("flap", "rigid")
 
 
 def net_generator_moments(design, net_mass, net_radius, hub_radius):
@@ -137,6 +141,12 @@ class FlightCondition:
         Flight speed u (m/s), > 0 (held fixed in the linear model).
     design : NetDesign
         Mass distribution of the net (default: the standard net of Section III).
+    net_tilt : {"flap", "rigid"}
+        Kinematics of the net tilt mode (``derivations/README.md``).  ``"flap"``
+        (default): every generator flaps about its hinge tangent only (tangentially
+        rigid generators).  ``"rigid"``: the generators also turn about the cone
+        normal so that the cone tilts (nearly) rigidly relative to the hub, the mode
+        CR-247 Section IX states.
 
     Notes
     -----
@@ -164,6 +174,7 @@ class FlightCondition:
     deceleration: object
     speed: object
     design: NetDesign = STANDARD_NET
+    net_tilt: str = "flap"
 
     def __post_init__(self):
         chk = {
@@ -189,6 +200,7 @@ class FlightCondition:
         cone = v.check_range("coning", self.coning, 0.0, math.pi / 2, "rad",
                              lo_open=True, hi_open=True)
         object.__setattr__(self, "coning", cone)
+        v.check_choice("net_tilt", self.net_tilt, NET_TILT_CHOICES)
         if not isinstance(self.design, NetDesign):
             raise ValueError(f"design = {self.design!r} must be a rotornet_ctrl.net.NetDesign")
         bR = np.asarray(self.hub_radius) / np.asarray(self.net_radius)
@@ -280,13 +292,14 @@ class FlightCondition:
     def from_equilibrium(cls, coning, spin_rate, *, speed, payload_mass, payload_inertia,
                          cg_height, hub_radius, hub_stiffness, hub_damping, hub_polar_inertia,
                          hub_transverse_inertia, hub_mass, net_mass, net_radius,
-                         design=STANDARD_NET):
+                         design=STANDARD_NET, net_tilt="flap"):
         """Return the steady coned state of this model at a coning angle and spin rate.
 
         The collective hinge moment of the rigid generators (centrifugal against
         Newtonian pressure and the deceleration field) fixes the dynamic pressure,
         and drag / total mass fixes the deceleration (both linear in qbar, so the
-        solution is explicit).  Arguments as in the class (SI).
+        solution is explicit; the collective state does not depend on ``net_tilt``).
+        Arguments as in the class (SI).
 
         Returns
         -------
@@ -305,7 +318,7 @@ class FlightCondition:
                     hub_transverse_inertia=hub_transverse_inertia, hub_mass=hub_mass,
                     net_mass=net_mass, net_radius=net_radius, coning=coning,
                     spin_rate=spin_rate, dynamic_pressure=0.0, deceleration=0.0,
-                    speed=speed, design=design)
+                    speed=speed, design=design, net_tilt=net_tilt)
         cf, ha, hd, dq = gen.equilibrium_terms(*probe.generated_arguments())
         denom = ha + hd * dq / probe.total_mass
         if np.any(denom <= 0):
@@ -318,7 +331,7 @@ class FlightCondition:
 
     @classmethod
     def report_default(cls, *, cg_height=1.0, hub_stiffness=2.0e6, hub_damping=2.0e3,
-                       payload_inertia=None, coning=None):
+                       payload_inertia=None, coning=None, net_tilt="flap"):
         """Return the report's manned vehicle (Fig 17 / Fig 19) at its temperature peak.
 
         From the report (see ``REPORT_VEHICLE``): 2000 lb vehicle, 60 lb rotor,
@@ -343,6 +356,8 @@ class FlightCondition:
             Payload pitch inertia about its cg (kg m^2); default the cylinder above.
         coning : float, optional
             Coning angle (rad); default 25 deg.
+        net_tilt : {"flap", "rigid"}
+            Kinematics of the net tilt mode (see the class).
 
         Returns
         -------
@@ -367,7 +382,7 @@ class FlightCondition:
                   cg_height=cg_height, hub_radius=b, hub_stiffness=hub_stiffness,
                   hub_damping=hub_damping, hub_polar_inertia=m_h * b**2,
                   hub_transverse_inertia=0.5 * m_h * b**2, hub_mass=m_h, net_mass=m_R,
-                  net_radius=R)
+                  net_radius=R, net_tilt=net_tilt)
         # deceleration is proportional to Omega^2 at fixed coning: scale to the report's
         c1 = cls.from_equilibrium(beta, 1.0, **kw)
         omega = math.sqrt(rv["deceleration_g"] * G0 / float(c1.deceleration))
@@ -407,4 +422,5 @@ class FlightCondition:
                                     speed=float(np.asarray(result.u)[index]), **vehicle)
 
 
-_ARRAY_FIELDS = [f for f in dataclasses.fields(FlightCondition) if f.name != "design"]
+_ARRAY_FIELDS = [f for f in dataclasses.fields(FlightCondition)
+                 if f.name not in ("design", "net_tilt")]
