@@ -142,11 +142,14 @@ class FlightCondition:
     design : NetDesign
         Mass distribution of the net (default: the standard net of Section III).
     net_tilt : {"flap", "rigid"}
-        Kinematics of the net tilt mode (``derivations/README.md``).  ``"flap"``
-        (default): every generator flaps about its hinge tangent only (tangentially
-        rigid generators).  ``"rigid"``: the generators also turn about the cone
-        normal so that the cone tilts (nearly) rigidly relative to the hub, the mode
-        CR-247 Section IX states.
+        Kinematics of the net tilt mode (``derivations/README.md``).  ``"rigid"``
+        (default): the generators also turn about the cone normal by
+        sin(beta) (eta_x sin psi - eta_y cos psi), so that the cone tilts (nearly)
+        rigidly relative to the hub -- the mode CR-247 Section IX states ("the
+        Rotornet was permitted to tilt as a (nearly) rigid body with respect to the
+        hub").  ``"flap"``: every generator flaps about its hinge tangent only
+        (tangentially rigid generators), kept for comparison; it diverges with the
+        cg on the hub plane above ~15-20 deg coning, which the report does not find.
 
     Notes
     -----
@@ -174,7 +177,7 @@ class FlightCondition:
     deceleration: object
     speed: object
     design: NetDesign = STANDARD_NET
-    net_tilt: str = "flap"
+    net_tilt: str = "rigid"
 
     def __post_init__(self):
         chk = {
@@ -292,7 +295,7 @@ class FlightCondition:
     def from_equilibrium(cls, coning, spin_rate, *, speed, payload_mass, payload_inertia,
                          cg_height, hub_radius, hub_stiffness, hub_damping, hub_polar_inertia,
                          hub_transverse_inertia, hub_mass, net_mass, net_radius,
-                         design=STANDARD_NET, net_tilt="flap"):
+                         design=STANDARD_NET, net_tilt="rigid"):
         """Return the steady coned state of this model at a coning angle and spin rate.
 
         The collective hinge moment of the rigid generators (centrifugal against
@@ -330,8 +333,8 @@ class FlightCondition:
         return probe.replace(dynamic_pressure=q, deceleration=a)
 
     @classmethod
-    def report_default(cls, *, cg_height=1.0, hub_stiffness=2.0e6, hub_damping=2.0e3,
-                       payload_inertia=None, coning=None, net_tilt="flap"):
+    def report_default(cls, *, cg_height=0.5, hub_stiffness=2.0e6, hub_damping=2.0e3,
+                       payload_inertia=None, coning=None, net_tilt="rigid"):
         """Return the report's manned vehicle (Fig 17 / Fig 19) at its temperature peak.
 
         From the report (see ``REPORT_VEHICLE``): 2000 lb vehicle, 60 lb rotor,
@@ -343,8 +346,18 @@ class FlightCondition:
         Our assumptions (the report gives no payload or hub data): hub mass 20 kg,
         a ring at the clamp radius (J_h = m_h b^2, I_h = J_h / 2), taken out of the
         2000 lb; payload a uniform cylinder of radius 0.9 m and length 3 m
-        (I_P = m (3 r^2 + L^2) / 12 = 0.94 * m_P m^2); cg 1.0 m aft of the hub
-        plane; hub spring 2e6 N m/rad and damper 2e3 N m s/rad (a stiff mount).
+        (I_P = m (3 r^2 + L^2) / 12 = 0.94 * m_P m^2); hub spring 2e6 N m/rad and
+        damper 2e3 N m s/rad (a stiff mount); cg 0.5 m aft of the hub plane.
+
+        The cg height is our assumption too: the report gives none.  It is chosen
+        inside this model's divergence boundary (``net_tilt="rigid"``, 25 deg,
+        b/R = 0.075): the violent (divergent) root appears at h = 0.533 m (the
+        displacement matrix loses definiteness at 0.540 m; the static estimate
+        (1/2) b cot(beta) is 0.62 m).  Between h = 0.41 m and 0.53 m the slow
+        regressive whirl is mildly unstable (+0.0035 1/s at 0.5 m), the report's
+        "mild spiral instability" at nominal conditions; below 0.41 m the vehicle
+        is stable.  With ``net_tilt="flap"`` the same vehicle diverges at any cg
+        height in [-6, 6] m (``derivations/README.md``).
 
         Parameters
         ----------
@@ -356,8 +369,8 @@ class FlightCondition:
             Payload pitch inertia about its cg (kg m^2); default the cylinder above.
         coning : float, optional
             Coning angle (rad); default 25 deg.
-        net_tilt : {"flap", "rigid"}
-            Kinematics of the net tilt mode (see the class).
+        net_tilt : {"rigid", "flap"}
+            Kinematics of the net tilt mode (see the class); default "rigid".
 
         Returns
         -------

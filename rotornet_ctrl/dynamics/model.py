@@ -132,7 +132,7 @@ class ComplexModel:
 _GENERATED = {"flap": gen.linear_matrices, "rigid": gen.linear_matrices_rigid_tilt}
 
 
-def _assemble(args, net_tilt="flap"):
+def _assemble(args, net_tilt="rigid"):
     """Build LinearMatrices from generated-function arguments (no validation).
 
     ``net_tilt`` picks the generated kinematics of the net mode ("flap" or "rigid").
