@@ -107,8 +107,13 @@ def test_coned_net_flap_frequency_closed_form(beta_deg, b_over_R):
     nu^2 = cos(2 beta) + b cos(beta) Mn1 / Mn2 (centrifugal stiffness of a rigid
     rod hinged at radius b), so the non-rotating roots are i Omega (1 +/- nu).
     cos(2 beta) < 1: the coned net's first flap frequency falls below 1/rev (Fig 35).
+    This is the flap-only net (``net_tilt="flap"``): the held cone's constraint is a
+    hinge moment about the tangent, which a cyclic flap does no work against.  (With
+    the rigid tilt a held, unbalanced cone has no such natural constraint: the
+    constraint moment works through the lead-lag turn's second-order form, so the
+    rigid-tilt closed form below uses a balanced cone.)
     """
-    c0 = dyn.FlightCondition.report_default()
+    c0 = dyn.FlightCondition.report_default(net_tilt="flap")
     c = c0.replace(coning=math.radians(beta_deg), hub_radius=b_over_R * c0.net_radius,
                    dynamic_pressure=0.0, deceleration=0.0)
     Mn0, Mn1, Mn2 = c.net_moments
@@ -117,6 +122,54 @@ def test_coned_net_flap_frequency_closed_form(beta_deg, b_over_R):
     Om = c.spin_rate
     expect = np.sort_complex(np.array([1j * Om * (1 - nu), 1j * Om * (1 + nu)]))
     assert np.abs(lam - expect).max() < 1e-9 * Om
+
+
+@pytest.mark.parametrize("beta_deg", [10.0, 25.0, 40.0])
+def test_rigid_tilt_net_at_zero_hub_radius_is_a_gimballed_newtonian_gyro(beta_deg):
+    """Rigid tilt (the default), b = 0, balanced cone, hub and payload clamped.
+
+    With b = 0 the lead-lag turn makes the net mode an exact rigid rotation of the
+    cone about its apex: a gyro on a gimbal at the hub centre.  Written out by hand
+    (complex form, eta = eta_x + i eta_y):
+
+    * transverse inertia about the apex A = Mn2 (cos^2(beta)/2 + sin^2(beta)),
+      polar inertia C = Mn2 cos^2(beta) (generator at s carries radius s cos beta);
+      gyroscopic term -i Omega C (the torque-free nutation i Omega C/A: 2/rev flat);
+    * no centrifugal stiffness (a rigid rotation leaves Omega^2 |d r/d psi|^2 alone);
+    * deceleration field on the cone's mass centre Mn1 sin(beta)/Mn0 aft of the apex:
+      -a_d Mn1 sin(beta);
+    * Newtonian moment about the apex, p = rho (V_rel . n)^2, dA = s cos(beta) ds dpsi,
+      r x n = -s e_psi, V_rel . n = -u cos(beta) + u sin(beta) w.e_psi + s w'.e_psi for
+      a rotation vector w: stiffness 4 pi qbar cos^2(beta) sin(beta) A2 and damping
+      4 pi (qbar/u) cos^2(beta) A3.
+
+    Roots of A lambda^2 + (d_a - i Omega C) lambda + (k_a - a_d Mn1 sin beta) = 0.
+    The balance (from_equilibrium) makes the generators' second-order form drop out.
+    Tolerance 1e-9 Omega: both sides are closed forms evaluated in double precision
+    (observed ~3e-16).
+    """
+    c0 = dyn.FlightCondition.report_default()
+    assert c0.net_tilt == "rigid"
+    kw = {f: getattr(c0, f) for f in (
+        "payload_mass", "payload_inertia", "cg_height", "hub_stiffness", "hub_damping",
+        "hub_polar_inertia", "hub_transverse_inertia", "hub_mass", "net_mass", "net_radius")}
+    c = dyn.FlightCondition.from_equilibrium(math.radians(beta_deg), c0.spin_rate,
+                                             speed=c0.speed, hub_radius=0.0, **kw)
+    be, Om = float(c.coning), float(c.spin_rate)
+    q, a_d, u = float(c.dynamic_pressure), float(c.deceleration), float(c.speed)
+    Mn0, Mn1, Mn2 = (float(x) for x in c.net_moments)
+    A2, A3 = float(c.area_moments[2]), float(c.area_moments[3])
+    inertia = Mn2 * (math.cos(be) ** 2 / 2 + math.sin(be) ** 2)
+    polar = Mn2 * math.cos(be) ** 2
+    k_a = 4 * math.pi * q * math.cos(be) ** 2 * math.sin(be) * A2
+    d_a = 4 * math.pi * q / u * math.cos(be) ** 2 * A3
+    expect = np.sort_complex(np.roots([inertia, d_a - 1j * Om * polar,
+                                       k_a - a_d * Mn1 * math.sin(be)]))
+    lam = np.sort_complex(_net_block_eigs(dyn.matrices(c)))
+    assert np.abs(lam - expect).max() < 1e-9 * Om
+    # and it is not the flap-only net's answer (which adds the coning softening)
+    flap = np.sort_complex(_net_block_eigs(dyn.matrices(c.replace(net_tilt="flap"))))
+    assert np.abs(flap - expect).max() > 1e-2 * Om
 
 
 def test_hub_stiffness_to_infinity_gives_hub_locked_model(cond):

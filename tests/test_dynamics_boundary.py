@@ -5,10 +5,13 @@ instability"): the column load N m_P g h on the payload tilted about the hub
 against the hub stiffness of the ring tension, (1/2) F_t b cos(beta) with
 F_t sin(beta) = N m_P g, gives h_c = (1/2) b cot(beta) -- independent of N and
 Omega, growing linearly with b.  The model's boundary is found by scanning the cg
-height; the tests pin down what the README reports: the slope dh_c/db agrees
-with (1/2) cot(beta) to within 20 %, the model's boundary sits at the model's own
-zero-stiffness (det K = 0) point, the mode is born at a slow whirl frequency, and
-the boundary does not depend on the spin rate.
+height; the tests pin down what the README reports, for the default rigid-tilt net
+(CR-247 Section IX) and for the flap-only net kept for comparison: the boundary
+grows with b (flap-only: slope within 20 % of (1/2) cot(beta); rigid tilt: within
+12 % below the estimate with the rigid generators' actual radial hinge pull), the
+model's boundary sits at its own zero-stiffness (det K = 0) point, the mode is born
+at a slow whirl frequency, the boundary does not depend on the spin rate, and only
+the flap-only net diverges with the cg on the hub plane.
 """
 
 import math
@@ -23,24 +26,24 @@ R = float(BASE.net_radius)
 HS = np.linspace(-8.0, 8.0, 1601)
 
 
-def _condition(beta_deg, b_over_R, h, spin=None):
+def _condition(beta_deg, b_over_R, h, spin=None, net_tilt="rigid"):
     kw = {f: getattr(BASE, f) for f in (
         "payload_mass", "payload_inertia", "hub_stiffness", "hub_damping",
         "hub_polar_inertia", "hub_transverse_inertia", "hub_mass", "net_mass",
         "net_radius", "design")}
     return dyn.FlightCondition.from_equilibrium(
         math.radians(beta_deg), BASE.spin_rate if spin is None else spin,
-        speed=BASE.speed, hub_radius=b_over_R * R, cg_height=h, **kw)
+        speed=BASE.speed, hub_radius=b_over_R * R, cg_height=h, net_tilt=net_tilt, **kw)
 
 
-def violent_boundary(beta_deg, b_over_R, spin=None):
+def violent_boundary(beta_deg, b_over_R, spin=None, net_tilt="rigid"):
     """Return (h_c, onset whirl frequency) of the violent mode from a scan in h.
 
     The violent root grows as sqrt(h - h_c) past a coalescence; h_c is extrapolated
     from sigma^2, linear in h near the onset, using the first scan points where the
     growth exceeds 0.02 Omega (the mild spiral mode stays below 1e-4 Omega).
     """
-    c = _condition(beta_deg, b_over_R, HS, spin)
+    c = _condition(beta_deg, b_over_R, HS, spin, net_tilt)
     ev = dyn.complex_form(c).eigenvalues()
     ev = np.where(np.abs(ev) < 1e-9, -np.inf + 0j, ev)  # the exact translation root
     top = np.take_along_axis(ev, np.argmax(ev.real, -1)[:, None], -1)[:, 0]
@@ -62,10 +65,15 @@ def static_boundary(beta_deg, b_over_R):
     return HS[k] - det[k] * (HS[k + 1] - HS[k]) / (det[k + 1] - det[k])
 
 
+def test_default_condition_is_rigid_tilt():
+    assert BASE.net_tilt == "rigid"
+
+
 @pytest.mark.parametrize("beta_deg", [10.0, 15.0, 20.0])
-def test_critical_height_grows_with_hub_radius_like_the_estimate(beta_deg):
+def test_flap_only_critical_height_grows_with_hub_radius_like_the_estimate(beta_deg):
+    """Flap-only net (``net_tilt="flap"``, kept for comparison)."""
     bR = np.array([0.10, 0.15, 0.20, 0.25, 0.30])
-    hc = np.array([violent_boundary(beta_deg, x)[0] for x in bR])
+    hc = np.array([violent_boundary(beta_deg, x, net_tilt="flap")[0] for x in bR])
     assert np.all(np.diff(hc) > 0)  # the deleterious cg height is offset by a larger hub
     slope = np.polyfit(bR * R, hc, 1)[0]
     est = 0.5 / math.tan(math.radians(beta_deg))
@@ -73,6 +81,49 @@ def test_critical_height_grows_with_hub_radius_like_the_estimate(beta_deg):
     assert 0.8 < slope / est < 1.0
     # the offset: the model's boundary lies below the estimate at every b
     assert np.all(hc < 0.5 * bR * R / math.tan(math.radians(beta_deg)))
+
+
+def _ring_pull_estimate(beta_deg, b_over_R):
+    """(1/2) b F_r / (a_d m_P) (m): the static estimate with the model's ring pull.
+
+    The estimate's F_t cos(beta) (a pure tension, F_t sin(beta) = N m_P g) replaced by
+    the radial pull F_r that the rigid generators actually put on the hub ring, from
+    the steady state by hand: centrifugal Omega^2 (b Mn0 + cos(beta) Mn1) less the
+    radial component of the Newtonian pressure 2 qbar cos^2(beta) on the area
+    2 pi (b A0 + cos(beta) A1), sin(beta) of it.  (The rigid generators carry shear,
+    so their hinge force is not along the generator: F_r = 0.85-0.91 F_t cos(beta).)
+    """
+    c = _condition(beta_deg, b_over_R, 0.0)
+    be, om = float(c.coning), float(c.spin_rate)
+    q, a_d, b = float(c.dynamic_pressure), float(c.deceleration), float(c.hub_radius)
+    Mn0, Mn1, _ = (float(x) for x in c.net_moments)
+    A0, A1 = float(c.area_moments[0]), float(c.area_moments[1])
+    F_r = (om**2 * (b * Mn0 + math.cos(be) * Mn1)
+           - 2 * q * math.cos(be) ** 2 * math.sin(be) * 2 * math.pi * (b * A0 + math.cos(be) * A1))
+    return 0.5 * b * F_r / (a_d * float(c.payload_mass))
+
+
+@pytest.mark.parametrize("beta_deg", [10.0, 20.0, 30.0])
+def test_rigid_tilt_critical_height_against_the_ring_pull_estimate(beta_deg):
+    """Rigid tilt (the default): no coning softening, so the static estimate holds.
+
+    With the (nearly) rigid tilt the hub turns under a held net against the ring
+    term alone (the flap-only coning softening is gone, ``tests/test_dynamics.py``),
+    so the estimate needs no correction beyond using the real ring pull F_r: the
+    model's h_c lies 2-8 % below (1/2) b F_r / (a_d m_P) (measured at beta = 10-30
+    deg, b/R = 0.1-0.3), the gap growing with b as the finite hub spring k_h softens
+    the hub against the spin stiffness (which grows with b).  Bound: within 12 %
+    below, at every b.  Against the plain (1/2) b cot(beta) the slope is 0.75-0.81
+    (F_r / (F_t cos beta) = 0.85-0.91 times the hub-spring softening).
+    """
+    bR = np.array([0.10, 0.15, 0.20, 0.25, 0.30])
+    hc = np.array([violent_boundary(beta_deg, x)[0] for x in bR])
+    assert np.all(hc > 0)              # positive at every b: stable on the hub plane
+    assert np.all(np.diff(hc) > 0)     # the deleterious cg height is offset by a larger hub
+    est = np.array([_ring_pull_estimate(beta_deg, x) for x in bR])
+    assert np.all((hc / est > 0.88) & (hc / est < 1.0))
+    slope = np.polyfit(bR * R, hc, 1)[0]
+    assert 0.7 < slope / (0.5 / math.tan(math.radians(beta_deg))) < 0.85
 
 
 @pytest.mark.parametrize("beta_deg, b_over_R", [(10.0, 0.1), (15.0, 0.2), (20.0, 0.3)])
@@ -115,14 +166,39 @@ def test_locked_hub_static_boundary_independent_of_spin_rate():
     assert flex_fast < h1
 
 
-def test_high_coning_is_violently_unstable_and_low_coning_is_not():
-    """Fig 37's trend: at fixed cg height and hub radius, instability at high coning."""
-    h = 0.5
-    hc_low = violent_boundary(10.0, 0.15)[0]
+@pytest.mark.parametrize("net_tilt, h, b_over_R", [("rigid", 1.0, 0.075), ("flap", 0.5, 0.15)])
+def test_high_coning_is_violently_unstable_and_low_coning_is_not(net_tilt, h, b_over_R):
+    """Fig 37's trend: at fixed cg height and hub radius, instability at high coning.
+
+    Both kinematics, each at a cg height between its boundaries at 10 and 30 deg
+    (rigid, b/R = 0.075: h_c = 1.46 and 0.42 m; flap, b/R = 0.15: h_c = 2.4 m at 10
+    deg, unstable at any h at 30 deg).
+    """
+    hc_low = violent_boundary(10.0, b_over_R, net_tilt=net_tilt)[0]
     assert h < hc_low
-    c = _condition(30.0, 0.15, h)
+    c = _condition(30.0, b_over_R, h, net_tilt=net_tilt)
     ev = dyn.complex_form(c).eigenvalues()
     assert ev.real.max() > 0.1 * float(c.spin_rate)
+
+
+@pytest.mark.parametrize("beta_deg", [25.0, 30.0, 40.0])
+def test_cg_on_hub_plane_diverges_only_with_flap_only_net(beta_deg):
+    """cg on the hub plane (h = 0), b/R = 0.075, high coning.
+
+    Flap-only: violently unstable (growth > 0.1 Omega; measured 0.19-0.31 Omega) --
+    the coning softening -(1/2) Omega^2 Mn2 sin^2(beta) outweighs the ring term,
+    which the report does not find.  Rigid tilt (the report's kinematics, CR-247
+    Section IX: the violent instability occurs "when the center of gravity ... is
+    located off of the hub plane"): every root but the exact translation root has a
+    negative real part (measured max -3.6e-5 to -1.4e-4 Omega; compared with 0, the
+    statement itself).
+    """
+    flap = _condition(beta_deg, 0.075, 0.0, net_tilt="flap")
+    om = float(flap.spin_rate)
+    assert dyn.complex_form(flap).eigenvalues().real.max() > 0.1 * om
+    ev = dyn.complex_form(_condition(beta_deg, 0.075, 0.0)).eigenvalues()
+    ev = ev[np.abs(ev) > 1e-9 * om]
+    assert ev.real.max() < 0
 
 
 def test_mild_spiral_mode_at_low_coning():

@@ -7,7 +7,13 @@ nodes, the payload and the spinning hub as clouds of point masses with the same
 mass, cg and inertias, accelerations and Jacobians by finite differences of the
 positions, the equations of motion by d'Alembert's principle (sum of J^T (m a - F)
 over all points = 0), and Newtonian pressure from the exact perturbed normal
-r_s x r_psi.  It is a ``f(t, x, u, params)`` right-hand side (the ``control.nlsys``
+r_s x r_psi.  The net tilt mode is built from exact rotations of each generator:
+the flap about the hinge tangent, then (``net_tilt="rigid"``, the default model,
+CR-247 Section IX) a turn by sin(beta) (eta_x sin psi - eta_y cos psi) about the
+*steady* cone normal by Rodrigues' formula -- another rotation order and axis than
+the derivation's (which turns about the flapped generator's normal, to second
+order), so the derivation's claim that the turn's second-order form does not
+matter is checked too.  It is a ``f(t, x, u, params)`` right-hand side (the ``control.nlsys``
 convention).  Its Jacobian at the steady state is taken by the complex step
 (exact to rounding for an analytic f), and compared with the first-order form of
 the generated matrices.
@@ -85,12 +91,27 @@ def _frames(q):
     return RP, RH, cg, hub
 
 
-def _net_pos(q, s, psi):
-    """Net element positions, arrays broadcast over (s, psi)."""
+def _net_pos(q, s, psi, kappa):
+    """Net element positions, arrays broadcast over (s, psi).
+
+    kappa = 0: the generator only flaps (``net_tilt="flap"``); kappa = 1: it is then
+    turned about the steady cone normal n0 = sin(beta) e_r + cos(beta) e_z (in the
+    hub frame) by lag = sin(beta) (eta_x sin psi - eta_y cos psi), exactly
+    (Rodrigues), the (nearly) rigid tilt (``net_tilt="rigid"``).
+    """
     _, RH, _, hub = _frames(q)
-    th = PAR["beta"] + q[3] * np.cos(psi) + q[7] * np.sin(psi)
-    rr = PAR["b"] + s * np.cos(th)
-    loc = np.array([rr * np.cos(psi), rr * np.sin(psi), -s * np.sin(th)])
+    beta = PAR["beta"]
+    th = beta + q[3] * np.cos(psi) + q[7] * np.sin(psi)
+    cp, sp_ = np.cos(psi), np.sin(psi)
+    zero = 0.0 * (th + psi)
+    g = np.array([np.cos(th) * cp, np.cos(th) * sp_, -np.sin(th)])   # flapped generator
+    n0 = np.array([np.sin(beta) * cp, np.sin(beta) * sp_, np.cos(beta) + zero])
+    lag = kappa * np.sin(beta) * (q[3] * sp_ - q[7] * cp)
+    ng = np.einsum("i...,i...->...", n0, g)
+    g = (g * np.cos(lag) + np.cross(n0, g, axis=0) * np.sin(lag)
+         + n0 * ng * (1 - np.cos(lag)))
+    er = np.array([cp, sp_, zero])
+    loc = PAR["b"] * er + s * g
     return hub[:, None, None] + np.einsum("ij,j...->i...", RH, loc)
 
 
@@ -128,9 +149,10 @@ H1, H2 = 1e-4, 2e-4
 def rhs(t, x, u, params):
     """Nonlinear right-hand side dx/dt = f(t, x, u, params) (control.nlsys convention).
 
-    x = (q, q'), u = hub moments (N m), params = dict(qbar, a_d).
+    x = (q, q'), u = hub moments (N m), params = dict(qbar, a_d, kappa); kappa is
+    the lead-lag participation of the net tilt mode (1: rigid tilt, 0: flap only).
     """
-    qbar, a_d = params["qbar"], params["a_d"]
+    qbar, a_d, kap = params["qbar"], params["a_d"], params["kappa"]
     rho = 2 * qbar / PAR["u"] ** 2
     Om = PAR["Omega"]
     q, qd = x[:8], x[8:]
@@ -149,12 +171,13 @@ def rhs(t, x, u, params):
     ss, pp = S[:, None], PSI[None, :]
     wm = (WS * MU)[:, None] * np.ones(NPSI)[None, :] / NPSI
     wa = WS[:, None] * np.ones(NPSI)[None, :] * (2 * np.pi / NPSI)
-    Jn = np.stack([_fd1(lambda qq: _net_pos(qq, ss, pp), q, E[i], H1) for i in range(8)], -1)
-    accn = _fd2(lambda tau: _net_pos(q + tau * qd, ss, pp + tau * Om), H2)
+    Jn = np.stack([_fd1(lambda qq: _net_pos(qq, ss, pp, kap), q, E[i], H1)
+                   for i in range(8)], -1)
+    accn = _fd2(lambda tau: _net_pos(q + tau * qd, ss, pp + tau * Om, kap), H2)
     M += np.einsum("sp,ispa,ispb->ab", wm, Jn, Jn)
     F += np.einsum("sp,ispa,isp->a", wm, Jn, a_d * ez[:, None, None] - accn)
-    r_s = _fd1(lambda sv: _net_pos(q, sv, pp), ss, 1.0, H1)
-    r_p = _fd1(lambda pv: _net_pos(q, ss, pv), pp, 1.0, H1)
+    r_s = _fd1(lambda sv: _net_pos(q, sv, pp, kap), ss, 1.0, H1)
+    r_p = _fd1(lambda pv: _net_pos(q, ss, pv, kap), pp, 1.0, H1)
     Nv = np.cross(r_s, r_p, axis=0)
     vel = np.einsum("ispa,a->isp", Jn, qd) + Om * r_p
     V = -PAR["u"] * ez[:, None, None] - vel
@@ -180,19 +203,25 @@ def _complex_step_jacobian(fun, x0, n):
     return np.stack(cols, -1)
 
 
-@pytest.fixture(scope="module")
-def linearisations():
+KAPPA = {"flap": 0.0, "rigid": 1.0}
+
+
+@pytest.fixture(scope="module", params=["rigid", "flap"])
+def linearisations(request):
+    """Numeric and generated linearisations, for the default (rigid) and the flap net."""
+    tilt = request.param
     q, a = _equilibrium()
-    params = dict(qbar=q, a_d=a)
+    params = dict(qbar=q, a_d=a, kappa=KAPPA[tilt])
     x0 = np.zeros(16)
     f0 = rhs(0.0, x0.astype(complex), np.zeros(2), params)
     A_num = _complex_step_jacobian(lambda x: rhs(0.0, x, np.zeros(2, dtype=complex), params),
                                    x0, 16)
     B_num = _complex_step_jacobian(lambda uu: rhs(0.0, x0.astype(complex), uu, params),
                                    np.zeros(2), 2)
-    lm = _assemble(_args(q, a))
+    lm = _assemble(_args(q, a), tilt)
     A_sym, B_sym, _ = _first_order_from(lm)
-    return dict(f0=np.real(f0), A_num=A_num, B_num=B_num, A_sym=A_sym, B_sym=B_sym, q=q, a=a)
+    return dict(f0=np.real(f0), A_num=A_num, B_num=B_num, A_sym=A_sym, B_sym=B_sym, q=q, a=a,
+                tilt=tilt)
 
 
 def test_steady_state_is_equilibrium_of_numeric_model(linearisations):
@@ -215,8 +244,8 @@ def test_linearisation_matches_numeric_jacobian(linearisations):
 
 def test_recovered_second_order_matrices_match(linearisations):
     """Each origin separately: velocity and displacement matrices from the numeric Jacobian."""
-    q, a = linearisations["q"], linearisations["a"]
-    lm = _assemble(_args(q, a))
+    q, a, tilt = linearisations["q"], linearisations["a"], linearisations["tilt"]
+    lm = _assemble(_args(q, a), tilt)
     A_num = linearisations["A_num"]
     K_num = -lm.M @ A_num[8:, :8]
     C_num = -lm.M @ A_num[8:, 8:]
@@ -227,9 +256,10 @@ def test_recovered_second_order_matrices_match(linearisations):
     assert np.abs(C_num - lm.velocity).max() < 1e-5 * np.abs(lm.G).max()
     assert np.abs(K_num - lm.stiffness).max() < 1e-5 * np.abs(lm.stiffness).max()
     # the column load on its own: the decelaration part of the numeric stiffness
-    lm0 = _assemble(_args(q, 0.0))
+    lm0 = _assemble(_args(q, 0.0), tilt)
     rhs0 = _complex_step_jacobian(
-        lambda x: rhs(0.0, x, np.zeros(2, dtype=complex), dict(qbar=q, a_d=0.0)),
+        lambda x: rhs(0.0, x, np.zeros(2, dtype=complex),
+                      dict(qbar=q, a_d=0.0, kappa=KAPPA[tilt])),
         np.zeros(16), 16)
     Kdec_num = K_num - (-lm0.M @ rhs0[8:, :8])
     assert np.abs(Kdec_num - lm.parts["K_decel"]).max() < 1e-5 * np.abs(
@@ -262,3 +292,14 @@ def test_numeric_hinge_balance_and_drag():
     drag = 2 * np.pi * np.sum(WS * p * r) * np.cos(beta)
     mtot = PAR["m_P"] + PAR["m_h"] + MASS_MOMENTS[0]
     assert drag == pytest.approx(a * mtot, rel=1e-12)
+
+
+def test_numeric_model_tells_the_two_net_kinematics_apart(linearisations):
+    """The check above discriminates: the numeric model of one net mode is far from the
+    generated matrices of the other (the lead-lag turn changes A by O(1) of a row's
+    largest entry, observed 2-6; the bound 1e-2 is 1000x the agreement tolerance)."""
+    other = {"rigid": "flap", "flap": "rigid"}[linearisations["tilt"]]
+    A_other, _, _ = _first_order_from(_assemble(_args(linearisations["q"],
+                                                      linearisations["a"]), other))
+    scale = np.abs(A_other).max(axis=1, keepdims=True)
+    assert np.max(np.abs(linearisations["A_num"] - A_other) / scale) > 1e-2
