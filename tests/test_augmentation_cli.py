@@ -27,6 +27,24 @@ def test_augment_json(capsys):
     assert "spiral" in names
 
 
+def test_net_tilt_option_is_recorded_and_changes_the_model(capsys, tmp_path):
+    # At the peak deceleration of cr247-fig17 (coning ~22 deg, h = 0.5 m aft) the
+    # flap-only net diverges violently (its boundary lies below the hub plane above
+    # ~20 deg: derivations/README.md), the rigid-tilt net does not (boundary ~0.6 m
+    # at 22 deg): the open-loop growth must differ by orders of magnitude.
+    argv = ["augment", "cr247-fig17", "--gain", "0", "--phase", "0", "--json"]
+    rigid = _json(capsys, argv)
+    flap = _json(capsys, argv + ["--net-tilt", "flap"])
+    assert rigid["net_tilt"] == "rigid" and flap["net_tilt"] == "flap"
+    assert flap["open_loop_max_growth_rate_per_s"] > 1.0
+    assert rigid["open_loop_max_growth_rate_per_s"] < 0.05
+    m = _json(capsys, ["augment-map", "default", "--quick", "--net-tilt", "flap", "--out",
+                       str(tmp_path), "--json"])
+    assert m["net_tilt"] == "flap"
+    t = _json(capsys, ["tune", "default", "--net-tilt", "flap", "--json"])
+    assert t["net_tilt"] == "flap"
+
+
 def test_augment_zero_gain_is_the_open_loop(capsys):
     out = _json(capsys, ["augment", "default", "--gain", "0", "--phase", "0",
                          "--ks", "2e6 N*m/rad", "--cs", "2e3 N*m*s/rad", "--json"])

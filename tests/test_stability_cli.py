@@ -35,7 +35,23 @@ def test_stability_default_json(capsys):
     both = np.sort_complex(np.concatenate([c8, c8.conj()]))
     assert np.allclose(c16, both, atol=1e-9 * np.abs(c16).max())
     assert d["coning_deg"] == pytest.approx(25.0)
+    # rigid net tilt by default: report_default's h = 0.5 m is inside the 25 deg boundary
+    # (0.533 m, derivations/README.md), so only the mild spiral grows
+    assert d["net_tilt"] == "rigid"
+    assert d["unstable_modes"] == ["spiral"]
+
+
+def test_stability_net_tilt_option(capsys):
+    # flap-only net tilt (the earlier model) diverges at 25 deg with the cg 0.5 m aft:
+    # its boundary is below the hub plane there (derivations/README.md, "Review")
+    d = run_json(capsys, ["stability", "default", "--net-tilt", "flap", "--json"])
+    assert d["net_tilt"] == "flap"
     assert "divergence (growing)" in d["unstable_modes"]
+    r = run_json(capsys, ["stability", "default", "--net-tilt", "rigid", "--cg-height", "1 m",
+                          "--json"])
+    assert r["net_tilt"] == "rigid" and "divergence (growing)" in r["unstable_modes"]
+    assert main(["stability", "default", "--net-tilt", "gimbal"]) == 2
+    capsys.readouterr()
 
 
 def test_stability_options_change_the_condition(capsys):
@@ -91,8 +107,9 @@ def test_trajectory_modes_along_fig17():
     ts = tr.trajectory_modes(res, n_points=30)
     assert ts.t.size == ts.h.size == ts.growth_rate_per_s.shape[0] >= 25
     assert "spiral" in ts.names and "net flapping progressive" in ts.names
-    # h = 1 m aft is beyond the Fig 37 boundary at the high-coning part of the entry:
-    # the least stable point is a coalesced (divergent) pair in mid-entry.
+    # h = 0.5 m aft (rigid net tilt) is beyond the Fig 37 boundary at the high-coning
+    # part of the entry (28-33 deg, where it is h/R ~ 0.05-0.06 = 0.4-0.46 m): the least
+    # stable point is a coalesced (divergent) pair in mid-entry.
     k = ts.least_stable_index
     assert ts.least_stable_mode == "divergence (growing)"
     assert ts.max_growth_rate_per_s[k] > 1.0

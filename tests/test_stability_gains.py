@@ -170,7 +170,8 @@ def test_text_output_names_the_closed_loop(capsys, tmp_path):
     assert main(["stability", "default", "--gains", str(path)]) == 0
     out = capsys.readouterr().out
     assert "closed loop" in out and "series actuator" in out and "spiral" in out
-    assert "open loop unstable: divergence (growing)" in out
+    # rigid net tilt at report_default (h = 0.5 m inside the boundary): the spiral alone
+    assert "open loop unstable: spiral" in out
 
 
 BAD_FILES = {

@@ -24,15 +24,27 @@ def base():
 
 
 @pytest.fixture(scope="module")
+def flap():
+    # the flap-only net tilt (the earlier default) with the cg 1 m aft, its old default
+    return dynamics.FlightCondition.report_default(net_tilt="flap", cg_height=1.0)
+
+
+@pytest.fixture(scope="module")
 def stable(base):
     # 10 deg coning with the cg on the hub plane: below the Fig 37 boundary for
-    # b/R = 0.075 (critical h/R ~ +0.13 at 10 deg), so no coalesced pair.
+    # b/R = 0.075 (critical h/R ~ +0.19 at 10 deg with rigid tilt, +0.13 flap-only),
+    # so no coalesced pair.
     return rn.rebalanced(base, coning=math.radians(10.0), cg_height=0.0)
 
 
 @pytest.fixture(scope="module")
 def fig37(base):
     return rn.divergence_boundaries(base, quick=True)
+
+
+@pytest.fixture(scope="module")
+def fig37_flap(flap):
+    return rn.divergence_boundaries(flap, (0.075,), quick=True)
 
 
 def same_roots(a, b):
@@ -104,23 +116,76 @@ def test_naming_does_not_depend_on_list_order(stable):
         assert {m.name: m.eigenvalue for m in out} == ref
 
 
-def test_default_condition_is_beyond_the_divergence(base, fig37):
-    # report_default has h = 1 m = 0.13 R aft at 25 deg coning and b/R = 0.075; the Fig 37
-    # curve at 25 deg is near h/R = -0.11, so the coalesced pair must be there.
+def test_default_condition_is_inside_the_boundary_with_a_mild_spiral(base, fig37):
+    # report_default (rigid net tilt) has h = 0.5 m = 0.065 R aft at 25 deg and
+    # b/R = 0.075; derivations/README.md (review, a separate search) puts the rigid-tilt
+    # boundary there at h = 0.533 m: no coalesced pair, and the only growing mode is
+    # the spiral, mild (below the 0.05 1/s divergence threshold; CR-247 Section IX's
+    # "mild spiral instability").
     r = rn.analyse(base)
+    assert base.net_tilt == "rigid"
+    names = [m.name for m in r.modes]
+    assert "divergence (growing)" not in names
+    assert [m.name for m in r.unstable] == ["spiral"]
+    assert 0 < r.mode("spiral").growth_rate_per_s < rn.DIVERGENCE_GROWTH_THRESHOLD
+    c = [c for c in fig37.curves if c.hub_radius_over_R == 0.075][0]
+    h25 = np.interp(25.0, c.coning_deg, c.cg_height_over_R)
+    assert h25 > float(base.cg_height / base.net_radius)
+    # the README's 0.533 m, to the quick grid's interpolation between 23 and 25.5 deg
+    # plus the 0.001 R tolerance (the curve bends by ~0.002 R over that interval)
+    assert h25 * float(base.net_radius) == pytest.approx(0.533, abs=0.025)
+
+
+def test_rigid_tilt_beyond_the_boundary_is_a_static_divergence(base):
+    # h = 1 m at 25 deg is past the rigid-tilt boundary: the two slow whirls coalesce
+    # near zero frequency (README: +6.58 + 0.064i, -6.56 + 0.051i 1/s).  Expectation
+    # independent of the naming code: without damping a gyroscopic system past a
+    # static divergence has the pair +-sigma exactly; the small damping (hub damper,
+    # aerodynamic rate terms) shifts both real parts alike, so |Re g + Re d| is a
+    # small fraction of sigma (5 % allowed, 0.2 % observed), and the frequency is a
+    # tiny fraction of the spin (a divergence, not a flutter: < 1 % of Omega;
+    # README 0.14 %).  The two Im differ by 25 % of each other (0.064 vs 0.051) but
+    # by 0.2 % of |lambda|: equal "within 5 % of the modulus" is the criterion.
+    r = rn.analyse(rn.rebalanced(base, cg_height=1.0))
+    g, d = r.mode("divergence (growing)"), r.mode("divergence (decaying)")
+    assert g.growth_rate_per_s > 1.0 and d.growth_rate_per_s < -1.0
+    assert abs(g.growth_rate_per_s + d.growth_rate_per_s) < 0.05 * g.growth_rate_per_s
+    om = float(base.spin_rate)
+    assert g.frequency_rad_s < 0.01 * om and d.frequency_rad_s < 0.01 * om
+    assert abs(g.eigenvalue.imag - d.eigenvalue.imag) < 0.05 * abs(g.eigenvalue)
+
+
+def test_flap_tilt_default_is_beyond_the_divergence(flap, fig37_flap):
+    # Flap-only net tilt, h = 1 m = 0.13 R aft at 25 deg, b/R = 0.075: its Fig 37 curve
+    # at 25 deg is near h/R = -0.11 (below the hub plane), so the coalesced pair must be
+    # there, at a forward whirl of ~0.085/rev with both Im equal within 5 %.
+    r = rn.analyse(flap)
     g = r.mode("divergence (growing)")
     d = r.mode("divergence (decaying)")
     assert g.growth_rate_per_s > 1.0 and d.growth_rate_per_s < -1.0
     assert g.frequency_rad_s == pytest.approx(d.frequency_rad_s, rel=0.05)
-    c = [c for c in fig37.curves if c.hub_radius_over_R == 0.075][0]
+    c = fig37_flap.curves[0]
     h25 = np.interp(25.0, c.coning_deg, c.cg_height_over_R)
-    assert h25 < float(base.cg_height / base.net_radius)
+    assert h25 < 0.0 < float(flap.cg_height / flap.net_radius)
 
 
-def test_divergence_pair_named_past_the_boundary(base):
-    # 10 deg, b/R = 0.075: critical h/R ~ 0.13; at 0.25 the attitude roots have
-    # coalesced into a real pair +-sigma (a static divergence): named as such, and the
-    # slow translation whirl keeps the name spiral (not the growing root).
+def test_critical_cg_height_positive_at_every_coning_angle(fig37, fig37_flap):
+    # CR-247 Section IX: the violent divergence appears "when the center of gravity of
+    # the payload is located off of the hub plane": with rigid tilt the critical cg
+    # height is aft of the hub plane (h > 0) at every coning angle searched (3-40 deg)
+    # and every hub radius; flap-only it is below the hub plane above ~20 deg.
+    for c in fig37.curves:
+        assert c.coning_deg.size >= 10 and np.all(c.cg_height_over_R > 0)
+    cf = fig37_flap.curves[0]
+    assert np.interp(25.0, cf.coning_deg, cf.cg_height_over_R) < 0
+
+
+@pytest.mark.parametrize("tilt", ["rigid", "flap"])
+def test_divergence_pair_named_past_the_boundary(tilt):
+    # 10 deg, b/R = 0.075: critical h/R ~ 0.19 (rigid), 0.13 (flap); at 0.25 two of the
+    # slow roots have coalesced into a pair +-sigma (a static divergence): named as such,
+    # and the slow translation whirl keeps the name spiral (not the growing root).
+    base = dynamics.FlightCondition.report_default(net_tilt=tilt)
     c = rn.rebalanced(base, coning=math.radians(10.0), cg_height=0.25 * base.net_radius)
     r = rn.analyse(c)
     g, d = r.mode("divergence (growing)"), r.mode("divergence (decaying)")
@@ -129,6 +194,38 @@ def test_divergence_pair_named_past_the_boundary(base):
     assert abs(r.mode("spiral").growth_rate_per_s) < 0.05
     names = [m.name for m in r.modes]
     assert "nutation" not in names and "precession" not in names
+
+
+def test_left_over_slow_root_keeps_its_tracked_name(base):
+    # Rigid tilt at 25 deg: the spiral and the nutation coalesce at h/R ~ 0.069; the
+    # precession (backward whirl, net precessing on the hub) is left.  Independent of
+    # the shape naming past the boundary: follow the precession branch by root
+    # tracking (MAC + assignment) from h = 0.065 R, where all three are named, to
+    # h = 0.1 R; its end must be the root named "precession" there, not the
+    # divergence pair and not "spiral".
+    R = float(base.net_radius)
+    vals = np.linspace(0.065, 0.1, 36)
+    loc = rn.parameter_sweep(base, "cg_height", vals, reference=0.065)
+    end = complex(loc.branch("precession").real[-1], loc.branch("precession").imag[-1])
+    r = rn.analyse(rn.rebalanced(base, cg_height=0.1 * R))
+    names = [m.name for m in r.modes]
+    assert "divergence (growing)" in names and "spiral" not in names
+    # tracking steps of 0.001 R move this root by ~0.01 1/s: 1e-6 is exact identity
+    assert abs(r.mode("precession").eigenvalue - end) < 1e-6 * abs(end)
+
+
+def test_path_root_named_at_the_spiral_point():
+    # At the cr247-fig17 spiral-only point (t = 91.5 s, 4.4 deg) the path artefact is
+    # -0.0840 + 0.0094i 1/s (|Im| = 0.11 |Re|), once left unnamed ("mode 2"); it must
+    # sit at -N g / u within 3 % (the lateral-velocity equation decouples to first
+    # order, as at the default) and every root must have a name.
+    from rotornet_ctrl.augmentation import plant as ap
+
+    c, _ = ap.case_condition("cr247-fig17", at="spiral")
+    r = rn.analyse(c)
+    assert not any(m.name.startswith("mode ") for m in r.modes)
+    assert r.mode(rn.PATH).eigenvalue.real == pytest.approx(float(rn.path_root(c)), rel=0.03)
+    assert r.mode("spiral").growth_rate_per_s > 0 and r.mode("spiral").whirl == "backward"
 
 
 def test_boundary_moves_to_larger_cg_height_with_hub_radius(fig37):
@@ -147,7 +244,13 @@ def test_boundary_moves_to_larger_cg_height_with_hub_radius(fig37):
         assert np.all(np.diff(c.cg_height_over_R[sel]) < 0)
 
 
-def test_refined_boundary_agrees_with_brute_force_fine_grid(base, fig37):
+@pytest.mark.parametrize("tilt", ["rigid", "flap"])
+def test_refined_boundary_agrees_with_brute_force_fine_grid(tilt, base, flap, fig37, fig37_flap):
+    # Along coning the fixed cg heights checked must be on the boundary: with rigid
+    # tilt the curve at b/R = 0.075 lies at h/R 0.04-0.35 over 3-40 deg (no crossing
+    # at h = 0, the flap-only model's check), so 0.05 and 0.1 there.
+    base, fig37, h_targets = ((base, fig37, (0.05, 0.1)) if tilt == "rigid"
+                              else (flap, fig37_flap, (0.0, 0.1)))
     R = float(base.net_radius)
     c = [c for c in fig37.curves if c.hub_radius_over_R == 0.075][0]
     h_fine = np.arange(-0.25, 0.45, 0.0005)
@@ -167,7 +270,7 @@ def test_refined_boundary_agrees_with_brute_force_fine_grid(base, fig37):
     # and along coning at fixed cg height (bisected to 0.1 deg)
     xa, ya = c.along_coning()
     beta_fine = np.arange(3.0, 40.0, 0.02)
-    for h_target in (0.0, 0.1):
+    for h_target in h_targets:
         j = int(np.argmin(np.abs(ya - h_target)))
         assert abs(ya[j] - h_target) < 1e-9
         conds = rn.rebalanced(base, coning=np.radians(beta_fine),

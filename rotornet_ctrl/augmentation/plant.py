@@ -70,10 +70,11 @@ def _hub_restraint(cond):
             np.asarray(cond.hub_damping, dtype=float))
 
 
-#: Vehicle fields of a FlightCondition (everything but the flight state).
+#: Vehicle fields of a FlightCondition (everything but the flight state; the net-tilt
+#: kinematics goes with the vehicle so that trajectory points keep the base's model).
 VEHICLE_FIELDS = ("payload_mass", "payload_inertia", "cg_height", "hub_radius", "hub_stiffness",
                   "hub_damping", "hub_polar_inertia", "hub_transverse_inertia", "hub_mass",
-                  "net_mass", "net_radius", "design")
+                  "net_mass", "net_radius", "design", "net_tilt")
 
 
 def vehicle_of(cond):

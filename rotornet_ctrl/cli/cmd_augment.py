@@ -9,7 +9,9 @@ A = |A| e^{i phi} -> actuator tilting the hub relative to the payload; stiff
 actuator by default, the series spring/damper compliance (Fig 39) with --ks/--cs.
 Phase is positive in the spin direction (+90 deg: the hub tilted 90 deg ahead of
 the error in the sense of the spin).  --gains FILE reads the loop from a gains file
-written by ``rotornet tune``.
+written by ``rotornet tune``.  ``--net-tilt {rigid,flap}`` picks the net-tilt
+kinematics of the vehicle (default rigid, as for ``rotornet stability``); the JSON
+records it.
 """
 
 import math
@@ -42,8 +44,9 @@ def add_arguments(p):
 
 
 def add_condition_arguments(p, default_at):
-    """Add --at and --cg-height (shared by augment, augment-map, tune)."""
+    """Add --at, --cg-height and --net-tilt (shared by augment, augment-map, tune)."""
     from rotornet_ctrl.cli._common import quantity
+    from rotornet_ctrl.cli.cmd_stability import add_net_tilt_argument
 
     if default_at is not None:
         p.add_argument("--at", default=default_at,
@@ -52,11 +55,14 @@ def add_condition_arguments(p, default_at):
                             f"(default: {default_at})")
     p.add_argument("--cg-height", type=quantity("ft", "m", "cg_height"), default=None,
                    help="report vehicle's payload cg aft of the hub plane (ft, or '1 m')")
+    add_net_tilt_argument(p)
 
 
 def vehicle_changes(args):
-    """Return the report-vehicle changes the options ask for."""
-    return {} if args.cg_height is None else {"cg_height": args.cg_height}
+    """Return the report-vehicle changes the options ask for (net tilt always)."""
+    out = {} if args.cg_height is None else {"cg_height": args.cg_height}
+    out["net_tilt"] = args.net_tilt
+    return out
 
 
 def gains_from_args(args):
@@ -100,7 +106,7 @@ def run(args):
     g = gains_from_args(args)
     cond, where = ap.case_condition(args.case, at=args.at, **vehicle_changes(args))
     res = ap.closed_loop_modes(cond, g)
-    out = {"case": args.case, "condition_source": where}
+    out = {"case": args.case, "condition_source": where, "net_tilt": cond.net_tilt}
     gains_json(out, g)
     out["stable"] = res.stable
     out["worst_damping_ratio"] = res.worst_damping_ratio

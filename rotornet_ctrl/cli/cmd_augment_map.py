@@ -37,7 +37,8 @@ def run(args):
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     arts, summary = write_maps(out, cond, quick=args.quick)
-    summary = {"case": args.case, "condition_source": where, **summary,
+    summary = {"case": args.case, "condition_source": where, "net_tilt": cond.net_tilt,
+               **summary,
                "files": [str(a.path) for a in arts]}
     if args.json:
         emit_json(summary)

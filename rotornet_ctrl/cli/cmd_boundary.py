@@ -7,6 +7,8 @@ built-in entry case's peak-deceleration point); along the coning axis the flight
 condition is re-balanced at each coning angle (see
 :func:`rotornet_ctrl.stability.rotornet.divergence_boundaries`).  ``--out DIR``
 writes ``fig37_boundary.csv``, ``fig37_boundary.json`` and ``fig37_boundary.png``.
+``--net-tilt {rigid,flap}`` picks the net-tilt kinematics (default rigid, as for
+``rotornet stability``); the JSON records it.
 """
 
 COMMAND = "boundary"
@@ -24,6 +26,9 @@ def add_arguments(p):
                    help="hub radii as b/R (default 0.05 0.075 0.10 0.15)")
     p.add_argument("--quick", action="store_true", help="coarser grid (same tolerances)")
     p.add_argument("--out", metavar="DIR", default=None, help="write CSV, JSON and PNG here")
+    from rotornet_ctrl.cli.cmd_stability import add_net_tilt_argument
+
+    add_net_tilt_argument(p)
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 
 
@@ -40,9 +45,9 @@ def run(args):
     radii = tuple(args.hub_radii) if args.hub_radii else DEFAULT_HUB_RADII
     for r in radii:
         v.check_range("hub_radii", r, 0.0, 0.5, lo_open=True)
-    base, where = condition_for(args.case)
+    base, where = condition_for(args.case, net_tilt=args.net_tilt)
     res = rn.divergence_boundaries(base, radii, quick=args.quick)
-    out = {"case": args.case, "condition_source": where}
+    out = {"case": args.case, "condition_source": where, "net_tilt": base.net_tilt}
     out.update(res.as_dict())
     if args.out:
         outdir = Path(args.out)
@@ -53,6 +58,7 @@ def run(args):
         emit_json(out)
         return 0
     print(f"Fig 37 divergence boundary: {args.case} ({where})")
+    print(f"  net tilt kinematics: {base.net_tilt}")
     print(f"  tolerance {res.coning_tol_deg} deg in coning, {res.cg_tol_over_R} R in cg height")
     for c in res.curves:
         print(f"  b/R = {c.hub_radius_over_R:g}: critical h/R (unstable above)")

@@ -33,6 +33,12 @@ closed loop, and ``open_loop_eigenvalues`` the real roots without the loop.
 With the stiff actuator at zero gain the loop is not the open loop: the hub is
 held on the payload (its tilt and rate are no states); with the series actuator
 at zero gain and k_s, c_s equal to the vehicle's own hub spring and damper it is.
+
+``--net-tilt {rigid,flap}`` picks the kinematics of the net's tilt mode
+(``dynamics.FlightCondition.net_tilt``, ``derivations/README.md`` "Review"):
+``rigid`` (default), the (nearly) rigid tilt of the cone relative to the hub that
+CR-247 Section IX describes; ``flap``, generators flapping about their hinge
+tangents only (the earlier model, for comparison).  The JSON records it.
 """
 
 import math
@@ -59,7 +65,20 @@ def add_arguments(p):
     p.add_argument("--gains", metavar="FILE", default=None,
                    help="TOML gains file (rotornet tune --out): show the closed-loop modes "
                         "of the augmented vehicle (gyro -> gain -> hub-tilt actuator)")
+    add_net_tilt_argument(p)
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
+
+
+#: Net-tilt kinematics the commands offer; the first is their default.
+NET_TILT_OPTIONS = ("rigid", "flap")
+
+
+def add_net_tilt_argument(p):
+    """Add ``--net-tilt {rigid,flap}`` (default rigid) to parser ``p``."""
+    p.add_argument("--net-tilt", choices=NET_TILT_OPTIONS, default=NET_TILT_OPTIONS[0],
+                   help="kinematics of the net tilt mode: 'rigid' (default; the cone tilts "
+                        "(nearly) rigidly relative to the hub, CR-247 Section IX) or 'flap' "
+                        "(generators flap about their hinge tangents only)")
 
 
 def fraction_or_length(text, R, name):
@@ -88,11 +107,13 @@ def fraction_or_length(text, R, name):
         return u.parse_quantity(s, "ft", "m", name)
 
 
-def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None):
+def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None,
+                  net_tilt=NET_TILT_OPTIONS[0]):
     """Build the FlightCondition for CASE and the option texts (see module doc).
 
     Changed parameters are rebalanced (``stability.rotornet.rebalanced``): the
     dynamic pressure and deceleration are solved again for the new cone.
+    ``net_tilt`` ("rigid" or "flap") is the net-tilt kinematics of the vehicle.
 
     Returns
     -------
@@ -104,9 +125,11 @@ def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None):
     from rotornet_ctrl import units as u
     from rotornet_ctrl.stability import rotornet as rn
 
+    v.check_choice("net_tilt", net_tilt, NET_TILT_OPTIONS)
+    vehicle = dynamics.FlightCondition.report_default(net_tilt=net_tilt)
     if case == "default":
-        cond = dynamics.FlightCondition.report_default()
-        where = "FlightCondition.report_default()"
+        cond = vehicle
+        where = f"FlightCondition.report_default(net_tilt={net_tilt!r})"
     else:
         from rotornet_ctrl.entry import list_cases
         from rotornet_ctrl.stability import cases
@@ -115,7 +138,9 @@ def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None):
         if case not in known:
             raise ValueError(f"case = {case!r} is not 'default' or a built-in entry case "
                              f"({', '.join(known)})")
-        cond, where = cases.peak_deceleration_condition(case)
+        cond, where = cases.peak_deceleration_condition(
+            case, cases.vehicle_for_case(case, vehicle))
+        where += f", net_tilt={net_tilt!r}"
     R = float(cond.net_radius)
     changes = {}
     if beta is not None:
@@ -159,10 +184,11 @@ def run(args):
 
         # read first: a bad file is bad input (ValueError, exit 2) before any work
         gains = read_gains(args.gains)
-    cond, where = condition_for(args.case, args.beta, args.spin, args.cg_height, args.hub_radius)
+    cond, where = condition_for(args.case, args.beta, args.spin, args.cg_height, args.hub_radius,
+                                net_tilt=args.net_tilt)
     res = rn.analyse(cond)
     R = float(cond.net_radius)
-    out = {"case": args.case, "condition_source": where}
+    out = {"case": args.case, "condition_source": where, "net_tilt": cond.net_tilt}
     both_units(out, "coning", float(cond.coning), "rad", "deg")
     both_units(out, "spin_rate", float(cond.spin_rate), "rad_s", "rpm")
     both_units(out, "cg_height", float(cond.cg_height), "m", "ft")
@@ -206,7 +232,8 @@ def run(args):
     print(f"Rotornet modes: {args.case} ({where})")
     print(f"  coning {out['coning_deg']:.2f} deg, spin {out['spin_rate_rpm']:.1f} rpm, "
           f"h/R {out['cg_height_over_R']:.4f}, b/R {out['hub_radius_over_R']:.4f}, "
-          f"q {out['dynamic_pressure_psf']:.2f} psf, {out['deceleration_g']:.2f} g")
+          f"q {out['dynamic_pressure_psf']:.2f} psf, {out['deceleration_g']:.2f} g, "
+          f"net tilt {cond.net_tilt}")
     if gains is not None:
         extra = ("" if gains.ks is None else
                  f", k_s {gains.ks:.4g} N m/rad, c_s {gains.cs:.4g} N m s/rad")

@@ -7,7 +7,8 @@ trajectory_conditions`); ``default`` tunes for the single report-default conditi
 The loop (stiff, or series spring/damper with ``--actuator series``, the default)
 is tuned to maximise the worst damping ratio over every mode of every condition
 within the stated bounds, and written to a gains TOML file that
-``rotornet augment --gains`` and the simulator read.
+``rotornet augment --gains`` and the simulator read.  ``--net-tilt {rigid,flap}``
+picks the net-tilt kinematics (default rigid); the JSON records it.
 """
 
 import math
@@ -64,7 +65,8 @@ def run(args):
                                moment_authority=args.moment_authority, gyro_lag=args.gyro_lag)
     res = tune(cset.plant, bounds, actuator=args.actuator, objective=args.objective,
                gain_tolerance=args.gain_tolerance, phase_tolerance=args.phase_tolerance)
-    out = {"case": args.case, "condition_source": cset.description}
+    out = {"case": args.case, "condition_source": cset.description,
+           "net_tilt": str(cset.condition.net_tilt)}
     gains_json(out, res.gains)
     out["worst_damping_ratio"] = res.worst_damping_ratio
     out["worst_condition"] = cset.label(res.worst_condition)
@@ -109,7 +111,7 @@ def run(args):
         }
     if args.out:
         write_gains(args.out, res.gains, schedule=schedule,
-                    comment=f"rotornet tune {args.case}: worst damping ratio "
+                    comment=f"rotornet tune {args.case} (net tilt {args.net_tilt}): worst damping ratio "
                             f"{res.worst_damping_ratio:.4f} over {len(res.damping_ratio)} conditions")
         out["gains_file"] = str(args.out)
     if args.json:

@@ -100,7 +100,7 @@ def vehicle_data(base=None):
     Returns
     -------
     dict
-        Payload, hub and net data (SI).
+        Payload, hub and net data (SI) and the net-tilt kinematics ``net_tilt``.
     """
     base = base or dynamics.FlightCondition.report_default()
     return dict(payload_mass=base.payload_mass, payload_inertia=base.payload_inertia,
@@ -108,7 +108,8 @@ def vehicle_data(base=None):
                 hub_stiffness=base.hub_stiffness, hub_damping=base.hub_damping,
                 hub_polar_inertia=base.hub_polar_inertia,
                 hub_transverse_inertia=base.hub_transverse_inertia, hub_mass=base.hub_mass,
-                net_mass=base.net_mass, net_radius=base.net_radius, design=base.design)
+                net_mass=base.net_mass, net_radius=base.net_radius, design=base.design,
+                net_tilt=base.net_tilt)
 
 
 def trajectory_condition(result, index, base=None):

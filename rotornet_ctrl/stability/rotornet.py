@@ -389,10 +389,15 @@ def name_modes(recs, families, path_root=None, neutral_tol=None):
     lam = np.array([m.eigenvalue for m in recs], complex)
     if neutral_tol is None:
         neutral_tol = 1e-9 * max(float(np.abs(lam).max()), 1e-300)
-    # "Non-oscillating" for naming: less than 1/(20 pi) cycle per e-folding time.  The
+    # "Non-oscillating" for naming: less than 1/(8 pi) cycle per e-folding time.  The
     # complex form has no conjugate symmetry, so its real roots carry a small
-    # imaginary part (the path root: ~1e-2 of its real part), not roundoff-small.
-    nonosc = (np.abs(lam.imag) <= 0.1 * np.abs(lam.real)) | (np.abs(lam) <= neutral_tol)
+    # imaginary part, not roundoff-small: the path root is ~1e-2 of its real part at
+    # the default but 0.11 of it (-0.0840 + 0.0094i 1/s, against -N g/u = -0.0859)
+    # at the cr247-fig17 spiral-only point (t = 91.5 s, 4.4 deg coning), where a
+    # bound of 0.1 left it unnamed ("mode 2").  0.25 takes it; every whirl the model
+    # names has |Im| > 2 |Re| (the coalesced divergence pairs are found by
+    # _coalesced_pair whatever their frequency).
+    nonosc = (np.abs(lam.imag) <= 0.25 * np.abs(lam.real)) | (np.abs(lam) <= neutral_tol)
     feat = {
         "lam": lam,
         "T": np.array([m.energy(families["translation"]) for m in recs]),
@@ -407,7 +412,10 @@ def name_modes(recs, families, path_root=None, neutral_tol=None):
     pair = _coalesced_pair(lam, neutral_tol)
     sc = _scores(feat, path_root, neutral_tol)
     if pair is not None:
-        # the coalesced pair is the nutation/precession pair past its collision
+        # The coalesced pair takes the divergence names; of the three slow whirls
+        # (spiral, nutation, precession) one root is left, a backward whirl.  It is
+        # named "spiral" here and renamed below by its shape if it carries the
+        # precession's relative motion.
         sc.pop("nutation")
         sc.pop("precession")
         for k in sc:
@@ -424,8 +432,24 @@ def name_modes(recs, families, path_root=None, neutral_tol=None):
         g, d = pair
         out[g] = dataclasses.replace(recs[g], name="divergence (growing)")
         out[d] = dataclasses.replace(recs[d], name="divergence (decaying)")
+        # Which two of the three slow whirls coalesced depends on the model: with
+        # flap-only net tilt the left-over root is a whole-vehicle whirl (net share
+        # <= 0.04 over 10-30 deg and h/R 0-0.25 at report_default), the spiral;
+        # with rigid net tilt at 25-30 deg coning it is the backward whirl with the
+        # net precessing on the hub (net share 0.3-0.85, continuous with the
+        # precession below the boundary).  Spiral: small relative motion (net share
+        # < 0.1 where it is named uncoalesced); precession: net share 0.2-0.8 at
+        # these conditions; 0.15 separates them.
+        for i, m in enumerate(out):
+            if m.name == "spiral" and feat["N"][i] >= _LEFTOVER_PRECESSION_NET_SHARE:
+                out[i] = dataclasses.replace(m, name="precession")
     # A non-oscillating root has no whirl direction, whatever the sign of its small Im.
     return [dataclasses.replace(m, whirl="real") if nonosc[i] else m for i, m in enumerate(out)]
+
+
+#: Net-tilt energy share above which the slow whirl left beside a coalesced pair is
+#: the precession rather than the spiral (see :func:`name_modes`).
+_LEFTOVER_PRECESSION_NET_SHARE = 0.15
 
 
 def _coalesced_pair(lam, neutral_tol):
@@ -526,13 +550,18 @@ def _scalar(x, name):
 
 
 def vehicle_kwargs(cond):
-    """Return the ``from_equilibrium`` keyword arguments of ``cond``'s vehicle (SI)."""
+    """Return the ``from_equilibrium`` keyword arguments of ``cond``'s vehicle (SI).
+
+    The net-tilt kinematics (``net_tilt``) goes with the vehicle, so a rebalanced
+    condition keeps the model of its base.
+    """
     return dict(speed=cond.speed, payload_mass=cond.payload_mass,
                 payload_inertia=cond.payload_inertia, cg_height=cond.cg_height,
                 hub_radius=cond.hub_radius, hub_stiffness=cond.hub_stiffness,
                 hub_damping=cond.hub_damping, hub_polar_inertia=cond.hub_polar_inertia,
                 hub_transverse_inertia=cond.hub_transverse_inertia, hub_mass=cond.hub_mass,
-                net_mass=cond.net_mass, net_radius=cond.net_radius, design=cond.design)
+                net_mass=cond.net_mass, net_radius=cond.net_radius, design=cond.design,
+                net_tilt=cond.net_tilt)
 
 
 def rebalanced(cond, coning=None, spin_rate=None, cg_height=None, hub_radius=None):
