@@ -1,9 +1,10 @@
 """The violent instability of the 8-DOF model against the static column-load estimate.
 
-Run ``python derivations/divergence_study.py [--net-tilt flap|rigid]`` from the
+Run ``python derivations/divergence_study.py [--net-tilt rigid|flap]`` from the
 repository root.  Writes ``derivations/out/divergence_boundary.csv``,
-``divergence_boundary.png`` and ``default_eigenvalues.csv`` (with ``--net-tilt rigid``:
-the same names with ``_rigid`` before the suffix), and prints the Markdown tables
+``divergence_boundary.png`` and ``default_eigenvalues.csv`` for the default rigid-tilt
+net (with ``--net-tilt flap``: the same names with ``_flap`` before the suffix, the
+flap-only net kept for comparison), and prints the Markdown tables
 quoted in ``derivations/README.md``.  (Numeric only: uses the generated model, no SymPy.)
 
 For each coning angle beta and hub radius b (the report's vehicle otherwise, at
@@ -15,8 +16,10 @@ its spin rate; q and N from the cone's equilibrium) it finds
   definiteness (det = 0; x_p is a neutral translation),
 * ``h_locked``: the same with the hub locked to the payload,
 * ``h_est``: the tension estimate (1/2) b cot(beta),
-* ``h_est2``: the estimate less the rigid generators' coning softening,
-  (1/2) b cot(beta) - Omega^2 Mn2 sin^2(beta) / (N g m_P).
+* ``h_est2``: the estimate less the flap-only generators' coning softening,
+  (1/2) b cot(beta) - Omega^2 Mn2 sin^2(beta) / (N g m_P),
+* ``h_ring``: the estimate with the ring pull F_r the rigid generators actually put
+  on the hub (centrifugal less the radial Newtonian force), (1/2) b F_r / (N g m_P).
 """
 
 import argparse
@@ -33,6 +36,7 @@ sys.path.insert(0, str(ROOT))
 from rotornet_ctrl import dynamics as dyn  # noqa: E402
 
 HS = np.linspace(-10.0, 10.0, 4001)
+BETAS = (10.0, 15.0, 20.0, 25.0, 30.0)
 
 
 def _cond(base, beta, bR, h):
@@ -77,10 +81,16 @@ def boundary(base, beta, bR):
     Mn2 = float(np.ravel(c.net_moments[2])[0])
     a_d = float(np.ravel(c.deceleration)[0])
     soft = om**2 * Mn2 * math.sin(beta) ** 2 / (a_d * float(base.payload_mass))
+    Mn0, Mn1 = (float(np.ravel(x)[0]) for x in c.net_moments[:2])
+    A0, A1 = (float(np.ravel(x)[0]) for x in c.area_moments[:2])
+    q = float(np.ravel(c.dynamic_pressure)[0])
+    F_r = (om**2 * (b * Mn0 + math.cos(beta) * Mn1) - 2 * q * math.cos(beta) ** 2
+           * math.sin(beta) * 2 * math.pi * (b * A0 + math.cos(beta) * A1))
+    h_ring = 0.5 * b * F_r / (a_d * float(base.payload_mass))
     return dict(beta_deg=round(math.degrees(beta), 9), b_over_R=bR, b_m=b, h_dyn_m=h_dyn,
                 onset_freq_rad_s=f_on, onset_freq_over_omega=f_on / om,
                 h_static_m=h_static, h_locked_m=h_locked, h_est_m=h_est,
-                h_est2_m=h_est - soft)
+                h_est2_m=h_est - soft, h_ring_m=h_ring)
 
 
 def default_modes(cond):
@@ -103,28 +113,29 @@ def default_modes(cond):
 def main(argv=None):
     """Compute the boundaries and the default modes; write the outputs; print the tables."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--net-tilt", choices=dyn.NET_TILT_CHOICES, default="flap",
-                    help="kinematics of the net tilt mode (default flap)")
+    ap.add_argument("--net-tilt", choices=dyn.NET_TILT_CHOICES, default="rigid",
+                    help="kinematics of the net tilt mode (default rigid)")
     net_tilt = ap.parse_args(argv).net_tilt
-    sfx = "" if net_tilt == "flap" else "_" + net_tilt
+    sfx = "" if net_tilt == "rigid" else "_" + net_tilt
     out = ROOT / "derivations" / "out"
     base = dyn.FlightCondition.report_default(cg_height=0.0, net_tilt=net_tilt)
     rows = [boundary(base, math.radians(bd), bR)
-            for bd in (10.0, 15.0, 20.0, 25.0) for bR in (0.075, 0.1, 0.15, 0.2, 0.25, 0.3)]
+            for bd in BETAS for bR in (0.05, 0.075, 0.1, 0.15, 0.2, 0.25, 0.3)]
     with open(out / f"divergence_boundary{sfx}.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         for r in rows:
             w.writerow({k: f"{v:.6g}" for k, v in r.items()})
     print("| beta (deg) | b/R | h_dyn (m) | onset freq/Omega | h_static | h_locked | "
-          "h_est = b cot(beta)/2 | h_est2 (less softening) |")
-    print("|---|---|---|---|---|---|---|---|")
+          "h_est = b cot(beta)/2 | h_est2 (less softening) | h_ring | h_dyn/h_ring |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['beta_deg']:.0f} | {r['b_over_R']:.3f} | {r['h_dyn_m']:.2f} | "
               f"{r['onset_freq_over_omega']:+.3f} | {r['h_static_m']:.2f} | "
-              f"{r['h_locked_m']:.2f} | {r['h_est_m']:.2f} | {r['h_est2_m']:.2f} |")
+              f"{r['h_locked_m']:.2f} | {r['h_est_m']:.2f} | {r['h_est2_m']:.2f} | "
+              f"{r['h_ring_m']:.2f} | {r['h_dyn_m'] / r['h_ring_m']:.3f} |")
     print()
-    for bd in (10.0, 15.0, 20.0, 25.0):
+    for bd in BETAS:
         # the slow progressive coalescence only (at beta = 25 deg, b/R <= 0.1 a
         # regressive root is also unstable over the scan and the onset is ambiguous)
         sel = [r for r in rows if r["beta_deg"] == bd and np.isfinite(r["h_dyn_m"])
@@ -136,6 +147,16 @@ def main(argv=None):
             print(f"beta {bd:.0f} deg: model slope dh_c/db = {slope:.3f}, estimate "
                   f"cot(beta)/2 = {0.5 / math.tan(math.radians(bd)):.3f}, ratio "
                   f"{slope * 2 * math.tan(math.radians(bd)):.3f}")
+    print()
+    print("critical cg height h_dyn (m) (Fig 37 layout; '-': onset ambiguous, a "
+          "regressive root unstable over the scan):")
+    bRs = sorted({r["b_over_R"] for r in rows})
+    print("| beta (deg) | " + " | ".join(f"b/R = {x:g}" for x in bRs) + " |")
+    print("|---|" + "---|" * len(bRs))
+    for bd in BETAS:
+        print(f"| {bd:.0f} | " + " | ".join(
+            f"{r['h_dyn_m']:.2f}" if r["onset_freq_over_omega"] > 0 else "-"
+            for r in rows if r["beta_deg"] == bd) + " |")
     # figure
     import matplotlib
 
@@ -143,19 +164,22 @@ def main(argv=None):
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 5))
-    for bd, col in zip((10.0, 15.0, 20.0, 25.0), ("C0", "C1", "C2", "C3"), strict=True):
+    for bd, col in zip(BETAS, ("C0", "C1", "C2", "C3", "C4"), strict=True):
         sel = [r for r in rows if r["beta_deg"] == bd]
         bR = [r["b_over_R"] for r in sel]
         ax.plot(bR, [r["h_dyn_m"] if r["onset_freq_over_omega"] > 0 else np.nan
                      for r in sel], "o-", color=col,
                 label=f"8-DOF model, beta = {bd:.0f} deg")
         ax.plot(bR, [r["h_est_m"] for r in sel], "--", color=col, lw=1)
-        ax.plot(bR, [r["h_est2_m"] for r in sel], ":", color=col, lw=1)
+        ax.plot(bR, [r["h_est2_m"] if net_tilt == "flap" else r["h_ring_m"] for r in sel],
+                ":", color=col, lw=1)
     ax.set_xlabel("hub radius b/R")
     ax.set_ylabel("critical cg height aft of the hub plane h_c (m)")
     ax.set_title(f"Violent instability boundary, net tilt '{net_tilt}' (unstable above "
                  "each curve)\n"
-                 "dashed: (1/2) b cot(beta); dotted: less the coning softening")
+                 "dashed: (1/2) b cot(beta); dotted: "
+                 + ("less the coning softening" if net_tilt == "flap" else
+                    "(1/2) b F_r / (N g m_P), the ring pull"))
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

@@ -10,7 +10,9 @@ the generated module ``_generated.py``; this package never imports SymPy.
 Public API: :class:`FlightCondition` (parameters), :func:`matrices`
 (:class:`LinearMatrices`), :func:`first_order`, :func:`state_space`
 (python-control), :func:`complex_form` (:class:`ComplexModel`, numpy only),
-:func:`hub_locked`, ``NET_TILT_CHOICES`` (kinematics of the net tilt mode), and
+:func:`hub_locked`, ``NET_TILT_CHOICES`` (kinematics of the net tilt mode: the
+default "rigid", the report's (nearly) rigid tilt of the net relative to the hub,
+or "flap", generators flapping only, for comparison), and
 the names ``COORDINATES``, ``INPUTS``, ``OUTPUTS``, ``STATE_NAMES``.
 Coordinates, frames and signs: ``derivations/README.md``.
 """

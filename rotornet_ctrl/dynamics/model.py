@@ -30,7 +30,9 @@ __all__ = [
 #: Generalised coordinates, in matrix order (plane x then plane y).  x_p, y_p:
 #: payload cg lateral displacement (m); alpha: payload tilt vector (rad, the
 #: direction its axis tips); gamma: hub tilt relative to the payload (rad);
-#: eta: net tilt relative to the hub (rad; generator flap eta_x cos psi + eta_y sin psi).
+#: eta: net tilt relative to the hub (rad; generator flap eta_x cos psi + eta_y sin psi,
+#: with the default ``net_tilt="rigid"`` also the turn sin(beta) (eta_x sin psi -
+#: eta_y cos psi) about the cone normal: the (nearly) rigid tilt of CR-247 Section IX).
 COORDINATES = gen.COORDINATES
 #: Actuator inputs: generalised moments on the hub tilt (N m); ``hub_moment_x``
 #: tips the hub toward +x (a moment about +Y on the hub, reacted on the payload).
