@@ -23,6 +23,7 @@ from rotornet_ctrl.augmentation.loop import (
     closed_loop_system,
 )
 from rotornet_ctrl.augmentation.tuning import tune
+from rotornet_ctrl.stability import rotornet as rn
 from rotornet_ctrl.stability.modes import first_order_form
 
 COND = dynamics.FlightCondition.report_default()
@@ -118,16 +119,37 @@ def test_tune_on_the_trajectory_beats_the_coarse_grid(trajectory_set):
     assert 0 <= res.worst_condition < len(res.damping_ratio)
 
 
-def test_tune_over_the_mild_conditions_stabilises_every_one():
-    # Without the violent divergence (which no bounded gain removes: package
-    # docstring), the tuned loop makes every condition of the set stable.
-    cset = ap.condition_set("cr247-fig17", n_points=12).mild_only()
+def test_tune_over_the_mild_conditions_stabilises_every_one_flap_only():
+    # Flap-only net tilt with the cg 1 m aft (the earlier model and default): without the
+    # violent divergence (which no bounded gain removes there), the tuned loop makes
+    # every condition of the set stable.
+    cset = ap.condition_set("cr247-fig17", n_points=12, net_tilt="flap",
+                            cg_height=1.0).mild_only()
     assert len(cset.points) >= 4
     res = tune(cset.plant, ap.default_bounds(cset.condition), actuator="series")
     assert res.all_stable
     assert res.worst_damping_ratio > 0
     assert res.worst_damping_ratio >= res.coarse_worst_damping_ratio
     assert res.margins is not None and res.margins.gain_up > 1 and res.margins.phase_lead > 0
+
+
+def test_tune_over_the_full_window_rigid_tilt():
+    # Rigid net tilt (default), full window: the open loop diverges violently at 61-67 s
+    # (28-33 deg coning, past the Fig 37 boundary: growth > 1 1/s).  What the model
+    # gives (package docstring): the bounded loop (|A| <= 3) brings every condition
+    # below the divergence threshold (0.05 1/s), the violent divergence included, but
+    # leaves the worst case near neutral: no single gain set found is stable at every
+    # condition (a 25 x 36 x 9 x 9 grid's best largest growth is +0.003 1/s), so the
+    # test asserts the reduction, not stability.
+    cset = ap.condition_set("cr247-fig17", n_points=12)
+    assert cset.condition.net_tilt == "rigid"
+    w0, _ = closed_loop_eigenvalues(cset.plant, 0.0, 0.0, float(COND.hub_stiffness),
+                                    float(COND.hub_damping))
+    assert w0.real.max() > 1.0
+    res = tune(cset.plant, ap.default_bounds(cset.condition), actuator="series")
+    assert res.worst_damping_ratio >= res.coarse_worst_damping_ratio
+    assert np.max(res.growth_rate) < rn.DIVERGENCE_GROWTH_THRESHOLD
+    assert abs(res.worst_damping_ratio) < 0.01
 
 
 def test_closed_loop_modes_names_and_zero_gain():
@@ -144,8 +166,9 @@ def test_margins_two_ways_on_the_model():
 
     c, _ = ap.case_condition("cr247-fig17", at="spiral")
     p = ap.loop_plant(c)
-    # the Fig 39 relief design (package docstring): stable, so margins exist
-    g = AugmentationGains(0.039, math.radians(-86.0), 6.3e5, 9.3e3)
+    # the Fig 39 relief design under rigid net tilt (package docstring): stable
+    # (-0.082 1/s), so margins exist
+    g = AugmentationGains(0.093, math.radians(-90.0), 2.0e5, 4.31e3)
     m1 = loop_margins(p, g.gain, g.phase, g.ks, g.cs)
     m2 = frequency_margins(p, g)
     # 1e-3: bisection tolerance 1e-4 (relative / rad) in loop_margins
