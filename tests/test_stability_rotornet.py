@@ -228,6 +228,21 @@ def test_path_root_named_at_the_spiral_point():
     assert r.mode("spiral").growth_rate_per_s > 0 and r.mode("spiral").whirl == "backward"
 
 
+@pytest.mark.parametrize("tilt", ["rigid", "flap"])
+def test_indicator_changes_sign_once_on_a_coning_line(tilt):
+    # Past the boundary the divergent pair drifts slowly backward at low coning (rigid:
+    # |Im| up to 0.24 Re at 6 deg); the indicator must stay positive there, so a fine
+    # scan in h (0.0005 R) crosses zero exactly once per coning line.
+    base = dynamics.FlightCondition.report_default(net_tilt=tilt)
+    R = float(base.net_radius)
+    h = np.arange(-0.25, 0.45, 0.0005)
+    for beta in (6.0, 8.0, 10.0, 12.0):
+        c = rn.rebalanced(base, coning=np.radians(np.full(h.shape, beta)), cg_height=h * R,
+                          hub_radius=np.full(h.shape, 0.075 * R))
+        f = rn.whirl_growth(c, "forward")
+        assert np.count_nonzero(np.diff(np.sign(f)) != 0) == 1, beta
+
+
 def test_boundary_moves_to_larger_cg_height_with_hub_radius(fig37):
     # CR-247 Section IX / Fig 37: "the deleterious effect of cg height may be offset
     # by increased hub radius".

@@ -38,37 +38,50 @@ rotates the command *in the spin direction*: phi = -90 deg is the hub tilted 90 
 
 What the model gives (the report's findings, measured)
 ------------------------------------------------------
-At the point of the ``cr247-fig17`` entry where the report vehicle
-(``FlightCondition.report_default`` data) is unstable through the spiral alone
-(t = 91.5 s, 9.7 g, coning 4.4 deg, spin 120.8 rad/s; the spiral root
-0.063 - 0.734i 1/s, a slow whirl against the spin), with 1 deg / 0.001 grids:
+Rigid net tilt (``net_tilt="rigid"``, the default: the Rotornet tilts as a (nearly)
+rigid body on the hub, CR-247 Section IX) and ``report_default``'s cg 0.5 m aft.  At
+the point of the ``cr247-fig17`` entry where the report vehicle is unstable through
+the spiral alone (t = 91.5 s, 9.7 g, coning 4.4 deg, spin 120.8 rad/s; the spiral
+root 0.063 - 0.744i 1/s, a slow whirl against the spin), with 1 deg / 0.001 grids
+and a 25 x 25 (k_s, c_s) grid:
 
 1. Spiral stabilised near 90 deg displacement: yes.  The least gain is at
-   phi = -86 deg, |A| = 0.026 rad/rad; at phi = -90 deg the same; phi = +90 deg
-   never stabilises it (|A| <= 0.2).  The sign is -90 deg in our convention: the
-   hub 90 deg behind the error in the sense of the spin, which is 90 deg *ahead* in
-   the sense of the spiral's own (backward) whirl.  The report does not say which
-   sign it meant.
+   phi = -90 deg, |A| = 0.062 rad/rad; phi = +90 deg never stabilises it
+   (|A| <= 0.2).  The sign is -90 deg in our convention: the hub 90 deg behind the
+   error in the sense of the spin, which is 90 deg *ahead* in the sense of the
+   spiral's own (backward) whirl.  The report does not say which sign it meant.
 2. A higher mode destabilised by the gain: yes, the nutation (forward whirl,
-   18.1 rad/s = 0.15 cycles/rev) crosses at |A| = 0.005 at phi = -86 deg, below
-   the gain the spiral needs, so with the stiff actuator no (|A|, phi) on the map
-   stabilises every mode at once: stronger than the report's "tended to".
-3. Series compliance relieves it: yes.  At |A| = 0.039 (1.5 x the spiral's least
-   gain) the stiff actuator leaves the largest growth rate at +0.56 1/s; the best
-   k_s, c_s of a 25 x 25 grid (6.3e5 N m/rad, 9.3e3 N m s/rad) give -0.084 1/s,
-   every root stable.
+   21.0 rad/s = 0.17 cycles/rev with the hub locked) crosses at |A| = 0.006 at
+   phi = -90 deg, a tenth of the gain the spiral needs, so with the stiff actuator
+   no (|A|, phi) on the map stabilises every mode at once: stronger than the
+   report's "tended to".
+3. Series compliance relieves it: yes.  At |A| = 0.093 (1.5 x the spiral's least
+   gain) the stiff actuator leaves the largest growth rate at +1.26 1/s; the best
+   k_s, c_s of the grid (2.0e5 N m/rad, 4.3e3 N m s/rad, inside the grid) give
+   -0.082 1/s, every root stable.
 
-Along the whole entry window (1 g to half the peak deceleration after it) the
-report vehicle also has the violent divergence near peak coning (Section IX's first
-instability, Fig 37; ``derivations/README.md``: at 25 deg coning with the 15 % hub
-the model is violently unstable for any cg height in [-6, 6] m), growing at up to
-~20 1/s; no gain within the bounds
-(|A| <= 3) stabilises it, so ``rotornet tune`` over the full window returns an
-unstable worst case (reported, not hidden), and ``--mild-only`` tunes over the
-conditions without it.  There, the best worst-case design found is stable but has
-small phase margins (about 1 deg), and asking for robustness (``gain_tolerance``,
-``phase_tolerance``) finds no stable design: the fixed-gain loop over the entry is
-fragile in this model.
+At 4.4 deg coning the net-tilt kinematics hardly matters (flap-only: least gain
+0.061, the nutation at 0.006, +1.23 against -0.082 1/s); the numbers differ from
+the earlier ones (least gain 0.026 at -86 deg) through the cg height, 1 m then.
+
+Along the whole entry window (1 g to half the peak deceleration after it, 12
+points) the rigid-tilt vehicle with the cg 0.5 m aft also has the violent
+divergence of Fig 37 at peak coning (t = 59.6-70.9 s, 26-33 deg coning;
+open-loop growth up to 4.7 1/s at the 12 points, 4.9 1/s sampled finely), and there the
+loop can do what it could not with flap-only tilt: a bounded loop (|A| <= 3) brings
+every condition below 0.05 1/s.  ``rotornet tune cr247-fig17`` (series actuator,
+damping objective) gives |A| = 3.0 (the bound), phi = -1.1 deg, k_s = 2.0e6 N m/rad,
+c_s = 2.0e5 N m s/rad (the bound), worst damping ratio -0.0011 (growth +0.018 1/s at
+t = 61.5 s, +0.0016 1/s at 91.5 s): not stable everywhere.  With
+``--objective real_part`` the tuner finds |A| = 3.0, phi = -1.7 deg, k_s = 1.25e6,
+c_s = 5.8e4, stable at all 12 points (worst damping 2.5e-5) but with no margins
+to speak of (gain x1.08 / /1.06, phase +0.14 / -0.002 deg), and unstable between
+them (+0.011 1/s at t = 62.4 s on a 24-point set).  A 25 x 36 x 9 x 9 grid's best
+largest growth over the 12 points is +0.003 1/s.  So no single gain set found
+stabilises every condition robustly; ``--mild-only`` (dropping the two points past
+the boundary) does not help the damping-objective tuner (worst -0.0024).  With
+flap-only tilt the divergence is beyond any bounded gain (worst damping -0.70 at
+56.2 s, growth 16.6 1/s).
 """
 
 __all__ = []

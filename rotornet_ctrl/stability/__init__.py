@@ -24,23 +24,37 @@ is imported only inside the functions that use it):
     :func:`rotornet_ctrl.plots.stability.write_divergence_boundary_files`).
 
 What the model shows (``report_default`` vehicle: 2000 lb, 60 lb net, R = 7.69 m,
-k_h = 2e6 N m/rad; numbers from ``rotornet stability`` / ``rotornet boundary`` /
-``rotornet report`` at the time of writing, recomputed there, never stored):
+k_h = 2e6 N m/rad, cg 0.5 m = 0.065 R aft; rigid net tilt, the default; numbers
+from ``rotornet stability`` / ``rotornet boundary`` / ``rotornet report`` at the time
+of writing, recomputed there, never stored):
 
-* the violent divergence of Fig 37 is a coalescence of the two payload-attitude
-  whirls (nutation and precession, after the spiral's branch passes near zero
-  frequency) into ``+-sigma`` at a small forward whirl frequency; its critical cg
-  height aft of the hub plane falls with coning and rises with hub radius
-  (b/R = 0.075: h/R ~ +0.13 at 10 deg, +0.03 at 15, -0.04 at 20, -0.11 at 25), close
-  to the static column-load estimate from the model's stiffness; the default
-  condition (25 deg, h = 0.13 R aft) is deep in it (sigma = 13.5 1/s);
+* the violent divergence of Fig 37 is a coalescence of the two slow whole-vehicle
+  whirls (the backward spiral and the forward nutation) into ``+-sigma`` at a
+  frequency near zero (0.1 % of the spin: a static divergence); the backward
+  precession (payload attitude with the net precessing on the hub) is left.  Its
+  critical cg height aft of the hub plane is positive at every coning angle
+  (3-40 deg) and hub radius, falls with coning and rises with hub radius: h/R at
+  10/15/20/25/30 deg = 0.127/0.083/0.061/0.047/0.037 (b/R = 0.05),
+  0.190/0.124/0.090/0.069/0.055 (0.075), 0.252/0.164/0.119/0.092/0.072 (0.10),
+  0.376/0.244/0.177/0.136/0.107 (0.15), the static column-load estimate 2-20 %
+  lower (more at large b) - CR-247 Section IX's findings.  The default condition
+  (25 deg, 0.065 R) is inside (0.069 R); at h = 1 m it diverges at +6.58 1/s;
 * the spiral (slow backward whirl of the whole vehicle, small relative motion) is
-  stable at the default (-0.116 1/s) and mildly unstable (~+0.003 1/s) at low
-  coning with the cg on the hub plane, more so with the cg aft;
-* a second, backward-whirl instability appears with the cg forward of the hub
-  plane at 15-25 deg coning and small hub radius;
+  mildly unstable at the default (+0.0035 1/s, doubling in 196 s, 0.027 /rev
+  backward) - the report's "mild spiral instability"; with the cg on the hub plane
+  it is stable above ~7 deg coning (-0.028 1/s at 20 deg) and mildly unstable below
+  (+0.003 1/s at 5 deg);
+* no other instability: the backward-whirl instability the flap-only model showed
+  with the cg forward of the hub plane is gone (none at h/R -0.2-0 for 10-30 deg and
+  b/R 0.05-0.15);
 * along the cr247-fig17 constant-margin entry with the default cg, the frozen-time
-  roots diverge violently from ~51 to ~81 s (87-71 km).
+  roots diverge violently from ~60 to ~71 s (82-76 km, 26-33 deg coning, up to
+  4.9 1/s); with the cg on the hub plane nowhere (the spiral alone grows, at up to
+  +0.069 1/s near t = 96 s at low coning and high spin).
+
+With ``net_tilt="flap"`` (``--net-tilt flap``) the earlier results return: a
+divergence at 25 deg with the cg on the hub plane (critical h/R ~ -0.11 at 25 deg,
+b/R = 0.075), a coalescence of nutation and precession at ~0.085 /rev.
 """
 
 __all__ = []

@@ -19,18 +19,25 @@ Mode names (by shape, not by list position; see :func:`name_modes`)
     fixed in the linear model: a direction-of-flight relaxation, not a mode of the
     vehicle; named, never hidden, and left out of stability measures.
 ``spiral``
-    the slow whirl of the whole vehicle (translation and attitude, small relative
-    motion of net and payload) - CR-247's "mild spiral instability".
+    the slow backward whirl of the whole vehicle (mostly lateral translation with
+    attitude, small relative motion of net and payload) - CR-247's "mild spiral
+    instability".
 ``nutation``, ``precession``
     the payload-attitude whirls (with the net's tilt relative to the hub, its
-    regressive flap, taking 20-40 % of their energy), forward and backward; the
-    model has two roots per complex coordinate, so the net's regressive flap is
-    not a separate root.
+    regressive flap, taking 10-40 % of their energy; with rigid net tilt the
+    precession's net share rises to 0.6-0.85 at 25-30 deg coning: the net
+    precessing on the hub), forward and backward; the model has two roots per
+    complex coordinate, so the net's regressive flap is not a separate root.  As
+    the cg moves aft, the nutation slows and takes on translation (rigid tilt,
+    25 deg: 7.8 rad/s at h = 0, 2.2 rad/s and 94 % translation at 0.5 m).
 ``divergence (growing)``, ``divergence (decaying)``
-    the same two attitude roots once they have coalesced (equal frequency, real
-    parts of opposite sign and equal size, often with the spiral's branch passing
-    through zero frequency first): the violent divergence of CR-247 Fig 37.  They
-    replace the names nutation and precession at such a condition.
+    two slow roots once they have coalesced (equal frequency within 5 % of their
+    modulus, real parts of opposite sign and nearly equal size): the violent
+    divergence of CR-247 Fig 37.  With flap-only net tilt the nutation and the
+    precession coalesce at a forward whirl (~0.085 /rev at 25 deg), the root left
+    is named spiral; with rigid net tilt the spiral and the nutation coalesce near
+    zero frequency (a static divergence, ~0.1 % of the spin), and the root left,
+    carrying the net's tilt, is named precession (rule in :func:`name_modes`).
 ``net flapping progressive``
     net tilt relative to the hub, forward whirl (the ``(1 + nu)`` flap whirl,
     ~2 cycles/rev in the non-rotating frame).
@@ -776,7 +783,8 @@ def gain_locus(cond, gains, phase=0.0):
 # --- the Fig 37 divergence boundary ---------------------------------------------------
 
 #: Growth rate (1/s) above which a root counts as diverging for the boundary search.
-#: The mild spiral grows at ~0.003-0.006 1/s (doubling in minutes); the divergence of
+#: In the Fig 37 plane (report_default's spin rate) the mild spiral grows at up to
+#: ~0.003-0.006 1/s (doubling in minutes; +0.0035 1/s at the default); the divergence of
 #: Fig 37 appears where two roots coalesce and its growth rises as the square root of
 #: the distance past the coalescence, to ~1 1/s within 0.003 R of cg height.  A
 #: threshold between the two (here 0.05 1/s, doubling in 14 s) separates them; the
@@ -794,7 +802,7 @@ def whirl_growth(conds, direction, threshold=DIVERGENCE_GROWTH_THRESHOLD):
         Flight conditions (batched).
     direction : {"forward", "backward"}
         ``forward``: roots turning with the spin plus the non-oscillating roots
-        (``Im sgn(Omega) >= -0.1 |Re|``); ``backward``: the rest.
+        (``Im sgn(Omega) >= -0.5 |Re|``); ``backward``: the rest.
     threshold : float, optional
         Subtracted growth rate (1/s).
 
@@ -809,7 +817,13 @@ def whirl_growth(conds, direction, threshold=DIVERGENCE_GROWTH_THRESHOLD):
     w = _modes.eigenvalues(Ac)
     sgn = np.sign(np.asarray(conds.spin_rate, float))[..., None]
     im = w.imag * sgn
-    fwd = im >= -0.1 * np.abs(w.real)
+    # Non-oscillating includes a slow backward drift of the divergent root: with rigid
+    # net tilt past the boundary at 6-12 deg coning it is up to |Im| = 0.24 Re (at
+    # 6 deg, h = 0.45 R), which a bound of 0.1 |Re| counted as a backward whirl
+    # (the indicator fell back below zero above the boundary).  The backward-whirl
+    # instability of the flap-only model with the cg forward has |Im| >= 5 Re:
+    # 0.5 |Re| separates the two.
+    fwd = im >= -0.5 * np.abs(w.real)
     sel = fwd if direction == "forward" else ~fwd
     # the neutral lateral-position root (exactly 0) is no mode
     sel &= np.abs(w) > 1e-9 * np.abs(w).max(axis=-1, keepdims=True)
@@ -878,10 +892,10 @@ def divergence_boundaries(base, hub_radii_over_R=(0.05, 0.075, 0.10, 0.15), quic
         Coarser grid (the tolerances stay).
     coning_deg, cg_height_over_R : array_like, optional
         Grid lines (deg, h/R); defaults 3-40 deg by 1 (2.5 quick) and
-        -0.25-0.45 by 0.0025 (0.01 quick).  At low coning the model has a narrow
-        band of instability (~0.01 R wide) below the main boundary, where two
-        roots coalesce and separate again; a band narrower than the grid step in
-        h can be missed, so the default step is a quarter of that width.
+        -0.25-0.45 by 0.0025 (0.01 quick).  On every coning line of 4-25 deg
+        (b/R = 0.075, both net-tilt kinematics, 0.0005 R scan) the indicator
+        changes sign once; the "narrow band" seen earlier at low coning was the
+        divergent root drifting backward, now counted (:func:`whirl_growth`).
     coning_tol_deg, cg_tol_over_R : float, optional
         Bisection tolerances (deg, fraction of R).
     threshold : float, optional
