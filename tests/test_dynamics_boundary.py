@@ -91,7 +91,7 @@ def _ring_pull_estimate(beta_deg, b_over_R):
     the steady state by hand: centrifugal Omega^2 (b Mn0 + cos(beta) Mn1) less the
     radial component of the Newtonian pressure 2 qbar cos^2(beta) on the area
     2 pi (b A0 + cos(beta) A1), sin(beta) of it.  (The rigid generators carry shear,
-    so their hinge force is not along the generator: F_r = 0.85-0.91 F_t cos(beta).)
+    so their hinge force is not along the generator: F_r = 0.84-0.91 F_t cos(beta).)
     """
     c = _condition(beta_deg, b_over_R, 0.0)
     be, om = float(c.coning), float(c.spin_rate)
@@ -111,10 +111,12 @@ def test_rigid_tilt_critical_height_against_the_ring_pull_estimate(beta_deg):
     term alone (the flap-only coning softening is gone, ``tests/test_dynamics.py``),
     so the estimate needs no correction beyond using the real ring pull F_r: the
     model's h_c lies 2-8 % below (1/2) b F_r / (a_d m_P) (measured at beta = 10-30
-    deg, b/R = 0.1-0.3), the gap growing with b as the finite hub spring k_h softens
-    the hub against the spin stiffness (which grows with b).  Bound: within 12 %
-    below, at every b.  Against the plain (1/2) b cot(beta) the slope is 0.75-0.81
-    (F_r / (F_t cos beta) = 0.85-0.91 times the hub-spring softening).
+    deg, b/R = 0.1-0.3; ``derivations/out/divergence_boundary.csv``).  The gap grows
+    with b: the finite hub spring k_h (h_static < h_locked) and, at low coning, the
+    gyroscopic coupling (onset below the static point) lower h_c, while the hub-locked
+    static point lies above the estimate there (terms beyond first order in b).
+    Bound: within 12 % below, at every b (the estimate is first order in b).  Against the plain (1/2) b cot(beta) the slope is 0.75-0.81
+    (F_r / (F_t cos beta) = 0.84-0.91 times the hub-spring softening).
     """
     bR = np.array([0.10, 0.15, 0.20, 0.25, 0.30])
     hc = np.array([violent_boundary(beta_deg, x)[0] for x in bR])

@@ -45,15 +45,18 @@ def main(argv=None):
     args_gen = cond.generated_arguments()  # net moments evaluated once (np.unique over b/R)
     from rotornet_ctrl.dynamics.model import _assemble, _complex_from, _first_order_from
 
-    t_mat, _ = _median(lambda: _assemble(args_gen), args.repeat)
+    t_mat, _ = _median(lambda: _assemble(args_gen, base.net_tilt), args.repeat)
+    t_flap, _ = _median(lambda: _assemble(args_gen, "flap"), args.repeat)
     t_cond, _ = _median(lambda: dyn.matrices(cond), args.repeat)
-    lm = _assemble(args_gen)
+    lm = _assemble(args_gen, base.net_tilt)
     t_first, _ = _median(lambda: _first_order_from(lm), args.repeat)
     t_cx, _ = _median(lambda: _complex_from(lm), args.repeat)
     cm = _complex_from(lm)
     t_eig, _ = _median(lambda: cm.eigenvalues(), max(1, args.repeat // 2))
     print(f"matrices, {n} points, generated code only : median {t_mat:.4f} s (target < 1 s, "
-          f"ratio {t_mat / 1.0:.3f})")
+          f"ratio {t_mat / 1.0:.3f}; net_tilt={base.net_tilt!r}, the default)")
+    print(f"  the same, net_tilt='flap'                : median {t_flap:.4f} s (rigid/flap "
+          f"{t_mat / t_flap:.2f})")
     print(f"matrices(cond), {n} points incl. net moments: median {t_cond:.4f} s")
     print(f"first_order (16-state) from matrices      : median {t_first:.4f} s")
     print(f"complex form from matrices                 : median {t_cx:.4f} s")
