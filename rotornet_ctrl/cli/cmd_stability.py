@@ -52,7 +52,7 @@ def add_arguments(p):
     """Register the subcommand's arguments on parser ``p``."""
     p.add_argument("case", metavar="CASE",
                    help="'default' (FlightCondition.report_default: 25 deg coning, 11.9 g, "
-                        "cg 0.13 R aft) or a built-in entry case (cr247-fig17 ...): its "
+                        "cg 0.5 m = 0.065 R aft) or a built-in entry case (cr247-fig17 ...): its "
                         "constant-margin entry at peak deceleration, the case's vehicle")
     p.add_argument("--beta", metavar="DEG", default=None,
                    help="coning angle (deg); q and deceleration are rebalanced")

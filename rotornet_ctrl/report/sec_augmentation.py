@@ -190,11 +190,12 @@ def build(outdir, quick):
     cond, where = ap.case_condition("cr247-fig17", at="spiral")
     arts, _ = write_maps(outdir, cond, quick)
 
-    # Tuned over the entry from 1 g to the end of the critical phase, the violent
-    # divergence near peak coning excluded (mild_only): no gain within the bounds
-    # stabilises it (a design constraint, Fig 37), and a tuning that includes it
-    # only chases it to the gain bound.
-    cset = ap.condition_set("cr247-fig17", n_points=6 if quick else 16).mild_only()
+    # Tuned over the whole entry window from 1 g to the end of the critical phase,
+    # the violent divergence near peak coning included: with rigid net tilt (the
+    # default) a bounded loop brings it near neutral (package docstring of
+    # rotornet_ctrl.augmentation), so leaving it out (mild_only, needed with the
+    # flap-only tilt, where no bounded gain touches it) would hide the worst case.
+    cset = ap.condition_set("cr247-fig17", n_points=6 if quick else 16)
     bounds = ap.default_bounds(cset.condition)
     coarse = (4, 8, 3, 3) if quick else (9, 16, 7, 7)
     res = tune(cset.plant, bounds, actuator="series", coarse=coarse)
@@ -203,7 +204,9 @@ def build(outdir, quick):
     fig.savefig(p, dpi=110)
     plt.close(fig)
     arts.append(Artifact(p, "", "tuned loop (series actuator): smallest damping ratio at each "
-                         "flight condition along the cr247-fig17 entry"))
+                         "flight condition along the cr247-fig17 entry "
+                         f"({cset.condition.net_tilt} net tilt; all stable: {res.all_stable}, "
+                         f"worst {res.worst_damping_ratio:.4g})"))
     rows = []
     for i in range(len(res.damping_ratio)):
         d = cset.label(i)

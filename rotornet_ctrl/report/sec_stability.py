@@ -81,10 +81,13 @@ def build(outdir, quick):
             "divergence boundary: critical payload cg height aft of the hub plane (h/R) vs "
             "coning, per hub radius b/R (solid), static column-load estimate (dashed); "
             f"tolerance {fig37.coning_tol_deg} deg / {fig37.cg_tol_over_R} R; spin held at "
-            "report_default's, q and N g rebalanced at each coning angle")))
+            "report_default's, q and N g rebalanced at each coning angle; net tilt "
+            f"{base.net_tilt}")))
 
     # -- modes at two conditions ------------------------------------------------------
-    for tag, cond, what in (("default", base, "report_default (25 deg, h = 1 m = 0.13 R aft)"),
+    h0 = float(base.cg_height)
+    for tag, cond, what in (("default", base, f"report_default (25 deg, h = {h0:.2f} m = "
+                                              f"{h0 / R:.3f} R aft, {base.net_tilt} net tilt)"),
                             ("stable", stable, "10 deg coning, cg on the hub plane")):
         res = rn.analyse(cond)
         p = _write_csv(outdir / f"stability_modes_{tag}.csv", _modes_rows(res))
@@ -157,8 +160,9 @@ def build(outdir, quick):
                          "rate against each parameter (> 0 diverges)"))
     fig = pst.plot_spiral(spiral["stable"])
     arts.append(Artifact(_save(fig, outdir / "stability_spiral_low_coning.png"), "",
-                         "spiral mode about the 10 deg, cg-on-hub-plane condition: mildly "
-                         "unstable (~+0.003 1/s) at low coning and with the cg aft"))
+                         "spiral mode about the 10 deg, cg-on-hub-plane condition: growth "
+                         "rate against each parameter (> 0 diverges; with rigid net tilt "
+                         "mildly unstable, ~+0.003 1/s, below ~7 deg coning)"))
 
     # -- other instability: backward whirl -----------------------------------------------
     other = []
@@ -183,10 +187,22 @@ def build(outdir, quick):
                  f"{rn.DIVERGENCE_GROWTH_THRESHOLD} 1/s)")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
+    if not other:
+        found = "none found in the plane searched"
+    elif len(other) <= 3:
+        found = "only at " + "; ".join(
+            f"b/R {o['hub_radius_over_R']:g}, {o['coning_deg']:.1f} deg, h/R "
+            f"{o['cg_height_over_R']:.3f}" for o in other)
+    else:
+        found = f"{len(other)} boundary points"
     arts.append(Artifact(_save(fig, outdir / "stability_backward_whirl.png"), "",
-                         "the second instability found: a backward whirl (precession "
-                         "coalescing with the spiral), mainly with the cg forward of the hub "
-                         "plane at 15-25 deg coning and small hub radius"))
+                         f"backward-whirl instability ({base.net_tilt} net tilt): {found}. "
+                         "The flap-only model has one (precession coalescing with the "
+                         "spiral) with the cg forward of the hub plane at 15-25 deg coning "
+                         "and small hub radius; with rigid net tilt there is none with the "
+                         "cg forward, and a point at 3 deg near h/R 0.45 is the Fig 37 "
+                         "divergence just past its onset, its root drifting backward "
+                         "(|Im| > 0.5 Re)"))
     if other:
         arts.append(Artifact(_write_csv(outdir / "stability_backward_whirl.csv", other), "",
                              "points of the backward-whirl boundary (0.001 R in h)"))
@@ -203,17 +219,22 @@ def build(outdir, quick):
         arts.append(Artifact(_save(fig, outdir / f"stability_trajectory_{against}.png"), "",
                              "frozen-time growth rates and frequencies of the modes along the "
                              f"cr247-fig17 constant-margin entry, against {against} "
-                             "(the case's vehicle, report_default's assumptions: h = 0.13 R "
-                             "aft); star: least stable point"))
+                             "(the case's vehicle, report_default's assumptions: h = "
+                             f"{float(veh.cg_height / veh.net_radius):.3f} R aft, "
+                             f"{veh.net_tilt} net tilt); star: least stable point"))
     veh0 = veh.replace(cg_height=0.0)
     ts0 = tr.trajectory_modes(res, n_points=25 if quick else 120,
                               condition=lambda r_, i: cases.trajectory_condition(r_, i, veh0))
     fig = pst.plot_trajectory_stability(ts0, against="time",
                                         skip=(rn.NEUTRAL, rn.PATH, "hub tilt forward",
                                               "hub tilt backward"))
+    g0 = float(np.max(ts0.max_growth_rate_per_s))
     arts.append(Artifact(_save(fig, outdir / "stability_trajectory_time_cg0.png"), "",
-                         "the same entry with the payload cg on the hub plane (h = 0): the "
-                         "divergence shrinks to the high-coning middle of the entry"))
+                         "the same entry with the payload cg on the hub plane (h = 0): "
+                         f"largest growth {g0:.3g} 1/s at t = "
+                         f"{float(ts0.t[ts0.least_stable_index]):.1f} s "
+                         f"({ts0.least_stable_mode}; with rigid net tilt no divergence, the "
+                         "spiral alone at low coning late in the entry)"))
     p = outdir / "stability_trajectory.json"
     p.write_text(json.dumps(jsonable(ts.as_dict()), indent=1) + "\n")
     arts.append(Artifact(p, "", "the frozen-time mode series along the entry (JSON)"))
