@@ -7,11 +7,14 @@ higher modes"; "alleviated by inserting a parallel spring and damping compliance
 series with the actuator".  Measured at the point of the cr247-fig17 entry where
 the vehicle is unstable through the spiral alone (``plant.spiral_point``).
 
-What the model gives (the numbers are in the module docstring of
-``rotornet_ctrl.augmentation`` and the report page): the displacement that
-stabilises the spiral is -90 deg in our convention (the hub tilted 90 deg *behind*
-the error in the sense of the spin; the spiral whirls against the spin, so this is
-90 deg ahead in the sense of the spiral's own whirl).
+Rigid net tilt (the default; CR-247 Section IX's (nearly) rigid tilt of the net on
+the hub) with report_default's cg 0.5 m aft.  What the model gives (the numbers
+are in the module docstring of ``rotornet_ctrl.augmentation`` and the report
+page): all three findings hold.  The displacement that stabilises the spiral is
+-90 deg in our convention (the hub tilted 90 deg *behind* the error in the sense
+of the spin; the spiral whirls against the spin, so this is 90 deg ahead in the
+sense of the spiral's own whirl), least gain 0.062 on a fine grid; the nutation is
+destabilised at |A| = 0.006; the series compliance turns +1.26 1/s into -0.082 1/s.
 """
 
 import math
@@ -26,11 +29,15 @@ from rotornet_ctrl.augmentation.findings import measure_findings
 @pytest.fixture(scope="module")
 def findings():
     cset = ap.condition_set("cr247-fig17", n_points=8)
+    assert cset.condition.net_tilt == "rigid"
     i, si = ap.spiral_point(cset)
     plant = cset.plant.take(i)
+    _, _, names = ap.open_loop_names(cset.condition_at(i), plant)
+    assert names[si] == "spiral"
     b = ap.default_bounds(cset.condition)
     f = measure_findings(plant, np.linspace(0.0, 0.2, 81), np.radians(np.arange(-180.0, 180.0, 5.0)),
-                         np.geomspace(*b.ks_range, 12), np.geomspace(*b.cs_range, 12), spiral_index=si)
+                         np.geomspace(*b.ks_range, 12), np.geomspace(*b.cs_range, 12), spiral_index=si,
+                         branch_names=names)
     return f
 
 
@@ -53,6 +60,10 @@ def test_spiral_stabilised_near_90_deg_displacement(findings):
 def test_a_higher_mode_is_destabilised_by_the_gain(findings):
     assert findings.destabilised, "no mode destabilised: the report's second finding is absent"
     assert min(g for _, _, g in findings.destabilised) <= 1.5 * findings.least_stabilising_gain
+    # the mode is a higher one (not the spiral, not the path artefact): the nutation
+    names = {n for _, n, _ in findings.destabilised}
+    assert "spiral" not in names and not any(n.startswith("path") for n in names)
+    assert "nutation" in names
 
 
 def test_series_compliance_relieves_it(findings):
