@@ -22,9 +22,11 @@ from rotornet_ctrl.stability import modes as _modes
 from rotornet_ctrl.stability import rotornet as _rn
 from rotornet_ctrl.stability import tracking as _tracking
 
+# A coalesced pair is two of the slow whirls past their collision: nutation and
+# precession with flap-only net tilt, spiral and nutation with rigid net tilt (which
+# of them grows is not defined by the shape), so its names cast no vote for a branch
+# name and do not count as a disagreement.
 _COALESCED = ("divergence (growing)", "divergence (decaying)")
-# A coalesced pair is the nutation/precession pair past their collision.
-_UNCOALESCE = {"divergence (growing)": "nutation", "divergence (decaying)": "precession"}
 
 __all__ = ["TrajectoryStability", "trajectory_modes"]
 
@@ -173,7 +175,6 @@ def trajectory_modes(result, indices=None, n_points=60, condition=None):
     for i, row in enumerate(point_names):
         for j in range(W.shape[1]):
             nm = row[perm[i, j]]
-            nm = _UNCOALESCE.get(nm, nm)
             if nm in labels:
                 counts[j, labels.index(nm)] += 1
     r_, c_ = linear_sum_assignment(-counts)
@@ -199,8 +200,8 @@ def trajectory_modes(result, indices=None, n_points=60, condition=None):
     worst = point_names[k][perm[k, cols[worst_col]]]
     # points where the shape names disagree with the branch names
     missing = tuple((i, names[j]) for i in range(len(idx)) for j in range(len(names))
-                    if _UNCOALESCE.get(point_names[i][perm[i, cols[j]]],
-                                       point_names[i][perm[i, cols[j]]]) != names[j])
+                    if point_names[i][perm[i, cols[j]]] not in _COALESCED
+                    and point_names[i][perm[i, cols[j]]] != names[j])
     q = np.asarray(result.q, float)
     dq = np.gradient(q, t_all)
     with np.errstate(divide="ignore"):
