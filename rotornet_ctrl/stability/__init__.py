@@ -30,7 +30,8 @@ of writing, recomputed there, never stored):
 
 * the violent divergence of Fig 37 is a coalescence of the two slow whole-vehicle
   whirls (the backward spiral and the forward nutation) into ``+-sigma`` at a
-  frequency near zero (0.1 % of the spin: a static divergence); the backward
+  frequency near zero (below 1 % of the spin, 0.14 % at h = 1 m: a static
+  divergence); the backward
   precession (payload attitude with the net precessing on the hub) is left.  Its
   critical cg height aft of the hub plane is positive at every coning angle
   (3-40 deg) and hub radius, falls with coning and rises with hub radius: h/R at

@@ -36,7 +36,7 @@ Mode names (by shape, not by list position; see :func:`name_modes`)
     divergence of CR-247 Fig 37.  With flap-only net tilt the nutation and the
     precession coalesce at a forward whirl (~0.085 /rev at 25 deg), the root left
     is named spiral; with rigid net tilt the spiral and the nutation coalesce near
-    zero frequency (a static divergence, ~0.1 % of the spin), and the root left,
+    zero frequency (a static divergence, below 1 % of the spin), and the root left,
     carrying the net's tilt, is named precession (rule in :func:`name_modes`).
 ``net flapping progressive``
     net tilt relative to the hub, forward whirl (the ``(1 + nu)`` flap whirl,
