@@ -719,20 +719,24 @@ def parameter_sweep(base, parameter, values, reference=None):
     values : array_like
         Its values, increasing.
     reference : float, optional
-        Value at which the branches are named (default: the one nearest the
-        base condition's).
+        Value at which the branches are named (default: the base condition's
+        own value, added to the sweep when it is not among ``values``, so that
+        the names are those of the base condition and not of a neighbour that
+        may lie across a coalescence).
 
     Returns
     -------
     ParameterLocus
         ``complex_form=True``; ``spin_rate`` per value.
     """
-    conds = conditions_along(base, parameter, values)
     vals = np.asarray(values, float)
     if reference is None:
         _, factor, key = SWEEP_PARAMETERS[parameter]
         reference = float(getattr(base, key)) / (float(base.net_radius) if factor == "R"
                                                  else factor)
+        if vals.ndim == 1 and not np.any(np.isclose(vals, reference, rtol=1e-12, atol=0.0)):
+            vals = np.sort(np.append(vals, reference))
+    conds = conditions_along(base, parameter, vals)
     ri = int(np.argmin(np.abs(vals - reference)))
     Ac, mdiag = complex_matrix(conds)
     omega = np.broadcast_to(np.asarray(conds.spin_rate, float), vals.shape)
