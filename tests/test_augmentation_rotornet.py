@@ -133,6 +133,20 @@ def test_tune_over_the_mild_conditions_stabilises_every_one_flap_only():
     assert res.margins is not None and res.margins.gain_up > 1 and res.margins.phase_lead > 0
 
 
+def test_tune_stabilises_every_condition_rigid_tilt_cg_inside_the_boundary():
+    # Rigid net tilt (default) with the cg 0.3 m aft: below the Fig 37 critical height
+    # over the whole entry (0.42 m at 30 deg coning for b/R = 0.075), so the open loop
+    # has only the slow whirls to fix.  The test: the tuned design is at least
+    # as good as the coarse map's best point and every condition of the set is stable.
+    cset = ap.condition_set("cr247-fig17", n_points=12, cg_height=0.3)
+    assert cset.condition.net_tilt == "rigid"
+    res = tune(cset.plant, ap.default_bounds(cset.condition), actuator="series")
+    assert res.worst_damping_ratio >= res.coarse_worst_damping_ratio
+    assert res.all_stable
+    assert res.worst_damping_ratio > 0
+    assert res.margins is not None and res.margins.gain_up > 1 and res.margins.phase_lead > 0
+
+
 def test_tune_over_the_full_window_rigid_tilt():
     # Rigid net tilt (default), full window: the open loop diverges violently at 61-67 s
     # (28-33 deg coning, past the Fig 37 boundary: growth > 1 1/s).  What the model
