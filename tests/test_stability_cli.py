@@ -185,3 +185,21 @@ def test_report_section_quick(tmp_path):
     assert any(a.rebuilds == "Fig 37" for a in arts)
     for a in arts:
         assert a.path.stat().st_size > 0
+
+
+def test_stability_accepts_a_user_toml_case(tmp_path, capsys):
+    # A user's case file works as the built-in name does (issue 3: "A user's own TOML
+    # file works the same way"): the copy of cr247-fig17 gives the same eigenvalues.
+    import json
+    import shutil
+
+    from rotornet_ctrl.cli import main
+    from rotornet_ctrl.entry import case_path
+
+    p = tmp_path / "my17.toml"
+    shutil.copy(case_path("cr247-fig17"), p)
+    assert main(["stability", "cr247-fig17", "--json"]) == 0
+    ref = json.loads(capsys.readouterr().out)
+    assert main(["stability", str(p), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["eigenvalues"] == ref["eigenvalues"]

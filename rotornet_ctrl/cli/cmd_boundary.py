@@ -21,7 +21,8 @@ DEFAULT_HUB_RADII = (0.05, 0.075, 0.10, 0.15)
 def add_arguments(p):
     """Register the subcommand's arguments on parser ``p``."""
     p.add_argument("case", metavar="CASE",
-                   help="'default' (FlightCondition.report_default) or a built-in entry case")
+                   help="'default' (FlightCondition.report_default), a built-in entry case or a "
+                        ".toml case file")
     p.add_argument("--hub-radii", nargs="+", type=float, metavar="B", default=None,
                    help="hub radii as b/R (default 0.05 0.075 0.10 0.15)")
     p.add_argument("--quick", action="store_true", help="coarser grid (same tolerances)")

@@ -135,9 +135,11 @@ def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None,
         from rotornet_ctrl.stability import cases
 
         known = [n for n, _ in list_cases()]
-        if case not in known:
-            raise ValueError(f"case = {case!r} is not 'default' or a built-in entry case "
-                             f"({', '.join(known)})")
+        # a user's TOML case file works as a built-in name does (load_case reports a
+        # missing or malformed file, naming it)
+        if case not in known and not case.endswith(".toml"):
+            raise ValueError(f"case = {case!r} is not 'default', a built-in entry case "
+                             f"({', '.join(known)}) or a .toml case file")
         cond, where = cases.peak_deceleration_condition(
             case, cases.vehicle_for_case(case, vehicle))
         where += f", net_tilt={net_tilt!r}"
