@@ -239,3 +239,13 @@ def test_cases_pickle_for_parallel_runs():
     case = load_case("cr247-table1")
     again = pickle.loads(pickle.dumps(case))
     assert simulate(again).summary() == simulate(case).summary()
+
+
+def test_simulate_plot_of_a_spin_decay_case_includes_fig19(tmp_path):
+    # issue 3: --plot writes the figures, for a spin-decay case the Fig 19 comparison too
+    from rotornet_ctrl.cli import main
+
+    assert main(["simulate", "cr247-fig19", "--out", str(tmp_path), "--plot", "--quiet"]) == 0
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert "cr247-fig19_spin-decay_fig19.png" in names
+    assert "cr247-fig19_spin-decay_rotor.png" in names

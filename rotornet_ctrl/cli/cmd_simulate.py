@@ -104,9 +104,15 @@ def run(args):
 
             from rotornet_ctrl.plots.entry import plot_rotor_response, plot_vehicle_motion
 
-            for tag, fn in (("motion", plot_vehicle_motion), ("rotor", plot_rotor_response)):
-                fig = fn(res)
-                fig.savefig(out / f"{stem}_{tag}.png", dpi=110)
+            figs = [("motion", plot_vehicle_motion(res)), ("rotor", plot_rotor_response(res))]
+            if (args.program or case.program.kind) == "spin-decay":
+                # Fig 19: the spin-decay program beside the constant-margin one it starts from
+                from rotornet_ctrl.plots.entry import plot_spin_decay_comparison
+
+                cm = simulate(case, "constant-margin")
+                figs.append(("fig19", plot_spin_decay_comparison(cm, res)))
+            for tag, fig in figs:
+                fig.savefig(out / f"{stem}_{tag}.png", dpi=110, bbox_inches="tight")
                 plt.close(fig)
     if args.json:
         emit_json(summary)
