@@ -31,8 +31,9 @@ frames, signs and assumptions):
    checked to be an equilibrium of the eight coordinates; the collective hinge
    moment balance (a ninth, frozen coordinate) gives the equilibrium dynamic
    pressure, and the axial drag gives the deceleration.
-4. Outputs: ``derivations/out/matrices.tex`` and ``matrices.md`` (LaTeX), and the
-   generated module ``rotornet_ctrl/dynamics/_generated.py`` (cse'd, numpy,
+4. Outputs: ``derivations/out/matrices.tex`` and ``matrices.md`` (LaTeX: the parts
+   by origin, then the assembled D, K, K_c, B, C exactly as
+   ``rotornet_ctrl.dynamics.model`` sums them), and the generated module ``rotornet_ctrl/dynamics/_generated.py`` (cse'd, numpy,
    broadcasting over parameter arrays).
 
 Only this script imports SymPy; the package imports the generated module.
@@ -331,10 +332,17 @@ def derive():
     Cmat = sp.zeros(2, 8)
     Cmat[0, 1] = 1
     Cmat[1, 5] = 1
+    # assembled as rotornet_ctrl/dynamics/model.py (_assemble) sums the generated parts:
+    # D = D_hub + D_aero; K, K_c = symmetric, skew (circulatory) part of the total
+    # displacement matrix K_inertia + K_decel + K_spring + K_aero
+    K_tot = (K_T_inertia + K_dec + K_spr + K_aero).applyfunc(sp.expand)
+    D_tot = (D_hub + D_aero).applyfunc(sp.expand)
+    K_sym = ((K_tot + K_tot.T) / 2).applyfunc(sp.expand)
+    K_circ = ((K_tot - K_tot.T) / 2).applyfunc(sp.expand)
 
     res = dict(
         M=Mmat, G=Gmat, D_hub=D_hub, D_aero=D_aero, K_inertia=K_T_inertia, K_decel=K_dec,
-        K_spring=K_spr, K_aero=K_aero, B=Bmat, C=Cmat,
+        K_spring=K_spr, K_aero=K_aero, B=Bmat, C=Cmat, D=D_tot, K=K_sym, K_c=K_circ,
         hinge_cf=hinge_cf, hinge_aero=hinge_aero, hinge_dec=hinge_dec, drag=sp.expand(drag),
     )
     # canonical trigonometric form: reduce every entry modulo sin^2 + cos^2 = 1
@@ -371,7 +379,8 @@ def _structure_checks(res):
 
 
 def _structure_checks_at(res):
-    for name in ("M", "G", "D_hub", "D_aero", "K_inertia", "K_decel", "K_spring", "K_aero"):
+    for name in ("M", "G", "D_hub", "D_aero", "K_inertia", "K_decel", "K_spring", "K_aero",
+                 "D", "K", "K_c"):
         A = res[name]
         P_ = A[0:4, 0:4]
         Q_ = A[4:8, 0:4]
@@ -381,6 +390,13 @@ def _structure_checks_at(res):
     G = res["G"]
     assert (G + G.T).applyfunc(sp.expand) == sp.zeros(8, 8)
     assert (G - Omega * G.diff(Omega)).applyfunc(sp.expand) == sp.zeros(8, 8)
+    # the assembled matrices: D and K + K_c are the sums of the parts, K symmetric,
+    # K_c skew (the trigonometric reduction is linear, so the sums hold after it too)
+    K_tot = res["K_inertia"] + res["K_decel"] + res["K_spring"] + res["K_aero"]
+    assert (res["K"] + res["K_c"] - K_tot).applyfunc(sp.expand) == sp.zeros(8, 8)
+    assert (res["K"] - res["K"].T).applyfunc(sp.expand) == sp.zeros(8, 8)
+    assert (res["K_c"] + res["K_c"].T).applyfunc(sp.expand) == sp.zeros(8, 8)
+    assert (res["D"] - res["D_hub"] - res["D_aero"]).applyfunc(sp.expand) == sp.zeros(8, 8)
 
 
 # ---------------------------------------------------------------------------
@@ -398,10 +414,31 @@ MATRIX_DOC = {
                  "non-rotating frame: the centrifugal tension preload)",
     "K_decel": "work against the deceleration field a_d on hub and net masses (the payload cg "
                "is the axial reference; the column load -a_d m_P h is this plus the drag's "
-               "share of K_aero, since D = a_d (m_P + m_h + Mn0))",
+               "share of K_aero, since F_D = a_d (m_P + m_h + Mn0))",
     "K_spring": "hub tilt spring",
     "K_aero": "Newtonian aerodynamic displacement terms (static aerodynamic load and the "
               "pressure change with attitude and net tilt)",
+}
+# The assembled matrices of M q'' + (D + G) q' + (K + K_c) q = B u, y = C q, as
+# rotornet_ctrl.dynamics.model.matrices returns them (LinearMatrices D, K, Kc, B, C).
+ASSEMBLED_ORDER = ["D", "K", "K_c"]
+ASSEMBLED_DOC = {
+    "D": "damping, assembled: D = D_hub + D_aero (LinearMatrices.D; not symmetric)",
+    "K": "stiffness, assembled: the symmetric part (K_tot + K_tot^T)/2 of the total "
+         "displacement matrix K_tot = K_inertia + K_decel + K_spring + K_aero "
+         "(LinearMatrices.K; kappa = 1 is the default net_tilt='rigid', kappa = 0 net_tilt='flap')",
+    "K_c": "circulatory, assembled: the skew-symmetric part (K_tot - K_tot^T)/2 of the total "
+           "displacement matrix (LinearMatrices.Kc; kappa = 1 is the default net_tilt='rigid', "
+           "kappa = 0 net_tilt='flap')",
+}
+IO_DOC = {
+    "B": "actuator input matrix, real 8x2 (LinearMatrices.B): rows the coordinates ("
+         + ", ".join(COORDS) + "), columns the hub moments (hub_moment_x, hub_moment_y) in "
+         "N m, generalised forces on gamma_x, gamma_y; complex form b = e_Gamma "
+         "(U = hub_moment_x + i hub_moment_y)",
+    "C": "gyro output matrix, real 2x8 (LinearMatrices.C): rows (gyro_x, gyro_y) = the "
+         "payload tilt (alpha_x, alpha_y) in rad, columns the coordinates; complex form "
+         "c = e_A^T (Y = gyro_x + i gyro_y)",
 }
 
 
@@ -428,21 +465,31 @@ def render_tex(res):
         "% eta_x + i eta_y).  Equation: M q'' + (D_hub + D_aero + G) q' + (K_inertia + K_decel",
         "% + K_spring + K_aero) q = B u.  kappa: lead-lag participation of the net tilt mode",
         "% (0: generators flap only, linear_matrices; 1: (nearly) rigid tilt of the cone,",
-        "% linear_matrices_rigid_tilt).",
+        "% linear_matrices_rigid_tilt).  Assembled (after the parts): M q'' + (D + G) q'",
+        "% + (K + K_c) q = B u, y = C q, as rotornet_ctrl.dynamics.model.matrices builds them.",
     ]
     for name in MATRIX_ORDER:
         blk = _complex_block(res[name])
         lines.append(f"% {name}: {MATRIX_DOC[name]}")
         tex = sp.latex(blk, symbol_names=names, mat_delim="[", mat_str="matrix")
         lines.append(r"\[ " + _tex_name(name) + " = " + tex + r" \]")
+    for name in ASSEMBLED_ORDER:
+        blk = _complex_block(res[name])
+        lines.append(f"% {name}: {ASSEMBLED_DOC[name]}")
+        tex = sp.latex(blk, symbol_names=names, mat_delim="[", mat_str="matrix")
+        lines.append(r"\[ " + _tex_name(name) + " = " + tex + r" \]")
+    for name in ("B", "C"):
+        lines.append(f"% {name}: {IO_DOC[name]}")
+        tex = sp.latex(res[name], mat_delim="[", mat_str="matrix")
+        lines.append(r"\[ " + name + " = " + tex + r" \]")
     labels = (("hinge_cf", r"\mathcal{H}_{\Omega}"), ("hinge_aero", r"\mathcal{H}_{\bar q}"),
-              ("hinge_dec", r"\mathcal{H}_{a}"), ("drag", "D"))
+              ("hinge_dec", r"\mathcal{H}_{a}"), ("drag", "F_D"))
     for key, label in labels:
         expr = sp.factor_terms(sp.simplify(res[key]))
         lines.append(f"% {key}")
         lines.append(r"\[ " + label + " = " + sp.latex(expr, symbol_names=names) + r" \]")
     lines.append("% Steady coned state: H_Omega + H_qbar + H_a = 0 (collective hinge moment),")
-    lines.append("% a_d (m_P + m_h + Mn0) = D (axial force balance).")
+    lines.append("% a_d (m_P + m_h + Mn0) = F_D (axial force balance; F_D the drag).")
     return "\n".join(lines) + "\n"
 
 
@@ -463,10 +510,14 @@ def render_md(tex):
            "(X_p, A, Gamma, H) = (x_p + i y_p, alpha_x + i alpha_y, gamma_x + i gamma_y, "
            "eta_x + i eta_y). $\\kappa$ is the lead-lag participation of the net tilt mode "
            "(0: generators flap only; 1: (nearly) rigid tilt of the cone, CR-247 Section IX). "
+           "First the parts by origin, then the assembled matrices of "
+           "$M \\ddot q + (D + G) \\dot q + (K + K_c) q = B u$, $y = C q$ "
+           "(D, K, K_c, B, C, as `rotornet_ctrl.dynamics.matrices` returns them). "
            "Symbols: `derivations/README.md`.", ""]
     for line in tex.splitlines():
         if line.startswith("% "):
-            if line[2:].split(":")[0] in MATRIX_ORDER or line[2:] in (
+            if line[2:].split(":")[0] in MATRIX_ORDER + ASSEMBLED_ORDER + ["B", "C"] \
+                    or line[2:] in (
                     "hinge_cf", "hinge_aero", "hinge_dec", "drag"):
                 out.append("**" + line[2:] + "**")
                 out.append("")
@@ -478,7 +529,7 @@ def render_md(tex):
             out.append("")
     out.append("Steady coned state: the collective hinge moment "
                "$\\mathcal{H}_\\Omega + \\mathcal{H}_{\\bar q} + \\mathcal{H}_a = 0$ and the "
-               "axial balance $a_d (m_P + m_h + \\mathcal{M}_0) = D$.")
+               "axial balance $a_d (m_P + m_h + \\mathcal{M}_0) = F_D$ ($F_D$: the drag).")
     return "\n".join(out) + "\n"
 
 
