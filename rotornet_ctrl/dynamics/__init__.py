@@ -17,7 +17,13 @@ the names ``COORDINATES``, ``INPUTS``, ``OUTPUTS``, ``STATE_NAMES``.
 Coordinates, frames and signs: ``derivations/README.md``.
 """
 
-from .condition import NET_TILT_CHOICES, REPORT_VEHICLE, FlightCondition, net_generator_moments
+from .condition import (
+    NET_TILT_CHOICES,
+    REPORT_VEHICLE,
+    VEHICLE_FIELDS,
+    FlightCondition,
+    net_generator_moments,
+)
 from .model import (
     COMPLEX_COORDINATES,
     COMPLEX_STATE_NAMES,
@@ -35,7 +41,7 @@ from .model import (
 )
 
 __all__ = [
-    "FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES",
+    "FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES", "VEHICLE_FIELDS",
     "COORDINATES", "INPUTS", "OUTPUTS", "STATE_NAMES", "COMPLEX_COORDINATES",
     "COMPLEX_STATE_NAMES", "LinearMatrices", "ComplexModel", "matrices", "first_order",
     "state_space", "complex_form", "hub_locked",

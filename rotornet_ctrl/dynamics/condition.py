@@ -21,7 +21,8 @@ from rotornet_ctrl.net import STANDARD_NET, NetDesign
 
 from . import _generated as gen
 
-__all__ = ["FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES"]
+__all__ = ["FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES",
+           "VEHICLE_FIELDS"]
 
 #: Kinematics of the net tilt mode: generators flapping only, or the (nearly) rigid
 #: tilt of the cone (CR-247 Section IX); see ``derivations/README.md``.
@@ -290,6 +291,138 @@ class FlightCondition:
         """Return a copy with some fields changed (validated again)."""
         return dataclasses.replace(self, **changes)
 
+    # -- vehicle, rebalancing and batching (the one place for each) ----------
+    def vehicle(self):
+        """Return the vehicle of this condition: every field but the flight state.
+
+        The keyword arguments of :meth:`from_equilibrium` and
+        :meth:`from_trajectory_point` other than coning, spin rate and speed: payload,
+        hub and net data (SI), the net design and the net-tilt kinematics (which goes
+        with the vehicle, so a trajectory point keeps the base's model).
+
+        Returns
+        -------
+        dict
+            ``{field: value}`` for :data:`VEHICLE_FIELDS`.
+        """
+        return {f: getattr(self, f) for f in VEHICLE_FIELDS}
+
+    def rebalanced(self, coning=None, spin_rate=None, speed=None, **vehicle_changes):
+        """Return the steady state with some parameters changed, the rest kept.
+
+        The dynamic pressure and deceleration are solved again for the new cone
+        (:meth:`from_equilibrium`): at a fixed spin rate a larger coning angle needs a
+        larger dynamic pressure and gives a larger deceleration.  A new
+        ``hub_radius`` without new hub inertias scales the hub's polar and
+        transverse inertias as ``b^2`` (the hub as a ring at the clamp radius, the
+        assumption of :meth:`report_default`).  Arguments broadcast (vectorised
+        builds).
+
+        Parameters
+        ----------
+        coning : float or array_like, optional
+            Coning angle (rad).
+        spin_rate : float or array_like, optional
+            Spin rate (rad/s).
+        speed : float or array_like, optional
+            Flight speed (m/s).
+        **vehicle_changes
+            Any of :data:`VEHICLE_FIELDS` (SI).
+
+        Returns
+        -------
+        FlightCondition
+        """
+        bad = sorted(set(vehicle_changes) - set(VEHICLE_FIELDS))
+        if bad:
+            raise ValueError(f"rebalanced: unknown vehicle field(s) {bad}; allowed: "
+                             f"{', '.join(VEHICLE_FIELDS)}")
+        kw = self.vehicle()
+        b_new = vehicle_changes.get("hub_radius")
+        if b_new is not None and not ({"hub_polar_inertia", "hub_transverse_inertia"}
+                                      & set(vehicle_changes)):
+            b0 = np.asarray(self.hub_radius, float)
+            b = np.asarray(b_new, float)
+            ratio2 = (b / b0) ** 2 if np.all(b0 > 0) else 1.0
+            kw["hub_polar_inertia"] = np.asarray(self.hub_polar_inertia) * ratio2
+            kw["hub_transverse_inertia"] = np.asarray(self.hub_transverse_inertia) * ratio2
+        kw.update(vehicle_changes)
+        return type(self).from_equilibrium(
+            self.coning if coning is None else coning,
+            self.spin_rate if spin_rate is None else spin_rate,
+            speed=self.speed if speed is None else speed, **kw)
+
+    @classmethod
+    def stack(cls, conditions):
+        """Return one batched condition (shape (n,)) from a sequence of conditions.
+
+        Parameters
+        ----------
+        conditions : sequence of FlightCondition
+            Scalar conditions with one ``design`` and one ``net_tilt``.
+
+        Returns
+        -------
+        FlightCondition
+            Every array field stacked along a new leading axis.
+        """
+        conds = list(conditions)
+        if not conds:
+            raise ValueError("conditions is empty; at least one flight condition is required")
+        first = conds[0]
+        for c in conds[1:]:
+            if c.design is not first.design and c.design != first.design:
+                raise ValueError("stack: the conditions have different net designs")
+            if c.net_tilt != first.net_tilt:
+                raise ValueError(f"stack: net_tilt differs ({first.net_tilt!r}, {c.net_tilt!r})")
+        fields = {f.name: np.array([np.broadcast_to(getattr(c, f.name), c.shape)
+                                    for c in conds], dtype=float)
+                  for f in _ARRAY_FIELDS}
+        return first.replace(**fields)
+
+    def take(self, index):
+        """Return the scalar condition at ``index`` of a batched condition (shape (n,)).
+
+        Parameters
+        ----------
+        index : int
+            Position along the (single) batch axis.
+
+        Returns
+        -------
+        FlightCondition
+            Scalar fields (floats).
+        """
+        shape = self.shape
+        if len(shape) != 1:
+            raise ValueError(f"take needs a condition batched along one axis, got shape {shape}")
+        i = int(index)
+        if not -shape[0] <= i < shape[0]:
+            raise ValueError(f"index = {index!r} must be an integer in [{-shape[0]}, {shape[0]})")
+        return self.replace(**{f.name: float(np.broadcast_to(getattr(self, f.name), shape)[i])
+                               for f in _ARRAY_FIELDS})
+
+    def subset(self, indices):
+        """Return the batched condition at ``indices`` (shape (len(indices),)).
+
+        Parameters
+        ----------
+        indices : sequence of int
+            Positions along the (single) batch axis.
+
+        Returns
+        -------
+        FlightCondition
+        """
+        shape = self.shape
+        if len(shape) != 1:
+            raise ValueError(f"subset needs a condition batched along one axis, got shape {shape}")
+        idx = np.asarray([int(i) for i in indices], dtype=int)
+        if idx.size == 0:
+            raise ValueError("indices is empty; at least one condition is required")
+        return self.replace(**{f.name: np.broadcast_to(getattr(self, f.name), shape)[idx]
+                               for f in _ARRAY_FIELDS})
+
     # -- constructors ------------------------------------------------------
     @classmethod
     def from_equilibrium(cls, coning, spin_rate, *, speed, payload_mass, payload_inertia,
@@ -437,3 +570,9 @@ class FlightCondition:
 
 _ARRAY_FIELDS = [f for f in dataclasses.fields(FlightCondition)
                  if f.name not in ("design", "net_tilt")]
+
+#: Vehicle fields of a FlightCondition: everything but the flight state (coning, spin
+#: rate, dynamic pressure, deceleration, speed).  :meth:`FlightCondition.vehicle`.
+VEHICLE_FIELDS = ("payload_mass", "payload_inertia", "cg_height", "hub_radius", "hub_stiffness",
+                  "hub_damping", "hub_polar_inertia", "hub_transverse_inertia", "hub_mass",
+                  "net_mass", "net_radius", "design", "net_tilt")
