@@ -29,6 +29,7 @@ import numpy as np
 from rotornet_ctrl import _validate as v
 from rotornet_ctrl.augmentation.loop import closed_loop_eigenvalues, damping_ratio
 from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.stability import verdict as _verdict
 from rotornet_ctrl.stability.tracking import track_roots
 
 __all__ = [
@@ -60,10 +61,12 @@ def max_growth(plant, gain, phase, ks=None, cs=None, gyro_lag=0.0):
     Returns
     -------
     numpy.ndarray
-        max Re(s) (1/s); negative means every mode decays.
+        max Re(s) (1/s); negative means every mode decays (the verdict of
+        :mod:`rotornet_ctrl.stability.verdict`; the closed loop's complex form has
+        no ignorable state, so every root counts).
     """
     w, _ = closed_loop_eigenvalues(plant, gain, phase, ks, cs, gyro_lag)
-    return w.real.max(axis=-1)
+    return _verdict.max_growth_rate(w, 0)
 
 
 def worst_damping(plant, gain, phase, ks=None, cs=None, gyro_lag=0.0):
@@ -200,7 +203,7 @@ def gain_phase_map(plant, gains, phases, ks=None, cs=None, gyro_lag=0.0, spiral_
     open_loop, _ = closed_loop_eigenvalues(plant, 0.0, 0.0, ks, cs, gyro_lag)
     return GainPhaseMap(
         gains=g, phases=ph, spiral_growth=spiral, other_growth=others.max(axis=-1),
-        other_branch=other_branch, worst_damping_ratio=zeta, stable=re.max(axis=-1) < 0,
+        other_branch=other_branch, worst_damping_ratio=zeta, stable=_verdict.max_growth_rate(tracked, 0) < 0,
         open_loop=tracked[0, 0] if g[0] == 0 else open_loop, spiral_index=si,
         actuator="stiff" if ks is None else "series", ks=ks, cs=cs,
     )
@@ -292,8 +295,8 @@ def compliance_map(plant, ks, cs, gain, phase, gyro_lag=0.0, n_track=25, spiral_
     stiff = float(max_growth(plant, gain, phase, gyro_lag=gyro_lag))
     return ComplianceMap(
         ks=k, cs=c, gain=float(gain), phase=float(phase), spiral_growth=spiral,
-        max_growth=final.real.max(axis=-1), worst_damping_ratio=damping_ratio(final).min(axis=-1),
-        stable=final.real.max(axis=-1) < 0, stiff_max_growth=stiff,
+        max_growth=_verdict.max_growth_rate(final, 0), worst_damping_ratio=damping_ratio(final).min(axis=-1),
+        stable=_verdict.max_growth_rate(final, 0) < 0, stiff_max_growth=stiff,
     )
 
 

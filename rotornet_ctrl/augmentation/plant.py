@@ -30,6 +30,7 @@ from rotornet_ctrl.augmentation.loop import (
 )
 from rotornet_ctrl.augmentation.tuning import TuningBounds
 from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.stability import verdict as _verdict
 from rotornet_ctrl.stability.tracking import track_roots
 
 __all__ = [
@@ -545,7 +546,10 @@ class ClosedLoopModes:
     max_growth_rate : float
         (1/s)
     open_loop_max_growth_rate : float
-        Of the plant's own open loop (hub on its own spring) (1/s).
+        Of the plant's own open loop (hub on its own spring) (1/s), its ignorable
+        lateral-position zero left out.
+    verdict : rotornet_ctrl.stability.verdict.Verdict
+        The verdict of ``eigenvalues`` (``stable`` is ``verdict.stable``).
     """
 
     modes: tuple
@@ -554,6 +558,12 @@ class ClosedLoopModes:
     worst_damping_ratio: float
     max_growth_rate: float
     open_loop_max_growth_rate: float
+    verdict: object
+
+    @property
+    def unstable(self):
+        """The modes whose roots the verdict finds growing, fastest first."""
+        return tuple(self.modes[i] for i in self.verdict.unstable)
 
 
 def closed_loop_modes(cond, gains, n_track=60):
@@ -588,11 +598,13 @@ def closed_loop_modes(cond, gains, n_track=60):
     modes = tuple(ClosedLoopMode(nm, complex(z), float(z.real), float(z.imag),
                                  float(z.imag / omega), float(zt))
                   for nm, z, zt in zip(names, final, zeta, strict=True))
-    ol = np.linalg.eigvals(open_loop_matrix(plant))
-    # drop the ignorable states' exact zeros (one per ignorable state)
-    ol = np.sort_complex(ol)[np.argsort(np.abs(np.sort_complex(ol)))][len(plant.ignorable):]
-    return ClosedLoopModes(modes, final, bool(np.all(final.real < 0)), float(zeta.min()),
-                           float(final.real.max()), float(ol.real.max()))
+    # the one verdict (stability.verdict): the closed loop's complex form has no
+    # ignorable state (the lateral position is dropped), so every root counts
+    cl_verdict = _verdict.verdict(final, 0)
+    _, ol_verdict = _verdict.verdict_of_matrix(open_loop_matrix(plant))
+    return ClosedLoopModes(modes, final, cl_verdict.stable, float(zeta.min()),
+                           cl_verdict.max_growth_rate_per_s, ol_verdict.max_growth_rate_per_s,
+                           cl_verdict)
 
 
 def spiral_point(cset, slow_fraction=0.1):

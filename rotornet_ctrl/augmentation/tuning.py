@@ -35,6 +35,7 @@ from rotornet_ctrl.augmentation.loop import (
 )
 from rotornet_ctrl.augmentation.maps import LoopMargins, loop_margins
 from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.stability import verdict as _verdict
 
 __all__ = [
     "OBJECTIVES",
@@ -136,7 +137,9 @@ def evaluate(plant, gains):
     """
     w, _ = closed_loop_eigenvalues(plant, gains.gain, gains.phase, gains.ks, gains.cs,
                                    gains.gyro_lag)
-    return damping_ratio(w).min(axis=-1), w.real.max(axis=-1)
+    # the one verdict's growth measure (stability.verdict): the closed loop's complex
+    # form has no ignorable state, so every root counts
+    return damping_ratio(w).min(axis=-1), _verdict.max_growth_rate(w, 0)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -342,7 +345,7 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
     zeta = np.atleast_1d(zeta)
     growth = np.atleast_1d(growth)
     worst = int(np.argmin(zeta)) if objective == "damping" else int(np.argmax(growth))
-    all_stable = bool(np.all(growth < 0))
+    all_stable = bool(np.all(growth < 0))  # verdict: max_growth_rate < 0 everywhere
     margins = None
     if all_stable and gains.gain > 0:
         margins = loop_margins(plant, gains.gain, gains.phase, gains.ks, gains.cs, tau)

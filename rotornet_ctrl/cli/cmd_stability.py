@@ -207,6 +207,7 @@ def run(args):
     if gains is None:
         eig, eig_c, modes, agree = (res.eigenvalues, res.eigenvalues_complex_form, res.modes,
                                     res.forms_agree)
+        verdict = res.verdict
         unstable = [m.name for m in res.unstable]
     else:
         from rotornet_ctrl.augmentation.analysis import closed_loop_analysis
@@ -214,8 +215,10 @@ def run(args):
         cla = closed_loop_analysis(cond, gains)
         eig, eig_c, modes, agree = (cla["eigenvalues"], cla["eigenvalues_complex_form"],
                                     cla["modes"], cla["forms_agree"])
-        unstable = [m.name for m in modes
-                    if m.name not in rn.NOT_MODES and m.growth_rate_per_s > 0]
+        # the one verdict (stability.verdict), from the closed-loop roots; the modes
+        # of the growing roots are listed by root, whatever their label
+        verdict = cla["closed_loop"].verdict
+        unstable = [m.name for m in cla["closed_loop"].unstable]
         out["gains_file"] = str(args.gains)
         out["gains"] = gains_dict(gains)
     out["eigenvalues"] = pairs(eig)
@@ -223,11 +226,14 @@ def run(args):
     out["forms_agree_per_s"] = agree
     out["modes"] = [m.as_dict() for m in modes]
     out["unstable_modes"] = unstable
+    out["stable"] = verdict.stable
+    out["max_growth_rate_per_s"] = verdict.max_growth_rate_per_s
     if gains is not None:
         out["open_loop_eigenvalues"] = pairs(res.eigenvalues)
         out["open_loop_eigenvalues_complex_form"] = pairs(res.eigenvalues_complex_form)
         out["open_loop_unstable_modes"] = [m.name for m in res.unstable]
-        out["closed_loop_stable"] = not unstable
+        out["open_loop_stable"] = res.stable
+        out["closed_loop_stable"] = verdict.stable
     if args.json:
         emit_json(out)
         return 0

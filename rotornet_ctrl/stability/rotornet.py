@@ -17,7 +17,8 @@ Mode names (by shape, not by list position; see :func:`name_modes`)
 ``path (artefact, u fixed)``
     the real root near ``-N g / u`` that appears because the flight speed is held
     fixed in the linear model: a direction-of-flight relaxation, not a mode of the
-    vehicle; named, never hidden, and left out of stability measures.
+    vehicle; named, never hidden, and never left out of the verdict (a label
+    decides nothing: :mod:`rotornet_ctrl.stability.verdict` judges the roots).
 ``spiral``
     the slow backward whirl of the whole vehicle (mostly lateral translation with
     attitude, small relative motion of net and payload) - CR-247's "mild spiral
@@ -57,6 +58,7 @@ from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.stability import boundary as _bd
 from rotornet_ctrl.stability import loci as _loci
 from rotornet_ctrl.stability import modes as _modes
+from rotornet_ctrl.stability import verdict as _verdict
 
 __all__ = [
     "MODE_NAMES",
@@ -101,7 +103,8 @@ MODE_NAMES = (
     "hub tilt forward",
     "hub tilt backward",
 )
-#: Roots that are not modes of the vehicle; left out of stability measures.
+#: Labels of roots that are not modes of the vehicle (for display order only; the
+#: stability verdict never looks at labels: :mod:`rotornet_ctrl.stability.verdict`).
 NOT_MODES = (NEUTRAL, PATH)
 
 
@@ -124,6 +127,9 @@ class RotornetModes:
     forms_agree : float
         Largest distance (1/s) between the real-form roots and the complex-form
         roots with their conjugates (a consistency check, ~1e-12 relative).
+    verdict : rotornet_ctrl.stability.verdict.Verdict
+        The verdict of the complex-form roots (the ignorable lateral position's
+        exact zero left out, nothing else).
     """
 
     condition: object
@@ -132,6 +138,7 @@ class RotornetModes:
     modes: tuple
     spin_rate: float
     forms_agree: float
+    verdict: object
 
     def mode(self, name):
         """Return the mode called ``name``."""
@@ -146,9 +153,23 @@ class RotornetModes:
         return tuple(m for m in self.modes if m.name not in NOT_MODES)
 
     @property
+    def stable(self):
+        """The verdict: every root but the structural neutral zero has Re < 0."""
+        return self.verdict.stable
+
+    @property
     def unstable(self):
-        """Vehicle modes with a positive growth rate."""
-        return tuple(m for m in self.vehicle_modes if m.growth_rate_per_s > 0)
+        """The modes of the roots the verdict finds growing (Re >= 0), fastest first.
+
+        Chosen by root, not by label: a growing root named "path (artefact, u
+        fixed)" is listed.
+        """
+        w = np.asarray(self.eigenvalues_complex_form)
+        out = []
+        for i in self.verdict.unstable:
+            k = int(np.argmin([abs(m.eigenvalue - w[i]) for m in self.modes]))
+            out.append(self.modes[k])
+        return tuple(out)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -654,7 +675,9 @@ def analyse(cond):
     named = name_modes(recs, complex_families(), path_root=float(path_root(cond)))
     order = {n: i for i, n in enumerate(MODE_NAMES)}
     named.sort(key=lambda m: (order.get(m.name, len(order)), m.frequency_rad_s))
-    return RotornetModes(cond, w16, np.sort_complex(w), tuple(named), omega, agree)
+    wc = np.sort_complex(w)
+    return RotornetModes(cond, w16, wc, tuple(named), omega, agree,
+                         _verdict.verdict(wc, _verdict.ignorable_states(Ac)))
 
 
 def _namer(omega, mdiag, path):

@@ -21,6 +21,7 @@ from rotornet_ctrl.stability import cases as _cases
 from rotornet_ctrl.stability import modes as _modes
 from rotornet_ctrl.stability import rotornet as _rn
 from rotornet_ctrl.stability import tracking as _tracking
+from rotornet_ctrl.stability import verdict as _verdict
 
 # A coalesced pair is two of the slow whirls past their collision: nutation and
 # precession with flap-only net tilt, spiral and nutation with rigid net tilt (which
@@ -152,6 +153,7 @@ def trajectory_modes(result, indices=None, n_points=60, condition=None):
     W, V, point_names, omegas = [], [], [], []
     for c in conds:
         A, mdiag = _rn.complex_matrix(c)
+        n_ignorable = _verdict.ignorable_states(A)
         w, v = _modes.eigen(A)
         om = float(c.spin_rate)
         recs = [_modes.mode_record(w[k], v[:, k], cnames, om, mdiag, complex_form=True,
@@ -189,13 +191,13 @@ def trajectory_modes(result, indices=None, n_points=60, condition=None):
     E = tracked[:, cols]
     F = E.imag / omegas[:, None]
     G = E.real
-    vehicle = [j for j, nm in enumerate(names) if nm not in _rn.NOT_MODES]
-    if not vehicle:
-        raise ComputationError("no vehicle mode was named along the trajectory")
-    Gv = G[:, vehicle]
+    # the one verdict (stability.verdict): every root but the ignorable lateral
+    # position's exact zero counts, whatever its branch is called
+    live = ~_verdict.neutral_mask(E, n_ignorable)
+    Gv = np.where(live, G, -np.inf)
     gmax = Gv.max(axis=1)
     k = int(np.argmax(gmax))
-    worst_col = vehicle[int(np.argmax(Gv[k]))]
+    worst_col = int(np.argmax(Gv[k]))
     # the point's own shape name of that root (e.g. "divergence (growing)")
     worst = point_names[k][perm[k, cols[worst_col]]]
     # points where the shape names disagree with the branch names
