@@ -32,7 +32,7 @@ def findings():
     assert cset.condition.net_tilt == "rigid"
     i, si = ap.spiral_point(cset)
     plant = cset.plant.take(i)
-    _, _, names = ap.open_loop_names(cset.condition_at(i), plant)
+    _, _, names = ap.open_loop_names(cset.condition.take(i), plant)
     assert names[si] == "spiral"
     b = ap.default_bounds(cset.condition)
     f = measure_findings(plant, np.linspace(0.0, 0.2, 81), np.radians(np.arange(-180.0, 180.0, 5.0)),

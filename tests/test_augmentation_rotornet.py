@@ -105,7 +105,7 @@ def test_condition_set_spans_the_critical_phase(trajectory_set):
     from rotornet_ctrl.entry import load_case, simulate
 
     res = simulate(load_case("cr247-fig17"))
-    d = [x["deceleration_g"] for x in trajectory_set.details]
+    d = [x["trajectory_deceleration_g"] for x in trajectory_set.details]
     assert d[0] >= 1.0 - 1e-9
     assert trajectory_set.points[0] < res.max_temperature.t < res.max_deceleration.t < trajectory_set.points[-1]
     assert trajectory_set.plant.batch_shape == (len(d),)
@@ -178,7 +178,9 @@ def test_closed_loop_modes_names_and_zero_gain():
 def test_margins_two_ways_on_the_model():
     from rotornet_ctrl.augmentation.maps import frequency_margins, loop_margins
 
-    c, _ = ap.case_condition("cr247-fig17", at="spiral")
+    from rotornet_ctrl import flight_cases
+
+    c, _ = flight_cases.case_condition("cr247-fig17", at="spiral")
     p = ap.loop_plant(c)
     # the Fig 39 relief design under rigid net tilt (package docstring): stable
     # (-0.082 1/s), so margins exist

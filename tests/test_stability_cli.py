@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
+from rotornet_ctrl import dynamics, flight_cases
 from rotornet_ctrl.cli import main
-from rotornet_ctrl.stability import cases
 from rotornet_ctrl.stability import rotornet as rn
 from rotornet_ctrl.stability import trajectory as tr
 
@@ -103,7 +103,7 @@ def test_boundary_json_and_files(capsys, tmp_path):
 
 
 def test_trajectory_modes_along_fig17():
-    res = cases.entry_trajectory("cr247-fig17")
+    res = flight_cases.case_trajectory("cr247-fig17")
     ts = tr.trajectory_modes(res, n_points=30)
     assert ts.t.size == ts.h.size == ts.growth_rate_per_s.shape[0] >= 25
     assert "spiral" in ts.names and "net flapping progressive" in ts.names
@@ -119,8 +119,7 @@ def test_trajectory_modes_along_fig17():
     assert np.all(np.abs(np.diff(ts.frequency_per_rev[:, j])) < 0.3)
     # with the cg on the hub plane, the early entry (low coning) is free of divergence
     ts0 = tr.trajectory_modes(res, indices=[5, 10],
-                              condition=lambda r, i: cases.trajectory_condition(r, i).replace(
-                                  cg_height=0.0))
+                              vehicle=dynamics.FlightCondition.report_default(cg_height=0.0))
     assert ts0.max_growth_rate_per_s.max() < rn.DIVERGENCE_GROWTH_THRESHOLD
     with pytest.raises(ValueError, match="n_points"):
         tr.trajectory_modes(res, n_points=1)
@@ -128,7 +127,7 @@ def test_trajectory_modes_along_fig17():
         tr.trajectory_modes(res, indices=[10_000])
 
 
-def test_vehicle_for_case_scaling():
+def test_case_vehicle_scaling():
     from rotornet_ctrl import dynamics
     from rotornet_ctrl.constants import G0
     from rotornet_ctrl.entry import load_case
@@ -136,7 +135,7 @@ def test_vehicle_for_case_scaling():
     base = dynamics.FlightCondition.report_default()
     for name in ("cr247-fig17", "cr247-mars"):
         case = load_case(name)
-        v = cases.vehicle_for_case(name)
+        v, _ = flight_cases.case_vehicle(name)
         total = float(v.payload_mass + v.hub_mass + v.net_mass)
         assert total == pytest.approx(case.weight / G0, rel=1e-12)
         assert float(v.net_radius) == pytest.approx(case.rotor.radius, rel=1e-12)
@@ -150,7 +149,7 @@ def test_vehicle_for_case_scaling():
             float(base.payload_inertia) * mu * lam**2, rel=1e-12)
     # the Fig 17 case flies the report's vehicle: same radius, 3 % lighter (its
     # 2000 lb include the 60 lb rotor)
-    v = cases.vehicle_for_case("cr247-fig17")
+    v, _ = flight_cases.case_vehicle("cr247-fig17")
     assert float(v.net_radius) == pytest.approx(float(base.net_radius), rel=1e-12)
 
 

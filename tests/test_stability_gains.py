@@ -109,8 +109,9 @@ def test_gains_file_gives_the_augmentation_api_closed_loop(capsys, tmp_path, lab
     ol = rn.analyse(cond)
     assert max_matched_distance(as_complex(d["open_loop_eigenvalues"]), ol.eigenvalues) == 0.0
     assert d["closed_loop_stable"] == (not d["unstable_modes"])
-    assert d["closed_loop_stable"] == all(m.growth_rate_per_s <= 0 for m in direct.modes
-                                          if m.name not in rn.NOT_MODES)
+    # the verdict is the roots', never a label's (issue 9): every closed-loop root of
+    # the complex form counts (it has no ignorable state)
+    assert d["closed_loop_stable"] == all(m.growth_rate_per_s < 0 for m in direct.modes)
 
 
 @pytest.mark.parametrize("phase_deg", [0.0, 37.0, -90.0])

@@ -221,7 +221,9 @@ def test_path_root_named_at_the_spiral_point():
     # order, as at the default) and every root must have a name.
     from rotornet_ctrl.augmentation import plant as ap
 
-    c, _ = ap.case_condition("cr247-fig17", at="spiral")
+    from rotornet_ctrl import flight_cases
+
+    c, _ = flight_cases.case_condition("cr247-fig17", at="spiral")
     r = rn.analyse(c)
     assert not any(m.name.startswith("mode ") for m in r.modes)
     assert r.mode(rn.PATH).eigenvalue.real == pytest.approx(float(rn.path_root(c)), rel=0.03)

@@ -8,8 +8,8 @@ planes; the gyro output is the payload attitude alpha) and
 
 * :func:`loop_plant` - the complex form with the hub restraint split off.
 * :func:`real_loop` - the real python-control plant and its signal names.
-* :func:`case_condition` - the flight condition of a CLI ``CASE``.
-* :func:`condition_set` - flight conditions along an entry trajectory.
+* :func:`condition_set` - the case service's conditions along an entry trajectory
+  (:mod:`rotornet_ctrl.flight_cases`) with their loop plants.
 * :func:`default_bounds` - the tuning bounds, stated.
 * :func:`closed_loop_modes` - closed-loop roots named after the open-loop mode
   each one grows from.
@@ -36,10 +36,8 @@ from rotornet_ctrl.stability.tracking import track_roots
 __all__ = [
     "loop_plant",
     "real_loop",
-    "case_condition",
     "ConditionSet",
     "condition_set",
-    "trajectory_window",
     "default_bounds",
     "ClosedLoopMode",
     "ClosedLoopModes",
@@ -48,8 +46,6 @@ __all__ = [
     "rn_modes",
     "spiral_point",
     "augmented_state_space",
-    "vehicle_of",
-    "VEHICLE_FIELDS",
 ]
 
 
@@ -69,18 +65,6 @@ def _coordinate_index(names, prefix):
 def _hub_restraint(cond):
     return (np.asarray(cond.hub_stiffness, dtype=float),
             np.asarray(cond.hub_damping, dtype=float))
-
-
-#: Vehicle fields of a FlightCondition (everything but the flight state; the net-tilt
-#: kinematics goes with the vehicle so that trajectory points keep the base's model).
-VEHICLE_FIELDS = ("payload_mass", "payload_inertia", "cg_height", "hub_radius", "hub_stiffness",
-                  "hub_damping", "hub_polar_inertia", "hub_transverse_inertia", "hub_mass",
-                  "net_mass", "net_radius", "design", "net_tilt")
-
-
-def vehicle_of(cond):
-    """Return the vehicle keyword arguments of a flight condition (for ``from_trajectory_point``)."""
-    return {f: getattr(cond, f) for f in VEHICLE_FIELDS}
 
 
 def loop_plant(cond):
@@ -179,105 +163,6 @@ def augmented_state_space(cond, gains):
     return closed_loop_system(ss, spec, gains)
 
 
-def case_condition(case, at="peak-deceleration", **vehicle_changes):
-    """Return the flight condition of a CLI ``CASE``.
-
-    Parameters
-    ----------
-    case : str
-        ``"default"`` (``FlightCondition.report_default()``) or an entry case name
-        or TOML path, whose trajectory is flown and frozen at one point.
-    at : str or float
-        Which point of an entry case: ``"peak-deceleration"`` (the largest column
-        load on the payload), ``"spiral"`` (:func:`spiral_point` of a 16-point
-        :func:`condition_set`), or a time (s): the sample nearest it.  Ignored for
-        ``"default"``.
-    **vehicle_changes
-        Keyword arguments of ``FlightCondition.report_default`` (``cg_height`` (m),
-        ``hub_stiffness`` (N m/rad) ...) changing the report's vehicle.
-
-    Returns
-    -------
-    (FlightCondition, str)
-        The condition and where it came from.
-    """
-    dyn = _dyn()
-    base = dyn.FlightCondition.report_default(**vehicle_changes)
-    extra = "".join(f", {k}={v!r}" for k, v in vehicle_changes.items())
-    if case == "default":
-        return base, f"FlightCondition.report_default({extra[2:]})"
-    if at == "spiral":
-        cset = condition_set(case, n_points=16, **vehicle_changes)
-        i, _ = spiral_point(cset)
-        d = cset.details[i]
-        cond = dyn.FlightCondition.from_trajectory_point(_simulate(case), d["index"],
-                                                         **vehicle_of(base))
-        return cond, (f"{case} at its spiral-only point, t = {d['t_s']:.1f} s, "
-                      f"{d['deceleration_g']:.1f} g, report vehicle{extra}")
-    res = _simulate(case)
-    if at == "peak-deceleration":
-        i = int(np.argmax(res.deceleration))
-        what = "peak deceleration"
-    else:
-        try:
-            t = float(at)
-        except (TypeError, ValueError):
-            raise ValueError(f"at = {at!r} is not one of 'peak-deceleration', 'spiral' "
-                             "or a time in s") from None
-        v.check_range("at", t, float(res.t[0]), float(res.t[-1]), "s")
-        i = int(np.argmin(np.abs(res.t - t)))
-        what = f"the sample nearest t = {t:g} s"
-    cond = dyn.FlightCondition.from_trajectory_point(res, i, **vehicle_of(base))
-    return cond, (f"{case} at {what}, t = {res.t[i]:.1f} s, "
-                  f"{res.deceleration[i] / 9.80665:.1f} g, report vehicle{extra}")
-
-
-_SIM_CACHE = {}
-
-
-def _simulate(case):
-    """Fly an entry case once per process (the result is immutable)."""
-    from rotornet_ctrl.entry import load_case, simulate
-
-    c = load_case(case)
-    key = str(case)
-    if key not in _SIM_CACHE:
-        _SIM_CACHE[key] = simulate(c)
-    return _SIM_CACHE[key]
-
-
-def trajectory_window(result, start_g=1.0, end_fraction=0.5):
-    """Sample indices from the rise of the deceleration to the end of the critical phase.
-
-    Parameters
-    ----------
-    result : rotornet_ctrl.entry.EntryResult
-        An entry run.
-    start_g : float
-        The window opens where the deceleration first reaches this (g): the vehicle
-        has entered the sensible atmosphere.
-    end_fraction : float
-        It closes where, after its peak, the deceleration has fallen to this
-        fraction of the peak: the critical heating (whose peak comes first) and
-        deceleration are over.
-
-    Returns
-    -------
-    (int, int)
-        First and last index of the window.
-    """
-    v.check_positive("start_g", start_g, "g")
-    v.check_range("end_fraction", end_fraction, 0.0, 1.0, lo_open=True, hi_open=True)
-    d = np.asarray(result.deceleration) / 9.80665
-    k = int(np.argmax(d))
-    if d[k] < start_g:
-        raise ComputationError(f"the deceleration never reaches {start_g} g (peak {d[k]:.3g} g)")
-    i0 = int(np.argmax(d >= start_g))
-    after = np.flatnonzero(d[k:] <= end_fraction * d[k])
-    i1 = k + int(after[0]) if after.size else len(d) - 1
-    return i0, i1
-
-
 @dataclasses.dataclass(frozen=True)
 class ConditionSet:
     """Flight conditions for tuning.
@@ -295,7 +180,12 @@ class ConditionSet:
     description : str
         Where the conditions come from.
     details : tuple of dict
-        Per condition: index, time (s), altitude (m), speed (m/s), deceleration (g).
+        Per condition: index, time (s), altitude (m), speed (m/s), the trajectory's
+        and the analysed deceleration (g) (``flight_cases.case_condition_set``).
+    indices : tuple of int
+        Trajectory sample indices (empty for ``"default"``).
+    source : rotornet_ctrl.flight_cases.CaseSource
+        Case, vehicle and program.
     """
 
     plant: LoopPlant
@@ -304,6 +194,8 @@ class ConditionSet:
     variable: str
     description: str
     details: tuple
+    indices: tuple = ()
+    source: object = None
 
     def label(self, i):
         """JSON-ready description of condition ``i``."""
@@ -314,20 +206,10 @@ class ConditionSet:
         idx = [int(i) for i in indices]
         if not idx:
             raise ValueError("indices is empty; at least one condition is required")
-        cond = self.condition.replace(**{
-            f.name: np.asarray(getattr(self.condition, f.name))[idx]
-            for f in dataclasses.fields(self.condition)
-            if f.name != "design" and np.ndim(getattr(self.condition, f.name)) > 0})
-        return ConditionSet(self.plant.take(np.array(idx)), cond, self.points[idx], self.variable,
-                            self.description + note, tuple(self.details[i] for i in idx))
-
-    def condition_at(self, i):
-        """Return the scalar FlightCondition of condition ``i``."""
-        i = int(i)
-        return self.condition.replace(**{
-            f.name: float(np.asarray(getattr(self.condition, f.name))[i])
-            for f in dataclasses.fields(self.condition)
-            if f.name != "design" and np.ndim(getattr(self.condition, f.name)) > 0})
+        traj = tuple(self.indices[i] for i in idx) if self.indices else ()
+        return ConditionSet(self.plant.take(np.array(idx)), self.condition.subset(idx),
+                            self.points[idx], self.variable, self.description + note,
+                            tuple(self.details[i] for i in idx), traj, self.source)
 
     def mild_only(self, max_growth=0.2):
         """Return the conditions whose hub-locked open loop grows slower than ``max_growth`` (1/s).
@@ -345,61 +227,40 @@ class ConditionSet:
                                  f"{max_growth:g} 1/s (the divergence excluded)")
 
 
-def _stack_conditions(conds):
-    first = conds[0]
-    fields = {}
-    for f in dataclasses.fields(first):
-        vals = [getattr(c, f.name) for c in conds]
-        if all(isinstance(x, (int, float, np.floating, np.ndarray)) for x in vals):
-            fields[f.name] = np.asarray(vals, dtype=float)
-        else:
-            fields[f.name] = vals[0]
-    return first.replace(**fields)
+def condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, program=None,
+                  net_tilt="rigid", **vehicle_changes):
+    """Flight conditions along a case's trajectory as loop plants (or the single default).
 
-
-def condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, **vehicle_changes):
-    """Flight conditions along an entry case's trajectory (or the single default).
+    The conditions are the case service's
+    (:func:`rotornet_ctrl.flight_cases.case_condition_set`: the case's vehicle and
+    program), with their loop plants.
 
     Parameters
     ----------
     case : str
-        Entry case (name or TOML path), or ``"default"`` for the one report-default
-        condition.
+        Entry case (name or TOML path), or ``"default"``.
     n_points : int
-        Number of conditions, evenly spaced in time over :func:`trajectory_window`.
+        Number of conditions, evenly spaced in time over
+        :func:`rotornet_ctrl.flight_cases.trajectory_window`.
     start_g, end_fraction : float
-        Window limits (see :func:`trajectory_window`).
+        Window limits (g, fraction of the peak).
+    program : str, optional
+        Program kind; default the case's own.
+    net_tilt : {"rigid", "flap"}
+        Net-tilt kinematics.
     **vehicle_changes
-        As in :func:`case_condition`.
+        Vehicle fields (SI) set on the case's vehicle (``cg_height`` m ...).
 
     Returns
     -------
     ConditionSet
     """
-    dyn = _dyn()
-    n_points = int(v.check_range("n_points", n_points, 1, 1000))
-    base = dyn.FlightCondition.report_default(**vehicle_changes)
-    extra = "".join(f", {k}={v!r}" for k, v in vehicle_changes.items())
-    if case == "default":
-        batched = _stack_conditions([base])
-        return ConditionSet(loop_plant(batched), batched, np.array([0.0]), "condition",
-                            f"FlightCondition.report_default({extra[2:]})", ({"index": 0},))
-    res = _simulate(case)
-    vehicle = vehicle_of(base)
-    i0, i1 = trajectory_window(res, start_g, end_fraction)
-    targets = np.linspace(res.t[i0], res.t[i1], n_points)
-    idx = sorted({int(np.argmin(np.abs(res.t - tt))) for tt in targets})
-    conds = [dyn.FlightCondition.from_trajectory_point(res, i, **vehicle) for i in idx]
-    batched = _stack_conditions(conds)
-    details = tuple({"index": i, "t_s": float(res.t[i]), "altitude_m": float(res.h[i]),
-                     "altitude_ft": float(res.h[i]) / 0.3048,
-                     "speed_m_s": float(res.u[i]), "speed_ft_s": float(res.u[i]) / 0.3048,
-                     "deceleration_g": float(res.deceleration[i]) / 9.80665} for i in idx)
-    desc = (f"{case}: {len(idx)} points, t = {res.t[i0]:.1f}-{res.t[i1]:.1f} s "
-            f"(deceleration from {start_g:g} g to {end_fraction:g} of its peak after it), "
-            f"report vehicle{extra}")
-    return ConditionSet(loop_plant(batched), batched, res.t[idx].astype(float), "time_s", desc,
-                        details)
+    from rotornet_ctrl import flight_cases
+
+    cc = flight_cases.case_condition_set(case, n_points, start_g, end_fraction, program=program,
+                                         net_tilt=net_tilt, **vehicle_changes)
+    return ConditionSet(loop_plant(cc.condition), cc.condition, cc.points, cc.variable,
+                        cc.description, cc.details, cc.indices, cc.source)
 
 
 def default_bounds(cond, gain_max=None, moment_authority=None, gyro_lag=0.0):

@@ -2,8 +2,10 @@
 
 For each hub radius b/R, the critical payload cg height above the hub plane (h/R)
 against the net's coning angle (deg): above it the vehicle diverges violently.
-CASE fixes everything else exactly as for ``rotornet stability`` (``default`` or a
-built-in entry case's peak-deceleration point); along the coning axis the flight
+CASE fixes everything else exactly as for ``rotornet stability`` (the case service,
+:func:`rotornet_ctrl.flight_cases.case_condition`: ``default``, or an entry case's
+vehicle, program (``--program``) and point (``--at``, default the peak
+deceleration)); along the coning axis the flight
 condition is re-balanced at each coning angle (see
 :func:`rotornet_ctrl.stability.rotornet.divergence_boundaries`).  ``--out DIR``
 writes ``fig37_boundary.csv``, ``fig37_boundary.json`` and ``fig37_boundary.png``.
@@ -20,16 +22,17 @@ DEFAULT_HUB_RADII = (0.05, 0.075, 0.10, 0.15)
 
 def add_arguments(p):
     """Register the subcommand's arguments on parser ``p``."""
-    p.add_argument("case", metavar="CASE",
-                   help="'default' (FlightCondition.report_default), a built-in entry case or a "
-                        ".toml case file")
+    from rotornet_ctrl.cli import _case_options as co
+
+    co.add_case_argument(p, "its condition at --at (default its peak deceleration) is the "
+                            "base of the search")
+    co.add_point_argument(p, "peak-deceleration")
+    co.add_program_argument(p)
     p.add_argument("--hub-radii", nargs="+", type=float, metavar="B", default=None,
                    help="hub radii as b/R (default 0.05 0.075 0.10 0.15)")
     p.add_argument("--quick", action="store_true", help="coarser grid (same tolerances)")
     p.add_argument("--out", metavar="DIR", default=None, help="write CSV, JSON and PNG here")
-    from rotornet_ctrl.cli.cmd_stability import add_net_tilt_argument
-
-    add_net_tilt_argument(p)
+    co.add_vehicle_arguments(p, cg_height=False, hub_radius=False)
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 
 
@@ -38,17 +41,21 @@ def run(args):
     from pathlib import Path
 
     from rotornet_ctrl import _validate as v
+    from rotornet_ctrl import flight_cases
+    from rotornet_ctrl.cli import _case_options as co
     from rotornet_ctrl.cli._common import emit_json
-    from rotornet_ctrl.cli.cmd_stability import condition_for
     from rotornet_ctrl.plots.stability import write_divergence_boundary_files
     from rotornet_ctrl.stability import rotornet as rn
 
     radii = tuple(args.hub_radii) if args.hub_radii else DEFAULT_HUB_RADII
     for r in radii:
         v.check_range("hub_radii", r, 0.0, 0.5, lo_open=True)
-    base, where = condition_for(args.case, net_tilt=args.net_tilt)
+    base, src = flight_cases.case_condition(args.case, at=args.at, program=args.program,
+                                            net_tilt=args.net_tilt, **co.vehicle_changes(args))
     res = rn.divergence_boundaries(base, radii, quick=args.quick)
-    out = {"case": args.case, "condition_source": where, "net_tilt": base.net_tilt}
+    out = {"case": args.case}
+    co.condition_json(out, base, src)
+    where = out["condition_source"]
     out.update(res.as_dict())
     if args.out:
         outdir = Path(args.out)

@@ -1,24 +1,30 @@
 """``rotornet stability CASE``: the modes of one flight condition of the 8-DOF model.
 
-CASE fixes the flight condition:
+CASE fixes the flight condition through the case service
+(:func:`rotornet_ctrl.flight_cases.case_condition`, the same for every command):
 
 ``default``
     ``dynamics.FlightCondition.report_default()``: the report's nominal vehicle
     and flight condition (see that constructor for its sources).
-a built-in entry case (``cr247-fig17`` ...)
-    the case's constant-margin entry is flown and the condition at its peak
-    deceleration (largest column load on the payload) is frozen with
-    ``dynamics.FlightCondition.from_trajectory_point``: coning, spin and speed
-    from the trajectory, dynamic pressure and deceleration from the linear
-    model's own equilibrium (they differ from the trajectory's: another net
-    model), the vehicle from the case (mass, net mass, radius) with
-    report_default's assumptions scaled to it
-    (:func:`rotornet_ctrl.stability.cases.vehicle_for_case`).
+a built-in entry case (``cr247-fig17`` ...) or a ``.toml`` case file
+    the case's entry (its own program, or ``--program``) is flown and the
+    condition at ``--at`` (default the peak deceleration, the largest column load
+    on the payload) is frozen with ``dynamics.FlightCondition.from_trajectory_point``:
+    coning, spin and speed from the trajectory, dynamic pressure and deceleration
+    from the linear model's own equilibrium (printed beside the trajectory's: they
+    differ, another net model), the vehicle from the case (mass, net mass,
+    radius) with report_default's assumptions scaled to it
+    (:func:`rotornet_ctrl.flight_cases.case_vehicle`).
 
 The options then change one field each (the rest held): ``--beta`` the coning
 angle (deg), ``--spin`` the spin rate (rpm), ``--cg-height`` the payload cg height
 above the hub plane and ``--hub-radius`` the hub radius, both as fractions of the
-net radius R when bare numbers ("0.05") or as lengths with a unit ("3 ft", "1 m").
+net radius R when bare numbers ("0.05") or as lengths with a unit ("3 ft", "1 m")
+- the meaning every analysis command gives them (:mod:`rotornet_ctrl.cli._case_options`).
+
+The verdict (``stable``, ``unstable_modes``) is :mod:`rotornet_ctrl.stability.verdict`'s:
+every root but the ignorable lateral position's exact zero must have Re < 0.
+``--fail-unstable`` makes an unstable verdict exit with status 3.
 
 ``--gains FILE`` closes the gyro/actuator augmentation loop of
 :mod:`rotornet_ctrl.augmentation` with the gains of a TOML gains file
@@ -50,119 +56,54 @@ HELP = ("modes of a flight condition (8-DOF linear model): frequencies, damping,
 
 def add_arguments(p):
     """Register the subcommand's arguments on parser ``p``."""
-    p.add_argument("case", metavar="CASE",
-                   help="'default' (FlightCondition.report_default: 25 deg coning, 11.9 g, "
-                        "cg 0.5 m = 0.065 R aft) or a built-in entry case (cr247-fig17 ...): its "
-                        "constant-margin entry at peak deceleration, the case's vehicle")
+    from rotornet_ctrl.cli import _case_options as co
+
+    co.add_case_argument(p, "frozen at --at (default its peak deceleration)")
+    co.add_point_argument(p, "peak-deceleration")
+    co.add_program_argument(p)
     p.add_argument("--beta", metavar="DEG", default=None,
                    help="coning angle (deg); q and deceleration are rebalanced")
     p.add_argument("--spin", metavar="RPM", default=None, help="spin rate (rpm, or '30 rad/s')")
-    p.add_argument("--cg-height", metavar="H", default=None,
-                   help="payload cg height above (aft of, on the payload side of) the hub "
-                        "plane: h/R, or a length ('3 ft'); > 0 is the column-load side")
-    p.add_argument("--hub-radius", metavar="B", default=None,
-                   help="hub radius: b/R, or a length ('2 ft')")
+    co.add_vehicle_arguments(p)
     p.add_argument("--gains", metavar="FILE", default=None,
                    help="TOML gains file (rotornet tune --out): show the closed-loop modes "
                         "of the augmented vehicle (gyro -> gain -> hub-tilt actuator)")
-    add_net_tilt_argument(p)
+    co.add_fail_unstable_argument(p)
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 
 
-#: Net-tilt kinematics the commands offer; the first is their default.
-NET_TILT_OPTIONS = ("rigid", "flap")
+def condition_for(args):
+    """Build the FlightCondition of the options (case service, then --beta/--spin).
 
-
-def add_net_tilt_argument(p):
-    """Add ``--net-tilt {rigid,flap}`` (default rigid) to parser ``p``."""
-    p.add_argument("--net-tilt", choices=NET_TILT_OPTIONS, default=NET_TILT_OPTIONS[0],
-                   help="kinematics of the net tilt mode: 'rigid' (default; the cone tilts "
-                        "(nearly) rigidly relative to the hub, CR-247 Section IX) or 'flap' "
-                        "(generators flap about their hinge tangents only)")
-
-
-def fraction_or_length(text, R, name):
-    """Parse "0.05" (a fraction of R) or "3 ft" (a length) into metres.
-
-    Parameters
-    ----------
-    text : str
-        The option's text.
-    R : float
-        Net radius (m).
-    name : str
-        Option name for messages.
-
-    Returns
-    -------
-    float
-        Length (m).
-    """
-    from rotornet_ctrl import units as u
-
-    s = str(text).strip()
-    try:
-        return float(s) * R
-    except ValueError:
-        return u.parse_quantity(s, "ft", "m", name)
-
-
-def condition_for(case, beta=None, spin=None, cg_height=None, hub_radius=None,
-                  net_tilt=NET_TILT_OPTIONS[0]):
-    """Build the FlightCondition for CASE and the option texts (see module doc).
-
-    Changed parameters are rebalanced (``stability.rotornet.rebalanced``): the
+    Changed coning or spin rate are rebalanced (``FlightCondition.rebalanced``): the
     dynamic pressure and deceleration are solved again for the new cone.
-    ``net_tilt`` ("rigid" or "flap") is the net-tilt kinematics of the vehicle.
 
     Returns
     -------
-    (FlightCondition, str)
-        The condition and a one-line description of where it came from.
+    (FlightCondition, rotornet_ctrl.flight_cases.CaseSource, str)
+        The condition, where it came from, and a note on the changes ("" if none).
     """
     from rotornet_ctrl import _validate as v
-    from rotornet_ctrl import dynamics
+    from rotornet_ctrl import flight_cases
     from rotornet_ctrl import units as u
-    from rotornet_ctrl.stability import rotornet as rn
+    from rotornet_ctrl.cli import _case_options as co
 
-    v.check_choice("net_tilt", net_tilt, NET_TILT_OPTIONS)
-    vehicle = dynamics.FlightCondition.report_default(net_tilt=net_tilt)
-    if case == "default":
-        cond = vehicle
-        where = f"FlightCondition.report_default(net_tilt={net_tilt!r})"
-    else:
-        from rotornet_ctrl.entry import list_cases
-        from rotornet_ctrl.stability import cases
-
-        known = [n for n, _ in list_cases()]
-        # a user's TOML case file works as a built-in name does (load_case reports a
-        # missing or malformed file, naming it)
-        if case not in known and not case.endswith(".toml"):
-            raise ValueError(f"case = {case!r} is not 'default', a built-in entry case "
-                             f"({', '.join(known)}) or a .toml case file")
-        cond, where = cases.peak_deceleration_condition(
-            case, cases.vehicle_for_case(case, vehicle))
-        where += f", net_tilt={net_tilt!r}"
-    R = float(cond.net_radius)
+    cond, src = flight_cases.case_condition(args.case, at=args.at, program=args.program,
+                                            net_tilt=args.net_tilt, **co.vehicle_changes(args))
     changes = {}
-    if beta is not None:
-        deg = v.check_range("beta", math.degrees(u.parse_quantity(beta, "deg", "rad", "beta")),
+    if args.beta is not None:
+        deg = v.check_range("beta", math.degrees(u.parse_quantity(args.beta, "deg", "rad",
+                                                                  "beta")),
                             0.0, 60.0, "deg", lo_open=True)
         changes["coning"] = math.radians(deg)
-    if spin is not None:
+    if args.spin is not None:
         changes["spin_rate"] = v.check_positive(
-            "spin", u.parse_quantity(spin, "rpm", "rad/s", "spin"), "rad/s")
-    if cg_height is not None:
-        changes["cg_height"] = v.check_range(
-            "cg_height", fraction_or_length(cg_height, R, "cg_height"), -R, R, "m")
-    if hub_radius is not None:
-        changes["hub_radius"] = v.check_range(
-            "hub_radius", fraction_or_length(hub_radius, R, "hub_radius"), 0.0, 0.5 * R, "m",
-            lo_open=True)
+            "spin", u.parse_quantity(args.spin, "rpm", "rad/s", "spin"), "rad/s")
+    note = ""
     if changes:
-        cond = rn.rebalanced(cond, **changes)
-        where += " with " + ", ".join(sorted(changes)) + " changed (rebalanced)"
-    return cond, where
+        cond = cond.rebalanced(**changes)
+        note = " with " + ", ".join(sorted(changes)) + " changed (rebalanced)"
+    return cond, src, note
 
 
 def gains_dict(gains):
@@ -175,9 +116,9 @@ def gains_dict(gains):
 
 
 def run(args):
-    """Run the subcommand; return the exit code."""
+    """Run the subcommand; return the exit code (3: unstable with --fail-unstable)."""
+    from rotornet_ctrl.cli import _case_options as co
     from rotornet_ctrl.cli._common import emit_json
-    from rotornet_ctrl.units import both_units
     from rotornet_ctrl.stability import rotornet as rn
 
     gains = None
@@ -186,21 +127,12 @@ def run(args):
 
         # read first: a bad file is bad input (ValueError, exit 2) before any work
         gains = read_gains(args.gains)
-    cond, where = condition_for(args.case, args.beta, args.spin, args.cg_height, args.hub_radius,
-                                net_tilt=args.net_tilt)
+    cond, src, note = condition_for(args)
     res = rn.analyse(cond)
-    R = float(cond.net_radius)
-    out = {"case": args.case, "condition_source": where, "net_tilt": cond.net_tilt}
-    both_units(out, "coning", float(cond.coning), "rad", "deg")
-    both_units(out, "spin_rate", float(cond.spin_rate), "rad_s", "rpm")
-    both_units(out, "cg_height", float(cond.cg_height), "m", "ft")
-    out["cg_height_over_R"] = float(cond.cg_height) / R
-    both_units(out, "hub_radius", float(cond.hub_radius), "m", "ft")
-    out["hub_radius_over_R"] = float(cond.hub_radius) / R
-    both_units(out, "net_radius", R, "m", "ft")
-    both_units(out, "dynamic_pressure", float(cond.dynamic_pressure), "Pa", "psf")
-    both_units(out, "deceleration", float(cond.deceleration), "m_s2", "g")
-    both_units(out, "speed", float(cond.speed), "m_s", "ft_s")
+    out = {"case": args.case}
+    co.condition_json(out, cond, src)
+    out["condition_source"] += note
+
     def pairs(zs):
         return [[float(z.real), float(z.imag)] for z in zs]
 
@@ -234,14 +166,13 @@ def run(args):
         out["open_loop_unstable_modes"] = [m.name for m in res.unstable]
         out["open_loop_stable"] = res.stable
         out["closed_loop_stable"] = verdict.stable
+    code = co.verdict_exit(args, verdict.stable)
     if args.json:
         emit_json(out)
-        return 0
-    print(f"Rotornet modes: {args.case} ({where})")
-    print(f"  coning {out['coning_deg']:.2f} deg, spin {out['spin_rate_rpm']:.1f} rpm, "
-          f"h/R {out['cg_height_over_R']:.4f}, b/R {out['hub_radius_over_R']:.4f}, "
-          f"q {out['dynamic_pressure_psf']:.2f} psf, {out['deceleration_g']:.2f} g, "
-          f"net tilt {cond.net_tilt}")
+        return code
+    print(f"Rotornet modes: {args.case}")
+    for line in co.condition_lines(out):
+        print(line)
     if gains is not None:
         extra = ("" if gains.ks is None else
                  f", k_s {gains.ks:.4g} N m/rad, c_s {gains.cs:.4g} N m s/rad")
@@ -257,6 +188,7 @@ def run(args):
         fpr = "-" if m.frequency_per_rev is None else f"{m.frequency_per_rev:.4f}"
         print(f"  {m.name:28s} {m.growth_rate_per_s:11.4g} {fpr:>10s} {m.frequency_rad_s:11.4g} "
               f"{m.damping_ratio:8.4f} {m.whirl:>9s}  {t}")
-    if unstable:
-        print("  unstable: " + ", ".join(unstable))
-    return 0
+    print(("  stable" if verdict.stable else "  UNSTABLE: " + ", ".join(unstable))
+          + f" (largest growth rate {verdict.max_growth_rate_per_s:.4g} 1/s, the ignorable "
+            "lateral position's zero left out)")
+    return code

@@ -1,17 +1,26 @@
 """``rotornet tune CASE [--out gains.toml] [--json]``: tune the augmentation loop.
 
-The flight conditions are points of CASE's constant-margin entry (``cr247-fig17``
-by default in the report) from the rise of the deceleration to the end of the
-critical heating and deceleration (:func:`rotornet_ctrl.augmentation.plant.
-trajectory_conditions`); ``default`` tunes for the single report-default condition.
+The flight conditions are points of CASE's entry (the case service,
+:func:`rotornet_ctrl.flight_cases.case_condition_set`: the case's vehicle and its own
+program unless ``--program``; ``cr247-fig17`` in the report) from the rise of the
+deceleration to the end of the critical heating and deceleration
+(:func:`rotornet_ctrl.flight_cases.trajectory_window`); ``default`` tunes for the
+single report-default condition.
 The loop (stiff, or series spring/damper with ``--actuator series``, the default)
 is tuned to maximise the worst damping ratio over every mode of every condition
 within the stated bounds, and written to a gains TOML file that
 ``rotornet augment --gains`` and the simulator read.  ``--net-tilt {rigid,flap}``
-picks the net-tilt kinematics (default rigid); the JSON records it.
+picks the net-tilt kinematics (default rigid); the JSON records it.  The verdict
+(``all_stable``, :mod:`rotornet_ctrl.stability.verdict` at every condition) does not
+change the exit status unless ``--fail-unstable`` is given: then a result that is not
+stable at every condition exits with status 3 (the gains file is still written).
+Option meanings (bare ``--moment-authority`` in N*m/rad, ``--cg-height`` as h/R):
+:mod:`rotornet_ctrl.cli._case_options`.
 """
 
 import math
+
+import numpy as np
 
 COMMAND = "tune"
 HELP = "tune |A|, phase, k_s, c_s for the worst-case damping along an entry; write gains.toml"
@@ -21,14 +30,18 @@ def add_arguments(p):
     """Register the options."""
     from rotornet_ctrl.cli._common import quantity
 
-    p.add_argument("case", metavar="CASE", help="a built-in entry case, or 'default'")
+    from rotornet_ctrl.cli import _case_options as co
+
+    co.add_case_argument(p, "tuned over --points conditions along its entry")
     p.add_argument("--out", default=None, help="gains file to write (e.g. gains.toml)")
     p.add_argument("--actuator", choices=("series", "stiff"), default="series")
     p.add_argument("--objective", choices=("damping", "real_part"), default="damping")
     p.add_argument("--points", type=int, default=12, help="flight conditions along the entry")
     p.add_argument("--gain-max", type=float, default=None, help="largest |A| (rad/rad)")
-    p.add_argument("--moment-authority", type=quantity("ft*lbf/radian", "N*m/radian", "moment_authority"),
-                   default=None, help="largest |A| k_s (ft lbf per rad of error, or with a unit)")
+    p.add_argument("--moment-authority", type=quantity("N*m/radian", "N*m/radian",
+                                                       "moment_authority"),
+                   default=None, help="largest |A| k_s: bare N*m per rad of error (or with a "
+                                      "unit, '1e5 ft*lbf/rad')")
     p.add_argument("--gyro-lag", type=quantity("s", "s", "gyro_lag"), default=0.0,
                    help="gyro lag time constant (s)")
     p.add_argument("--gain-tolerance", type=float, default=1.0,
@@ -40,9 +53,9 @@ def add_arguments(p):
                         "than 3.5 s (drops the violent divergence, a design constraint: Fig 37)")
     p.add_argument("--schedule", type=int, default=0, metavar="N",
                    help="also tune a schedule at N nodes and compare it with the fixed set")
-    from rotornet_ctrl.cli.cmd_augment import add_condition_arguments
-
-    add_condition_arguments(p, None)
+    co.add_program_argument(p)
+    co.add_vehicle_arguments(p)
+    co.add_fail_unstable_argument(p)
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 
 
@@ -55,10 +68,11 @@ def run(args):
     from rotornet_ctrl.cli._common import emit_json
     from rotornet_ctrl.cli.cmd_augment import gains_json
 
-    v.check_range("points", args.points, 1, 500)
-    from rotornet_ctrl.cli.cmd_augment import vehicle_changes
+    from rotornet_ctrl.cli import _case_options as co
 
-    cset = ap.condition_set(args.case, n_points=args.points, **vehicle_changes(args))
+    v.check_range("points", args.points, 1, 500)
+    cset = ap.condition_set(args.case, n_points=args.points, program=args.program,
+                            net_tilt=args.net_tilt, **co.vehicle_changes(args))
     if args.mild_only:
         cset = cset.mild_only()
     bounds = ap.default_bounds(cset.condition, gain_max=args.gain_max,
@@ -67,6 +81,7 @@ def run(args):
                gain_tolerance=args.gain_tolerance, phase_tolerance=args.phase_tolerance)
     out = {"case": args.case, "condition_source": cset.description,
            "net_tilt": str(cset.condition.net_tilt)}
+    out.update(cset.source.as_dict())
     gains_json(out, res.gains)
     out["worst_damping_ratio"] = res.worst_damping_ratio
     out["worst_condition"] = cset.label(res.worst_condition)
@@ -114,15 +129,18 @@ def run(args):
                     comment=f"rotornet tune {args.case} (net tilt {args.net_tilt}): worst damping ratio "
                             f"{res.worst_damping_ratio:.4f} over {len(res.damping_ratio)} conditions")
         out["gains_file"] = str(args.out)
+    out["n_unstable_conditions"] = int(np.sum(np.asarray(res.growth_rate) >= 0))
+    code = co.verdict_exit(args, res.all_stable)
     if args.json:
         emit_json(out)
-        return 0
+        return code
     g = res.gains
     print(f"Tuned augmentation for {args.case} ({cset.description})")
     extra = "" if g.ks is None else f", k_s {g.ks:.4g} N m/rad, c_s {g.cs:.4g} N m s/rad"
     print(f"  {g.actuator}: |A| {g.gain:.4g}, phase {math.degrees(g.phase):.2f} deg{extra}")
     print(f"  worst damping ratio {res.worst_damping_ratio:.4f} at {out['worst_condition']}"
-          f" (coarse grid best {res.coarse_worst_damping_ratio:.4f}); all stable: {res.all_stable}")
+          f" (coarse grid best {res.coarse_worst_damping_ratio:.4f}); all stable: {res.all_stable}"
+          f" ({out['n_unstable_conditions']} of {len(res.growth_rate)} conditions unstable)")
     if m is not None:
         print(f"  margins: gain x{m.gain_up:.3g} / /{m.gain_down:.3g}, phase +{math.degrees(m.phase_lead):.1f}"
               f" / -{math.degrees(m.phase_lag):.1f} deg")
@@ -132,4 +150,4 @@ def run(args):
               f" against fixed {s['worst_damping_ratio_fixed']:.4f}")
     if args.out:
         print(f"  wrote {args.out}")
-    return 0
+    return code

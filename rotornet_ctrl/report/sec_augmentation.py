@@ -187,7 +187,9 @@ def build(outdir, quick):
     from rotornet_ctrl.augmentation.tuning import compare_schedule, tune, tune_schedule
     from rotornet_ctrl.plots import augmentation as pa
 
-    cond, where = ap.case_condition("cr247-fig17", at="spiral")
+    from rotornet_ctrl import flight_cases
+
+    cond, _ = flight_cases.case_condition("cr247-fig17", at="spiral")
     arts, _ = write_maps(outdir, cond, quick)
 
     # Tuned over the whole entry window from 1 g to the end of the critical phase,
@@ -203,27 +205,38 @@ def build(outdir, quick):
     p = outdir / "augmentation_tuned_damping.png"
     fig.savefig(p, dpi=110)
     plt.close(fig)
+    # what the tuned gains achieve, by the one verdict (stability.verdict: every
+    # closed-loop root Re < 0; res.growth_rate is its max_growth_rate per condition)
+    n_cond = len(res.damping_ratio)
+    n_unstable = int(np.sum(np.asarray(res.growth_rate) >= 0))
+    achieved = (f"the tuned gains leave {n_unstable} of the {n_cond} conditions unstable"
+                if n_unstable else f"the tuned gains make all {n_cond} conditions stable")
     arts.append(Artifact(p, "", "tuned loop (series actuator): smallest damping ratio at each "
                          "flight condition along the cr247-fig17 entry "
-                         f"({cset.condition.net_tilt} net tilt; all stable: {res.all_stable}, "
-                         f"worst {res.worst_damping_ratio:.4g})"))
+                         f"({cset.condition.net_tilt} net tilt, {cset.source.vehicle}; "
+                         f"{achieved}; worst damping {res.worst_damping_ratio:.4g}, largest "
+                         f"growth {float(np.max(res.growth_rate)):.3g} 1/s)"))
     rows = []
-    for i in range(len(res.damping_ratio)):
+    for i in range(n_cond):
         d = cset.label(i)
         rows.append([d.get("t_s", 0.0), d.get("altitude_ft", 0.0), d.get("speed_ft_s", 0.0),
-                     d.get("deceleration_g", 0.0), float(res.damping_ratio[i]),
-                     float(res.growth_rate[i]), "worst" if i == res.worst_condition else ""])
+                     d.get("trajectory_deceleration_g", 0.0), d.get("deceleration_g", 0.0),
+                     float(res.damping_ratio[i]), float(res.growth_rate[i]),
+                     int(res.growth_rate[i] < 0), "worst" if i == res.worst_condition else ""])
     arts.append(Artifact(_csv(outdir / "augmentation_worst_case.csv",
-                              ["t_s", "altitude_ft", "speed_ft_s", "deceleration_g",
-                               "worst_damping_ratio", "max_growth_per_s", "note"], rows), "",
-                         "worst-case table: damping and growth per condition with the tuned gains"))
+                              ["t_s", "altitude_ft", "speed_ft_s", "trajectory_deceleration_g",
+                               "analysed_deceleration_g", "worst_damping_ratio",
+                               "max_growth_per_s", "stable", "note"], rows), "",
+                         f"worst-case table: damping, growth and verdict per condition with the "
+                         f"tuned gains ({achieved}; trajectory and analysed (linear-model "
+                         "equilibrium) decelerations)"))
     p = write_gains(outdir / "augmentation_gains.toml", res.gains,
                     comment=f"tuned by rotornet report over {cset.description}")
     arts.append(Artifact(p, "", "the tuned gains file (read by rotornet augment --gains)"))
 
     worst = cset.plant.take(res.worst_condition)
     g = res.gains
-    _, _, wnames = ap.open_loop_names(cset.condition_at(res.worst_condition), worst, g.ks, g.cs,
+    _, _, wnames = ap.open_loop_names(cset.condition.take(res.worst_condition), worst, g.ks, g.cs,
                                       g.gyro_lag)
     wsi = wnames.index("spiral") if "spiral" in wnames else None
     tl = [gain_locus(worst, np.linspace(0.0, max(2.0 * g.gain, 1e-3), 41 if quick else 121),

@@ -65,7 +65,7 @@ def build(outdir, quick):
     from rotornet_ctrl._json import jsonable
     from rotornet_ctrl.plots import stability as pst
     from rotornet_ctrl.stability import boundary as bd
-    from rotornet_ctrl.stability import cases
+    from rotornet_ctrl import flight_cases
     from rotornet_ctrl.stability import rotornet as rn
     from rotornet_ctrl.stability import trajectory as tr
 
@@ -208,10 +208,9 @@ def build(outdir, quick):
                              "points of the backward-whirl boundary (0.001 R in h)"))
 
     # -- along the entry --------------------------------------------------------------------
-    res = cases.entry_trajectory("cr247-fig17")
-    veh = cases.vehicle_for_case("cr247-fig17")
-    ts = tr.trajectory_modes(res, n_points=25 if quick else 120,
-                             condition=lambda r_, i: cases.trajectory_condition(r_, i, veh))
+    res = flight_cases.case_trajectory("cr247-fig17")
+    veh, _ = flight_cases.case_vehicle("cr247-fig17")
+    ts = tr.trajectory_modes(res, n_points=25 if quick else 120, vehicle=veh)
     for against in ("time", "altitude"):
         fig = pst.plot_trajectory_stability(ts, against=against,
                                             skip=(rn.NEUTRAL, rn.PATH, "hub tilt forward",
@@ -223,8 +222,7 @@ def build(outdir, quick):
                              f"{float(veh.cg_height / veh.net_radius):.3f} R aft, "
                              f"{veh.net_tilt} net tilt); star: least stable point"))
     veh0 = veh.replace(cg_height=0.0)
-    ts0 = tr.trajectory_modes(res, n_points=25 if quick else 120,
-                              condition=lambda r_, i: cases.trajectory_condition(r_, i, veh0))
+    ts0 = tr.trajectory_modes(res, n_points=25 if quick else 120, vehicle=veh0)
     fig = pst.plot_trajectory_stability(ts0, against="time",
                                         skip=(rn.NEUTRAL, rn.PATH, "hub tilt forward",
                                               "hub tilt backward"))

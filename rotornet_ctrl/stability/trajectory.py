@@ -17,7 +17,6 @@ from scipy.optimize import linear_sum_assignment
 
 from rotornet_ctrl import dynamics
 from rotornet_ctrl.errors import ComputationError
-from rotornet_ctrl.stability import cases as _cases
 from rotornet_ctrl.stability import modes as _modes
 from rotornet_ctrl.stability import rotornet as _rn
 from rotornet_ctrl.stability import tracking as _tracking
@@ -104,7 +103,7 @@ class TrajectoryStability:
         return out
 
 
-def trajectory_modes(result, indices=None, n_points=60, condition=None):
+def trajectory_modes(result, indices=None, n_points=60, vehicle=None):
     """Frozen-time modes at points along an entry trajectory.
 
     Parameters
@@ -116,12 +115,12 @@ def trajectory_modes(result, indices=None, n_points=60, condition=None):
         Sample indices to analyse (default: ``n_points`` spread evenly in time).
     n_points : int, optional
         Number of points when ``indices`` is not given.
-    condition : callable, optional
-        ``condition(result, index) -> FlightCondition`` (default
-        :func:`rotornet_ctrl.stability.cases.trajectory_condition`: the
-        trajectory's coning, spin and speed with ``report_default``'s vehicle);
-        lets a caller change a design parameter (hub radius, cg height) along
-        the whole entry.
+    vehicle : FlightCondition, optional
+        Whose vehicle (``vehicle.vehicle()``) flies the trajectory (default
+        ``report_default``'s; a case's: :func:`rotornet_ctrl.flight_cases.
+        case_vehicle`); each point takes the trajectory's coning, spin and speed
+        and the linear model's own equilibrium
+        (``FlightCondition.from_trajectory_point``).
 
     Returns
     -------
@@ -146,8 +145,8 @@ def trajectory_modes(result, indices=None, n_points=60, condition=None):
         if idx.ndim != 1 or idx.size < 1 or idx.min() < -n or idx.max() >= n:
             raise ValueError(f"indices must be 1-D within 0..{n - 1}")
         idx = idx % n
-    build = condition or _cases.trajectory_condition
-    conds = [build(result, int(i)) for i in idx]
+    veh = (vehicle or dynamics.FlightCondition.report_default()).vehicle()
+    conds = [dynamics.FlightCondition.from_trajectory_point(result, int(i), **veh) for i in idx]
     fam = _rn.complex_families()
     cnames = tuple(dynamics.COMPLEX_COORDINATES)
     W, V, point_names, omegas = [], [], [], []

@@ -43,7 +43,9 @@ def main(argv=None):
     if args.plant == "rotornet":
         from rotornet_ctrl.augmentation import plant as ap_
 
-        cond, _ = ap_.case_condition("default")
+        from rotornet_ctrl import flight_cases
+
+        cond, _ = flight_cases.case_condition("default")
         one = ap_.loop_plant(cond)
         t0 = time.perf_counter()
         cset = ap_.condition_set("cr247-fig17", n_points=20)

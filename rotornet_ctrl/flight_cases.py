@@ -1,0 +1,414 @@
+"""The one case service: a case becomes the flight conditions every command analyses.
+
+DESIGN.md: "One service turns a case into flight conditions and trajectories for
+every command".  ``rotornet stability``, ``boundary``, ``augment``, ``augment-map``,
+``tune``, the report's stability and augmentation sections and the Python API all
+call :func:`case_condition` or :func:`case_condition_set`, so one case gives one
+answer whichever command asks.
+
+What a case becomes
+-------------------
+``"default"``
+    ``FlightCondition.report_default(net_tilt=...)`` (25 deg coning, the report's
+    manned vehicle at its temperature peak); no trajectory.
+a built-in case name (``cr247-fig17`` ...) or a ``.toml`` case file
+    *Vehicle*: the case's own total mass (weight / g0), net mass and net radius;
+    what a case does not carry (payload pitch inertia, cg height, hub mass,
+    radius, inertias, spring and damper) is ``report_default``'s assumption scaled
+    to the case (:func:`case_vehicle`): lengths with the net radius R, masses with
+    the total mass m, inertias, hub spring and damper with m R^2 (so the hub's
+    natural frequency and damping time are kept).  For ``cr247-fig17`` the length
+    scale is 1 and the mass scale 0.97 (the case's 2000 lb include the rotor;
+    report_default's 2000 lb exclude it).
+    *Program*: the case's own ``[program]`` unless ``program=`` names another
+    (:data:`rotornet_ctrl.entry.programs.PROGRAM_KINDS`).
+    *Trajectory*: :func:`rotornet_ctrl.entry.simulate` of the case and program,
+    flown once per process (:func:`case_trajectory`).
+    *Point*: ``"peak-deceleration"`` (the largest column load on the payload, the
+    cause of the Fig 37 divergence), ``"spiral"`` (the point of a 16-point window
+    where the hub-locked vehicle is unstable through the spiral alone,
+    :func:`rotornet_ctrl.augmentation.plant.spiral_point`), or a time (s): the
+    sample nearest it.  A window (:func:`trajectory_window`) of evenly spaced
+    points gives a condition set (:func:`case_condition_set`).
+
+At a trajectory point the coning angle, spin rate and speed are the trajectory's;
+the linear model then solves its *own* equilibrium for the dynamic pressure and
+deceleration (``FlightCondition.from_trajectory_point``: the exactly conical
+rigid-generator cone, not the trajectory's membrane net), so the analysed
+deceleration differs from the trajectory's (33.3 g analysed against 19.4 g flown
+at the cr247-fig17 peak, b/R = 0.075).  :class:`CaseSource` carries both, and the
+commands print both (``trajectory_deceleration_g`` beside ``deceleration_g``).
+
+Vehicle changes (``cg_height``, ``hub_radius``, ``hub_stiffness`` ..., SI) are
+applied to the case's vehicle after the scaling, by ``FlightCondition.rebalanced``
+(a new hub radius scales the hub inertias as b^2).
+"""
+
+import dataclasses
+import functools
+from pathlib import Path
+
+import numpy as np
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl.constants import G0
+from rotornet_ctrl.errors import ComputationError
+
+__all__ = ["DEFAULT_CASE", "POINTS", "CaseSource", "CaseConditionSet", "check_case",
+           "case_vehicle", "case_trajectory", "trajectory_window", "case_condition",
+           "case_condition_set"]
+
+#: The case name of ``FlightCondition.report_default``.
+DEFAULT_CASE = "default"
+#: The named trajectory points (besides a time in s).
+POINTS = ("peak-deceleration", "spiral")
+
+
+def _dyn():
+    from rotornet_ctrl import dynamics
+
+    return dynamics
+
+
+def check_case(case):
+    """Return ``case`` if it is ``"default"``, a built-in case or a ``.toml`` file.
+
+    Raises
+    ------
+    ValueError
+        Naming the case and what is allowed.
+    """
+    from rotornet_ctrl.entry import list_cases
+
+    case = str(case)
+    if case == DEFAULT_CASE:
+        return case
+    known = [n for n, _ in list_cases()]
+    if case not in known and not case.endswith(".toml"):
+        raise ValueError(f"case = {case!r} is not 'default', a built-in entry case "
+                         f"({', '.join(known)}) or a .toml case file")
+    return case
+
+
+def _cache_key(case):
+    s = str(case)
+    return str(Path(s).resolve()) if s.endswith(".toml") else s
+
+
+@functools.lru_cache(maxsize=16)
+def _fly(key, program):
+    from rotornet_ctrl import entry
+
+    c = entry.load_case(key)
+    return entry.simulate(c, program)
+
+
+def case_trajectory(case, program=None):
+    """Fly a case's entry once per process (the result is immutable).
+
+    Parameters
+    ----------
+    case : str
+        Built-in case name or TOML path.
+    program : str, optional
+        Program kind (``PROGRAM_KINDS``); default the case's own.
+
+    Returns
+    -------
+    rotornet_ctrl.entry.EntryResult
+    """
+    from rotornet_ctrl.entry.programs import PROGRAM_KINDS
+
+    if program is not None:
+        v.check_choice("program", program, PROGRAM_KINDS)
+    if check_case(case) == DEFAULT_CASE:
+        raise ValueError("case = 'default' has no trajectory; give an entry case")
+    return _fly(_cache_key(case), program)
+
+
+def case_vehicle(case, net_tilt="rigid", **vehicle_changes):
+    """Return the case's vehicle as a condition at report_default's flight state.
+
+    Parameters
+    ----------
+    case : str
+        ``"default"``, a built-in case or a TOML path.
+    net_tilt : {"rigid", "flap"}
+        Net-tilt kinematics.
+    **vehicle_changes
+        ``FlightCondition`` vehicle fields (SI) set after the scaling.
+
+    Returns
+    -------
+    (FlightCondition, str)
+        The vehicle (use ``.vehicle()`` for its fields) and a description of it,
+        stating the scale factors.
+    """
+    dyn = _dyn()
+    base = dyn.FlightCondition.report_default(net_tilt=net_tilt)
+    if check_case(case) == DEFAULT_CASE:
+        veh, what = base, "report_default vehicle"
+    else:
+        from rotornet_ctrl import entry
+
+        c = entry.load_case(case)
+        m = float(c.weight) / G0
+        m_net = float(c.rotor.mass)
+        R = float(c.rotor.radius)
+        m0 = float(base.payload_mass + base.hub_mass + base.net_mass)
+        lam = R / float(base.net_radius)
+        mu = m / m0
+        mr2 = mu * lam**2
+        m_hub = float(base.hub_mass) * mu
+        if not m - m_net - m_hub > 0:
+            raise ComputationError(f"case {case!r}: no payload mass left after the net "
+                                   f"({m_net:.3g} kg) and hub ({m_hub:.3g} kg) of {m:.3g} kg")
+        veh = base.replace(
+            payload_mass=m - m_net - m_hub, payload_inertia=base.payload_inertia * mr2,
+            cg_height=base.cg_height * lam, hub_radius=base.hub_radius * lam,
+            hub_stiffness=base.hub_stiffness * mr2, hub_damping=base.hub_damping * mr2,
+            hub_polar_inertia=base.hub_polar_inertia * mr2,
+            hub_transverse_inertia=base.hub_transverse_inertia * mr2, hub_mass=m_hub,
+            net_mass=m_net, net_radius=R)
+        what = (f"case vehicle ({m:.4g} kg, net {m_net:.4g} kg, R {R:.4g} m; report_default's "
+                f"assumptions scaled x{lam:.4g} in length, x{mu:.4g} in mass)")
+    changes = {k: x for k, x in vehicle_changes.items() if x is not None}
+    if changes:
+        veh = veh.rebalanced(**changes)
+        what += " with " + ", ".join(f"{k} = {float(x):.4g}" for k, x in sorted(changes.items()))
+    return veh, what + f", net tilt {net_tilt}"
+
+
+@dataclasses.dataclass(frozen=True)
+class CaseSource:
+    """Where a flight condition came from (echoed by every command).
+
+    Attributes
+    ----------
+    case : str
+        The case as given.
+    vehicle : str
+        Which vehicle (report_default or the case's, with its scale factors).
+    program : str or None
+        The program flown (None for ``"default"``).
+    point : str
+        Which trajectory point (or ``"report_default flight state"``).
+    index : int or None
+        Trajectory sample index.
+    t_s, altitude_m : float or None
+        Time (s) and altitude (m) of the point.
+    trajectory_deceleration_m_s2, trajectory_dynamic_pressure_Pa : float or None
+        The trajectory's own deceleration (m/s^2) and dynamic pressure (Pa) at the
+        point; the analysed ones are the linear model's equilibrium (see module doc).
+    """
+
+    case: str
+    vehicle: str
+    program: str | None
+    point: str
+    index: int | None = None
+    t_s: float | None = None
+    altitude_m: float | None = None
+    trajectory_deceleration_m_s2: float | None = None
+    trajectory_dynamic_pressure_Pa: float | None = None
+
+    def describe(self):
+        """One line: case, program, point, vehicle."""
+        prog = "" if self.program is None else f", {self.program} program"
+        at = self.point
+        if self.t_s is not None:
+            at += (f", t = {self.t_s:.1f} s, h = {self.altitude_m / 1000:.1f} km, "
+                   f"{self.trajectory_deceleration_m_s2 / G0:.1f} g on the trajectory")
+        return f"{self.case}{prog} at {at}; {self.vehicle}"
+
+    def as_dict(self):
+        """JSON-ready dict (SI and g / psf beside)."""
+        from rotornet_ctrl.units import both_units
+
+        out = {"case": self.case, "vehicle": self.vehicle, "program": self.program,
+               "trajectory_point": self.point, "trajectory_index": self.index,
+               "trajectory_t_s": self.t_s, "trajectory_altitude_m": self.altitude_m}
+        if self.trajectory_deceleration_m_s2 is None:
+            out["trajectory_deceleration_m_s2"] = out["trajectory_deceleration_g"] = None
+            out["trajectory_dynamic_pressure_Pa"] = out["trajectory_dynamic_pressure_psf"] = None
+        else:
+            both_units(out, "trajectory_deceleration", self.trajectory_deceleration_m_s2,
+                       "m_s2", "g")
+            both_units(out, "trajectory_dynamic_pressure", self.trajectory_dynamic_pressure_Pa,
+                       "Pa", "psf")
+        return out
+
+
+def _point_source(case, program, vehicle_what, res, i, what):
+    return CaseSource(case, vehicle_what, res.program if program is None else program, what,
+                      int(i), float(res.t[i]), float(res.h[i]), float(res.deceleration[i]),
+                      float(res.q[i]))
+
+
+def case_condition(case, at="peak-deceleration", program=None, net_tilt="rigid",
+                   **vehicle_changes):
+    """Return the flight condition of a case at one point, and where it came from.
+
+    Parameters
+    ----------
+    case : str
+        ``"default"``, a built-in case name or a TOML path.
+    at : str or float
+        ``"peak-deceleration"``, ``"spiral"`` or a time (s); ignored for ``"default"``.
+    program : str, optional
+        Program kind; default the case's own.
+    net_tilt : {"rigid", "flap"}
+        Net-tilt kinematics.
+    **vehicle_changes
+        Vehicle fields (SI), e.g. ``cg_height`` (m), set on the case's vehicle.
+
+    Returns
+    -------
+    (FlightCondition, CaseSource)
+    """
+    dyn = _dyn()
+    veh, vwhat = case_vehicle(case, net_tilt, **vehicle_changes)
+    if case == DEFAULT_CASE:
+        return veh, CaseSource(case, vwhat, None, "report_default flight state")
+    res = case_trajectory(case, program)
+    if at == "spiral":
+        from rotornet_ctrl.augmentation import plant as ap
+
+        cset = ap.condition_set(case, n_points=16, program=program, net_tilt=net_tilt,
+                                **vehicle_changes)
+        k, _ = ap.spiral_point(cset)
+        i = cset.indices[k]
+        what = "its spiral-only point"
+    elif at == "peak-deceleration":
+        dec = np.asarray(res.deceleration, float)
+        if dec.size == 0 or not np.all(np.isfinite(dec)):
+            raise ComputationError(f"case {case!r}: the trajectory has no deceleration history")
+        i = int(np.argmax(dec))
+        what = "peak deceleration"
+    else:
+        try:
+            t = float(at)
+        except (TypeError, ValueError):
+            raise ValueError(f"at = {at!r} is not one of 'peak-deceleration', 'spiral' "
+                             "or a time in s") from None
+        v.check_range("at", t, float(res.t[0]), float(res.t[-1]), "s")
+        i = int(np.argmin(np.abs(np.asarray(res.t) - t)))
+        what = f"the sample nearest t = {t:g} s"
+    cond = dyn.FlightCondition.from_trajectory_point(res, i, **veh.vehicle())
+    return cond, _point_source(case, program, vwhat, res, i, what)
+
+
+def trajectory_window(result, start_g=1.0, end_fraction=0.5):
+    """Sample indices from the rise of the deceleration to the end of the critical phase.
+
+    Parameters
+    ----------
+    result : rotornet_ctrl.entry.EntryResult
+        An entry run.
+    start_g : float
+        The window opens where the deceleration first reaches this (g): the vehicle
+        has entered the sensible atmosphere.
+    end_fraction : float
+        It closes where, after its peak, the deceleration has fallen to this
+        fraction of the peak: the critical heating (whose peak comes first) and
+        deceleration are over.
+
+    Returns
+    -------
+    (int, int)
+        First and last index of the window.
+    """
+    v.check_positive("start_g", start_g, "g")
+    v.check_range("end_fraction", end_fraction, 0.0, 1.0, lo_open=True, hi_open=True)
+    d = np.asarray(result.deceleration) / G0
+    k = int(np.argmax(d))
+    if d[k] < start_g:
+        raise ComputationError(f"the deceleration never reaches {start_g} g (peak {d[k]:.3g} g)")
+    i0 = int(np.argmax(d >= start_g))
+    after = np.flatnonzero(d[k:] <= end_fraction * d[k])
+    i1 = k + int(after[0]) if after.size else len(d) - 1
+    return i0, i1
+
+
+@dataclasses.dataclass(frozen=True)
+class CaseConditionSet:
+    """Flight conditions of a case along a window of its trajectory.
+
+    Attributes
+    ----------
+    condition : FlightCondition
+        Batched, shape (n,).
+    indices : tuple of int
+        Trajectory sample indices (empty for ``"default"``).
+    points : numpy.ndarray
+        Scheduling variable (time, s; 0 for ``"default"``).
+    variable : str
+        Its name with unit.
+    description : str
+        Where the conditions come from (case, program, window, vehicle).
+    details : tuple of dict
+        Per condition: index, time (s), altitude (m, ft), speed (m/s, ft/s), the
+        trajectory's deceleration (g) and dynamic pressure (Pa), and the analysed
+        (linear model's) deceleration (g).
+    source : CaseSource
+        The case, vehicle and program (point: the window).
+    """
+
+    condition: object
+    indices: tuple
+    points: np.ndarray
+    variable: str
+    description: str
+    details: tuple
+    source: CaseSource
+
+
+def case_condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, program=None,
+                       net_tilt="rigid", **vehicle_changes):
+    """Flight conditions along a case's trajectory (or the single default).
+
+    Parameters
+    ----------
+    case : str
+        Entry case (name or TOML path), or ``"default"``.
+    n_points : int
+        Number of conditions, evenly spaced in time over :func:`trajectory_window`
+        (samples nearest those times; duplicates merged).
+    start_g, end_fraction : float
+        Window limits (see :func:`trajectory_window`).
+    program, net_tilt, **vehicle_changes
+        As in :func:`case_condition`.
+
+    Returns
+    -------
+    CaseConditionSet
+    """
+    dyn = _dyn()
+    n_points = int(v.check_range("n_points", n_points, 1, 1000))
+    veh, vwhat = case_vehicle(case, net_tilt, **vehicle_changes)
+    if case == DEFAULT_CASE:
+        src = CaseSource(case, vwhat, None, "report_default flight state")
+        return CaseConditionSet(dyn.FlightCondition.stack([veh]), (), np.array([0.0]),
+                                "condition", src.describe(),
+                                ({"index": 0, "deceleration_g": float(veh.deceleration) / G0},),
+                                src)
+    res = case_trajectory(case, program)
+    i0, i1 = trajectory_window(res, start_g, end_fraction)
+    targets = np.linspace(res.t[i0], res.t[i1], n_points)
+    idx = sorted({int(np.argmin(np.abs(res.t - tt))) for tt in targets})
+    kw = veh.vehicle()
+    conds = [dyn.FlightCondition.from_trajectory_point(res, i, **kw) for i in idx]
+    batched = dyn.FlightCondition.stack(conds)
+    details = tuple({"index": i, "t_s": float(res.t[i]), "altitude_m": float(res.h[i]),
+                     "altitude_ft": float(res.h[i]) / 0.3048,
+                     "speed_m_s": float(res.u[i]), "speed_ft_s": float(res.u[i]) / 0.3048,
+                     "trajectory_deceleration_g": float(res.deceleration[i]) / G0,
+                     "trajectory_dynamic_pressure_Pa": float(res.q[i]),
+                     "deceleration_g": float(c.deceleration) / G0}
+                    for i, c in zip(idx, conds, strict=True))
+    prog = res.program if program is None else program
+    what = (f"{len(idx)} points, t = {res.t[i0]:.1f}-{res.t[i1]:.1f} s (deceleration from "
+            f"{start_g:g} g to {end_fraction:g} of its peak after it)")
+    src = CaseSource(case, vwhat, prog, what)
+    return CaseConditionSet(batched, tuple(idx), res.t[idx].astype(float), "time_s",
+                            src.describe(), details, src)
