@@ -23,7 +23,6 @@ from rotornet_ctrl.augmentation.loop import (
     closed_loop_system,
 )
 from rotornet_ctrl.augmentation.tuning import tune
-from rotornet_ctrl.stability import rotornet as rn
 from rotornet_ctrl.stability.modes import first_order_form
 
 COND = dynamics.FlightCondition.report_default()
@@ -162,7 +161,7 @@ def test_tune_over_the_full_window_rigid_tilt():
     assert w0.real.max() > 1.0
     res = tune(cset.plant, ap.default_bounds(cset.condition), actuator="series")
     assert res.worst_damping_ratio >= res.coarse_worst_damping_ratio
-    assert np.max(res.growth_rate) < rn.DIVERGENCE_GROWTH_THRESHOLD
+    assert np.max(res.growth_rate) < 0.05
     assert abs(res.worst_damping_ratio) < 0.01
 
 

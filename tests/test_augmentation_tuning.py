@@ -13,7 +13,7 @@ from rotornet_ctrl.augmentation.loop import (
 )
 from rotornet_ctrl.augmentation.maps import (
     compliance_map,
-    gain_locus,
+    tilt_gain_locus,
     gain_phase_map,
     loop_margins,
     max_growth,
@@ -63,7 +63,7 @@ def test_map_and_locus_agree():
     phases = np.radians([90.0])
     gains = np.linspace(0.0, 3.0, 31)
     m = gain_phase_map(LP, gains, phases)
-    loc = gain_locus(LP, gains, phases[0])
+    loc = tilt_gain_locus(LP, gains, phases[0])
     np.testing.assert_allclose(m.spiral_growth[:, 0], loc.roots[:, loc.spiral_index].real, atol=1e-12)
 
 

@@ -12,7 +12,7 @@ import pytest
 
 from rotornet_ctrl.dynamics import FlightCondition
 from rotornet_ctrl.report import build_report, sections
-from rotornet_ctrl.stability import rotornet as rn
+from rotornet_ctrl.stability import sweeps
 
 
 def test_sweep_names_modes_at_the_base_condition():
@@ -20,7 +20,7 @@ def test_sweep_names_modes_at_the_base_condition():
     # the 26-point cg grid's nearest point (0.08 R = 0.62 m) is past the coalescence, where
     # no root is the spiral.  Naming at the base itself must still find the spiral.
     base = FlightCondition.report_default()
-    sw = rn.mode_sweep(base, "cg_height", np.linspace(-0.2, 0.3, 26), "spiral")
+    sw = sweeps.mode_sweep(base, "cg_height", np.linspace(-0.2, 0.3, 26), "spiral")
     h_over_r = float(base.cg_height) / float(base.net_radius)
     i = int(np.argmin(np.abs(sw.values - h_over_r)))
     assert sw.values[i] == pytest.approx(h_over_r, rel=1e-12)

@@ -8,7 +8,7 @@ import pytest
 
 from rotornet_ctrl import dynamics, flight_cases
 from rotornet_ctrl.cli import main
-from rotornet_ctrl.stability import rotornet as rn
+from rotornet_ctrl.stability import sweeps
 from rotornet_ctrl.stability import trajectory as tr
 
 
@@ -120,7 +120,7 @@ def test_trajectory_modes_along_fig17():
     # with the cg on the hub plane, the early entry (low coning) is free of divergence
     ts0 = tr.trajectory_modes(res, indices=[5, 10],
                               vehicle=dynamics.FlightCondition.report_default(cg_height=0.0))
-    assert ts0.max_growth_rate_per_s.max() < rn.DIVERGENCE_GROWTH_THRESHOLD
+    assert ts0.max_growth_rate_per_s.max() < 0.05  # below 1e-3 |Omega| at every point (Omega > 50 rad/s)
     with pytest.raises(ValueError, match="n_points"):
         tr.trajectory_modes(res, n_points=1)
     with pytest.raises(ValueError, match="indices"):
@@ -158,12 +158,12 @@ def test_plots_return_figures(tmp_path):
     from rotornet_ctrl.plots import stability as pst
 
     base = dynamics.FlightCondition.report_default()
-    st = rn.rebalanced(base, coning=math.radians(10.0), cg_height=0.0)
+    st = base.rebalanced(coning=math.radians(10.0), cg_height=0.0)
     figs = [
-        pst.plot_root_locus(rn.gain_locus(st, np.linspace(0, 1e5, 5))),
-        pst.plot_parameter_locus(rn.parameter_sweep(st, "coning", np.linspace(5, 15, 5))),
-        pst.plot_campbell(rn.campbell_sweep(st, np.linspace(300, 600, 4))),
-        pst.plot_spiral([rn.mode_sweep(st, "cg_height", np.linspace(-0.1, 0.1, 5))]),
+        pst.plot_root_locus(sweeps.hub_moment_locus(st, np.linspace(0, 1e5, 5))),
+        pst.plot_parameter_locus(sweeps.parameter_sweep(st, "coning", np.linspace(5, 15, 5))),
+        pst.plot_campbell(sweeps.campbell_sweep(st, np.linspace(300, 600, 4))),
+        pst.plot_spiral([sweeps.mode_sweep(st, "cg_height", np.linspace(-0.1, 0.1, 5))]),
     ]
     for f in figs:
         assert f.axes

@@ -21,6 +21,8 @@ from rotornet_ctrl.augmentation.gains_file import write_gains
 from rotornet_ctrl.augmentation.loop import AugmentationGains
 from rotornet_ctrl.cli import main
 from rotornet_ctrl.stability import rotornet as rn
+from rotornet_ctrl.stability import fig37
+from rotornet_ctrl.stability import naming
 from rotornet_ctrl.stability.export import write_boundary_csv, write_boundary_json
 
 # The gains file stores the phase in degrees: radians(degrees(phi)) can differ from
@@ -56,7 +58,7 @@ def max_matched_distance(a, b):
 BASE = dynamics.FlightCondition.report_default()
 # a condition where the default vehicle has only the mild spiral to fight: 10 deg
 # coning, cg on the hub plane (see stability/__init__.py)
-LOW = rn.rebalanced(BASE, coning=math.radians(10.0), cg_height=0.0)
+LOW = BASE.rebalanced(coning=math.radians(10.0), cg_height=0.0)
 K_H, C_H = float(BASE.hub_stiffness), float(BASE.hub_damping)
 
 GAINS = {
@@ -131,9 +133,9 @@ def test_zero_gain_series_on_the_hub_spring_is_the_open_loop(capsys, tmp_path, p
     assert max_matched_distance(w, as_complex(d["open_loop_eigenvalues"])) <= RTOL * scale
     # complex form: the open loop's roots less the neutral lateral position (exactly
     # 0, an ignorable state the closed loop drops)
-    neutral = ol.mode(rn.NEUTRAL).eigenvalue
+    neutral = ol.mode(naming.NEUTRAL).eigenvalue
     assert abs(neutral) == 0.0
-    ol_c = [m.eigenvalue for m in ol.modes if m.name != rn.NEUTRAL]
+    ol_c = [m.eigenvalue for m in ol.modes if m.name != naming.NEUTRAL]
     assert max_matched_distance(as_complex(d["eigenvalues_complex_form"]), ol_c) <= RTOL * scale
     # and every closed-loop mode carries the open-loop mode's name and numbers
     for m in d["modes"]:
@@ -201,7 +203,7 @@ def test_bad_gains_file_exits_2(capsys, tmp_path, label):
 
 def test_boundary_writers(tmp_path):
     # a small real boundary (three coning lines, one hub radius): seconds
-    res = rn.divergence_boundaries(BASE, (0.075,), coning_deg=np.array([10.0, 15.0, 20.0]),
+    res = fig37.divergence_boundaries(BASE, (0.075,), coning_deg=np.array([10.0, 15.0, 20.0]),
                                    cg_height_over_R=np.arange(-0.25, 0.45, 0.01))
     c = res.curves[0]
     p = write_boundary_csv(res, tmp_path / "b.csv")

@@ -16,6 +16,9 @@ from rotornet_ctrl import dynamics
 from rotornet_ctrl.stability import boundary as bd
 from rotornet_ctrl.stability import modes
 from rotornet_ctrl.stability import rotornet as rn
+from rotornet_ctrl.stability import fig37 as f37
+from rotornet_ctrl.stability import naming
+from rotornet_ctrl.stability import sweeps
 
 
 @pytest.fixture(scope="module")
@@ -34,17 +37,17 @@ def stable(base):
     # 10 deg coning with the cg on the hub plane: below the Fig 37 boundary for
     # b/R = 0.075 (critical h/R ~ +0.19 at 10 deg with rigid tilt, +0.13 flap-only),
     # so no coalesced pair.
-    return rn.rebalanced(base, coning=math.radians(10.0), cg_height=0.0)
+    return base.rebalanced(coning=math.radians(10.0), cg_height=0.0)
 
 
 @pytest.fixture(scope="module")
 def fig37(base):
-    return rn.divergence_boundaries(base, quick=True)
+    return f37.divergence_boundaries(base, quick=True)
 
 
 @pytest.fixture(scope="module")
 def fig37_flap(flap):
-    return rn.divergence_boundaries(flap, (0.075,), quick=True)
+    return f37.divergence_boundaries(flap, (0.075,), quick=True)
 
 
 def same_roots(a, b):
@@ -79,13 +82,13 @@ def test_modes_named_by_shape(stable):
     r = rn.analyse(stable)
     names = [m.name for m in r.modes]
     assert len(set(names)) == 8
-    assert set(names) == set(rn.MODE_NAMES) - {"divergence (growing)", "divergence (decaying)"}
-    fam = rn.complex_families()
-    neutral = r.mode(rn.NEUTRAL)
+    assert set(names) == set(naming.MODE_NAMES) - {"divergence (growing)", "divergence (decaying)"}
+    fam = naming.complex_families()
+    neutral = r.mode(naming.NEUTRAL)
     assert abs(neutral.eigenvalue) < 1e-9 * np.abs(r.eigenvalues).max()
     # The path artefact sits at -N g / u: the lateral-velocity equation decouples to
     # first order from the attitude ones (their aerodynamic coupling is weak); 2 %.
-    path = r.mode(rn.PATH)
+    path = r.mode(naming.PATH)
     assert path.eigenvalue.real == pytest.approx(float(rn.path_root(stable)), rel=0.02)
     assert path.whirl == "real"
     # Shapes: the net flap is mostly net tilt, the hub modes mostly hub tilt (with the
@@ -106,13 +109,16 @@ def test_naming_does_not_depend_on_list_order(stable):
     A, mdiag = rn.complex_matrix(stable)
     w, v = modes.eigen(A)
     names = dynamics.COMPLEX_COORDINATES
-    fam = rn.complex_families()
+    fam = naming.complex_families()
     recs = modes.modes_from_eigen(w, v, names, stable.spin_rate, mdiag, complex_form=True)
-    ref = {m.name: m.eigenvalue for m in rn.name_modes(recs, fam, float(rn.path_root(stable)))}
+    om = float(stable.spin_rate)
+    ref = {m.name: m.eigenvalue
+           for m in naming.name_modes(recs, fam, om, float(rn.path_root(stable)))}
     rng = np.random.default_rng(3)
     for _ in range(5):
         perm = rng.permutation(len(recs))
-        out = rn.name_modes([recs[i] for i in perm], fam, float(rn.path_root(stable)))
+        out = naming.name_modes([recs[i] for i in perm], fam, float(stable.spin_rate),
+                                 float(rn.path_root(stable)))
         assert {m.name: m.eigenvalue for m in out} == ref
 
 
@@ -127,7 +133,7 @@ def test_default_condition_is_inside_the_boundary_with_a_mild_spiral(base, fig37
     names = [m.name for m in r.modes]
     assert "divergence (growing)" not in names
     assert [m.name for m in r.unstable] == ["spiral"]
-    assert 0 < r.mode("spiral").growth_rate_per_s < rn.DIVERGENCE_GROWTH_THRESHOLD
+    assert 0 < r.mode("spiral").growth_rate_per_s < naming.divergence_threshold(r.spin_rate)
     c = [c for c in fig37.curves if c.hub_radius_over_R == 0.075][0]
     h25 = np.interp(25.0, c.coning_deg, c.cg_height_over_R)
     assert h25 > float(base.cg_height / base.net_radius)
@@ -146,7 +152,7 @@ def test_rigid_tilt_beyond_the_boundary_is_a_static_divergence(base):
     # tiny fraction of the spin (a divergence, not a flutter: < 1 % of Omega;
     # README 0.14 %).  The two Im differ by 25 % of each other (0.064 vs 0.051) but
     # by 0.2 % of |lambda|: equal "within 5 % of the modulus" is the criterion.
-    r = rn.analyse(rn.rebalanced(base, cg_height=1.0))
+    r = rn.analyse(base.rebalanced(cg_height=1.0))
     g, d = r.mode("divergence (growing)"), r.mode("divergence (decaying)")
     assert g.growth_rate_per_s > 1.0 and d.growth_rate_per_s < -1.0
     assert abs(g.growth_rate_per_s + d.growth_rate_per_s) < 0.05 * g.growth_rate_per_s
@@ -186,7 +192,7 @@ def test_divergence_pair_named_past_the_boundary(tilt):
     # slow roots have coalesced into a pair +-sigma (a static divergence): named as such,
     # and the slow translation whirl keeps the name spiral (not the growing root).
     base = dynamics.FlightCondition.report_default(net_tilt=tilt)
-    c = rn.rebalanced(base, coning=math.radians(10.0), cg_height=0.25 * base.net_radius)
+    c = base.rebalanced(coning=math.radians(10.0), cg_height=0.25 * base.net_radius)
     r = rn.analyse(c)
     g, d = r.mode("divergence (growing)"), r.mode("divergence (decaying)")
     assert g.growth_rate_per_s > 1.0
@@ -205,9 +211,9 @@ def test_left_over_slow_root_keeps_its_tracked_name(base):
     # divergence pair and not "spiral".
     R = float(base.net_radius)
     vals = np.linspace(0.065, 0.1, 36)
-    loc = rn.parameter_sweep(base, "cg_height", vals, reference=0.065)
+    loc = sweeps.parameter_sweep(base, "cg_height", vals, reference=0.065)
     end = complex(loc.branch("precession").real[-1], loc.branch("precession").imag[-1])
-    r = rn.analyse(rn.rebalanced(base, cg_height=0.1 * R))
+    r = rn.analyse(base.rebalanced(cg_height=0.1 * R))
     names = [m.name for m in r.modes]
     assert "divergence (growing)" in names and "spiral" not in names
     # tracking steps of 0.001 R move this root by ~0.01 1/s: 1e-6 is exact identity
@@ -219,14 +225,13 @@ def test_path_root_named_at_the_spiral_point():
     # -0.0840 + 0.0094i 1/s (|Im| = 0.11 |Re|), once left unnamed ("mode 2"); it must
     # sit at -N g / u within 3 % (the lateral-velocity equation decouples to first
     # order, as at the default) and every root must have a name.
-    from rotornet_ctrl.augmentation import plant as ap
 
     from rotornet_ctrl import flight_cases
 
     c, _ = flight_cases.case_condition("cr247-fig17", at="spiral")
     r = rn.analyse(c)
     assert not any(m.name.startswith("mode ") for m in r.modes)
-    assert r.mode(rn.PATH).eigenvalue.real == pytest.approx(float(rn.path_root(c)), rel=0.03)
+    assert r.mode(naming.PATH).eigenvalue.real == pytest.approx(float(rn.path_root(c)), rel=0.03)
     assert r.mode("spiral").growth_rate_per_s > 0 and r.mode("spiral").whirl == "backward"
 
 
@@ -239,9 +244,9 @@ def test_indicator_changes_sign_once_on_a_coning_line(tilt):
     R = float(base.net_radius)
     h = np.arange(-0.25, 0.45, 0.0005)
     for beta in (6.0, 8.0, 10.0, 12.0):
-        c = rn.rebalanced(base, coning=np.radians(np.full(h.shape, beta)), cg_height=h * R,
+        c = base.rebalanced(coning=np.radians(np.full(h.shape, beta)), cg_height=h * R,
                           hub_radius=np.full(h.shape, 0.075 * R))
-        f = rn.whirl_growth(c, "forward")
+        f = f37.whirl_growth(c, "forward")
         assert np.count_nonzero(np.diff(np.sign(f)) != 0) == 1, beta
 
 
@@ -275,9 +280,9 @@ def test_refined_boundary_agrees_with_brute_force_fine_grid(tilt, base, flap, fi
     for a in (10.5, 18.0, 25.5):
         k = np.flatnonzero(np.isclose(c.coning_deg, a))
         assert k.size == 1
-        conds = rn.rebalanced(base, coning=math.radians(a), cg_height=h_fine * R,
+        conds = base.rebalanced(coning=math.radians(a), cg_height=h_fine * R,
                               hub_radius=np.full(h_fine.shape, 0.075 * R))
-        f = rn.whirl_growth(conds, "forward")
+        f = f37.whirl_growth(conds, "forward")
         brute = bd.first_crossing(h_fine, f)
         # fine step 0.0005 R (linear interpolation inside a step) plus the bisection
         # tolerance 0.001 R: the two must agree to their sum.
@@ -290,10 +295,10 @@ def test_refined_boundary_agrees_with_brute_force_fine_grid(tilt, base, flap, fi
     for h_target in h_targets:
         j = int(np.argmin(np.abs(ya - h_target)))
         assert abs(ya[j] - h_target) < 1e-9
-        conds = rn.rebalanced(base, coning=np.radians(beta_fine),
+        conds = base.rebalanced(coning=np.radians(beta_fine),
                               cg_height=np.full(beta_fine.shape, ya[j] * R),
                               hub_radius=np.full(beta_fine.shape, 0.075 * R))
-        brute = bd.first_crossing(beta_fine, rn.whirl_growth(conds, "forward"))
+        brute = bd.first_crossing(beta_fine, f37.whirl_growth(conds, "forward"))
         # fine step 0.02 deg plus the 0.1 deg tolerance
         assert brute == pytest.approx(xa[j], abs=0.12)
 
@@ -303,8 +308,8 @@ def test_boundary_tolerance_and_threshold_insensitivity(base):
     # must move the boundary by less than the 0.001 R tolerance (mid coning range).
     kw = dict(coning_deg=np.array([10.0, 15.0, 20.0, 25.0]),
               cg_height_over_R=np.arange(-0.2, 0.3, 0.01))
-    a = rn.divergence_boundaries(base, (0.1,), **kw)
-    b = rn.divergence_boundaries(base, (0.1,), threshold=2 * rn.DIVERGENCE_GROWTH_THRESHOLD, **kw)
+    a = f37.divergence_boundaries(base, (0.1,), **kw)
+    b = f37.divergence_boundaries(base, (0.1,), threshold=2 * float(naming.divergence_threshold(base.spin_rate)), **kw)
     ca, cb = a.curves[0], b.curves[0]
     assert np.array_equal(ca.coning_deg, cb.coning_deg) and ca.coning_deg.size == 4
     assert np.max(np.abs(ca.cg_height_over_R - cb.cg_height_over_R)) < 0.001
@@ -331,7 +336,7 @@ def test_static_estimate_near_the_8dof_boundary(fig37):
 
 
 def test_root_locus_zero_gain_starts_at_open_loop_poles(stable):
-    rl = rn.gain_locus(stable, np.linspace(0.0, 2e5, 11), phase=math.radians(90.0))
+    rl = sweeps.hub_moment_locus(stable, np.linspace(0.0, 2e5, 11), phase=math.radians(90.0))
     scale = np.abs(rl.open_loop_poles).max()
     assert same_roots(rl.poles[0], rl.open_loop_poles) < 1e-10 * scale
     # python-control's own (polynomial) root locus of one channel at zero gain: a
@@ -361,7 +366,7 @@ def test_campbell_scaling_law(base):
 
 
 def test_spiral_sweep(base, stable):
-    sw = rn.mode_sweep(stable, "coning", np.arange(6.0, 14.01, 1.0))
+    sw = sweeps.mode_sweep(stable, "coning", np.arange(6.0, 14.01, 1.0))
     assert sw.mode_name == "spiral" and sw.unit == "deg"
     assert sw.growth_rate_per_s.shape == (9,)
     # a mild mode: doubling or halving no faster than in ~10 s here
@@ -372,10 +377,10 @@ def test_spiral_sweep(base, stable):
 
 def test_bad_inputs(base):
     with pytest.raises(ValueError, match="parameter"):
-        rn.conditions_along(base, "nope", [1.0, 2.0])
+        sweeps.conditions_along(base, "nope", [1.0, 2.0])
     with pytest.raises(ValueError, match="single flight condition"):
         rn.analyse(base.replace(cg_height=np.array([0.0, 1.0])))
     with pytest.raises(ValueError, match="hub_radii_over_R"):
-        rn.divergence_boundaries(base, (-0.1,))
+        f37.divergence_boundaries(base, (-0.1,))
     with pytest.raises(ValueError, match="direction"):
-        rn.whirl_growth(base, "sideways")
+        f37.whirl_growth(base, "sideways")

@@ -17,6 +17,7 @@ from rotornet_ctrl.dynamics import COMPLEX_COORDINATES
 from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.stability import modes as md
 from rotornet_ctrl.stability import rotornet as rn
+from rotornet_ctrl.stability import naming
 
 __all__ = ["closed_loop_analysis"]
 
@@ -89,11 +90,11 @@ def closed_loop_analysis(cond, gains):
     recs = [md.mode_record(cl.modes[i].eigenvalue, vec[:, j], coords, omega=omega,
                            mass_diag=mass, complex_form=True, name=cl.modes[i].name)
             for i, j in zip(r, c, strict=True)]
-    # as stability.rotornet.name_modes does: a non-oscillating root (|Im| <= 0.1 |Re|)
-    # has no whirl direction, whatever the sign of its small Im
-    recs = [dataclasses.replace(m, whirl="real")
-            if abs(m.eigenvalue.imag) <= 0.1 * abs(m.eigenvalue.real) else m for m in recs]
-    order = {n: i for i, n in enumerate(rn.MODE_NAMES)}
+    # as the mode namer does (stability.naming.non_oscillating, one threshold): a
+    # non-oscillating root has no whirl direction, whatever the sign of its small Im
+    recs = [dataclasses.replace(m, whirl="real") if naming.non_oscillating(m.eigenvalue) else m
+            for m in recs]
+    order = {n: i for i, n in enumerate(naming.MODE_NAMES)}
     recs.sort(key=lambda m: (order.get(m.name, len(order)), m.frequency_rad_s))
     return {"eigenvalues": w_real, "eigenvalues_complex_form": np.sort_complex(w_cl),
             "modes": tuple(recs), "forms_agree": agree, "closed_loop": cl}

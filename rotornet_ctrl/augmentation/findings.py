@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from rotornet_ctrl import _validate as v
-from rotornet_ctrl.augmentation.maps import compliance_map, gain_locus, gain_phase_map
+from rotornet_ctrl.augmentation.maps import compliance_map, tilt_gain_locus, gain_phase_map
 
 __all__ = ["AugmentationFindings", "measure_findings"]
 
@@ -142,7 +142,7 @@ def measure_findings(plant, gains, phases, ks_grid, cs_grid, spiral_index=None,
         gmin, best_phase = None, None
 
     def at(phase):
-        loc = gain_locus(plant, g, phase, gyro_lag=gyro_lag, spiral_index=si)
+        loc = tilt_gain_locus(plant, g, phase, gyro_lag=gyro_lag, spiral_index=si)
         return loc, _first_stable(loc.gains, loc.roots[:, si].real)
 
     _, g90 = at(math.pi / 2)

@@ -7,7 +7,7 @@ mode that high gain destabilises.  Here:
 * :func:`gain_phase_map`: growth rate of the spiral mode and of the least-damped
   other mode over (|A|, phi), with the stable region.
 * :func:`compliance_map`: the same over (k_s, c_s) at a fixed gain.
-* :func:`gain_locus`: roots against |A| at a fixed phase, each branch followed
+* :func:`tilt_gain_locus`: roots against the hub-tilt gain |A| (Fig 38) at a fixed phase, each branch followed
   continuously from the open loop (MAC + assignment,
   :func:`rotornet_ctrl.stability.tracking.track_roots`).
 * :func:`loop_margins`: gain and phase margins of the loop broken at the actuator,
@@ -39,7 +39,7 @@ __all__ = [
     "LoopMargins",
     "gain_phase_map",
     "compliance_map",
-    "gain_locus",
+    "tilt_gain_locus",
     "loop_margins",
     "loop_transfer",
     "frequency_margins",
@@ -333,8 +333,12 @@ class GainLocus:
         return float(self.gains[np.argmax(bad)]) if bad.any() else None
 
 
-def gain_locus(plant, gains, phase, ks=None, cs=None, gyro_lag=0.0, spiral_index=None):
-    """Root locus against |A| at a fixed phi (rad), from |A| = 0.
+def tilt_gain_locus(plant, gains, phase, ks=None, cs=None, gyro_lag=0.0, spiral_index=None):
+    """Root locus against the hub-tilt gain |A| at a fixed phi (rad), from |A| = 0 (Fig 38).
+
+    The gain is a hub *tilt* per radian of attitude error (CR-247 Fig 38); the
+    locus of a hub *moment* fed back from the gyro is
+    :func:`rotornet_ctrl.stability.sweeps.hub_moment_locus` (not Fig 38).
 
     Parameters
     ----------

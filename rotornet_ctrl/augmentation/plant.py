@@ -30,6 +30,7 @@ from rotornet_ctrl.augmentation.loop import (
 )
 from rotornet_ctrl.augmentation.tuning import TuningBounds
 from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.stability import naming as _naming
 from rotornet_ctrl.stability import verdict as _verdict
 from rotornet_ctrl.stability.tracking import track_roots
 
@@ -42,6 +43,7 @@ __all__ = [
     "ClosedLoopMode",
     "ClosedLoopModes",
     "closed_loop_modes",
+    "PATH_WHIRL",
     "open_loop_names",
     "rn_modes",
     "spiral_point",
@@ -336,9 +338,7 @@ def open_loop_names(cond, plant, ks=None, cs=None, gyro_lag=0.0):
     """
     from scipy.optimize import linear_sum_assignment
 
-    from rotornet_ctrl.stability import rotornet as rn
-
-    ref = [m for m in rn_modes(cond) if m.name != rn.NEUTRAL]
+    ref = [m for m in rn_modes(cond) if m.name != _naming.NEUTRAL]
     w0, v0, _ = closed_loop_eigenvalues(plant, 0.0, 0.0, ks, cs, gyro_lag, vectors=True)
     zr = np.array([m.eigenvalue for m in ref])
     scale = np.maximum(np.abs(zr), 1e-3)
@@ -427,6 +427,11 @@ class ClosedLoopModes:
         return tuple(self.modes[i] for i in self.verdict.unstable)
 
 
+#: Closed-loop name of a root that starts at the path artefact (open loop) and is
+#: oscillating at the loop's gain.
+PATH_WHIRL = "whirl from the path root"
+
+
 def closed_loop_modes(cond, gains, n_track=60):
     """Closed-loop modes with the loop ``gains``, each named by its open-loop origin.
 
@@ -456,6 +461,11 @@ def closed_loop_modes(cond, gains, n_track=60):
     final = tracked[-1, order]
     omega = float(np.asarray(cond.spin_rate))
     zeta = damping_ratio(final)
+    # A root grown from the path artefact that the loop has turned into a whirl is no
+    # longer the artefact (a real relaxation): say so in its name (the verdict never
+    # reads names, stability.verdict).
+    names = [PATH_WHIRL if nm == _naming.PATH and not _naming.non_oscillating(z) else nm
+             for nm, z in zip(names, final, strict=True)]
     modes = tuple(ClosedLoopMode(nm, complex(z), float(z.real), float(z.imag),
                                  float(z.imag / omega), float(zt))
                   for nm, z, zt in zip(names, final, zeta, strict=True))
@@ -475,8 +485,9 @@ def spiral_point(cset, slow_fraction=0.1):
     spiral instability" - a slowly diverging whirl of the whole vehicle.  Here a
     condition qualifies when its only root with a positive real part (hub locked to
     the payload, i.e. the stiff actuator at zero gain) is a slow whirl: |s| below
-    ``slow_fraction`` of the spin rate and oscillatory, |Im s| > |Re s| (which
-    excludes the near-real root of the divergence); of those, the one with the
+    ``slow_fraction`` of the spin rate and oscillatory (not
+    :func:`rotornet_ctrl.stability.naming.non_oscillating`, which excludes the
+    near-real root of the divergence); of those, the one with the
     largest spiral growth rate is returned.
 
     Parameters
@@ -504,7 +515,8 @@ def spiral_point(cset, slow_fraction=0.1):
     for i in range(w.shape[0]):
         unstable = np.flatnonzero(w[i].real > 0)
         z = w[i, unstable[0]] if unstable.size == 1 else 0j
-        if unstable.size == 1 and abs(z) < slow_fraction * omega[i] and abs(z.imag) > abs(z.real):
+        if (unstable.size == 1 and abs(z) < slow_fraction * omega[i]
+                and not _naming.non_oscillating(z)):
             j = int(unstable[0])
             if best is None or w[i, j].real > w[best[0], best[1]].real:
                 best = (i, j)

@@ -7,7 +7,7 @@ CASE fixes everything else exactly as for ``rotornet stability`` (the case servi
 vehicle, program (``--program``) and point (``--at``, default the peak
 deceleration)); along the coning axis the flight
 condition is re-balanced at each coning angle (see
-:func:`rotornet_ctrl.stability.rotornet.divergence_boundaries`).  ``--out DIR``
+:func:`rotornet_ctrl.stability.fig37.divergence_boundaries`).  ``--out DIR``
 writes ``fig37_boundary.csv``, ``fig37_boundary.json`` and ``fig37_boundary.png``.
 ``--net-tilt {rigid,flap}`` picks the net-tilt kinematics (default rigid, as for
 ``rotornet stability``); the JSON records it.
@@ -45,14 +45,14 @@ def run(args):
     from rotornet_ctrl.cli import _case_options as co
     from rotornet_ctrl.cli._common import emit_json
     from rotornet_ctrl.plots.stability import write_divergence_boundary_files
-    from rotornet_ctrl.stability import rotornet as rn
+    from rotornet_ctrl.stability import fig37
 
     radii = tuple(args.hub_radii) if args.hub_radii else DEFAULT_HUB_RADII
     for r in radii:
         v.check_range("hub_radii", r, 0.0, 0.5, lo_open=True)
     base, src = flight_cases.case_condition(args.case, at=args.at, program=args.program,
                                             net_tilt=args.net_tilt, **co.vehicle_changes(args))
-    res = rn.divergence_boundaries(base, radii, quick=args.quick)
+    res = fig37.divergence_boundaries(base, radii, quick=args.quick)
     out = {"case": args.case}
     co.condition_json(out, base, src)
     where = out["condition_source"]

@@ -141,7 +141,7 @@ def plot_divergence_boundary(res, ax=None, title=None):
 
     Parameters
     ----------
-    res : rotornet_ctrl.stability.rotornet.DivergenceBoundaries
+    res : rotornet_ctrl.stability.fig37.DivergenceBoundaries
     """
     fig, ax = _ax(ax)
     for c in res.curves:
@@ -172,7 +172,7 @@ def write_divergence_boundary_files(res, outdir, stem="fig37_boundary", dpi=120)
 
     Parameters
     ----------
-    res : rotornet_ctrl.stability.rotornet.DivergenceBoundaries
+    res : rotornet_ctrl.stability.fig37.DivergenceBoundaries
         The Fig 37 family.
     outdir : str or pathlib.Path
         Existing directory.
@@ -209,7 +209,7 @@ def plot_spiral(res, fig=None):
 
     Parameters
     ----------
-    res : sequence of rotornet_ctrl.stability.rotornet.ModeSweep
+    res : sequence of rotornet_ctrl.stability.sweeps.ModeSweep
     """
     import matplotlib.pyplot as plt
 

@@ -82,7 +82,7 @@ def write_maps(outdir, cond, quick=False):
 
     from rotornet_ctrl.augmentation import plant as ap
     from rotornet_ctrl.augmentation.findings import measure_findings
-    from rotornet_ctrl.augmentation.maps import gain_locus, gain_phase_map
+    from rotornet_ctrl.augmentation.maps import tilt_gain_locus, gain_phase_map
     from rotornet_ctrl.plots import augmentation as pa
 
     plant = ap.loop_plant(cond)
@@ -120,7 +120,7 @@ def write_maps(outdir, cond, quick=False):
     if f.best_phase is not None and abs(math.degrees(f.best_phase) - 90.0) > 5.0:
         loc_phases[1] = round(math.degrees(f.best_phase), 1)
     lg = np.linspace(0.0, g_top, 41 if quick else 151)
-    loci = [gain_locus(plant, lg, math.radians(d), spiral_index=si) for d in loc_phases]
+    loci = [tilt_gain_locus(plant, lg, math.radians(d), spiral_index=si) for d in loc_phases]
     fig = pa.plot_gain_loci(loci, branch_names=names,
                             title="Fig 38: roots against |A| (stiff actuator)")
     p = outdir / "fig38_gain_loci.png"
@@ -161,7 +161,7 @@ def write_maps(outdir, cond, quick=False):
     plt.close(fig)
     arts.append(Artifact(p, "Fig 39", "the Fig 38 map with the best series compliance of the "
                          "(k_s, c_s) map"))
-    sloci = [gain_locus(plant, lg, math.radians(d), ks=k_best, cs=c_best, spiral_index=ssi)
+    sloci = [tilt_gain_locus(plant, lg, math.radians(d), ks=k_best, cs=c_best, spiral_index=ssi)
              for d in loc_phases[:2]]
     fig = pa.plot_gain_loci(sloci, branch_names=snames,
                             title="Fig 39: roots against |A| with the series compliance")
@@ -183,7 +183,7 @@ def build(outdir, quick):
 
     from rotornet_ctrl.augmentation import plant as ap
     from rotornet_ctrl.augmentation.gains_file import write_gains
-    from rotornet_ctrl.augmentation.maps import gain_locus
+    from rotornet_ctrl.augmentation.maps import tilt_gain_locus
     from rotornet_ctrl.augmentation.tuning import compare_schedule, tune, tune_schedule
     from rotornet_ctrl.plots import augmentation as pa
 
@@ -239,7 +239,7 @@ def build(outdir, quick):
     _, _, wnames = ap.open_loop_names(cset.condition.take(res.worst_condition), worst, g.ks, g.cs,
                                       g.gyro_lag)
     wsi = wnames.index("spiral") if "spiral" in wnames else None
-    tl = [gain_locus(worst, np.linspace(0.0, max(2.0 * g.gain, 1e-3), 41 if quick else 121),
+    tl = [tilt_gain_locus(worst, np.linspace(0.0, max(2.0 * g.gain, 1e-3), 41 if quick else 121),
                      g.phase, ks=g.ks, cs=g.cs, spiral_index=wsi)]
     t_w = cset.label(res.worst_condition).get("t_s", 0.0)
     fig = pa.plot_gain_loci(tl, branch_names=wnames,

@@ -67,20 +67,23 @@ def build(outdir, quick):
     from rotornet_ctrl.stability import boundary as bd
     from rotornet_ctrl import flight_cases
     from rotornet_ctrl.stability import rotornet as rn
+    from rotornet_ctrl.stability import fig37
+    from rotornet_ctrl.stability import naming
+    from rotornet_ctrl.stability import sweeps
     from rotornet_ctrl.stability import trajectory as tr
 
     arts = []
     base = dynamics.FlightCondition.report_default()
     R = float(base.net_radius)
-    stable = rn.rebalanced(base, coning=math.radians(10.0), cg_height=0.0)
+    stable = base.rebalanced(coning=math.radians(10.0), cg_height=0.0)
 
     # -- Fig 37 ---------------------------------------------------------------------
-    fig37 = rn.divergence_boundaries(base, (0.05, 0.075, 0.10, 0.15), quick=quick)
-    for p in pst.write_divergence_boundary_files(fig37, outdir):
+    boundaries = fig37.divergence_boundaries(base, (0.05, 0.075, 0.10, 0.15), quick=quick)
+    for p in pst.write_divergence_boundary_files(boundaries, outdir):
         arts.append(Artifact(p, "Fig 37", (
             "divergence boundary: critical payload cg height aft of the hub plane (h/R) vs "
             "coning, per hub radius b/R (solid), static column-load estimate (dashed); "
-            f"tolerance {fig37.coning_tol_deg} deg / {fig37.cg_tol_over_R} R; spin held at "
+            f"tolerance {boundaries.coning_tol_deg} deg / {boundaries.cg_tol_over_R} R; spin held at "
             "report_default's, q and N g rebalanced at each coning angle; net tilt "
             f"{base.net_tilt}")))
 
@@ -94,32 +97,34 @@ def build(outdir, quick):
         arts.append(Artifact(p, "", f"all modes at {what}: named by shape, growth, "
                                     "cycles/rev, damping, whirl, energy shares and phases"))
 
-    # -- root locus against actuator gain ---------------------------------------------
+    # -- hub-moment locus (not Fig 38) --------------------------------------------------
     gains = np.linspace(0.0, 2.0e5 if quick else 4.0e5, 21 if quick else 81)
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
     for ax, ph in zip(axes, (0.0, 90.0, -90.0), strict=True):
-        rl = rn.gain_locus(stable, gains, math.radians(ph))
+        rl = sweeps.hub_moment_locus(stable, gains, math.radians(ph))
         pst.plot_root_locus(rl, ax=ax, xlim=(-2.0, 2.0), ylim=(-12, 12),
                             title=f"gyro -> hub moment, phase {ph:g} deg, "
                                   f"k 0-{gains[-1]:.0e} N m/rad")
     fig.tight_layout()
-    arts.append(Artifact(_save(fig, outdir / "stability_root_locus_gain.png"), "Fig 38 (loci)",
-                         "root locus of the attitude-gyro -> hub-moment loop at the stable "
+    arts.append(Artifact(_save(fig, outdir / "stability_root_locus_gain.png"), "",
+                         "hub-moment locus (not Fig 38, whose gain |A| is a hub tilt per "
+                         "attitude error: see the augmentation section): root locus of the "
+                         "attitude-gyro -> hub-moment loop (k in N m/rad) at the stable "
                          "10 deg condition (slow roots; crosses: open loop at k = 0)"))
 
     # -- parameter loci -----------------------------------------------------------------
     n = 9 if quick else 31
-    sweeps = {
+    sweep_values = {
         "coning": np.linspace(4.0, 30.0, n),
         "spin": np.linspace(300.0, 900.0, n),
         "cg_height": np.linspace(-0.15, 0.25, n),
         "hub_radius": np.linspace(0.03, 0.2, n),
     }
     fig, axes = plt.subplots(2, 2, figsize=(11, 9))
-    for ax, (par, vals) in zip(axes.ravel(), sweeps.items(), strict=False):
-        pl = rn.parameter_sweep(stable, par, vals)
+    for ax, (par, vals) in zip(axes.ravel(), sweep_values.items(), strict=False):
+        pl = sweeps.parameter_sweep(stable, par, vals)
         pst.plot_parameter_locus(pl, ax=ax, xlim=(-3, 3), ylim=(-25, 25),
-                                 skip=(rn.NEUTRAL,))
+                                 skip=(naming.NEUTRAL,))
     fig.tight_layout()
     arts.append(Artifact(_save(fig, outdir / "stability_parameter_loci.png"), "",
                          "slow roots of the complex form against coning (deg), spin (rpm), "
@@ -127,8 +132,8 @@ def build(outdir, quick):
                          "circle = first value, square = last; + Im = forward whirl"))
 
     # -- Campbell -----------------------------------------------------------------------
-    cl = rn.campbell_sweep(stable, np.linspace(250.0, 1000.0, 12 if quick else 46))
-    fig = pst.plot_campbell(cl, x_label="spin rate (rpm)", skip=(rn.NEUTRAL, rn.PATH))
+    cl = sweeps.campbell_sweep(stable, np.linspace(250.0, 1000.0, 12 if quick else 46))
+    fig = pst.plot_campbell(cl, x_label="spin rate (rpm)", skip=(naming.NEUTRAL, naming.PATH))
     arts.append(Artifact(_save(fig, outdir / "stability_campbell.png"), "",
                          "Campbell diagram at 10 deg coning: frequency (cycles/rev, signed by "
                          "whirl) and damping ratio of every mode against spin rate"))
@@ -144,7 +149,7 @@ def build(outdir, quick):
     }
     for cond, tag in ((base, "default"), (stable, "stable")):
         for par, vals in sp_vals.items():
-            sw = rn.mode_sweep(cond, par, vals, "spiral")
+            sw = sweeps.mode_sweep(cond, par, vals, "spiral")
             spiral[tag].append(sw)
             for v_, g, f in zip(sw.values, sw.growth_rate_per_s, sw.frequency_per_rev,
                                 strict=True):
@@ -169,9 +174,9 @@ def build(outdir, quick):
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     for bR in (0.05, 0.075, 0.10, 0.15):
         def ind(x, y, bR=bR):
-            c = rn.rebalanced(base, coning=np.radians(x), cg_height=y * R,
-                              hub_radius=np.full(np.shape(x), bR * R))
-            return rn.whirl_growth(c, "backward")
+            c = base.rebalanced(coning=np.radians(x), cg_height=y * R,
+                                hub_radius=np.full(np.shape(x), bR * R))
+            return fig37.whirl_growth(c, "backward")
 
         res = bd.find_boundary(ind, np.arange(3.0, 40.01, 2.5 if quick else 1.0),
                                np.arange(-0.25, 0.45 + 1e-9, 0.02 if quick else 0.005),
@@ -184,7 +189,7 @@ def build(outdir, quick):
     ax.set_xlabel("coning angle (deg)")
     ax.set_ylabel("cg height aft of hub plane, h/R")
     ax.set_title("backward-whirl instability boundary points (growth > "
-                 f"{rn.DIVERGENCE_GROWTH_THRESHOLD} 1/s)")
+                 f"{float(naming.divergence_threshold(base.spin_rate)):.3g} 1/s)")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     if not other:
@@ -213,7 +218,7 @@ def build(outdir, quick):
     ts = tr.trajectory_modes(res, n_points=25 if quick else 120, vehicle=veh)
     for against in ("time", "altitude"):
         fig = pst.plot_trajectory_stability(ts, against=against,
-                                            skip=(rn.NEUTRAL, rn.PATH, "hub tilt forward",
+                                            skip=(naming.NEUTRAL, naming.PATH, "hub tilt forward",
                                                   "hub tilt backward"))
         arts.append(Artifact(_save(fig, outdir / f"stability_trajectory_{against}.png"), "",
                              "frozen-time growth rates and frequencies of the modes along the "
@@ -224,7 +229,7 @@ def build(outdir, quick):
     veh0 = veh.replace(cg_height=0.0)
     ts0 = tr.trajectory_modes(res, n_points=25 if quick else 120, vehicle=veh0)
     fig = pst.plot_trajectory_stability(ts0, against="time",
-                                        skip=(rn.NEUTRAL, rn.PATH, "hub tilt forward",
+                                        skip=(naming.NEUTRAL, naming.PATH, "hub tilt forward",
                                               "hub tilt backward"))
     g0 = float(np.max(ts0.max_growth_rate_per_s))
     arts.append(Artifact(_save(fig, outdir / "stability_trajectory_time_cg0.png"), "",

@@ -30,7 +30,7 @@ def write_boundary_csv(res, path):
 
     Parameters
     ----------
-    res : rotornet_ctrl.stability.rotornet.DivergenceBoundaries
+    res : rotornet_ctrl.stability.fig37.DivergenceBoundaries
         The Fig 37 family.
     path : str or pathlib.Path
         File to write.
@@ -62,7 +62,7 @@ def write_boundary_json(res, path):
 
     Parameters
     ----------
-    res : rotornet_ctrl.stability.rotornet.DivergenceBoundaries
+    res : rotornet_ctrl.stability.fig37.DivergenceBoundaries
         The Fig 37 family.
     path : str or pathlib.Path
         File to write.

@@ -16,9 +16,9 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from rotornet_ctrl import dynamics
-from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.stability import modes as _modes
 from rotornet_ctrl.stability import rotornet as _rn
+from rotornet_ctrl.stability import naming as _naming
 from rotornet_ctrl.stability import tracking as _tracking
 from rotornet_ctrl.stability import verdict as _verdict
 
@@ -147,7 +147,7 @@ def trajectory_modes(result, indices=None, n_points=60, vehicle=None):
         idx = idx % n
     veh = (vehicle or dynamics.FlightCondition.report_default()).vehicle()
     conds = [dynamics.FlightCondition.from_trajectory_point(result, int(i), **veh) for i in idx]
-    fam = _rn.complex_families()
+    fam = _naming.complex_families()
     cnames = tuple(dynamics.COMPLEX_COORDINATES)
     W, V, point_names, omegas = [], [], [], []
     for c in conds:
@@ -157,7 +157,7 @@ def trajectory_modes(result, indices=None, n_points=60, vehicle=None):
         om = float(c.spin_rate)
         recs = [_modes.mode_record(w[k], v[:, k], cnames, om, mdiag, complex_form=True,
                                    name=f"mode {k + 1}") for k in range(w.size)]
-        named = _rn.name_modes(recs, fam, path_root=float(_rn.path_root(c)))
+        named = _naming.name_modes(recs, fam, om, path_root=float(_rn.path_root(c)))
         W.append(w)
         V.append(v)
         point_names.append([m.name for m in named])
@@ -171,7 +171,7 @@ def trajectory_modes(result, indices=None, n_points=60, vehicle=None):
     # a point-by-point naming would jump between branches.
     tracked, perm = _tracking.track_roots(W, V)
     labels = sorted(n for n in {n for row in point_names for n in row} - set(_COALESCED)
-                    if n in _rn.MODE_NAMES)
+                    if n in _naming.MODE_NAMES)
     counts = np.zeros((W.shape[1], len(labels)))
     for i, row in enumerate(point_names):
         for j in range(W.shape[1]):
@@ -182,9 +182,9 @@ def trajectory_modes(result, indices=None, n_points=60, vehicle=None):
     branch = [f"unnamed branch {j + 1}" for j in range(W.shape[1])]
     for j, k in zip(r_, c_, strict=False):
         branch[j] = labels[k]
-    order = [n for n in _rn.MODE_NAMES if n in branch and n not in _rn.NOT_MODES]
-    order += [n for n in branch if n not in order and n not in _rn.NOT_MODES]
-    order += [n for n in _rn.NOT_MODES if n in branch]
+    order = [n for n in _naming.MODE_NAMES if n in branch and n not in _naming.NOT_MODES]
+    order += [n for n in branch if n not in order and n not in _naming.NOT_MODES]
+    order += [n for n in _naming.NOT_MODES if n in branch]
     cols = [branch.index(n) for n in order]
     names = tuple(order)
     E = tracked[:, cols]

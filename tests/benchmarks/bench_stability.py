@@ -32,7 +32,6 @@ from rotornet_ctrl.stability import modes
 
 def _model_stack(n):
     from rotornet_ctrl import dynamics
-    from rotornet_ctrl.stability import rotornet as rn
 
     base = dynamics.FlightCondition.report_default()
     R = float(base.net_radius)
@@ -42,7 +41,7 @@ def _model_stack(n):
 
     def build():
         # the Fig 37 plane: every point rebalanced (from_equilibrium), then 16 states
-        cond = rn.rebalanced(base, coning=beta, cg_height=h)
+        cond = base.rebalanced(coning=beta, cg_height=h)
         A, _, _ = dynamics.first_order(cond)
         return np.asarray(A)
 
