@@ -69,3 +69,35 @@ def test_a_higher_mode_is_destabilised_by_the_gain(findings):
 def test_series_compliance_relieves_it(findings):
     assert findings.stiff_growth_at_relief_gain > 0
     assert findings.series_growth_at_relief_gain < 0
+
+
+def test_crossing_gains_resolved_independently_of_the_grid():
+    """Regression (issue 9): the committed nutation crossing 0.0103 was the grid's step
+    (101 points over 0-0.5); a fine grid gives ~0.0056.  The refined crossings must
+    not depend on the coarse grid: two coarse grids, and a brute-force fine locus
+    (step 2e-5, followed from |A| = 0) as the independent oracle, within twice
+    CROSSING_RESOLUTION.  Nothing b/R-specific is asserted."""
+    from rotornet_ctrl.augmentation.findings import CROSSING_RESOLUTION
+    from rotornet_ctrl.augmentation.maps import tilt_gain_locus
+
+    cset = ap.condition_set("cr247-fig17", n_points=8)
+    i, si = ap.spiral_point(cset)
+    plant = cset.plant.take(i)
+    _, _, names = ap.open_loop_names(cset.condition.take(i), plant)
+    b = ap.default_bounds(cset.condition)
+    ph = np.radians([-90.0])
+    ks, cs = np.geomspace(*b.ks_range, 3), np.geomspace(*b.cs_range, 3)
+    coarse = [measure_findings(plant, np.linspace(0.0, 0.5, n), ph, ks, cs, spiral_index=si,
+                               branch_names=names) for n in (26, 101)]
+    nut = [dict((nm, g) for _, nm, g in f.destabilised)["nutation"] for f in coarse]
+    least = [f.least_stabilising_gain for f in coarse]
+    fine = np.arange(0.0, 0.1 + 1e-12, 2e-5)
+    loc = tilt_gain_locus(plant, fine, ph[0], spiral_index=si)
+    j = names.index("nutation")
+    g_nut = float(loc.gains[np.argmax(loc.roots[:, j].real > 0)])
+    g_sp = float(loc.gains[np.argmax(loc.roots[:, si].real < 0)])
+    tol = 2 * CROSSING_RESOLUTION
+    assert all(abs(x - g_nut) <= tol for x in nut), (nut, g_nut)
+    assert all(abs(x - g_sp) <= tol for x in least), (least, g_sp)
+    # the coarse grid's step (0.02 and 0.005) is far larger than the tolerance
+    assert np.diff(coarse[0].gain_grid).max() > 10 * tol

@@ -21,9 +21,19 @@ import math
 import numpy as np
 
 from rotornet_ctrl import _validate as v
-from rotornet_ctrl.augmentation.maps import compliance_map, tilt_gain_locus, gain_phase_map
+from rotornet_ctrl.augmentation.maps import compliance_map, gain_phase_map, tilt_gain_locus
 
-__all__ = ["AugmentationFindings", "measure_findings"]
+__all__ = ["AugmentationFindings", "measure_findings", "CROSSING_RESOLUTION"]
+
+#: Resolution (rad/rad) of the crossing gains (least stabilising gain, first gain
+#: destabilising a higher mode): the map's |A| grid brackets each crossing and a
+#: locus refined inside the bracket to this step (the branch followed from |A| = 0
+#: through the coarse grid, then finely) locates it, Re interpolated linearly
+#: between the last fine step on one side and the first on the other.  1e-4 is
+#: ~2 % of the smallest crossing measured (the nutation at ~0.006 at the
+#: cr247-fig17 spiral-only point, b/R = 0.075); a 101-point grid over 0-0.5 had
+#: put it at 0.0103 (its step, 0.005, the error).
+CROSSING_RESOLUTION = 1e-4
 
 
 @dataclasses.dataclass(frozen=True)
@@ -56,7 +66,10 @@ class AugmentationFindings:
     relief_ks, relief_cs : float or None
         The compliance achieving it (N m/rad, N m s/rad).
     gain_grid : numpy.ndarray
-        The |A| grid searched (rad/rad).
+        The |A| grid searched (rad/rad); the least stabilising gain and the
+        destabilising gains are refined inside it to :data:`CROSSING_RESOLUTION`.
+    crossing_resolution : float
+        That resolution (rad/rad).
     """
 
     open_loop_spiral: complex
@@ -71,6 +84,7 @@ class AugmentationFindings:
     relief_ks: float | None
     relief_cs: float | None
     gain_grid: np.ndarray
+    crossing_resolution: float = CROSSING_RESOLUTION
 
     def as_dict(self):
         """JSON-ready dict (angles in degrees)."""
@@ -90,12 +104,44 @@ class AugmentationFindings:
             "series_max_growth_at_relief_gain_per_s": self.series_growth_at_relief_gain,
             "relief_ks_N_m_per_rad": self.relief_ks,
             "relief_cs_N_m_s_per_rad": self.relief_cs,
+            "crossing_resolution": self.crossing_resolution,
+            "gain_grid_step": float(np.max(np.diff(self.gain_grid))) if self.gain_grid.size > 1
+            else None,
         }
 
 
 def _first_stable(gains, growth):
     ok = growth < 0
     return float(gains[np.argmax(ok)]) if ok.any() else None
+
+
+def _refined_crossing(plant, grid, phase, branch, becomes_unstable, gyro_lag, spiral_index):
+    """The |A| (rad/rad) where ``branch`` first crosses Re = 0, to CROSSING_RESOLUTION.
+
+    ``becomes_unstable``: the crossing from Re < 0 to Re > 0 (else the reverse).
+    None if it does not cross on ``grid``.
+    """
+    loc = tilt_gain_locus(plant, grid, phase, gyro_lag=gyro_lag, spiral_index=spiral_index)
+    re = loc.roots[:, branch].real
+    hit = re > 0 if becomes_unstable else re < 0
+    if not hit.any():
+        return None
+    k = int(np.argmax(hit))
+    if k == 0:
+        return float(loc.gains[0])
+    lo, hi = float(loc.gains[k - 1]), float(loc.gains[k])
+    n = max(int(math.ceil((hi - lo) / CROSSING_RESOLUTION)), 1) + 1
+    fine = np.concatenate([loc.gains[:k], np.linspace(lo, hi, n)[1:]])
+    floc = tilt_gain_locus(plant, fine, phase, gyro_lag=gyro_lag, spiral_index=spiral_index)
+    fre = floc.roots[k - 1:, branch].real
+    fg = floc.gains[k - 1:]
+    fhit = fre > 0 if becomes_unstable else fre < 0
+    j = int(np.argmax(fhit))
+    if j == 0:
+        return float(fg[0])
+    # linear interpolation of Re across the last fine step (error << the step)
+    r0, r1 = fre[j - 1], fre[j]
+    return float(fg[j - 1] + (fg[j] - fg[j - 1]) * (-r0) / (r1 - r0))
 
 
 def measure_findings(plant, gains, phases, ks_grid, cs_grid, spiral_index=None,
@@ -138,6 +184,8 @@ def measure_findings(plant, gains, phases, ks_grid, cs_grid, spiral_index=None,
         i = int(np.searchsorted(g, gmin))
         jbest = min(ties, key=lambda j: m.spiral_growth[i, j])
         best_phase = float(ph[jbest])
+        # the least gain at that phase to CROSSING_RESOLUTION, not the grid's step
+        gmin = _refined_crossing(plant, g, best_phase, si, False, gyro_lag, si)
     else:
         gmin, best_phase = None, None
 
@@ -152,8 +200,10 @@ def measure_findings(plant, gains, phases, ks_grid, cs_grid, spiral_index=None,
     if best_phase is not None:
         loc, _ = at(best_phase)
         names = branch_names or [f"branch {j}" for j in range(loc.roots.shape[1])]
-        destab = tuple((j, names[j], loc.first_unstable_gain(j)) for j in loc.destabilised
-                       if j != si)
+        # each crossing to CROSSING_RESOLUTION (the grid's step was the error before)
+        destab = tuple((j, names[j], _refined_crossing(plant, g, best_phase, j, True, gyro_lag,
+                                                       si))
+                       for j in loc.destabilised if j != si)
         if destab:
             # "an actuator gain that stabilized the spiral mode": 1.5 x the least
             # stabilising gain (a gain with some margin on the spiral), at least the
