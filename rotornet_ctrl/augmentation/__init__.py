@@ -18,11 +18,13 @@ Submodules (import what you need):
     a payload + spinning rotor with closed-form closed-loop roots, on which the
     machinery is tested independently of the Rotornet model.
 ``plant``
-    the 8-DOF model (:mod:`rotornet_ctrl.dynamics`) as the loop's plant, flight
-    conditions along an entry trajectory, the stated tuning bounds, closed-loop
-    modes named after the stability analysis's open-loop modes.
+    the 8-DOF model (:mod:`rotornet_ctrl.dynamics`) as the loop's plant, the case
+    service's conditions along an entry trajectory (:mod:`rotornet_ctrl.flight_cases`)
+    with their plants, the stated tuning bounds, closed-loop modes named after the
+    stability analysis's open-loop modes (verdict: :mod:`rotornet_ctrl.stability.verdict`).
 ``maps``
-    Fig 38/39 maps, root loci against |A|, gain and phase margins.
+    Fig 38/39 maps, root loci against the hub-tilt gain |A| (``tilt_gain_locus``),
+    gain and phase margins.
 ``tuning``
     worst-case tuning over a set of flight conditions, gain schedules.
 ``findings``

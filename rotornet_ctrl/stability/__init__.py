@@ -12,13 +12,26 @@ is imported only inside the functions that use it):
     loci, Campbell sweeps.
 ``boundary``
     two-parameter stability boundaries (grid + vectorised bisection).
+``verdict``
+    the one stability verdict, from the roots: every root but the ignorable
+    lateral position's exact zero must have Re < 0 (used by every command, the
+    report and the API; a mode label never decides).
+``naming``
+    the one mode namer of the 8-DOF model (names by shape), its thresholds named
+    once (non-oscillating ``|Im| <= 0.5 |Re|``, divergence ``1e-3 |Omega|``).
 ``rotornet``
-    the analyses of the 8-DOF model of :mod:`rotornet_ctrl.dynamics`: modes named
-    by shape, the Fig 37 divergence boundary with static estimates, spiral sweeps.
-``cases``
-    flight conditions from the built-in entry cases (constant-margin runs).
+    the modes of one flight condition of the 8-DOF model of
+    :mod:`rotornet_ctrl.dynamics` (:func:`~rotornet_ctrl.stability.rotornet.analyse`).
+``sweeps``
+    parameter loci, Campbell sweeps, the hub-moment locus (not Fig 38), one mode
+    against a parameter.
+``fig37``
+    the Fig 37 divergence boundary with the static estimates.
 ``trajectory``
     frozen-time modes along an entry trajectory.
+Flight conditions of a case (vehicle, program, trajectory point) come from the case
+service :mod:`rotornet_ctrl.flight_cases`.
+
 ``export``
     CSV and JSON files of the Fig 37 boundary (the PNG beside them:
     :func:`rotornet_ctrl.plots.stability.write_divergence_boundary_files`).
