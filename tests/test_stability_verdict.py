@@ -97,3 +97,22 @@ def test_growing_root_is_never_an_artefact():
         vd.verdict([1e-3, -1.0 + 1e3j], n_neutral=1)
     assert vd.verdict([1e-14, -1.0 + 1e3j], n_neutral=1).stable
     assert not vd.verdict([1e-14, -1.0 + 1e3j], n_neutral=0).stable
+
+
+def test_one_non_oscillating_rule_open_and_closed_loop():
+    """The open-loop namer and the closed-loop analysis share one threshold
+    (naming.NON_OSCILLATING_RATIO; they had 0.25 and 0.1).  With the series actuator at
+    zero gain and k_s, c_s equal to the vehicle's own hub spring and damper the loop is
+    the open loop, so every root must get the same whirl label both ways."""
+    from rotornet_ctrl.augmentation.analysis import closed_loop_analysis
+    from rotornet_ctrl.stability import naming
+
+    for cond in _conditions().values():
+        g = AugmentationGains(0.0, 0.0, float(cond.hub_stiffness), float(cond.hub_damping))
+        cl = closed_loop_analysis(cond, g)["modes"]
+        ol = [m for m in rn.analyse(cond).modes if m.name != naming.NEUTRAL]
+        for m in ol:
+            k = int(np.argmin([abs(c.eigenvalue - m.eigenvalue) for c in cl]))
+            assert abs(cl[k].eigenvalue - m.eigenvalue) < 1e-8 * abs(m.eigenvalue) + 1e-12
+            assert (cl[k].whirl == "real") == (m.whirl == "real") == bool(
+                naming.non_oscillating(m.eigenvalue)), m.name

@@ -42,10 +42,16 @@ What the model gives (the report's findings, measured)
 ------------------------------------------------------
 Rigid net tilt (``net_tilt="rigid"``, the default: the Rotornet tilts as a (nearly)
 rigid body on the hub, CR-247 Section IX) and ``report_default``'s cg 0.5 m aft.  At
-the point of the ``cr247-fig17`` entry where the report vehicle is unstable through
-the spiral alone (t = 91.5 s, 9.7 g, coning 4.4 deg, spin 120.8 rad/s; the spiral
-root 0.063 - 0.744i 1/s, a slow whirl against the spin), with 1 deg / 0.001 grids
-and a 25 x 25 (k_s, c_s) grid:
+the point of the ``cr247-fig17`` entry where the vehicle is unstable through the
+spiral alone (t = 91.5 s, coning 4.4 deg, spin 120.8 rad/s; 9.7 g on the
+trajectory, 18.0 g in the linear model's own equilibrium (17.5 g with the unscaled
+vehicle); the spiral root 0.063 - 0.744i 1/s, a slow whirl against the spin), with
+1 deg / 0.001 grids and a 25 x 25 (k_s, c_s) grid.  The numbers below were measured
+with report_default's unscaled vehicle, before the case service
+(:mod:`rotornet_ctrl.flight_cases`) gave every command the case's vehicle (3 % lighter
+for cr247-fig17); with it they move by a few percent (spiral 0.065 - 0.745i 1/s,
+least gain 0.064, nutation crossing 0.0056 at -90 deg, now resolved to 1e-4 rather
+than the gain grid's step; ``rotornet report`` recomputes them):
 
 1. Spiral stabilised near 90 deg displacement: yes.  The least gain is at
    phi = -90 deg, |A| = 0.062 rad/rad; phi = +90 deg never stabilises it

@@ -2,7 +2,8 @@
 
 Fig 38: the spiral mode's growth rate (and the least-damped other mode's) over the
 magnitude and phase of the actuator gain A, stiff actuator, at the point of the
-``cr247-fig17`` entry where the report vehicle is unstable through the spiral alone
+``cr247-fig17`` entry (the case service's vehicle and program) where the vehicle is
+unstable through the spiral alone
 (:func:`rotornet_ctrl.augmentation.plant.spiral_point`); root loci against |A| at several phases.  Fig 39: the same with
 the series spring/damper compliance, and the (k_s, c_s) map at a gain that
 destabilises a higher mode with the stiff actuator.  Then the loop tuned for the
@@ -173,7 +174,10 @@ def write_maps(outdir, cond, quick=False):
                "series_map_best_ks_N_m_per_rad": k_best, "series_map_best_cs_N_m_s_per_rad": c_best}
     p = outdir / "augmentation_findings.json"
     p.write_text(json.dumps(_jsonable(summary), indent=2))
-    arts.append(Artifact(p, "Figs 38-39", "the report's three findings measured on the model"))
+    arts.append(Artifact(p, "Figs 38-39", "the report's three findings measured on the model "
+                         f"(crossing gains resolved to {f.crossing_resolution:g} rad/rad inside "
+                         f"the map's |A| grid of step {float(np.max(np.diff(gains))):.3g}; "
+                         f"phase grid {360.0 / nP:.3g} deg; (k_s, c_s) grid {nk} x {nk})"))
     return arts, summary
 
 
