@@ -190,15 +190,15 @@ def measure_findings(plant, gains, phases, ks_grid, cs_grid, spiral_index=None,
         gmin, best_phase = None, None
 
     def at(phase):
-        loc = tilt_gain_locus(plant, g, phase, gyro_lag=gyro_lag, spiral_index=si)
-        return loc, _first_stable(loc.gains, loc.roots[:, si].real)
+        # the spiral's least stabilising gain at ``phase``, to CROSSING_RESOLUTION
+        return _refined_crossing(plant, g, phase, si, False, gyro_lag, si)
 
-    _, g90 = at(math.pi / 2)
-    _, gm90 = at(-math.pi / 2)
+    g90 = at(math.pi / 2)
+    gm90 = at(-math.pi / 2)
     destab = ()
     relief = (None, None, None, None, None)
     if best_phase is not None:
-        loc, _ = at(best_phase)
+        loc = tilt_gain_locus(plant, g, best_phase, gyro_lag=gyro_lag, spiral_index=si)
         names = branch_names or [f"branch {j}" for j in range(loc.roots.shape[1])]
         # each crossing to CROSSING_RESOLUTION (the grid's step was the error before)
         destab = tuple((j, names[j], _refined_crossing(plant, g, best_phase, j, True, gyro_lag,
