@@ -190,7 +190,7 @@ class CaseSource:
     vehicle : str
         Which vehicle (report_default or the case's, with its scale factors).
     program : str or None
-        The program flown (None for ``"default"``).
+        The program flown, as the trajectory describes it (None for ``"default"``).
     point : str
         Which trajectory point (or ``"report_default flight state"``).
     index : int or None
@@ -239,8 +239,8 @@ class CaseSource:
         return out
 
 
-def _point_source(case, program, vehicle_what, res, i, what):
-    return CaseSource(case, vehicle_what, res.program if program is None else program, what,
+def _point_source(case, vehicle_what, res, i, what):
+    return CaseSource(case, vehicle_what, res.program, what,
                       int(i), float(res.t[i]), float(res.h[i]), float(res.deceleration[i]),
                       float(res.q[i]))
 
@@ -295,7 +295,7 @@ def case_condition(case, at="peak-deceleration", program=None, net_tilt="rigid",
         i = int(np.argmin(np.abs(np.asarray(res.t) - t)))
         what = f"the sample nearest t = {t:g} s"
     cond = dyn.FlightCondition.from_trajectory_point(res, i, **veh.vehicle())
-    return cond, _point_source(case, program, vwhat, res, i, what)
+    return cond, _point_source(case, vwhat, res, i, what)
 
 
 def trajectory_window(result, start_g=1.0, end_fraction=0.5):
@@ -406,7 +406,7 @@ def case_condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, program
                      "trajectory_dynamic_pressure_Pa": float(res.q[i]),
                      "deceleration_g": float(c.deceleration) / G0}
                     for i, c in zip(idx, conds, strict=True))
-    prog = res.program if program is None else program
+    prog = res.program
     what = (f"{len(idx)} points, t = {res.t[i0]:.1f}-{res.t[i1]:.1f} s (deceleration from "
             f"{start_g:g} g to {end_fraction:g} of its peak after it)")
     src = CaseSource(case, vwhat, prog, what)

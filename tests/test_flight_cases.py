@@ -155,3 +155,11 @@ def test_tune_fail_unstable(capsys, tmp_path):
     assert out["all_stable"] is False and code == 3
     assert out["n_unstable_conditions"] == 1
     assert (tmp_path / "g.toml").exists()
+
+
+def test_cli_program_option_is_flown_and_echoed(capsys):
+    _, own = _run_json(capsys, ["stability", "cr247-table1"])
+    _, cm = _run_json(capsys, ["stability", "cr247-table1", "--program", "constant-margin"])
+    assert own["program"] == flight_cases.case_trajectory("cr247-table1").program
+    assert cm["program"].startswith("constant-margin")
+    assert own["trajectory_deceleration_g"] != cm["trajectory_deceleration_g"]
