@@ -8,10 +8,86 @@ numeric models (SI floats: ``net``, ``atmosphere``, ``aerothermal``, ``materials
 ``sizing``, ``entry``, ``dynamics``) -> analyses (``stability``, ``augmentation``)
 -> plots, report and command line (``plots``, ``report``, ``cli``).
 
-Importing the package imports none of matplotlib, pint, SymPy or the CLI; import
-the submodule you need.
+Importing the package imports none of matplotlib, pint, SymPy or the CLI.  The
+main entry points are names of the package, loaded on first use (PEP 562), so
+``import rotornet_ctrl`` stays light and ``rotornet_ctrl.state_space`` is the
+function of :mod:`rotornet_ctrl.dynamics` itself:
+
+=========================  ==============================================================
+name                       what it is
+=========================  ==============================================================
+``FlightCondition``        a flight condition of the 8-DOF model (SI), ``.report_default()``
+``state_space``            its python-control ``StateSpace`` (16 states, named signals)
+``complex_form``           its complex 8-state form (numpy)
+``load_case``              an entry case (built-in name or TOML file)
+``simulate``               fly it: an ``EntryResult`` (``.summary()``, ``.plot()``, ``.load()``)
+``EntryResult``            result of an entry run, loads back from what it saves
+``modes``                  every mode of a condition, named by shape (``RotornetModes``)
+``parameter_sweep``        roots against coning/spin/cg height/hub radius (``ParameterLocus``)
+``campbell_sweep``         roots against spin rate (``ParameterLocus``)
+``hub_moment_locus``       root locus of the gyro-to-hub-moment loop (``RootLocus``)
+``gain_root_locus``        root locus of any ``StateSpace`` against a gain (``RootLocus``)
+``divergence_boundaries``  the Fig 37 boundary family (``DivergenceBoundaries``)
+``find_boundary``          a two-parameter stability boundary of any system
+``trajectory_modes``       frozen-time modes along an entry (``TrajectoryStability``)
+``AugmentationGains``      gyro + hub-tilt loop gains (|A|, phase, k_s, c_s)
+``loop_plant``             the augmentation loop's plant of a condition
+``closed_loop_analysis``   closed-loop modes of a condition with the loop closed
+``gain_phase_map``         Fig 38 map over (|A|, phase) (``GainPhaseMap``)
+``compliance_map``         Fig 39 map over (k_s, c_s) (``ComplianceMap``)
+``amplitude_locus``        roots against |A| at one phase (``GainLocus``, Fig 38 loci)
+``condition_set``          flight conditions along an entry, for tuning
+``TuningBounds``, ``tune`` worst-case tuning of the gains (``TuneResult``)
+=========================  ==============================================================
+
+Result objects have a ``.plot(ax=None)`` in python-control's style (matplotlib is
+imported then, not before) returning the figure.
 """
+
+import importlib
 
 __version__ = "0.1.0"
 
-__all__ = ["__version__"]
+#: Public name -> (module, attribute).  The one table of the package's API.
+_EXPORTS = {
+    "FlightCondition": ("rotornet_ctrl.dynamics", "FlightCondition"),
+    "state_space": ("rotornet_ctrl.dynamics", "state_space"),
+    "complex_form": ("rotornet_ctrl.dynamics", "complex_form"),
+    "load_case": ("rotornet_ctrl.entry", "load_case"),
+    "simulate": ("rotornet_ctrl.entry", "simulate"),
+    "EntryResult": ("rotornet_ctrl.entry", "EntryResult"),
+    "modes": ("rotornet_ctrl.stability.rotornet", "analyse"),
+    "parameter_sweep": ("rotornet_ctrl.stability.rotornet", "parameter_sweep"),
+    "campbell_sweep": ("rotornet_ctrl.stability.rotornet", "campbell_sweep"),
+    "hub_moment_locus": ("rotornet_ctrl.stability.rotornet", "gain_locus"),
+    "divergence_boundaries": ("rotornet_ctrl.stability.rotornet", "divergence_boundaries"),
+    "gain_root_locus": ("rotornet_ctrl.stability.loci", "gain_root_locus"),
+    "find_boundary": ("rotornet_ctrl.stability.boundary", "find_boundary"),
+    "trajectory_modes": ("rotornet_ctrl.stability.trajectory", "trajectory_modes"),
+    "AugmentationGains": ("rotornet_ctrl.augmentation.loop", "AugmentationGains"),
+    "loop_plant": ("rotornet_ctrl.augmentation.plant", "loop_plant"),
+    "condition_set": ("rotornet_ctrl.augmentation.plant", "condition_set"),
+    "closed_loop_analysis": ("rotornet_ctrl.augmentation.analysis", "closed_loop_analysis"),
+    "gain_phase_map": ("rotornet_ctrl.augmentation.maps", "gain_phase_map"),
+    "compliance_map": ("rotornet_ctrl.augmentation.maps", "compliance_map"),
+    "amplitude_locus": ("rotornet_ctrl.augmentation.maps", "gain_locus"),
+    "TuningBounds": ("rotornet_ctrl.augmentation.tuning", "TuningBounds"),
+    "tune": ("rotornet_ctrl.augmentation.tuning", "tune"),
+}
+
+__all__ = ["__version__", *_EXPORTS]
+
+
+def __getattr__(name):
+    # PEP 562: import the module of an exported name on first use only.
+    try:
+        module, attr = _EXPORTS[name]
+    except KeyError:
+        raise AttributeError(f"module 'rotornet_ctrl' has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(module), attr)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_EXPORTS))

@@ -149,6 +149,17 @@ class GainPhaseMap:
         i, j = np.unravel_index(np.argmax(self.worst_damping_ratio), self.worst_damping_ratio.shape)
         return float(self.gains[i]), float(self.phases[j]), float(self.worst_damping_ratio[i, j])
 
+    def plot(self, ax=None, **kwargs):
+        """Fig 38: spiral and least-damped-other growth over (|A|, phase).
+
+        A thin call into :func:`rotornet_ctrl.plots.augmentation.plot_gain_phase_map`
+        (matplotlib is imported only now); ``ax`` and ``kwargs`` go to it.
+        Returns the figure.
+        """
+        from rotornet_ctrl.plots import augmentation as _plots
+
+        return _plots.plot_gain_phase_map(self, ax=ax, **kwargs)
+
 
 def _check_grid(name, values, unit, positive=False, min_size=2):
     arr = np.atleast_1d(v.check_finite(name, values, unit)).astype(float)
@@ -246,6 +257,17 @@ class ComplianceMap:
     stable: np.ndarray
     stiff_max_growth: float
 
+    def plot(self, ax=None, **kwargs):
+        """Fig 39: growth rates over (k_s, c_s).
+
+        A thin call into :func:`rotornet_ctrl.plots.augmentation.plot_compliance_map`
+        (matplotlib is imported only now); ``ax`` and ``kwargs`` go to it.
+        Returns the figure.
+        """
+        from rotornet_ctrl.plots import augmentation as _plots
+
+        return _plots.plot_compliance_map(self, ax=ax, **kwargs)
+
 
 def compliance_map(plant, ks, cs, gain, phase, gyro_lag=0.0, n_track=25, spiral_index=None):
     """Growth rates over the series compliance (k_s, c_s) at one gain (Fig 39).
@@ -328,6 +350,17 @@ class GainLocus:
         """Smallest grid gain at which ``branch`` has Re > 0 (rad/rad), or None."""
         bad = self.roots[:, branch].real > 0
         return float(self.gains[np.argmax(bad)]) if bad.any() else None
+
+    def plot(self, ax=None, **kwargs):
+        """The roots against |A| at this phase, spiral and destabilised branches marked.
+
+        A thin call into :func:`rotornet_ctrl.plots.augmentation.plot_gain_loci`
+        (matplotlib is imported only now); ``ax`` and ``kwargs`` go to it.
+        Returns the figure.
+        """
+        from rotornet_ctrl.plots import augmentation as _plots
+
+        return _plots.plot_gain_loci([self], ax=ax, **kwargs)
 
 
 def gain_locus(plant, gains, phase, ks=None, cs=None, gyro_lag=0.0, spiral_index=None):

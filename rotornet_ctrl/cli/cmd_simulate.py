@@ -26,34 +26,8 @@ def add_arguments(p):
 
 
 def summary_json(res):
-    """Return the ``--json`` object: peaks in SI and report units, and the termination."""
-    from rotornet_ctrl.units import both_units
-
-    pt, pn, pc = res.max_temperature, res.max_deceleration, res.max_coning
-    out = {"case": res.case_name, "program": res.program}
-    both_units(out, "max_temperature", pt.value, "K", "degF")
-    both_units(out, "altitude_at_max_temperature", pt.h, "m", "ft")
-    both_units(out, "velocity_at_max_temperature", pt.u, "m_s", "ft_s")
-    both_units(out, "deceleration_at_max_temperature", pt.deceleration, "m_s2", "g")
-    both_units(out, "coning_at_max_temperature", pt.beta_b, "rad", "deg")
-    both_units(out, "spin_rate_at_max_temperature", pt.omega, "rad_s", "rpm")
-    out["time_at_max_temperature_s"] = float(pt.t)
-    both_units(out, "max_deceleration", pn.value, "m_s2", "g")
-    both_units(out, "altitude_at_max_deceleration", pn.h, "m", "ft")
-    both_units(out, "velocity_at_max_deceleration", pn.u, "m_s", "ft_s")
-    both_units(out, "temperature_at_max_deceleration", pn.temperature, "K", "degF")
-    out["time_at_max_deceleration_s"] = float(pn.t)
-    both_units(out, "max_coning", pc.value, "rad", "deg")
-    both_units(out, "altitude_at_max_coning", pc.h, "m", "ft")
-    both_units(out, "temperature_at_max_coning", pc.temperature, "K", "degF")
-    out["time_at_max_coning_s"] = float(pc.t)
-    out["deceleration_definition"] = "aerodynamic load factor D/m (gravity not included)"
-    out["termination"] = res.termination
-    out["termination_kind"] = res.termination_kind
-    out["final_time_s"] = float(res.t[-1])
-    both_units(out, "final_altitude", res.h[-1], "m", "ft")
-    both_units(out, "final_velocity", res.u[-1], "m_s", "ft_s")
-    return out
+    """Return the ``--json`` object: :meth:`rotornet_ctrl.entry.EntryResult.summary`."""
+    return res.summary()
 
 
 def _progress(quiet):
@@ -91,11 +65,8 @@ def run(args):
         stem = f"{case.name}_{(args.program or case.program.kind)}"
         if args.out:
             res.to_csv(out / f"{stem}.csv")
-            import json
-
-            from rotornet_ctrl._json import jsonable
-
-            (out / f"{stem}.json").write_text(json.dumps(jsonable(summary), indent=2) + "\n")
+            # the summary and the peaks: EntryResult.load reads the pair back
+            res.to_json(out / f"{stem}.json")
         if args.plot:
             import matplotlib
 

@@ -8,6 +8,8 @@ import math
 
 import numpy as np
 
+from rotornet_ctrl.plots._axes import deg, figure_axes, mode_style, style_axes
+
 __all__ = [
     "plot_gain_phase_map",
     "plot_gain_loci",
@@ -18,28 +20,40 @@ __all__ = [
 
 
 def _axes(ax, ncols=1, figsize=(6.4, 4.8)):
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        fig, axes = plt.subplots(1, ncols, figsize=figsize, squeeze=False)
-        return fig, list(axes[0])
-    axes = list(np.atleast_1d(ax))
-    if len(axes) != ncols:
-        raise ValueError(f"ax must hold {ncols} axes for this figure")
-    return axes[0].figure, axes
+    return figure_axes(ax, 1, ncols, figsize=figsize)
 
 
 def _growth_panel(ax, x, y, z, title, xlabel, ylabel, stable, logx=False, logy=False):
+    """One growth-rate map: colours, the zero contour, the region where ``z < 0``
+    hatched ``//`` and the region where every root is stable cross-hatched and outlined.
+
+    ``stable`` (all roots stable) is marked when any grid point is; when none is,
+    the panel says so in its corner, so that an empty map is not mistaken for a
+    missing marking.
+    """
+    from matplotlib.patches import Patch
+
     lim = float(np.nanmax(np.abs(z))) or 1.0
     cf = ax.contourf(x, y, z.T, levels=21, cmap="RdBu_r", vmin=-lim, vmax=lim)
     ax.contour(x, y, z.T, levels=[0.0], colors="k", linewidths=1.5)
-    if stable is not None and stable.any() and not stable.all():
-        ax.contourf(x, y, stable.T.astype(float), levels=[0.5, 1.5], colors="none",
+    handles = [Patch(facecolor="none", edgecolor="k", hatch="//",
+                     label="this mode stable (Re s < 0)")]
+    if (z < 0).any():
+        ax.contourf(x, y, (z < 0).T.astype(float), levels=[0.5, 1.5], colors="none",
                     hatches=["//"])
+    if stable is not None and stable.any():
+        ax.contourf(x, y, stable.T.astype(float), levels=[0.5, 1.5], colors="none",
+                    hatches=["xx"])
+        ax.contour(x, y, stable.T.astype(float), levels=[0.5], colors="lime", linewidths=2.0)
+        handles.append(Patch(facecolor="none", edgecolor="lime", hatch="xx",
+                             label="every root stable"))
+    elif stable is not None:
+        ax.text(0.02, 0.02, "no grid point has every root stable", transform=ax.transAxes,
+                fontsize=8, va="bottom", ha="left",
+                bbox=dict(boxstyle="round", fc="w", ec="0.5", alpha=0.9))
+    ax.legend(handles=handles, fontsize=7, loc="upper left", framealpha=0.9)
     ax.figure.colorbar(cf, ax=ax, label="growth rate Re s (1/s)")
-    ax.set_title(title, fontsize=10)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
+    style_axes(ax, xlabel, ylabel, title, grid=False, title_size=10)
     if logx:
         ax.set_xscale("log")
     if logy:
@@ -61,7 +75,9 @@ def plot_gain_phase_map(gp_map, ax=None, title=None):
     Returns
     -------
     matplotlib.figure.Figure
-        Black line: zero growth; hatched: every root stable.
+        Black line: zero growth of the panel's mode; hatched ``//``: that mode
+        stable; cross-hatched with a green outline: every root stable (or a note
+        that no grid point is).
     """
     fig, (a1, a2) = _axes(ax, 2, figsize=(12, 4.6))
     ph = np.degrees(gp_map.phases)
@@ -69,7 +85,7 @@ def plot_gain_phase_map(gp_map, ax=None, title=None):
                   "|A| (rad/rad)", "phase of A (deg, + in spin direction)", gp_map.stable)
     _growth_panel(a2, gp_map.gains, ph, gp_map.other_growth, "least-damped other mode",
                   "|A| (rad/rad)", "phase of A (deg, + in spin direction)", gp_map.stable)
-    fig.suptitle(title or f"Gain/phase map, {gp_map.actuator} actuator (hatched: all stable)")
+    fig.suptitle(title or f"Gain/phase map, {gp_map.actuator} actuator")
     fig.tight_layout()
     return fig
 
@@ -102,10 +118,11 @@ def plot_gain_loci(loci, ax=None, branch_names=None, title=None, zoom=True):
         for j in range(n):
             r = loc.roots[:, j]
             if j == loc.spiral_index:
-                style = dict(color="C3", lw=2.2, label="spiral")
+                style = dict(color=mode_style("spiral")["color"], lw=2.2, label="spiral")
             elif j in loc.destabilised:
                 name = branch_names[j] if branch_names else f"branch {j}"
-                style = dict(color="C1", lw=2.0, label=f"{name} (destabilised)")
+                style = dict(color=mode_style(name)["color"] if branch_names else "C1", lw=2.0,
+                             label=f"{name} (destabilised)")
             else:
                 style = dict(color="0.5", lw=0.9)
             a.plot(r.real, r.imag, **style)
@@ -121,7 +138,7 @@ def plot_gain_loci(loci, ax=None, branch_names=None, title=None, zoom=True):
             a.set_ylim(pts.imag.min() - 0.3 * yr, pts.imag.max() + 0.3 * yr)
         a.set_xlabel("Re s (1/s)")
         a.set_ylabel("Im s (rad/s, + whirls with the spin)")
-        a.set_title(f"phase {math.degrees(loc.phase):.0f} deg, |A| 0..{loc.gains[-1]:.3g}",
+        a.set_title(f"phase {deg(math.degrees(loc.phase))} deg, |A| 0..{loc.gains[-1]:.3g}",
                     fontsize=10)
         handles, labels = a.get_legend_handles_labels()
         if handles:
@@ -152,7 +169,7 @@ def plot_compliance_map(cmap, ax=None, title=None):
                   f"all modes (stiff actuator: {cmap.stiff_max_growth:.3g} 1/s)",
                   "k_s (N m/rad)", "c_s (N m s/rad)", cmap.stable, logx=True, logy=True)
     fig.suptitle(title or (f"Series compliance at |A| = {cmap.gain:.3g}, "
-                           f"phase {math.degrees(cmap.phase):.0f} deg (hatched: all stable)"))
+                           f"phase {deg(math.degrees(cmap.phase))} deg"))
     fig.tight_layout()
     return fig
 
@@ -187,7 +204,7 @@ def plot_tuning(result, points, xlabel="condition", ax=None, title=None):
     a.set_ylabel("smallest damping ratio")
     g = result.gains
     extra = "" if g.ks is None else f", k_s {g.ks:.3g} N m/rad, c_s {g.cs:.3g} N m s/rad"
-    a.set_title(title or f"|A| {g.gain:.3g}, phase {math.degrees(g.phase):.1f} deg{extra}",
+    a.set_title(title or f"|A| {g.gain:.3g}, phase {deg(math.degrees(g.phase), '.1f')} deg{extra}",
                 fontsize=10)
     a.legend(fontsize=8)
     fig.tight_layout()

@@ -11,22 +11,22 @@ import numpy as np
 
 from rotornet_ctrl import constants as c
 from rotornet_ctrl import units as un
+from rotornet_ctrl.plots._axes import figure_axes, style_axes
 
 __all__ = ["plot_vehicle_motion", "plot_rotor_response", "plot_spin_decay_comparison",
            "plot_table1"]
 
 
 def _axes(ax, n, title):
-    import matplotlib.pyplot as plt
+    return figure_axes(ax, n, 1, figsize=(7.0, 2.1 * n + 0.6), sharex=True, suptitle=title)
 
-    if ax is None:
-        fig, axes = plt.subplots(n, 1, figsize=(7.0, 2.1 * n + 0.6), sharex=True)
-        fig.suptitle(title)
-        return fig, list(np.atleast_1d(axes))
-    axes = list(np.atleast_1d(ax))
-    if len(axes) < n:
-        raise ValueError(f"ax: need {n} axes, got {len(axes)}")
-    return axes[0].figure, axes
+
+def _coning_limits(a):
+    """The two coning references of CR-247, labelled (Section IV.B, p. 361 of the text)."""
+    a.axhline(math.degrees(c.SHOCK_DETACHMENT_MAX_CONING), color="r", lw=0.8, ls="--",
+              label="33 deg: shock-detachment limit (Ref 14)")
+    a.axhline(math.degrees(c.DESIGN_MAX_CONING), color="orange", lw=0.8, ls=":",
+              label="30 deg: design coning limit")
 
 
 def _marks(axes, res):
@@ -64,7 +64,7 @@ def plot_vehicle_motion(res, ax=None):
     axes[-1].set_xlabel("time (s)   dotted: max temperature, dashed: max deceleration")
     _marks(axes, res)
     for a in axes:
-        a.grid(alpha=0.3)
+        style_axes(a)
     return fig
 
 
@@ -86,10 +86,10 @@ def plot_rotor_response(res, ax=None):
     t = res.t
     axes[0].plot(t, res.omega / un.RPM)
     axes[0].set_ylabel("spin (rpm)")
-    axes[1].plot(t, np.degrees(res.beta_b))
-    axes[1].axhline(33.0, color="r", lw=0.8, ls="--")
-    axes[1].axhline(30.0, color="orange", lw=0.8, ls=":")
+    axes[1].plot(t, np.degrees(res.beta_b), label="hub coning")
+    _coning_limits(axes[1])
     axes[1].set_ylabel("hub coning\n(deg)")
+    axes[1].legend(fontsize=7, loc="lower right")
     axes[2].plot(t, res.drag_coefficient)
     axes[2].set_ylabel("C_D")
     axes[3].plot(t, res.hub_stress / un.KSI, label="hub stress")
@@ -99,7 +99,7 @@ def plot_rotor_response(res, ax=None):
     axes[-1].set_xlabel("time (s)")
     _marks(axes, res)
     for a in axes:
-        a.grid(alpha=0.3)
+        style_axes(a)
     return fig
 
 
@@ -130,13 +130,13 @@ def plot_spin_decay_comparison(constant_margin, spin_decay, ax=None, extra=None)
         axes[1].plot(r.t, np.degrees(r.beta_b), label=label)
     axes[0].set_ylabel("spin (rpm)")
     axes[1].set_ylabel("hub coning (deg)")
-    axes[1].axhline(math.degrees(c.SHOCK_DETACHMENT_MAX_CONING), color="r", lw=0.8, ls="--")
-    axes[1].axhline(math.degrees(c.DESIGN_MAX_CONING), color="orange", lw=0.8, ls=":")
+    _coning_limits(axes[1])
     axes[0].legend(fontsize=7)
+    axes[1].legend(fontsize=7, loc="lower right")
     axes[-1].set_xlabel("time (s)")
     _marks(axes, constant_margin)
     for a in axes:
-        a.grid(alpha=0.3)
+        style_axes(a)
     return fig
 
 
@@ -153,12 +153,7 @@ def plot_table1(rows, ax=None):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(7.0, 3.2))
-    else:
-        fig = ax.figure
+    fig, (ax,) = figure_axes(ax, figsize=(7.0, 3.2))
     names = [r.quantity.replace("_", " ") for r in rows]
     ax.barh(names, [100 * r.relative_difference for r in rows])
     ax.axvline(0, color="k", lw=0.8)

@@ -10,6 +10,7 @@ import numpy as np
 
 from rotornet_ctrl import sizing as sz
 from rotornet_ctrl import units as u
+from rotornet_ctrl.plots._axes import figure_axes
 
 __all__ = [
     "plot_max_temperature_vs_heating_parameter",
@@ -23,14 +24,9 @@ _P_ENG = u.FT**3 / u.LBF   # m^3/N per ft^3/lb
 _LD_ENG = u.LBF / u.FT**3  # N/m^3 per lb/ft^3
 
 
-def _axes(ax, **kw):
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        fig, ax = plt.subplots(figsize=kw.get("figsize", (6.4, 4.6)))
-    else:
-        fig = ax.figure
-    return fig, ax
+def _axes(ax, figsize=(6.4, 4.6)):
+    fig, (a,) = figure_axes(ax, figsize=figsize)
+    return fig, a
 
 
 def plot_max_temperature_vs_heating_parameter(parameter, entry_velocities, scale_height,
@@ -121,12 +117,7 @@ def plot_size_vs(x, size, xlabel, axes=None):
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
-
-    if axes is None:
-        fig, axes = plt.subplots(3, 1, figsize=(6.0, 8.0), sharex=True)
-    else:
-        fig = axes[0].figure
+    fig, axes = figure_axes(axes, 3, 1, figsize=(6.0, 8.0), sharex=True)
     x = np.asarray(x, dtype=float)
     axes[0].plot(x, size.radius / u.FT)
     axes[0].set_ylabel("radius R (ft)")

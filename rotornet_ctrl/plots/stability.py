@@ -7,7 +7,10 @@ matplotlib is imported inside the functions.
 
 import numpy as np
 
+from rotornet_ctrl.plots._axes import figure_axes, mode_style, style_axes, wrap_title
+
 __all__ = [
+    "plot_modes",
     "plot_root_locus",
     "plot_parameter_locus",
     "plot_campbell",
@@ -19,84 +22,126 @@ __all__ = [
 
 
 def _ax(ax, figsize=(6.4, 4.8)):
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        fig, ax = plt.subplots(figsize=figsize)
-        return fig, ax
-    return ax.figure, ax
+    fig, (a,) = figure_axes(ax, figsize=figsize)
+    return fig, a
 
 
-def plot_root_locus(rl, ax=None, title=None, xlim=None, ylim=None):
+def plot_modes(res, ax=None, title=None, skip=(), xlim=None, ylim=None):
+    """Roots of one condition in the root plane, one marker per named mode.
+
+    Parameters
+    ----------
+    res : rotornet_ctrl.stability.rotornet.RotornetModes
+        From ``rotornet_ctrl.modes(cond)``.
+    ax : matplotlib Axes, optional
+    title : str, optional
+    skip : sequence of str
+        Mode names to leave out.
+    xlim, ylim : tuple, optional
+        Axis limits: real part (1/s), imaginary part (rad/s).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Complex-form roots: real part (1/s) against imaginary part (rad/s,
+        + whirls with the spin).
+    """
+    fig, ax = _ax(ax)
+    for m in res.modes:
+        if m.name in skip:
+            continue
+        st = mode_style(m.name)
+        ax.plot(m.eigenvalue.real, m.eigenvalue.imag, ls="none", marker=st["marker"] or "D",
+                color=st["color"], ms=6, label=f"{m.name}: {m.growth_rate_per_s:+.3g} 1/s")
+    style_axes(ax, "real part (1/s)", "imaginary part (rad/s, + forward whirl)",
+               wrap_title(title or "modes of the condition (legend: growth rate)"), zero="x",
+               legend=True, legend_size=7, xlim=xlim, ylim=ylim)
+    return fig
+
+
+def plot_root_locus(rl, ax=None, title=None, xlim=None, ylim=None, branch_names=None):
     """Closed-loop poles against gain (:class:`~rotornet_ctrl.stability.loci.RootLocus`).
 
     Open-loop poles are crosses; each branch is one line, its end at the largest
-    gain a dot.  Axes: real part (1/s), imaginary part (rad/s).
+    gain a dot.  Axes: real part (1/s), imaginary part (rad/s).  The legend
+    names each branch drawn inside the axes limits: by ``branch_names`` (one per
+    pole column) or by the open-loop pole it starts from.
     """
     fig, ax = _ax(ax)
     P = rl.poles
+    x0, x1 = xlim or (-np.inf, np.inf)
+    y0, y1 = ylim or (-np.inf, np.inf)
     for j in range(P.shape[1]):
         br = P[:, j]
         ok = np.isfinite(br)
-        line, = ax.plot(br.real[ok], br.imag[ok], lw=1.2)
+        inside = ok & (br.real >= x0) & (br.real <= x1) & (br.imag >= y0) & (br.imag <= y1)
+        start = br[np.flatnonzero(ok)[0]] if ok.any() else np.nan
+        name = (branch_names[j] if branch_names is not None
+                else f"from {start.real:+.2f} {start.imag:+.2f}j")
+        # the conjugate of a branch drawn already carries no new information: no label
+        labelled = inside.any() and (branch_names is not None or start.imag >= 0)
+        line, = ax.plot(br.real[ok], br.imag[ok], lw=1.2, label=name if labelled else None)
         if ok.any():
             last = np.flatnonzero(ok)[-1]
             ax.plot(br.real[last], br.imag[last], "o", ms=3, color=line.get_color())
     ol = rl.open_loop_poles
     ax.plot(ol.real, ol.imag, "kx", ms=7, label="open loop (k = 0)")
-    ax.axvline(0.0, color="0.5", lw=0.8)
-    ax.set_xlabel("real part (1/s)")
-    ax.set_ylabel("imaginary part (rad/s)")
-    ax.set_title(title or f"root locus, gain 0 to {rl.gains.max():.3g} ({rl.method})")
-    if xlim:
-        ax.set_xlim(xlim)
-    if ylim:
-        ax.set_ylim(ylim)
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
+    style_axes(ax, "real part (1/s)", "imaginary part (rad/s)",
+               wrap_title(title or f"root locus, gain 0 to {rl.gains.max():.3g} ({rl.method})"),
+               zero="x", xlim=xlim, ylim=ylim, title_size=10, legend=True, legend_size=7,
+               loc="best", title="branch (open-loop pole, 1/s)", title_fontsize=7)
     return fig
 
 
 def plot_parameter_locus(pl, ax=None, title=None, xlim=None, ylim=None, skip=()):
     """Roots against a parameter (:class:`~rotornet_ctrl.stability.loci.ParameterLocus`).
 
-    Each named branch is a line in the root plane; its start (first parameter
-    value) a circle, its end a square.  Branches named in ``skip`` are left out.
-    Names are those of the shapes at the locus's reference value; past a
-    coalescence (an exceptional point, where two eigenvectors become parallel)
-    the identity of the two branches is not defined.
+    Each named branch is a line in the root plane, in the colour and style of
+    its mode name (:func:`rotornet_ctrl.plots._axes.mode_style`, the same in
+    every panel); its start (first parameter value) a circle, its end a square.
+    Branches named in ``skip`` are left out.  Names are those of the shapes at
+    the locus's reference value; past a coalescence (an exceptional point, where
+    two eigenvectors become parallel) the identity of the two branches is not
+    defined.
     """
     fig, ax = _ax(ax)
     for j, name in enumerate(pl.names):
         if name in skip:
             continue
         br = pl.roots[:, j]
-        line, = ax.plot(br.real, br.imag, lw=1.2, label=name)
-        ax.plot(br.real[0], br.imag[0], "o", ms=4, color=line.get_color(), mfc="none")
-        ax.plot(br.real[-1], br.imag[-1], "s", ms=4, color=line.get_color())
-    ax.axvline(0.0, color="0.5", lw=0.8)
-    ax.set_xlabel("real part (1/s)")
-    ax.set_ylabel("imaginary part (rad/s)" + ("  (+: forward whirl)" if pl.complex_form else ""))
-    ax.set_title(title or f"roots vs {pl.parameter}: {pl.values[0]:.3g} (o) to "
-                 f"{pl.values[-1]:.3g} (s) {pl.unit}")
-    if xlim:
-        ax.set_xlim(xlim)
-    if ylim:
-        ax.set_ylim(ylim)
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=7)
+        st = mode_style(name)
+        ax.plot(br.real, br.imag, lw=1.3, color=st["color"], ls=st["ls"], label=name)
+        ax.plot(br.real[0], br.imag[0], "o", ms=4, color=st["color"], mfc="none")
+        ax.plot(br.real[-1], br.imag[-1], "s", ms=4, color=st["color"])
+    style_axes(ax, "real part (1/s)",
+               "imaginary part (rad/s)" + ("  (+: forward whirl)" if pl.complex_form else ""),
+               wrap_title(title or f"roots vs {pl.parameter}: {pl.values[0]:.3g} (o) to "
+                          f"{pl.values[-1]:.3g} (s) {pl.unit}"),
+               zero="x", xlim=xlim, ylim=ylim, legend=True, legend_size=7, loc="best")
     return fig
+
+
+#: Modes below this |frequency| (cycles/rev) get the zoomed middle panel of the
+#: Campbell plot: the slow whole-vehicle whirls (spiral ~0.03, precession and
+#: nutation ~0.1-0.2 /rev) that sit on top of one another at the scale of the
+#: hub-tilt modes (~10-25 /rev).
+CAMPBELL_SLOW_PER_REV = 1.0
 
 
 def plot_campbell(pl, fig=None, x_scale=1.0, x_label=None, skip=()):
     """Campbell-type plot: frequency (cycles/rev) and damping ratio against spin rate.
+
+    Three panels: every mode's frequency, the slow modes' frequency on their own
+    scale (below :data:`CAMPBELL_SLOW_PER_REV`), and the damping ratios.  Each mode
+    has its own colour, line style and marker (:func:`~rotornet_ctrl.plots._axes.
+    mode_style`), and the slow modes are labelled at the right-hand end.
 
     Parameters
     ----------
     pl : ParameterLocus
         From :func:`rotornet_ctrl.stability.loci.campbell` (``spin_rate`` set).
     fig : matplotlib.figure.Figure, optional
-        Figure to draw into (two axes are added).
+        Figure to draw into (three axes are added).
     x_scale : float, optional
         Factor from rad/s to the plotted unit (``1 / RPM`` for rpm).
     x_label : str, optional
@@ -107,27 +152,36 @@ def plot_campbell(pl, fig=None, x_scale=1.0, x_label=None, skip=()):
     import matplotlib.pyplot as plt
 
     if fig is None:
-        fig = plt.figure(figsize=(6.4, 6.4))
-    ax1 = fig.add_subplot(2, 1, 1)
-    ax2 = fig.add_subplot(2, 1, 2, sharex=ax1)
+        fig = plt.figure(figsize=(6.8, 8.4))
+    ax1 = fig.add_subplot(3, 1, 1)
+    ax3 = fig.add_subplot(3, 1, 2, sharex=ax1)
+    ax2 = fig.add_subplot(3, 1, 3, sharex=ax1)
     x = pl.values * x_scale
     om = np.abs(pl.spin_rate)
+    k = 0
     for j, name in enumerate(pl.names):
         if name in skip:
             continue
         r = pl.roots[:, j]
         f = (r.imag if pl.complex_form else np.abs(r.imag)) / om
-        line, = ax1.plot(x, f, lw=1.2, label=name)
-        ax2.plot(x, pl.damping_ratio[:, j], lw=1.2, color=line.get_color())
+        st = mode_style(name)
+        # markers every few points, offset per mode, so coincident lines stay apart
+        mk = dict(marker=st["marker"], markevery=(k % 4, 4), ms=4) if st["marker"] else {}
+        ax1.plot(x, f, lw=1.3, color=st["color"], ls=st["ls"], label=name, **mk)
+        ax2.plot(x, pl.damping_ratio[:, j], lw=1.3, color=st["color"], ls=st["ls"], **mk)
+        if np.all(np.abs(f) < CAMPBELL_SLOW_PER_REV):
+            ax3.plot(x, f, lw=1.3, color=st["color"], ls=st["ls"], **mk)
+            ax3.annotate(name, (x[-1], f[-1]), xytext=(4, 0), textcoords="offset points",
+                         fontsize=7, color=st["color"], va="center")
+        k += 1
     sign_note = "\n+ forward, - backward" if pl.complex_form else ""
-    ax1.set_ylabel("frequency (cycles/rev)" + sign_note)
-    ax2.set_ylabel("damping ratio")
-    ax2.axhline(0.0, color="0.5", lw=0.8)
-    ax2.set_xlabel(x_label or f"spin rate ({pl.unit})")
-    ax1.grid(True, alpha=0.3)
-    ax2.grid(True, alpha=0.3)
-    ax1.legend(loc="best", fontsize=7)
-    ax1.set_title("Campbell diagram (nonrotating frame)")
+    style_axes(ax1, None, "frequency (cycles/rev)" + sign_note,
+               "Campbell diagram (nonrotating frame)", legend=True, legend_size=7,
+               loc="upper right")
+    style_axes(ax3, None, "slow modes\n(cycles/rev)", zero="y")
+    ax3.margins(x=0.02)
+    ax3.set_xlim(x.min(), x.max() + 0.22 * (x.max() - x.min()))  # room for the labels
+    style_axes(ax2, x_label or f"spin rate ({pl.unit})", "damping ratio", zero="y")
     return fig
 
 
@@ -155,11 +209,9 @@ def plot_divergence_boundary(res, ax=None, title=None):
                     color=line.get_color())
     ax.plot([], [], "k--", lw=1.0, label="static estimate (model stiffness)")
     ax.plot([], [], "k:", lw=1.0, label="(1/2) b cot(beta)")
-    ax.set_xlabel("coning angle (deg)")
-    ax.set_ylabel("cg height aft of the hub plane (payload side), h/R")
-    ax.set_title(title or "divergence boundary (unstable above each curve)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
+    style_axes(ax, "coning angle (deg)", "cg height aft of the hub plane (payload side), h/R",
+               title or "divergence boundary (unstable above each curve)", legend=True,
+               loc="best")
     return fig
 
 
@@ -221,12 +273,9 @@ def plot_spiral(res, fig=None):
         ax.plot(sw.values, sw.growth_rate_per_s, "-", lw=1.4)
         if sw.nominal_value is not None:
             ax.axvline(sw.nominal_value, color="0.5", lw=0.8, ls=":")
-        ax.axhline(0.0, color="0.5", lw=0.8)
-        ax.set_xlabel(f"{sw.parameter} ({sw.unit})")
-        ax.set_ylabel("growth rate (1/s)")
-        ax.grid(True, alpha=0.3)
-        if i == 0:
-            ax.set_title(f"{sw.mode_name} mode: growth rate (> 0 diverges)")
+        style_axes(ax, f"{sw.parameter} ({sw.unit})", "growth rate (1/s)",
+                   f"{sw.mode_name} mode: growth rate (> 0 diverges)" if i == 0 else None,
+                   zero="y")
     fig.tight_layout()
     return fig
 
@@ -255,18 +304,15 @@ def plot_trajectory_stability(res, fig=None, against="time", skip=()):
     for j, name in enumerate(res.names):
         if name in skip:
             continue
-        line, = ax1.plot(x, res.growth_rate_per_s[:, j], lw=1.2, label=name)
-        ax2.plot(x, res.frequency_per_rev[:, j], lw=1.2, color=line.get_color())
+        st = mode_style(name)
+        ax1.plot(x, res.growth_rate_per_s[:, j], lw=1.2, color=st["color"], ls=st["ls"],
+                 label=name)
+        ax2.plot(x, res.frequency_per_rev[:, j], lw=1.2, color=st["color"], ls=st["ls"])
     k = res.least_stable_index
     ax1.plot(x[k], res.max_growth_rate_per_s[k], "k*", ms=9, label="least stable")
-    ax1.axhline(0.0, color="0.5", lw=0.8)
-    ax1.set_ylabel("growth rate (1/s)")
-    ax2.set_ylabel("frequency (cycles/rev)\n+ forward, - backward")
-    ax2.set_xlabel(xl)
     if against == "altitude":
         ax1.invert_xaxis()
-    ax1.grid(True, alpha=0.3)
-    ax2.grid(True, alpha=0.3)
-    ax1.legend(loc="best", fontsize=7)
-    ax1.set_title("frozen-time modes along the entry")
+    style_axes(ax1, None, "growth rate (1/s)", "frozen-time modes along the entry", zero="y",
+               legend=True, legend_size=7, loc="best")
+    style_axes(ax2, xl, "frequency (cycles/rev)\n+ forward, - backward")
     return fig

@@ -9,6 +9,7 @@ import numpy as np
 
 from rotornet_ctrl import aerothermal as at
 from rotornet_ctrl import units as u
+from rotornet_ctrl.plots._axes import figure_axes
 
 __all__ = ["plot_equilibrium_temperature", "plot_strength", "plot_temperature_weight"]
 
@@ -16,14 +17,9 @@ _Q_ENG = u.BTU / u.FT**2          # W/m^2 per Btu/(ft^2 s)
 _TWP_ENG = _Q_ENG ** (2.0 / 3.0) * u.FT   # (W/m^2)^(2/3) m per (Btu/ft^2 s)^(2/3) ft
 
 
-def _axes(ax):
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        fig, ax = plt.subplots(figsize=(6.4, 4.6))
-    else:
-        fig = ax.figure
-    return fig, ax
+def _axes(ax, figsize=(6.4, 4.6)):
+    fig, (a,) = figure_axes(ax, figsize=figsize)
+    return fig, a
 
 
 def plot_equilibrium_temperature(heating_rate, eps_vf_values=(1.0, 1.4, 1.8, 2.0), ax=None):

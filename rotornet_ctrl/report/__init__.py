@@ -20,6 +20,8 @@ import pkgutil
 import time
 from pathlib import Path
 
+from rotornet_ctrl._json import format_number
+
 __all__ = ["Artifact", "Section", "sections", "build_report", "write_csv", "save_figure"]
 
 
@@ -46,6 +48,10 @@ class Artifact:
 def write_csv(path, header, rows):
     """Write ``rows`` under ``header`` to ``path`` (floats to 10 significant digits).
 
+    Floats, numpy floats included, are written to 10 significant digits (the
+    package's one number-formatting policy, :mod:`rotornet_ctrl._json`), so a
+    rerun that differs in the last bits writes the same file.
+
     Returns
     -------
     pathlib.Path or str
@@ -55,16 +61,29 @@ def write_csv(path, header, rows):
         w = csv.writer(fh)
         w.writerow(header)
         for r in rows:
-            w.writerow([f"{x:.10g}" if isinstance(x, float) else x for x in r])
+            w.writerow([format_number(x) for x in r])
     return path
 
 
+#: Metadata written into every figure file: no software version or date, so that a
+#: rebuilt report is byte-identical where its numbers are (PNG "Software" key, SVG
+#: "Date"; matplotlib writes no creation date into PNGs).
+FIGURE_METADATA = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}
+
+
 def save_figure(fig, path, dpi=110):
-    """Lay out, save and close a matplotlib figure; return ``path``."""
+    """Lay out, save and close a matplotlib figure; return ``path``.
+
+    The file has no version or date metadata (:data:`FIGURE_METADATA`) and SVG
+    ids are salted with a fixed string, so the file depends on the figure only.
+    """
+    import matplotlib
     import matplotlib.pyplot as plt
 
+    fmt = Path(path).suffix.lstrip(".").lower() or "png"
     fig.tight_layout()
-    fig.savefig(path, dpi=dpi)
+    with matplotlib.rc_context({"svg.hashsalt": "rotornet_ctrl"}):
+        fig.savefig(path, dpi=dpi, metadata=FIGURE_METADATA.get(fmt))
     plt.close(fig)
     return path
 

@@ -10,11 +10,11 @@ worst case along the ``cr247-fig17`` entry: worst damping per condition, the
 worst-case table, the tuned-gain loci and a gain schedule against the fixed set.
 """
 
-import json
 import math
 
 import numpy as np
 
+from rotornet_ctrl._json import dumps
 from rotornet_ctrl.report import Artifact, write_csv as _csv
 
 TITLE = "Stability augmentation: gyro + hub-tilt actuator (Section IX, Figs 38-39)"
@@ -44,21 +44,6 @@ def _loci_csv(path, loci, names):
                 rows.append([math.degrees(loc.phase), float(g), names[j], float(z.real),
                              float(z.imag)])
     return _csv(path, ["phase_deg", "gain", "branch", "re_per_s", "im_rad_s"], rows)
-
-
-def _jsonable(x):
-    from rotornet_ctrl._json import jsonable
-
-    def clean(o):
-        if isinstance(o, float) and not math.isfinite(o):
-            return None
-        if isinstance(o, dict):
-            return {k: clean(v) for k, v in o.items()}
-        if isinstance(o, (list, tuple)):
-            return [clean(v) for v in o]
-        return o
-
-    return jsonable(clean(x))
 
 
 def write_maps(outdir, cond, quick=False):
@@ -172,7 +157,7 @@ def write_maps(outdir, cond, quick=False):
     summary = {"findings": f.as_dict(), "branch_names": list(names),
                "series_map_best_ks_N_m_per_rad": k_best, "series_map_best_cs_N_m_s_per_rad": c_best}
     p = outdir / "augmentation_findings.json"
-    p.write_text(json.dumps(_jsonable(summary), indent=2))
+    p.write_text(dumps(summary, nonfinite="null", indent=2))
     arts.append(Artifact(p, "Figs 38-39", "the report's three findings measured on the model"))
     return arts, summary
 

@@ -1,8 +1,8 @@
 """Report section: entry trajectories and spin decay (CR-247 V-VI, Table 1, Figs 17, 19)."""
 
 import csv
-import json
 
+from rotornet_ctrl._json import dumps
 from rotornet_ctrl.report import Artifact, save_figure as _save
 
 TITLE = "Entry trajectories and spin decay (Sections V-VI)"
@@ -55,7 +55,7 @@ def build(outdir, quick):
                          "coupled, ended by the 33 deg shock-detachment event)"))
 
     p = outdir / "entry_fig19_summary.json"
-    p.write_text(json.dumps({"constant_margin": cm.summary(), "spin_decay_held": held.summary(),
+    p.write_text(dumps({"constant_margin": cm.summary(), "spin_decay_held": held.summary(),
                              "spin_decay_coupled": coupled.summary()}, indent=2) + "\n")
     arts.append(Artifact(p, "Fig 19", "peaks of the three programs (coning peak of the held "
                          "spin decay: max_coning_deg)"))
@@ -91,7 +91,7 @@ def build(outdir, quick):
     arts.append(Artifact(p, "Table 1", "computer column from our constant-margin run beside "
                          "the report's; our constant-C_D run and the idealized closed forms"))
     p = outdir / "entry_table1.json"
-    p.write_text(json.dumps({"rows": [dict(zip(header, row, strict=True)) for row in table],
+    p.write_text(dumps({"rows": [dict(zip(header, row, strict=True)) for row in table],
                              "run": cm.summary(),
                              "calibrated_strength_scale": case.rotor.strength_scale},
                             indent=2, default=float) + "\n")

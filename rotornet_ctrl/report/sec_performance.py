@@ -1,10 +1,10 @@
 """Report section: performance relations (CR-247 Section VII; Tables 1-2, Figs 18, 20-30)."""
 
-import json
 import math
 
 import numpy as np
 
+from rotornet_ctrl._json import dumps
 from rotornet_ctrl.report import Artifact, write_csv as _csv, save_figure as _save
 
 TITLE = "Performance relations (Section VII)"
@@ -51,7 +51,7 @@ def build(outdir, quick):
     rows = [[k, comp, ideal, ours[k]] for k, comp, ideal in _TABLE1_REPORT]
     _csv(csvp, ["quantity", "report_computer", "report_idealized", "rotornet_ctrl_idealized"],
          rows)
-    jp.write_text(json.dumps({"inputs": {"weight_lb": 2000, "area_ft2": 2000,
+    jp.write_text(dumps({"inputs": {"weight_lb": 2000, "area_ft2": 2000,
                                          "drag_coefficient": 1.75, "entry_velocity_ft_s": 26000,
                                          "entry_angle_deg": 5, "scale_height_ft": 18000},
                               "rows": [dict(zip(["quantity", "report_computer",
@@ -73,7 +73,7 @@ def build(outdir, quick):
     csvp, jp = outdir / "table2.csv", outdir / "table2.json"
     _csv(csvp, ["factor", "exact", "report", "equation"],
          [[a, b, "" if cc is None else cc, d] for a, b, cc, d in t2])
-    jp.write_text(json.dumps({a: {"exact": b, "report": cc, "equation": d}
+    jp.write_text(dumps({a: {"exact": b, "report": cc, "equation": d}
                               for a, b, cc, d in t2}, indent=2) + "\n")
     arts += [Artifact(csvp, "Table 2", "Idealized-trajectory factors, exact vs printed"),
              Artifact(jp, "Table 2", "same as JSON")]
@@ -210,7 +210,7 @@ def build(outdir, quick):
             "rotor_weight_lb": orbit.rotor_weight / u.LBF, "report": "~200 lb"},
     }
     jp = outdir / "performance_numbers.json"
-    jp.write_text(json.dumps(numbers, indent=2) + "\n")
+    jp.write_text(dumps(numbers, indent=2) + "\n")
     arts.append(Artifact(jp, "eqs 42, 45, 49, 53; Section VII.D",
                          "Section VII's numbers recomputed beside the printed ones"))
     return arts

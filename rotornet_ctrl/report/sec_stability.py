@@ -9,11 +9,11 @@ the cr247-fig17 constant-margin entry.
 """
 
 import csv
-import json
 import math
 
 import numpy as np
 
+from rotornet_ctrl._json import dumps
 from rotornet_ctrl.report import Artifact
 
 TITLE = "Flight stability: modes, loci, the divergence boundary (Section IX, Fig 37)"
@@ -62,7 +62,6 @@ def build(outdir, quick):
     import matplotlib.pyplot as plt
 
     from rotornet_ctrl import dynamics
-    from rotornet_ctrl._json import jsonable
     from rotornet_ctrl.plots import stability as pst
     from rotornet_ctrl.stability import boundary as bd
     from rotornet_ctrl.stability import cases
@@ -236,6 +235,6 @@ def build(outdir, quick):
                          f"({ts0.least_stable_mode}; with rigid net tilt no divergence, the "
                          "spiral alone at low coning late in the entry)"))
     p = outdir / "stability_trajectory.json"
-    p.write_text(json.dumps(jsonable(ts.as_dict()), indent=1) + "\n")
+    p.write_text(dumps(ts.as_dict(), indent=1) + "\n")
     arts.append(Artifact(p, "", "the frozen-time mode series along the entry (JSON)"))
     return arts

@@ -1,9 +1,9 @@
 """Report section: heating and materials (CR-247 Sections IV and VIII; Figs 13, 31, 32)."""
 
-import json
 
 import numpy as np
 
+from rotornet_ctrl._json import dumps
 from rotornet_ctrl.report import Artifact, write_csv as _csv, save_figure as _save
 
 TITLE = "Heating and materials (Sections IV, VIII)"
@@ -54,7 +54,7 @@ def build(outdir, quick):
         "air_cp_J_kg_K": at.AIR_CP,
     }
     jp = outdir / "heating_constants.json"
-    jp.write_text(json.dumps(ratios, indent=2) + "\n")
+    jp.write_text(dumps(ratios, indent=2) + "\n")
     arts.append(Artifact(jp, "eqs 8-12, 25", "Heating constants used: Lees 22e-9, rim 0.82 "
                          "(18e-9 as printed, 18.04e-9 exact), disk stagnation 0.56, sigma, "
                          "eps(VF), Sutherland and cp of air for the friction torque"))
@@ -100,7 +100,7 @@ def build(outdir, quick):
             "source": m.source,
         }
     jp = outdir / "materials.json"
-    jp.write_text(json.dumps(info, indent=2) + "\n")
+    jp.write_text(dumps(info, indent=2) + "\n")
     arts.append(Artifact(jp, "Fig 31-32", "Material tables with sources, densities, "
                          "zero-strength and optimum temperatures"))
     return arts

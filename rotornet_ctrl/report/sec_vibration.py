@@ -1,8 +1,8 @@
 """Report section: vibration modes of the spinning net (CR-247 Section IX, Figs 33-36, eq 62)."""
 
-import json
 import math
 
+from rotornet_ctrl._json import dumps
 from rotornet_ctrl.report import Artifact, write_csv as _csv, save_figure as _save
 
 TITLE = "Net vibration (Section IX, Figs 33-36, eq 62)"
@@ -165,7 +165,7 @@ def build(outdir, quick):
         },
     }
     jp = outdir / "vibration_modes.json"
-    jp.write_text(json.dumps(summary, indent=2))
+    jp.write_text(dumps(summary, indent=2))
     arts.append(Artifact(jp, "Figs 33-36, eq 62",
                          "mode lists (flat and 30 deg coned standard net), eq (62) table and the "
                          "hub radius that would give the Fig 33 caption's 1.26 cycles/rev"))

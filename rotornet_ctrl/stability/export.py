@@ -7,22 +7,11 @@ depend on the command line.  No matplotlib here.
 """
 
 import csv
-import json
-import math
 from pathlib import Path
 
+from rotornet_ctrl._json import dumps
+
 __all__ = ["write_boundary_csv", "write_boundary_json"]
-
-
-def _finite(obj):
-    """Return ``obj`` (nested dict/list of floats) after refusing non-finite numbers."""
-    if isinstance(obj, dict):
-        return {str(k): _finite(x) for k, x in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_finite(x) for x in obj]
-    if isinstance(obj, float) and not math.isfinite(obj):
-        raise ValueError(f"refusing to write a non-finite number ({obj}) to JSON")
-    return obj
 
 
 def write_boundary_csv(res, path):
@@ -78,5 +67,5 @@ def write_boundary_json(res, path):
         If the result holds a non-finite number.
     """
     path = Path(path)
-    path.write_text(json.dumps(_finite(res.as_dict()), indent=2) + "\n")
+    path.write_text(dumps(res.as_dict()))
     return path

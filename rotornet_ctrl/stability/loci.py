@@ -73,6 +73,17 @@ class RootLocus:
         """Largest real part of the closed-loop poles at each gain (1/s)."""
         return self.poles.real.max(axis=1)
 
+    def plot(self, ax=None, **kwargs):
+        """The closed-loop poles against gain in the root plane, branches labelled.
+
+        A thin call into :func:`rotornet_ctrl.plots.stability.plot_root_locus`
+        (matplotlib is imported only now); ``ax`` and ``kwargs`` go to it.
+        Returns the figure.
+        """
+        from rotornet_ctrl.plots import stability as _plots
+
+        return _plots.plot_root_locus(self, ax=ax, **kwargs)
+
 
 @dataclasses.dataclass(frozen=True)
 class ParameterLocus:
@@ -126,6 +137,17 @@ class ParameterLocus:
         if name not in self.names:
             raise ValueError(f"branch = {name!r} is not one of {', '.join(map(repr, self.names))}")
         return self.roots[:, self.names.index(name)]
+
+    def plot(self, ax=None, **kwargs):
+        """The branches in the root plane, one colour per mode name.
+
+        A thin call into :func:`rotornet_ctrl.plots.stability.plot_parameter_locus`
+        (matplotlib is imported only now); ``ax`` and ``kwargs`` go to it.
+        Returns the figure.
+        """
+        from rotornet_ctrl.plots import stability as _plots
+
+        return _plots.plot_parameter_locus(self, ax=ax, **kwargs)
 
 
 def plane_rotation(phase):

@@ -150,6 +150,16 @@ class RotornetModes:
         """Vehicle modes with a positive growth rate."""
         return tuple(m for m in self.vehicle_modes if m.growth_rate_per_s > 0)
 
+    def plot(self, ax=None, **kwargs):
+        """The roots in the root plane, one marker per named mode.
+
+        A thin call into :mod:`rotornet_ctrl.plots` (matplotlib is imported only
+        now); ``ax`` and ``kwargs`` go to plot_modes.  Returns the figure.
+        """
+        from rotornet_ctrl.plots import stability as _plots
+
+        return _plots.plot_modes(self, ax=ax, **kwargs)
+
 
 @dataclasses.dataclass(frozen=True)
 class DivergenceCurve:
@@ -255,6 +265,17 @@ class DivergenceBoundaries:
                 for c in self.curves
             ],
         }
+
+    def plot(self, ax=None, **kwargs):
+        """Fig 37: critical cg height against coning angle, one curve per hub radius.
+
+        A thin call into :func:`rotornet_ctrl.plots.stability.plot_divergence_boundary`
+        (matplotlib is imported only now); ``ax`` and ``kwargs`` go to it.
+        Returns the figure.
+        """
+        from rotornet_ctrl.plots import stability as _plots
+
+        return _plots.plot_divergence_boundary(self, ax=ax, **kwargs)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -102,6 +102,17 @@ class TrajectoryStability:
             }
         return out
 
+    def plot(self, fig=None, **kwargs):
+        """Growth rate and frequency of each mode along the entry (two panels).
+
+        A thin call into :func:`rotornet_ctrl.plots.stability.plot_trajectory_stability`
+        (matplotlib is imported only now); ``fig`` and ``kwargs`` go to it.  Returns
+        the figure.
+        """
+        from rotornet_ctrl.plots import stability as _plots
+
+        return _plots.plot_trajectory_stability(self, fig=fig, **kwargs)
+
 
 def trajectory_modes(result, indices=None, n_points=60, condition=None):
     """Frozen-time modes at points along an entry trajectory.
