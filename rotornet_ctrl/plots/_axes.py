@@ -58,7 +58,7 @@ def figure_axes(ax=None, nrows=1, ncols=1, figsize=(6.4, 4.8), sharex=False, sup
 
 
 def style_axes(ax, xlabel=None, ylabel=None, title=None, zero=None, grid=True, legend=False,
-               xlim=None, ylim=None, title_size=None, legend_size=8, **legend_kw):
+               xlim=None, ylim=None, title_size=None, legend_size=8, legend_kw=None):
     """Labels, limits, grid, a zero reference line and the legend of one axes.
 
     Parameters
@@ -75,8 +75,8 @@ def style_axes(ax, xlabel=None, ylabel=None, title=None, zero=None, grid=True, l
     xlim, ylim : tuple, optional
     title_size, legend_size : float, optional
         Font sizes.
-    **legend_kw
-        Passed to ``ax.legend``.
+    legend_kw : dict, optional
+        Further arguments of ``ax.legend`` (``loc``, ``title``...).
     """
     if zero == "x":
         ax.axvline(0.0, color="0.5", lw=0.8)
@@ -95,7 +95,7 @@ def style_axes(ax, xlabel=None, ylabel=None, title=None, zero=None, grid=True, l
     if grid:
         ax.grid(True, which="both" if grid == "both" else "major", alpha=0.3)
     if legend and ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=legend_size, **legend_kw)
+        ax.legend(fontsize=legend_size, **(legend_kw or {}))
     return ax
 
 

@@ -89,7 +89,8 @@ def plot_root_locus(rl, ax=None, title=None, xlim=None, ylim=None, branch_names=
     style_axes(ax, "real part (1/s)", "imaginary part (rad/s)",
                wrap_title(title or f"root locus, gain 0 to {rl.gains.max():.3g} ({rl.method})"),
                zero="x", xlim=xlim, ylim=ylim, title_size=10, legend=True, legend_size=7,
-               loc="best", title="branch (open-loop pole, 1/s)", title_fontsize=7)
+               legend_kw=dict(loc="best", title="branch (open-loop pole, 1/s)",
+                                         title_fontsize=7))
     return fig
 
 
@@ -117,7 +118,8 @@ def plot_parameter_locus(pl, ax=None, title=None, xlim=None, ylim=None, skip=())
                "imaginary part (rad/s)" + ("  (+: forward whirl)" if pl.complex_form else ""),
                wrap_title(title or f"roots vs {pl.parameter}: {pl.values[0]:.3g} (o) to "
                           f"{pl.values[-1]:.3g} (s) {pl.unit}"),
-               zero="x", xlim=xlim, ylim=ylim, legend=True, legend_size=7, loc="best")
+               zero="x", xlim=xlim, ylim=ylim, legend=True, legend_size=7,
+               legend_kw=dict(loc="best"))
     return fig
 
 
@@ -177,7 +179,7 @@ def plot_campbell(pl, fig=None, x_scale=1.0, x_label=None, skip=()):
     sign_note = "\n+ forward, - backward" if pl.complex_form else ""
     style_axes(ax1, None, "frequency (cycles/rev)" + sign_note,
                "Campbell diagram (nonrotating frame)", legend=True, legend_size=7,
-               loc="upper right")
+               legend_kw=dict(loc="upper right"))
     style_axes(ax3, None, "slow modes\n(cycles/rev)", zero="y")
     ax3.margins(x=0.02)
     ax3.set_xlim(x.min(), x.max() + 0.22 * (x.max() - x.min()))  # room for the labels
@@ -211,7 +213,7 @@ def plot_divergence_boundary(res, ax=None, title=None):
     ax.plot([], [], "k:", lw=1.0, label="(1/2) b cot(beta)")
     style_axes(ax, "coning angle (deg)", "cg height aft of the hub plane (payload side), h/R",
                title or "divergence boundary (unstable above each curve)", legend=True,
-               loc="best")
+               legend_kw=dict(loc="best"))
     return fig
 
 
@@ -313,6 +315,6 @@ def plot_trajectory_stability(res, fig=None, against="time", skip=()):
     if against == "altitude":
         ax1.invert_xaxis()
     style_axes(ax1, None, "growth rate (1/s)", "frozen-time modes along the entry", zero="y",
-               legend=True, legend_size=7, loc="best")
+               legend=True, legend_size=7, legend_kw=dict(loc="best"))
     style_axes(ax2, xl, "frequency (cycles/rev)\n+ forward, - backward")
     return fig
