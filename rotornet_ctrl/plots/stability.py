@@ -59,38 +59,63 @@ def plot_modes(res, ax=None, title=None, skip=(), xlim=None, ylim=None):
     return fig
 
 
-def plot_root_locus(rl, ax=None, title=None, xlim=None, ylim=None, branch_names=None):
+def _pole_names(poles, modes):
+    """Name each real-form pole by the mode whose complex-form root (or its conjugate) it is."""
+    lam = np.array([m.eigenvalue for m in modes.modes])
+    names = [m.name for m in modes.modes]
+    dist = np.minimum(np.abs(poles[:, None] - lam[None, :]),
+                      np.abs(poles[:, None] - lam.conj()[None, :]))
+    return [names[k] for k in np.argmin(dist, axis=1)]
+
+
+def plot_root_locus(rl, ax=None, title=None, xlim=None, ylim=None, modes=None, skip=()):
     """Closed-loop poles against gain (:class:`~rotornet_ctrl.stability.loci.RootLocus`).
 
     Open-loop poles are crosses; each branch is one line, its end at the largest
-    gain a dot.  Axes: real part (1/s), imaginary part (rad/s).  The legend
-    names each branch drawn inside the axes limits: by ``branch_names`` (one per
-    pole column) or by the open-loop pole it starts from.
+    gain a dot.  Axes: real part (1/s), imaginary part (rad/s).  The legend has
+    one entry per branch pair drawn inside the axes limits (a real system's
+    branches come in conjugate pairs, drawn in one colour): the mode it starts
+    from when ``modes`` (the open-loop :class:`~rotornet_ctrl.stability.rotornet.
+    RotornetModes` of the same condition) is given, in that mode's colour, else
+    the open-loop pole ``a +- b j``.  Branches of modes named in ``skip`` are
+    left out.
     """
     fig, ax = _ax(ax)
     P = rl.poles
     x0, x1 = xlim or (-np.inf, np.inf)
     y0, y1 = ylim or (-np.inf, np.inf)
+    starts = np.array([br[np.flatnonzero(np.isfinite(br))[0]] if np.isfinite(br).any()
+                       else np.nan for br in P.T])
+    if modes is not None:
+        names = _pole_names(starts, modes)
+    else:
+        names = [f"{z.real:+.2f} \u00b1 {abs(z.imag):.2f}j" for z in starts]
+    colours, labelled = {}, set()
     for j in range(P.shape[1]):
+        if names[j] in skip:
+            continue
         br = P[:, j]
         ok = np.isfinite(br)
+        if not ok.any():
+            continue
         inside = ok & (br.real >= x0) & (br.real <= x1) & (br.imag >= y0) & (br.imag <= y1)
-        start = br[np.flatnonzero(ok)[0]] if ok.any() else np.nan
-        name = (branch_names[j] if branch_names is not None
-                else f"from {start.real:+.2f} {start.imag:+.2f}j")
-        # the conjugate of a branch drawn already carries no new information: no label
-        labelled = inside.any() and (branch_names is not None or start.imag >= 0)
-        line, = ax.plot(br.real[ok], br.imag[ok], lw=1.2, label=name if labelled else None)
-        if ok.any():
-            last = np.flatnonzero(ok)[-1]
-            ax.plot(br.real[last], br.imag[last], "o", ms=3, color=line.get_color())
+        if names[j] not in colours:
+            colours[names[j]] = (mode_style(names[j])["color"] if modes is not None
+                                 else f"C{len(colours) % 10}")
+        label = None
+        if inside.any() and names[j] not in labelled:
+            label = names[j]
+            labelled.add(names[j])
+        ax.plot(br.real[ok], br.imag[ok], lw=1.2, color=colours[names[j]], label=label)
+        last = np.flatnonzero(ok)[-1]
+        ax.plot(br.real[last], br.imag[last], "o", ms=3, color=colours[names[j]])
     ol = rl.open_loop_poles
     ax.plot(ol.real, ol.imag, "kx", ms=7, label="open loop (k = 0)")
+    head = "branch from mode" if modes is not None else "branch from open-loop pole (1/s)"
     style_axes(ax, "real part (1/s)", "imaginary part (rad/s)",
                wrap_title(title or f"root locus, gain 0 to {rl.gains.max():.3g} ({rl.method})"),
                zero="x", xlim=xlim, ylim=ylim, title_size=10, legend=True, legend_size=7,
-               legend_kw=dict(loc="best", title="branch (open-loop pole, 1/s)",
-                                         title_fontsize=7))
+               legend_kw=dict(loc="best", title=head, title_fontsize=7))
     return fig
 
 

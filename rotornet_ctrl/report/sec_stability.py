@@ -96,9 +96,10 @@ def build(outdir, quick):
     # -- root locus against actuator gain ---------------------------------------------
     gains = np.linspace(0.0, 2.0e5 if quick else 4.0e5, 21 if quick else 81)
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
+    ol_modes = rn.analyse(stable)  # names the branches by the mode they start from
     for ax, ph in zip(axes, (0.0, 90.0, -90.0), strict=True):
         rl = rn.gain_locus(stable, gains, math.radians(ph))
-        pst.plot_root_locus(rl, ax=ax, xlim=(-2.0, 2.0), ylim=(-12, 12),
+        pst.plot_root_locus(rl, ax=ax, xlim=(-2.0, 2.0), ylim=(-12, 12), modes=ol_modes,
                             title=f"gyro -> hub moment, phase {ph:g} deg, "
                                   f"k 0-{gains[-1]:.0e} N m/rad")
     fig.tight_layout()
