@@ -1,22 +1,28 @@
 """Numbers written to files and JSON: one formatting policy, one rule for non-finite values.
 
-Every JSON object the package writes (``--json`` output, report files, saved
-results) and every CSV number goes through this module, so that
+Two kinds of output, two precisions, one rule each:
 
-* **numbers carry a fixed number of significant digits**
-  (:data:`SIGNIFICANT_DIGITS` = 10): a float is written as the shortest text
-  that reads back as ``x`` rounded to 10 significant digits.  Ten digits are
-  far more than any model here is good for (the eigenvalue solves agree to
-  ~1e-12 relative, the net table is interpolated to ~1e-6), and few enough
-  that the last-bit noise of a rerun (BLAS threading, summation order) does not
-  change the file, so ``rotornet report`` run twice leaves ``git status``
-  clean.  A number read back is within ``5e-10`` relative of the one written.
-* **non-finite numbers are refused** by default: a NaN in a result means it was
-  not computed, and the caller must say why instead.  Where a NaN has a stated
-  meaning in a field's documentation ("no crossing found in the range
-  searched"), the caller asks for ``nonfinite="null"`` and NaN, +inf and -inf
-  are written as JSON ``null``; the field's documentation says what ``null``
-  means.  ``NaN``/``Infinity`` tokens (not JSON) are never written.
+* **files that record results** (the report's CSV/JSON, ``rotornet simulate --out``,
+  :meth:`~rotornet_ctrl.entry.EntryResult.to_json`/``to_csv``, figures' data)
+  carry a fixed :data:`SIGNIFICANT_DIGITS` = 10 significant digits: a float is
+  written as the shortest text that reads back as ``x`` rounded to 10 digits
+  (:func:`dumps`, :func:`format_number`).  Ten digits are far more than any model
+  here is good for (eigenvalue solves agree to ~1e-12 relative, the net table
+  is interpolated to ~1e-6), and few enough that the last-bit noise of a rerun
+  (BLAS threading, summation order) does not change the file, so
+  ``rotornet report`` run twice leaves ``git status`` clean.  A number read back
+  is within ``5e-10`` relative of the one computed.
+* **machine interfaces between commands and the API** (``--json`` on stdout, the
+  gains file that ``tune`` writes and ``augment`` reads) keep every bit
+  (:func:`jsonable` with ``digits=None``, the default; ``repr`` round-trips), so
+  that the same question asked through a command and through the API gives the
+  same number, not one within 5e-10 of it.
+* **non-finite numbers are refused** by default, in both: a NaN in a result
+  means it was not computed, and the caller must say why instead.  Where a
+  non-finite value has a stated meaning in a field's documentation ("no crossing
+  found", "no authority limit"), the field is written with
+  :func:`finite_or_null`, or a whole object with ``nonfinite="null"``, and is JSON
+  ``null``.  ``NaN``/``Infinity`` tokens (not JSON) are never written.
 """
 
 import json
@@ -25,7 +31,7 @@ import math
 import numpy as np
 
 __all__ = ["SIGNIFICANT_DIGITS", "NONFINITE_CHOICES", "format_number", "round_number",
-           "jsonable", "dumps"]
+           "finite_or_null", "jsonable", "dumps"]
 
 #: Significant digits of every float written to a file or printed as JSON.
 SIGNIFICANT_DIGITS = 10
@@ -80,6 +86,22 @@ def format_number(x, digits=SIGNIFICANT_DIGITS):
     return x
 
 
+def finite_or_null(x):
+    """``float(x)``, or None (JSON ``null``) for NaN and +-inf: one field with a stated meaning.
+
+    For a field whose documentation says what ``null`` means (an infinite gain
+    margin: no crossing; an unbounded moment authority; a root not tracked at
+    that step), where the rest of the object keeps the default refusal.
+
+    Examples
+    --------
+    >>> finite_or_null(2.5), finite_or_null(float("inf"))
+    (2.5, None)
+    """
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
 def _nonfinite(x, nonfinite):
     if nonfinite == "null":
         return None
@@ -87,7 +109,7 @@ def _nonfinite(x, nonfinite):
                      "computed (a field whose NaN has a stated meaning asks for nonfinite='null')")
 
 
-def jsonable(obj, nonfinite="error", digits=SIGNIFICANT_DIGITS):
+def jsonable(obj, nonfinite="error", digits=None):
     """Convert numpy scalars/arrays, tuples and nested dicts to JSON types.
 
     Parameters
@@ -99,7 +121,8 @@ def jsonable(obj, nonfinite="error", digits=SIGNIFICANT_DIGITS):
         What NaN and +-inf become: a :class:`ValueError` (the default; the
         module docstring says why) or JSON ``null``.
     digits : int or None
-        Significant digits of floats (None: unrounded).
+        Significant digits of floats (None, the default: every bit, for
+        machine interfaces; :data:`SIGNIFICANT_DIGITS` for files, as :func:`dumps`).
 
     Returns
     -------
@@ -108,7 +131,7 @@ def jsonable(obj, nonfinite="error", digits=SIGNIFICANT_DIGITS):
 
     Examples
     --------
-    >>> jsonable({"a": np.float64(1.0) / 3.0, "b": np.arange(2)})
+    >>> jsonable({"a": np.float64(1.0) / 3.0, "b": np.arange(2)}, digits=10)
     {'a': 0.3333333333, 'b': [0, 1]}
     >>> jsonable([float("nan")], nonfinite="null")
     [None]
@@ -134,7 +157,7 @@ def jsonable(obj, nonfinite="error", digits=SIGNIFICANT_DIGITS):
 
 
 def dumps(obj, nonfinite="error", indent=2, default=None):
-    """JSON text of ``obj`` under the policy (10 significant digits); as :func:`json.dumps`.
+    """JSON text of ``obj`` for a file: 10 significant digits; otherwise as :func:`json.dumps`.
 
     Parameters
     ----------
@@ -148,4 +171,5 @@ def dumps(obj, nonfinite="error", indent=2, default=None):
         As for :func:`json.dumps` (for objects :func:`jsonable` leaves alone);
         its results are not rounded.
     """
-    return json.dumps(jsonable(obj, nonfinite), indent=indent, allow_nan=False, default=default)
+    return json.dumps(jsonable(obj, nonfinite, SIGNIFICANT_DIGITS), indent=indent,
+                      allow_nan=False, default=default)

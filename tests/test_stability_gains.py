@@ -216,7 +216,10 @@ def test_boundary_writers(tmp_path):
     assert np.allclose(pts, np.column_stack([c.coning_deg, c.cg_height_over_R]), rtol=1e-5,
                        atol=1e-6)
     q = write_boundary_json(res, tmp_path / "b.json")
-    assert json.loads(q.read_text()) == res.as_dict()
+    # a results file: the package's 10 significant digits (rotornet_ctrl._json)
+    from rotornet_ctrl._json import SIGNIFICANT_DIGITS, jsonable
+
+    assert json.loads(q.read_text()) == jsonable(res.as_dict(), digits=SIGNIFICANT_DIGITS)
 
 
 def test_report_section_uses_the_library_writer(tmp_path):

@@ -49,6 +49,7 @@ def add_arguments(p):
 def run(args):
     """Tune, report and write the gains file; return the exit code."""
     from rotornet_ctrl import _validate as v
+    from rotornet_ctrl._json import finite_or_null
     from rotornet_ctrl.augmentation import plant as ap
     from rotornet_ctrl.augmentation.gains_file import write_gains
     from rotornet_ctrl.augmentation.tuning import compare_schedule, tune, tune_schedule
@@ -82,10 +83,10 @@ def run(args):
     m = res.margins
     if m is not None:
         out["margins"] = {
-            "gain_up_factor": m.gain_up if math.isfinite(m.gain_up) else None,
-            "gain_down_factor": m.gain_down if math.isfinite(m.gain_down) else None,
-            "gain_up_dB": m.gain_up_db if math.isfinite(m.gain_up) else None,
-            "gain_down_dB": m.gain_down_db if math.isfinite(m.gain_down) else None,
+            "gain_up_factor": finite_or_null(m.gain_up),
+            "gain_down_factor": finite_or_null(m.gain_down),
+            "gain_up_dB": finite_or_null(m.gain_up_db),
+            "gain_down_dB": finite_or_null(m.gain_down_db),
             "phase_lead_deg": math.degrees(m.phase_lead),
             "phase_lag_deg": math.degrees(m.phase_lag),
         }
@@ -94,8 +95,7 @@ def run(args):
     out["bounds"] = {"gain_max": bounds.gain_max,
                      "ks_range_N_m_per_rad": list(bounds.ks_range),
                      "cs_range_N_m_s_per_rad": list(bounds.cs_range),
-                     "moment_authority_N_m_per_rad": (bounds.moment_authority
-                                                      if math.isfinite(bounds.moment_authority) else None)}
+                     "moment_authority_N_m_per_rad": finite_or_null(bounds.moment_authority)}
     schedule = None
     if args.schedule:
         n = len(res.damping_ratio)

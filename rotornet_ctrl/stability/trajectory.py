@@ -16,6 +16,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from rotornet_ctrl import dynamics
+from rotornet_ctrl._json import finite_or_null
 from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.stability import cases as _cases
 from rotornet_ctrl.stability import modes as _modes
@@ -97,8 +98,8 @@ class TrajectoryStability:
             g = self.growth_rate_per_s[:, j]
             f = self.frequency_per_rev[:, j]
             out["modes"][n] = {
-                "growth_rate_per_s": [None if not np.isfinite(x) else float(x) for x in g],
-                "frequency_per_rev": [None if not np.isfinite(x) else float(x) for x in f],
+                "growth_rate_per_s": [finite_or_null(x) for x in g],
+                "frequency_per_rev": [finite_or_null(x) for x in f],
             }
         return out
 
