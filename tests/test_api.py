@@ -198,3 +198,62 @@ def test_angle_text_never_reads_minus_zero():
 
     assert deg(-0.3) == "0" and deg(-0.0) == "0" and deg(-0.6) == "-1"
     assert deg(-90.0) == "-90" and deg(0.04, ".1f") == "0.0" and deg(-0.04, ".1f") == "0.0"
+
+
+def _legend_texts(ax):
+    leg = ax.get_legend()
+    return [] if leg is None else [t.get_text() for t in leg.get_texts()]
+
+
+def test_fig38_map_marks_the_stable_region_or_says_there_is_none():
+    # A map built by hand with a known all-stable patch: the patch is outlined and in the
+    # legend; with no stable point, each panel says so instead of showing nothing.
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from rotornet_ctrl.augmentation.maps import GainPhaseMap
+
+    gains = np.linspace(0.0, 0.5, 6)
+    phases = np.radians(np.linspace(-180.0, 180.0, 9))
+    G, P = np.meshgrid(gains, phases, indexing="ij")
+    spiral = 0.1 - G * np.sin(-P)             # stable near phase -90 deg at large |A|
+    other = -0.2 + 0.0 * G
+    stable = (spiral < 0) & (other < 0)
+    assert stable.any() and not stable.all()
+
+    def make(st):
+        return GainPhaseMap(gains, phases, spiral, other, np.zeros(G.shape, int),
+                            np.zeros(G.shape), st, np.zeros(3, complex), 0, "stiff", None, None)
+
+    fig = make(stable).plot()
+    panels = [ax for ax in fig.axes if ax.get_label() != "<colorbar>"]
+    assert len(panels) == 2
+    for ax in panels:
+        assert "every root stable" in _legend_texts(ax)
+        assert not any("no grid point" in t.get_text() for t in ax.texts)
+    fig = make(np.zeros_like(stable)).plot()
+    for ax in fig.axes:
+        assert "every root stable" not in _legend_texts(ax)
+    assert sum("no grid point has every root stable" in t.get_text()
+               for ax in fig.axes for t in ax.texts) == 2
+    plt.close("all")
+
+
+def test_entry_and_boundary_results_plot(table1_run):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig = table1_run.plot()                       # Fig 17b: four panels
+    assert len(fig.axes) == 4
+    # the two coning references are labelled with what they are (CR-247 p. 361)
+    labels = _legend_texts(fig.axes[1])
+    assert any(t.startswith("33 deg: shock-detachment") for t in labels)
+    assert any(t.startswith("30 deg: design coning limit") for t in labels)
+    assert len(table1_run.plot("motion").axes) == 5
+    with pytest.raises(ValueError, match="kind"):
+        table1_run.plot("trajectory")
+    plt.close("all")
