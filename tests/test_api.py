@@ -257,3 +257,21 @@ def test_entry_and_boundary_results_plot(table1_run):
     with pytest.raises(ValueError, match="kind"):
         table1_run.plot("trajectory")
     plt.close("all")
+
+
+@pytest.mark.slow
+def test_report_built_twice_is_byte_identical(tmp_path):
+    # `rotornet report` run twice on one machine leaves `git status` clean: numbers at 10
+    # significant digits, figures without version/date metadata.  Quick grids of the
+    # sections whose files record computed numbers (trajectories, fits, sizing).
+    from rotornet_ctrl.report import build_report
+
+    only = ["entry", "thermal", "performance"]
+    build_report(tmp_path / "a", quick=True, only=only)
+    build_report(tmp_path / "b", quick=True, only=only)
+    a = sorted(p.relative_to(tmp_path / "a") for p in (tmp_path / "a").rglob("*") if p.is_file())
+    b = sorted(p.relative_to(tmp_path / "b") for p in (tmp_path / "b").rglob("*") if p.is_file())
+    assert a == b and len(a) > 10
+    differ = [str(p) for p in a if (tmp_path / "a" / p).read_bytes() != (tmp_path / "b" / p)
+              .read_bytes()]
+    assert differ == []

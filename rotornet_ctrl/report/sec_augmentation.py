@@ -69,6 +69,7 @@ def write_maps(outdir, cond, quick=False):
     from rotornet_ctrl.augmentation.findings import measure_findings
     from rotornet_ctrl.augmentation.maps import gain_locus, gain_phase_map
     from rotornet_ctrl.plots import augmentation as pa
+    from rotornet_ctrl.plots._axes import deg
 
     plant = ap.loop_plant(cond)
     _, _, names = ap.open_loop_names(cond, plant)
@@ -97,7 +98,8 @@ def write_maps(outdir, cond, quick=False):
     fig.savefig(p, dpi=110)
     plt.close(fig)
     arts.append(Artifact(p, "Fig 38", "spiral growth (left) and least-damped other mode (right) "
-                         "over |A| and phase, stiff actuator; hatched: all stable"))
+                         "over |A| and phase, stiff actuator; hatched: that mode stable, "
+                         "cross-hatched: every root stable (the panels say when none is)"))
     arts.append(Artifact(_map_csv(outdir / "fig38_gain_phase_map.csv", m), "Fig 38",
                          "the map's numbers"))
 
@@ -126,7 +128,7 @@ def write_maps(outdir, cond, quick=False):
     fig.savefig(p, dpi=110)
     plt.close(fig)
     arts.append(Artifact(p, "Fig 39", f"growth over the series compliance (k_s, c_s) at |A| = "
-                         f"{g_rel:.3g}, phase {math.degrees(ph_rel):.0f} deg, against the stiff "
+                         f"{g_rel:.3g}, phase {deg(math.degrees(ph_rel))} deg, against the stiff "
                          "actuator's"))
     rows = [[float(ks[i]), float(cs[j]), float(cm.spiral_growth[i, j]), float(cm.max_growth[i, j]),
              int(cm.stable[i, j])] for i in range(len(ks)) for j in range(len(cs))]
