@@ -56,7 +56,7 @@ def build(outdir, quick):
 
     p = outdir / "entry_fig19_summary.json"
     p.write_text(dumps({"constant_margin": cm.summary(), "spin_decay_held": held.summary(),
-                             "spin_decay_coupled": coupled.summary()}, indent=2) + "\n")
+                        "spin_decay_coupled": coupled.summary()}, indent=2) + "\n")
     arts.append(Artifact(p, "Fig 19", "peaks of the three programs (coning peak of the held "
                          "spin decay: max_coning_deg)"))
 
@@ -92,9 +92,9 @@ def build(outdir, quick):
                          "the report's; our constant-C_D run and the idealized closed forms"))
     p = outdir / "entry_table1.json"
     p.write_text(dumps({"rows": [dict(zip(header, row, strict=True)) for row in table],
-                             "run": cm.summary(),
-                             "calibrated_strength_scale": case.rotor.strength_scale},
-                            indent=2, default=float) + "\n")
+                        "run": cm.summary(),
+                        "calibrated_strength_scale": case.rotor.strength_scale},
+                       indent=2, default=float) + "\n")
     arts.append(Artifact(p, "Table 1", "the same as JSON, with the run's summary"))
     p = outdir / "entry_table1.png"
     _save(plot_table1(rows), p)

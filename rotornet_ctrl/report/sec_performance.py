@@ -52,11 +52,11 @@ def build(outdir, quick):
     _csv(csvp, ["quantity", "report_computer", "report_idealized", "rotornet_ctrl_idealized"],
          rows)
     jp.write_text(dumps({"inputs": {"weight_lb": 2000, "area_ft2": 2000,
-                                         "drag_coefficient": 1.75, "entry_velocity_ft_s": 26000,
-                                         "entry_angle_deg": 5, "scale_height_ft": 18000},
-                              "rows": [dict(zip(["quantity", "report_computer",
-                                                 "report_idealized", "ours"], x)) for x in rows],
-                              "ours_full": ours}, indent=2) + "\n")
+                                    "drag_coefficient": 1.75, "entry_velocity_ft_s": 26000,
+                                    "entry_angle_deg": 5, "scale_height_ft": 18000},
+                         "rows": [dict(zip(["quantity", "report_computer",
+                                            "report_idealized", "ours"], x)) for x in rows],
+                         "ours_full": ours}, indent=2) + "\n")
     cap = ("Table 1 idealized column recomputed (Table 2 formulas, erratum E4, K = 18e-9): "
            f"{ours['max_temperature_degF']:.0f} degF vs 1310 printed")
     arts += [Artifact(csvp, "Table 1", cap), Artifact(jp, "Table 1", "same, with every field")]
@@ -74,7 +74,7 @@ def build(outdir, quick):
     _csv(csvp, ["factor", "exact", "report", "equation"],
          [[a, b, "" if cc is None else cc, d] for a, b, cc, d in t2])
     jp.write_text(dumps({a: {"exact": b, "report": cc, "equation": d}
-                              for a, b, cc, d in t2}, indent=2) + "\n")
+                         for a, b, cc, d in t2}, indent=2) + "\n")
     arts += [Artifact(csvp, "Table 2", "Idealized-trajectory factors, exact vs printed"),
              Artifact(jp, "Table 2", "same as JSON")]
 
