@@ -153,6 +153,8 @@ def plot_parameter_locus(pl, ax=None, title=None, xlim=None, ylim=None, skip=())
 #: nutation ~0.1-0.2 /rev) that sit on top of one another at the scale of the
 #: hub-tilt modes (~10-25 /rev).
 CAMPBELL_SLOW_PER_REV = 1.0
+#: Damping ratio below which the Campbell plot's symlog damping axis is linear.
+CAMPBELL_DAMPING_LINEAR = 1.0e-4
 
 
 def plot_campbell(pl, fig=None, x_scale=1.0, x_label=None, skip=()):
@@ -179,7 +181,7 @@ def plot_campbell(pl, fig=None, x_scale=1.0, x_label=None, skip=()):
     import matplotlib.pyplot as plt
 
     if fig is None:
-        fig = plt.figure(figsize=(6.8, 8.4))
+        fig = plt.figure(figsize=(8.6, 8.4))
     ax1 = fig.add_subplot(3, 1, 1)
     ax3 = fig.add_subplot(3, 1, 2, sharex=ax1)
     ax2 = fig.add_subplot(3, 1, 3, sharex=ax1)
@@ -198,17 +200,27 @@ def plot_campbell(pl, fig=None, x_scale=1.0, x_label=None, skip=()):
         ax2.plot(x, pl.damping_ratio[:, j], lw=1.3, color=st["color"], ls=st["ls"], **mk)
         if np.all(np.abs(f) < CAMPBELL_SLOW_PER_REV):
             ax3.plot(x, f, lw=1.3, color=st["color"], ls=st["ls"], **mk)
-            ax3.annotate(name, (x[-1], f[-1]), xytext=(4, 0), textcoords="offset points",
-                         fontsize=7, color=st["color"], va="center")
+            ax3.annotate(name, (x[-1], f[-1]), xytext=(-4, 3), textcoords="offset points",
+                         fontsize=7, color=st["color"], ha="right", va="bottom")
         k += 1
     sign_note = "\n+ forward, - backward" if pl.complex_form else ""
+    # the legend beside the panel: every part of the panel holds some mode's curve
     style_axes(ax1, None, "frequency (cycles/rev)" + sign_note,
                "Campbell diagram (nonrotating frame)", legend=True, legend_size=7,
-               legend_kw=dict(loc="upper right"))
+               legend_kw=dict(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0))
     style_axes(ax3, None, "slow modes\n(cycles/rev)", zero="y")
-    ax3.margins(x=0.02)
-    ax3.set_xlim(x.min(), x.max() + 0.22 * (x.max() - x.min()))  # room for the labels
-    style_axes(ax2, x_label or f"spin rate ({pl.unit})", "damping ratio", zero="y")
+    ax1.set_xlim(x.min(), x.max())
+    # symmetric-log damping axis: the slow modes' ~1e-3 damping ratios sit apart from one
+    # another and from the hub-tilt modes' ~0.3 instead of on one line at zero
+    ax2.set_yscale("symlog", linthresh=CAMPBELL_DAMPING_LINEAR)
+    shown = [j for j, n in enumerate(pl.names) if n not in skip]
+    if shown:
+        d = pl.damping_ratio[:, shown]
+        lo, hi = float(np.nanmin(d)), float(np.nanmax(d))
+        ax2.set_ylim(2.0 * lo if lo < 0 else -CAMPBELL_DAMPING_LINEAR,
+                     2.0 * hi if hi > 0 else CAMPBELL_DAMPING_LINEAR)
+    style_axes(ax2, x_label or f"spin rate ({pl.unit})",
+               f"damping ratio\n(symlog, linear below {CAMPBELL_DAMPING_LINEAR:g})", zero="y")
     return fig
 
 
