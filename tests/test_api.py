@@ -162,6 +162,10 @@ def test_results_plot_in_python_control_style():
     rl = rc.hub_moment_locus(cond, np.linspace(0.0, 2e5, 5), math.radians(-90.0))
     f2 = rl.plot()
     assert f2.axes and f2.axes[0].get_legend() is not None
+    from rotornet_ctrl.stability import rotornet as rn
+
+    sw = rn.mode_sweep(cond, "coning", np.linspace(10.0, 30.0, 5), "spiral")
+    assert len(sw.plot().axes) == 1
     pl = rc.parameter_sweep(cond, "coning", np.linspace(10.0, 30.0, 5))
     f3 = pl.plot()
     assert {t.get_text() for t in f3.axes[0].get_legend().get_texts()} == set(pl.names)

@@ -311,6 +311,16 @@ class ModeSweep:
     nominal_value: float | None
     locus: object
 
+    def plot(self, fig=None):
+        """Growth rate of the mode against the parameter (one panel).
+
+        A thin call into :func:`rotornet_ctrl.plots.stability.plot_spiral`
+        (matplotlib is imported only now).  Returns the figure.
+        """
+        from rotornet_ctrl.plots import stability as _plots
+
+        return _plots.plot_spiral([self], fig=fig)
+
 
 # --- coordinates and the complex form ---------------------------------------------
 
