@@ -11,11 +11,11 @@ worst case along the ``cr247-fig17`` entry: worst damping per condition, the
 worst-case table, the tuned-gain loci and a gain schedule against the fixed set.
 """
 
-import json
 import math
 
 import numpy as np
 
+from rotornet_ctrl._json import dumps
 from rotornet_ctrl.report import Artifact, write_csv as _csv
 
 TITLE = "Stability augmentation: gyro + hub-tilt actuator (Section IX, Figs 38-39)"
@@ -47,21 +47,6 @@ def _loci_csv(path, loci, names):
     return _csv(path, ["phase_deg", "gain", "branch", "re_per_s", "im_rad_s"], rows)
 
 
-def _jsonable(x):
-    from rotornet_ctrl._json import jsonable
-
-    def clean(o):
-        if isinstance(o, float) and not math.isfinite(o):
-            return None
-        if isinstance(o, dict):
-            return {k: clean(v) for k, v in o.items()}
-        if isinstance(o, (list, tuple)):
-            return [clean(v) for v in o]
-        return o
-
-    return jsonable(clean(x))
-
-
 def write_maps(outdir, cond, quick=False):
     """Write the Fig 38/39 maps and loci for one flight condition.
 
@@ -85,6 +70,7 @@ def write_maps(outdir, cond, quick=False):
     from rotornet_ctrl.augmentation.findings import measure_findings
     from rotornet_ctrl.augmentation.maps import tilt_gain_locus, gain_phase_map
     from rotornet_ctrl.plots import augmentation as pa
+    from rotornet_ctrl.plots._axes import deg
 
     plant = ap.loop_plant(cond)
     _, _, names = ap.open_loop_names(cond, plant)
@@ -113,7 +99,8 @@ def write_maps(outdir, cond, quick=False):
     fig.savefig(p, dpi=110)
     plt.close(fig)
     arts.append(Artifact(p, "Fig 38", "spiral growth (left) and least-damped other mode (right) "
-                         "over |A| and phase, stiff actuator; hatched: all stable"))
+                         "over |A| and phase, stiff actuator; hatched: that mode stable, "
+                         "cross-hatched: every root stable (the panels say when none is)"))
     arts.append(Artifact(_map_csv(outdir / "fig38_gain_phase_map.csv", m), "Fig 38",
                          "the map's numbers"))
 
@@ -142,7 +129,7 @@ def write_maps(outdir, cond, quick=False):
     fig.savefig(p, dpi=110)
     plt.close(fig)
     arts.append(Artifact(p, "Fig 39", f"growth over the series compliance (k_s, c_s) at |A| = "
-                         f"{g_rel:.3g}, phase {math.degrees(ph_rel):.0f} deg, against the stiff "
+                         f"{g_rel:.3g}, phase {deg(math.degrees(ph_rel))} deg, against the stiff "
                          "actuator's"))
     rows = [[float(ks[i]), float(cs[j]), float(cm.spiral_growth[i, j]), float(cm.max_growth[i, j]),
              int(cm.stable[i, j])] for i in range(len(ks)) for j in range(len(cs))]
@@ -173,7 +160,7 @@ def write_maps(outdir, cond, quick=False):
     summary = {"findings": f.as_dict(), "branch_names": list(names),
                "series_map_best_ks_N_m_per_rad": k_best, "series_map_best_cs_N_m_s_per_rad": c_best}
     p = outdir / "augmentation_findings.json"
-    p.write_text(json.dumps(_jsonable(summary), indent=2))
+    p.write_text(dumps(summary, nonfinite="null", indent=2))
     arts.append(Artifact(p, "Figs 38-39", "the report's three findings measured on the model "
                          f"(crossing gains resolved to {f.crossing_resolution:g} rad/rad inside "
                          f"the map's |A| grid of step {float(np.max(np.diff(gains))):.3g}; "

@@ -9,11 +9,11 @@ the cr247-fig17 constant-margin entry.
 """
 
 import csv
-import json
 import math
 
 import numpy as np
 
+from rotornet_ctrl._json import dumps
 from rotornet_ctrl.report import Artifact
 
 TITLE = "Flight stability: modes, loci, the divergence boundary (Section IX, Fig 37)"
@@ -62,7 +62,6 @@ def build(outdir, quick):
     import matplotlib.pyplot as plt
 
     from rotornet_ctrl import dynamics
-    from rotornet_ctrl._json import jsonable
     from rotornet_ctrl.plots import stability as pst
     from rotornet_ctrl.stability import boundary as bd
     from rotornet_ctrl import flight_cases
@@ -100,9 +99,10 @@ def build(outdir, quick):
     # -- hub-moment locus (not Fig 38) --------------------------------------------------
     gains = np.linspace(0.0, 2.0e5 if quick else 4.0e5, 21 if quick else 81)
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
+    ol_modes = rn.analyse(stable)  # names the branches by the mode they start from
     for ax, ph in zip(axes, (0.0, 90.0, -90.0), strict=True):
         rl = sweeps.hub_moment_locus(stable, gains, math.radians(ph))
-        pst.plot_root_locus(rl, ax=ax, xlim=(-2.0, 2.0), ylim=(-12, 12),
+        pst.plot_root_locus(rl, ax=ax, xlim=(-2.0, 2.0), ylim=(-12, 12), modes=ol_modes,
                             title=f"gyro -> hub moment, phase {ph:g} deg, "
                                   f"k 0-{gains[-1]:.0e} N m/rad")
     fig.tight_layout()
@@ -239,6 +239,6 @@ def build(outdir, quick):
                          f"({ts0.least_stable_mode}; with rigid net tilt no divergence, the "
                          "spiral alone at low coning late in the entry)"))
     p = outdir / "stability_trajectory.json"
-    p.write_text(json.dumps(jsonable(ts.as_dict()), indent=1) + "\n")
+    p.write_text(dumps(ts.as_dict(), indent=1) + "\n")
     arts.append(Artifact(p, "", "the frozen-time mode series along the entry (JSON)"))
     return arts

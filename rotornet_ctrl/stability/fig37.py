@@ -129,6 +129,17 @@ class DivergenceBoundaries:
             ],
         }
 
+    def plot(self, ax=None, **kwargs):
+        """Fig 37: critical cg height against coning angle, one curve per hub radius.
+
+        A thin call into :func:`rotornet_ctrl.plots.stability.plot_divergence_boundary`
+        (matplotlib is imported only now); ``ax`` and ``kwargs`` go to it.
+        Returns the figure.
+        """
+        from rotornet_ctrl.plots import stability as _plots
+
+        return _plots.plot_divergence_boundary(self, ax=ax, **kwargs)
+
 
 def whirl_growth(conds, direction, threshold=None):
     """Largest growth rate of forward (or backward) whirl roots, minus a threshold.

@@ -92,6 +92,16 @@ class RotornetModes:
             out.append(self.modes[k])
         return tuple(out)
 
+    def plot(self, ax=None, **kwargs):
+        """The roots in the root plane, one marker per named mode.
+
+        A thin call into :mod:`rotornet_ctrl.plots` (matplotlib is imported only
+        now); ``ax`` and ``kwargs`` go to plot_modes.  Returns the figure.
+        """
+        from rotornet_ctrl.plots import stability as _plots
+
+        return _plots.plot_modes(self, ax=ax, **kwargs)
+
 
 
 def _complex_block(X):

@@ -16,6 +16,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from rotornet_ctrl import dynamics
+from rotornet_ctrl._json import finite_or_null
 from rotornet_ctrl.stability import modes as _modes
 from rotornet_ctrl.stability import rotornet as _rn
 from rotornet_ctrl.stability import naming as _naming
@@ -97,10 +98,21 @@ class TrajectoryStability:
             g = self.growth_rate_per_s[:, j]
             f = self.frequency_per_rev[:, j]
             out["modes"][n] = {
-                "growth_rate_per_s": [None if not np.isfinite(x) else float(x) for x in g],
-                "frequency_per_rev": [None if not np.isfinite(x) else float(x) for x in f],
+                "growth_rate_per_s": [finite_or_null(x) for x in g],
+                "frequency_per_rev": [finite_or_null(x) for x in f],
             }
         return out
+
+    def plot(self, fig=None, **kwargs):
+        """Growth rate and frequency of each mode along the entry (two panels).
+
+        A thin call into :func:`rotornet_ctrl.plots.stability.plot_trajectory_stability`
+        (matplotlib is imported only now); ``fig`` and ``kwargs`` go to it.  Returns
+        the figure.
+        """
+        from rotornet_ctrl.plots import stability as _plots
+
+        return _plots.plot_trajectory_stability(self, fig=fig, **kwargs)
 
 
 def trajectory_modes(result, indices=None, n_points=60, vehicle=None):
