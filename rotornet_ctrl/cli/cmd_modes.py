@@ -15,7 +15,8 @@ def add_arguments(p):
                    help="standard: truncated 70 deg net with 5 %% tip tabs (Section III); "
                         "isotensoid: flat untruncated disk, no tips (default: standard)")
     p.add_argument("--hub-radius", type=float, default=None, metavar="B",
-                   help="hub clamp-ring radius as b/R (default 0.075, Section II)")
+                   help="hub clamp-ring radius as b/R (default 0.15: a ring of 15 %% of the disk "
+                        "diameter, Sections II and X)")
     p.add_argument("--coning", type=quantity("deg", "rad", "coning"), default=0.0, metavar="DEG",
                    help="hub coning angle of the coned equilibrium (deg; '0.5 rad' accepted); "
                         "0 = flat net (default)")

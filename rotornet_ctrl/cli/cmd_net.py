@@ -22,9 +22,10 @@ def add_arguments(p):
                         "areal density at the truncation radius, the standard net)")
     p.add_argument("--gamma-tip", type=float, default=70.0, metavar="DEG",
                    help="fibre angle at the truncation radius, degrees in (0, 90) (default 70)")
-    p.add_argument("--hub-radius", type=float, default=0.075, metavar="B_OVER_R",
-                   help="hub clamp-ring radius over the effective radius R (default 0.075: "
-                        "a ring 15 %% of the disk diameter, Section II)")
+    p.add_argument("--hub-radius", type=float, default=None, metavar="B_OVER_R",
+                   help="hub clamp-ring radius over the effective radius R (default 0.15, the "
+                        "standard net's: a ring of 15 %% of the disk diameter, Sections II "
+                        "and X)")
     p.add_argument("--tab-radius-increase", type=float, default=0.05, metavar="FRACTION",
                    help="radial extent of the tip tabs over the truncation radius (default 0.05)")
     p.add_argument("--loading", type=float, default=None, metavar="B",
@@ -51,10 +52,11 @@ def _row(beta, B, cd, cd_net, cd_p, cd7, rc, ic, ic22, sb, cgb):
 
 def run(args):
     from rotornet_ctrl.cli._common import emit_json
-    from rotornet_ctrl.net import NetDesign, coned_table, solve_coned
+    from rotornet_ctrl.net import STANDARD_NET, NetDesign, coned_table, solve_coned
 
     g = v.check_range("gamma_tip", args.gamma_tip, 0.0, 90.0, "deg", lo_open=True, hi_open=True)
-    b = v.check_finite("hub_radius", args.hub_radius)
+    b = STANDARD_NET.hub_radius_over_R if args.hub_radius is None else \
+        v.check_finite("hub_radius", args.hub_radius)
     t = v.check_finite("tab_radius_increase", args.tab_radius_increase)
     x = None if args.tip_mass_ratio is None else v.check_positive("tip_mass_ratio",
                                                                   args.tip_mass_ratio)

@@ -428,8 +428,9 @@ class NetDesign:
         0.05 for the standard net (Section III).
     hub_radius_over_R : float
         Hub clamp-ring radius over the effective radius, ``b/R`` (dimensionless),
-        in [0, a/R).  Default 0.075: Section II's clamp ring "having a diameter of
-        perhaps fifteen percent of the disk diameter".
+        in [0, a/R).  Default 0.15: Section II's clamp ring has "a diameter of
+        perhaps fifteen percent of the disk diameter" (Section X: "about fifteen
+        percent of the rotor diameter"); a radius ratio equals the diameter ratio.
     tip_mass_ratio : float or None
         Tip mass over the mass of the truncated fibre (the part of the isotensoid
         beyond ``a``).  ``None`` (standard net): tabs of the net's areal density at
@@ -444,7 +445,7 @@ class NetDesign:
 
     gamma_tip: float = math.radians(70.0)
     tab_radius_increase: float = 0.05
-    hub_radius_over_R: float = 0.075
+    hub_radius_over_R: float = 0.15
     tip_mass_ratio: float | None = None
 
     def __post_init__(self):
@@ -648,5 +649,5 @@ class NetDesign:
 
 #: The standard net of CR-247 Section III (Figs 7-12): truncated at gamma_tip = 70 deg
 #: (a/R_ref = 0.94), tip tabs of the net's areal density at a adding 5 % of radius,
-#: hub clamp ring b/R = 0.075 (diameter 15 % of the disk's, Section II).
+#: hub clamp ring b/R = 0.15 (diameter 15 % of the disk's, Sections II and X).
 STANDARD_NET = NetDesign()

@@ -407,7 +407,7 @@ def net_modes(net="standard", hub_radius_over_R=None, coning_deg=0.0, loading=No
         disk without tips; or any :class:`~rotornet_ctrl.net.NetDesign`.
     hub_radius_over_R : float, optional
         Hub clamp-ring radius over the effective disk radius, b/R (dimensionless),
-        in [0, 0.9 a/R]; the design's own (0.075, Section II) by default.
+        in [0, 0.9 a/R]; the design's own (0.15, Sections II and X) by default.
     coning_deg : float, optional
         Hub coning angle beta_b of the coned equilibrium (deg), in [0, 45]; 0 for
         the flat net.  Give this or ``loading``.

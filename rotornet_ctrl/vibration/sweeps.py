@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from rotornet_ctrl import _validate as v
+from rotornet_ctrl.net import STANDARD_NET
 from rotornet_ctrl.vibration.modes import (
     DEFAULT_N_ELEMENTS,
     eq62_frequency_per_rev,
@@ -106,7 +107,7 @@ class ConingSweep:
     hub_radius_over_R: float
 
 
-def coning_sweep(coning_deg, hub_radius_over_R=0.075, n_elements=DEFAULT_N_ELEMENTS):
+def coning_sweep(coning_deg, hub_radius_over_R=None, n_elements=DEFAULT_N_ELEMENTS):
     """Return the first modes of the standard net over hub coning angles.
 
     Parameters
@@ -116,7 +117,7 @@ def coning_sweep(coning_deg, hub_radius_over_R=0.075, n_elements=DEFAULT_N_ELEME
         that the modes keep the coned classification (flapping/tangential, each
         split into backward and forward waves) continuous with the rest.
     hub_radius_over_R : float, optional
-        b/R (dimensionless).
+        b/R (dimensionless); the standard net's (0.15, Sections II and X) by default.
     n_elements : int, optional
         Quadratic elements along the net.
 
@@ -124,6 +125,8 @@ def coning_sweep(coning_deg, hub_radius_over_R=0.075, n_elements=DEFAULT_N_ELEME
     -------
     ConingSweep
     """
+    if hub_radius_over_R is None:
+        hub_radius_over_R = STANDARD_NET.hub_radius_over_R
     cd = np.atleast_1d(v.check_range("coning_deg", coning_deg, 0.0, 45.0, "deg"))
     rows = []
     for c in cd:
