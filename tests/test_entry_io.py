@@ -37,7 +37,7 @@ def _write(tmp_path, text, name="case.toml"):
     (lambda s: s + "\n[extras]\nx = 1\n", "extras", "unknown section"),
     (lambda s: s.replace('altitude = "400000 ft"', 'altitude = "3000 km"'), "entry.altitude",
      "range"),
-    (lambda s: s.replace('strength_scale = 0.5733', 'strength_scale = "abc"'),
+    (lambda s: s.replace('strength_scale = 0.5790', 'strength_scale = "abc"'),
      "rotor.strength_scale", "finite number"),
 ])
 def test_bad_case_file_names_file_key_and_expectation(tmp_path, edit, key, expected):
@@ -86,7 +86,7 @@ def test_run_that_leaves_the_model_ends_with_a_reason(tmp_path):
     # A rotor far too weak for the trajectory: constant margin needs more coning than the
     # net table holds (or the shock-detachment event comes first); either way the run stops
     # with a stated reason and finite histories, never NaN.
-    text = FIG17.replace("strength_scale = 0.5733", "strength_scale = 0.01")
+    text = FIG17.replace("strength_scale = 0.5790", "strength_scale = 0.01")
     text = text.replace('[program]\nkind = "constant-margin"',
                         '[program]\nkind = "constant-margin"\nmax_coning = "60 deg"')
     res = simulate(load_case(_write(tmp_path, text)))
@@ -201,7 +201,7 @@ def _variant(tmp_path, name, **repl):
 def test_skip_out_ground_end_time_and_step_budget(tmp_path):
     from rotornet_ctrl.errors import ComputationError
 
-    strong = {"strength_scale = 0.5733": "strength_scale = 1000.0"}
+    strong = {"strength_scale = 0.5790": "strength_scale = 1000.0"}
     # A lifting vehicle (L/D = 1) entering at 1 deg pulls up and leaves the atmosphere.
     skip = _variant(tmp_path, "skip", **strong, **{
         'angle = "5 deg"': 'angle = "1 deg"',
@@ -213,7 +213,7 @@ def test_skip_out_ground_end_time_and_step_budget(tmp_path):
     # 5000 ft/s from 100,000 ft reaches the ground still fast (the rotor made absurdly
     # strong, Rene 41 x 1e6, so that no material event comes first: this tests the event).
     ground = _variant(tmp_path, "ground", **{
-        "strength_scale = 0.5733": "strength_scale = 1e6",
+        "strength_scale = 0.5790": "strength_scale = 1e6",
         'material = "x37b-glass"': 'material = "rene41"',
         'weight = "2000 lb"': 'weight = "20000000 lb"', 'angle = "5 deg"': 'angle = "60 deg"',
         'velocity = "26000 ft/s"': 'velocity = "5000 ft/s"',

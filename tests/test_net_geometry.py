@@ -136,8 +136,10 @@ def test_standard_net_radii_and_tab_ratio():
     # sectors of the net's areal density at a, out to 1.05 a) gives 0.403.
     # Tolerance 10 % (the issue's) because the report's tab shape is not given.
     assert d.tab_mass_ratio() == pytest.approx(TAB_RATIO, rel=0.10)
-    # hub ring: diameter 15 % of the disk's (Section II)
-    assert d.hub_radius_over_R == pytest.approx(0.075)
+    # hub ring: "a diameter of perhaps fifteen percent of the disk diameter" (Section II),
+    # "about fifteen percent of the rotor diameter" (Section X): b/R = 0.15 (radius over
+    # radius is diameter over diameter)
+    assert d.hub_radius_over_R == 0.15
 
 
 def test_mass_per_radius_integrates_to_one_and_moments():

@@ -111,6 +111,106 @@ def test_cache_key_depends_on_design():
     assert cache_path(STANDARD_NET) != cache_path(STANDARD_NET, n_points=41)
 
 
+def test_cache_key_hashes_the_solver_source():
+    # Issue 15: the key is what produced the table.  Every solver module's own source
+    # file is hashed (the text on disk equals the imported module's file).
+    import hashlib
+    import importlib
+
+    spec = table_mod._key_spec(STANDARD_NET, table_mod.DEFAULT_BETA_MAX,
+                               table_mod.DEFAULT_N_POINTS)
+    assert set(spec["solver_source_sha256"]) == set(table_mod.SOLVER_MODULES)
+    for name in ("rotornet_ctrl.net.coned", "rotornet_ctrl.net.geometry",
+                 "rotornet_ctrl.net.table"):
+        src = open(importlib.import_module(name).__file__, "rb").read()
+        assert spec["solver_source_sha256"][name] == hashlib.sha256(src).hexdigest()
+    assert len(table_mod.cache_key()) == 64
+
+
+@pytest.mark.parametrize("module", ["rotornet_ctrl.net.coned", "rotornet_ctrl.net.geometry",
+                                    "rotornet_ctrl.net.table"])
+def test_changed_solver_code_invalidates_the_cached_table(cache, monkeypatch, module):
+    # Issue 15: a table made by different physics must not be reused.  A table is
+    # cached; then one solver module's source text changes (monkeypatched: a
+    # one-character edit of a number, as a changed solver would be); the old file is
+    # not loaded (a new key, a new file, a rebuild); restoring the source finds the
+    # old file again without a rebuild.
+    coned_table(STANDARD_NET, **SMALL)
+    old_path = cache_path(STANDARD_NET, **SMALL)
+    assert old_path.exists()
+    real = table_mod._solver_sources
+
+    def edited():
+        src = dict(real())
+        src[module] = src[module].replace(b"0", b"1", 1)
+        return src
+
+    monkeypatch.setattr(table_mod, "_solver_sources", edited)
+    table_mod._cached.cache_clear()
+    calls = _count_builds(monkeypatch)
+    new_path = cache_path(STANDARD_NET, **SMALL)
+    assert new_path != old_path
+    coned_table(STANDARD_NET, **SMALL)
+    assert calls == [1] and new_path.exists()
+    # a file stored under the old key and copied to the new name is refused (key check)
+    new_path.write_bytes(old_path.read_bytes())
+    table_mod._cached.cache_clear()
+    coned_table(STANDARD_NET, **SMALL)
+    assert calls == [1, 1]
+    monkeypatch.setattr(table_mod, "_solver_sources", real)
+    table_mod._cached.cache_clear()
+    coned_table(STANDARD_NET, **SMALL)
+    assert calls == [1, 1]  # the original source's table, loaded
+
+
+def test_changed_library_version_invalidates_the_key(monkeypatch):
+    # solve_bvp and the interpolants come from scipy/numpy: a new version is a new key
+    k = table_mod.cache_key(STANDARD_NET)
+    monkeypatch.setattr(table_mod.scipy, "__version__", "0.0.0-test")
+    assert table_mod.cache_key(STANDARD_NET) != k
+
+
+@pytest.mark.parametrize("where,exc", [("savez", OSError("No space left on device")),
+                                       ("replace", OSError("Read-only file system")),
+                                       ("savez", RuntimeError("interrupted"))])
+def test_failed_save_leaves_no_temporary_file(cache, monkeypatch, where, exc):
+    # Issue 15: a failed save leaves nothing behind.  A valid table is on disk; a
+    # rebuild's save then fails while writing (full disk) or renaming (read-only):
+    # no temporary file remains, the valid file is byte-for-byte untouched, and an
+    # OSError only costs the cache (the table is still returned); any other error
+    # propagates, still without a temporary file.
+    coned_table(STANDARD_NET, **SMALL)
+    path = cache_path(STANDARD_NET, **SMALL)
+    before = path.read_bytes()
+    table = table_mod.build_coned_table(STANDARD_NET, **SMALL)
+
+    def fail(*a, **k):
+        raise exc
+
+    if where == "savez":
+        monkeypatch.setattr(table_mod.np, "savez", fail)
+    else:
+        monkeypatch.setattr(table_mod.os, "replace", fail)
+    if isinstance(exc, OSError):
+        assert table_mod._save(path, "k" * 64, table) is False
+    else:
+        with pytest.raises(RuntimeError):
+            table_mod._save(path, "k" * 64, table)
+    assert sorted(p.name for p in cache.iterdir()) == [path.name]
+    assert path.read_bytes() == before
+
+
+def test_unwritable_cache_still_returns_the_table(cache, monkeypatch):
+    # the whole path through coned_table: the save fails, nothing is left, the table is
+    # computed and returned (and equals the in-memory build)
+    monkeypatch.setattr(table_mod.np, "savez",
+                        lambda *a, **k: (_ for _ in ()).throw(OSError("No space left")))
+    t = coned_table(STANDARD_NET, **SMALL)
+    assert list(cache.iterdir()) == []
+    ref = table_mod.build_coned_table(STANDARD_NET, **SMALL)
+    assert np.array_equal(t.drag_coefficient, ref.drag_coefficient)
+
+
 def test_interpolation_against_direct_solution(tab):
     # Off-grid points (1 deg table): PCHIP error O(h^3) ~ 1e-5 on these smooth
     # curves; tolerance 1e-4 relative.

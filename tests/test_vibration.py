@@ -25,8 +25,9 @@ from rotornet_ctrl.vibration import (
 
 @pytest.fixture(scope="module")
 def coned30():
-    # CR-247 Fig 35: the standard net coned to ~30 deg at the hub (Fig 7 shape)
-    return net_modes("standard", 0.075, coning_deg=30.0, n_modes=8)
+    # CR-247 Fig 35: the standard net coned to ~30 deg at the hub (Fig 7 shape), with the
+    # report's hub ring b/R = 0.15 (Sections II and X; the default)
+    return net_modes("standard", coning_deg=30.0, n_modes=8)
 
 
 # ---------------------------------------------------------------- eq 62
@@ -87,14 +88,14 @@ def test_mesh_convergence():
     # mode has a hub shear layer and converges more slowly.  Each halving of h
     # must cut the change by > 8x (out-of-plane) and > 4x (in-plane), and the
     # default mesh (48) must be within 1e-4 relative of the 96-element result.
-    res = {ne: net_modes("standard", 0.075, n_modes=1, n_elements=ne) for ne in (12, 24, 48, 96)}
+    res = {ne: net_modes("standard", 0.15, n_modes=1, n_elements=ne) for ne in (12, 24, 48, 96)}
     for attr, ratio in (("first_out_of_plane_per_rev", 8.0), ("first_in_plane_per_rev", 4.0)):
         f = [getattr(res[ne], attr) for ne in (12, 24, 48, 96)]
         d = np.abs(np.diff(f))
         assert d[1] * ratio < d[0] and d[2] * ratio < d[1], (attr, f)
         assert abs(f[2] - f[3]) / f[3] < 1e-4
     # the coupled coned problem (30 deg): the default mesh within 1e-4 of 96 elements
-    c = [net_modes("standard", 0.075, coning_deg=30.0, n_modes=4, n_elements=ne)
+    c = [net_modes("standard", 0.15, coning_deg=30.0, n_modes=4, n_elements=ne)
          .first_flapping_per_rev for ne in (12, 24, 48, 96)]
     d = np.abs(np.diff(c))
     assert d[2] < d[1] < d[0] and abs(c[2] - c[3]) / c[3] < 1e-4, c
@@ -118,8 +119,8 @@ def test_coned_limit_reproduces_flat():
     # Second path: the coned solver at a tiny hub angle against the closed-form
     # flat prestress.  The coupling is O(beta), the frequency shift O(beta): at
     # 0.001 deg the first modes agree to 1e-4 relative.
-    flat = net_modes("standard", 0.075, n_modes=2)
-    cone = net_modes("standard", 0.075, coning_deg=1e-3, n_modes=6)
+    flat = net_modes("standard", 0.15, n_modes=2)
+    cone = net_modes("standard", 0.15, coning_deg=1e-3, n_modes=6)
     np.testing.assert_allclose(cone.first_flapping_per_rev, flat.first_out_of_plane_per_rev,
                                rtol=1e-4)
     np.testing.assert_allclose(cone.first_tangential_per_rev, flat.first_in_plane_per_rev,
@@ -131,7 +132,7 @@ def test_coned_30_first_flapping_below_one_per_rev(coned30):
     # per revolution" for the ~30 deg coned net; the flat net is above 1/rev.
     assert coned30.coned
     assert coned30.first_flapping_per_rev < 1.0
-    assert net_modes("standard", 0.075, n_modes=1).first_out_of_plane_per_rev > 1.0
+    assert net_modes("standard", 0.15, n_modes=1).first_out_of_plane_per_rev > 1.0
     # Section IX: coning couples in-plane and out-of-plane motion.
     i = coned30.index_of_first("flapping")
     assert 0.5 < coned30.normal_fraction[i] < 0.999
@@ -143,7 +144,7 @@ def test_newtonian_pressure_stiffness_raises_flapping(coned30):
     # aerodynamic stiffness that the fixed-magnitude follower preload lacks, so the
     # first flapping frequency must rise (at 30 deg it then exceeds 1/rev: the
     # sub-1/rev result of Fig 35 belongs to the preload-only vibration analysis).
-    newt = net_modes("standard", 0.075, coning_deg=30.0, n_modes=8, pressure_model="newtonian")
+    newt = net_modes("standard", 0.15, coning_deg=30.0, n_modes=8, pressure_model="newtonian")
     assert newt.first_flapping_per_rev > coned30.first_flapping_per_rev
     assert newt.pressure_model == "newtonian"
 

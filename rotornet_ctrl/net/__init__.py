@@ -23,7 +23,6 @@ from rotornet_ctrl.net.geometry import (
 )
 from rotornet_ctrl.net.coned import (
     BVP_TOL,
-    SOLVER_VERSION,
     ConedSolution,
     loading_parameter,
     solve_coned,
@@ -35,6 +34,7 @@ from rotornet_ctrl.net.table import (
     ConedTable,
     build_coned_table,
     cache_dir,
+    cache_key,
     cache_path,
     coned_table,
 )
@@ -55,7 +55,6 @@ __all__ = [
     "truncated_disk_stress",
     "uniform_tip_mass_ratio",
     "BVP_TOL",
-    "SOLVER_VERSION",
     "ConedSolution",
     "loading_parameter",
     "solve_coned",
@@ -65,6 +64,7 @@ __all__ = [
     "ConedTable",
     "build_coned_table",
     "cache_dir",
+    "cache_key",
     "cache_path",
     "coned_table",
 ]

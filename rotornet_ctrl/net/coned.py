@@ -62,12 +62,8 @@ __all__ = [
     "ConedSolution",
     "solve_coned",
     "solve_coned_at_beta",
-    "SOLVER_VERSION",
     "BVP_TOL",
 ]
-
-#: Bumped whenever the equations or numerics change; part of the table cache key.
-SOLVER_VERSION = "coned-1"
 
 #: solve_bvp tolerance (relative residual of the collocation); the hub-force and
 #: pressure-integral drag agree to about this.

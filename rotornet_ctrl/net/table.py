@@ -4,10 +4,17 @@
 on a grid of hub coning angles (continuation in beta_b, B solved for), once per
 design, and keeps the result in memory and on disk.  The disk cache lives in
 ``$ROTORNET_CACHE`` if set, else ``$XDG_CACHE_HOME/rotornet_ctrl``, else
-``~/.cache/rotornet_ctrl``; a file is keyed by a hash of the design, the grid and
-:data:`~rotornet_ctrl.net.coned.SOLVER_VERSION`, and is checked on loading (key,
-array shapes, finiteness, grid, monotonic B): a corrupt or stale file is
-recomputed and overwritten, never trusted.
+``~/.cache/rotornet_ctrl``.  A file is keyed on what produced it
+(:func:`cache_key`): a SHA-256 of the source code of the modules that compute the
+table (:data:`SOLVER_MODULES`: the coned solver, the net geometry and this table
+builder), the design, the grid, the solver tolerance and the numpy and scipy
+versions.  So any change to the solver's code (or a new numpy/scipy) makes a new
+table instead of silently reusing one made by different physics; no version
+string is bumped by hand.  A file is checked on loading (key, array shapes,
+finiteness, grid, monotonic B): a corrupt or stale file is recomputed and
+overwritten, never trusted.  A table is written to a temporary file in the cache
+folder and renamed into place (``os.replace``, atomic on POSIX); a failed write
+removes its temporary file and leaves any previous table untouched.
 
 Interpolation is monotone piecewise-cubic Hermite (PCHIP) in beta_b.  The even
 quantities (C_D, R_c/R, I_c/I, s_b/s_ref) are interpolated over the grid
@@ -22,6 +29,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import hashlib
+import importlib.util
 import json
 import math
 import os
@@ -30,11 +38,12 @@ import zipfile
 from pathlib import Path
 
 import numpy as np
+import scipy
 from scipy.interpolate import PchipInterpolator
 
 from rotornet_ctrl import _validate as v
 from rotornet_ctrl.errors import ComputationError
-from rotornet_ctrl.net.coned import BVP_TOL, SOLVER_VERSION, solve_coned_at_beta
+from rotornet_ctrl.net.coned import BVP_TOL, solve_coned_at_beta
 from rotornet_ctrl.net.geometry import STANDARD_NET, NetDesign
 
 __all__ = [
@@ -43,6 +52,8 @@ __all__ = [
     "build_coned_table",
     "cache_dir",
     "cache_path",
+    "cache_key",
+    "SOLVER_MODULES",
     "DEFAULT_BETA_MAX",
     "DEFAULT_N_POINTS",
 ]
@@ -277,15 +288,60 @@ def cache_dir():
     return base / "rotornet_ctrl"
 
 
-def _key(design, beta_max, n_points):
-    spec = {
+#: The modules whose source code computes a coned table; their text is part of the
+#: cache key.  (``_validate`` and ``errors`` only check and report; they cannot change
+#: a number.)
+SOLVER_MODULES = ("rotornet_ctrl.net.coned", "rotornet_ctrl.net.geometry",
+                  "rotornet_ctrl.net.table")
+
+
+def _solver_sources():
+    """Return {module name: source bytes} of :data:`SOLVER_MODULES` (read from disk).
+
+    Raises
+    ------
+    ComputationError
+        If a module's source file cannot be read (then no table could be keyed
+        honestly; an installation without sources is not supported).
+    """
+    out = {}
+    for name in SOLVER_MODULES:
+        spec = importlib.util.find_spec(name)
+        try:
+            out[name] = Path(spec.origin).read_bytes()
+        except (AttributeError, TypeError, OSError) as exc:
+            raise ComputationError(
+                f"cannot read the source of {name} for the coned-table cache key: {exc}"
+            ) from None
+    return out
+
+
+def _key_spec(design, beta_max, n_points):
+    sources = _solver_sources()
+    return {
         "design": {f.name: getattr(design, f.name) for f in dataclasses.fields(design)},
         "beta_max": float(beta_max),
         "n_points": int(n_points),
-        "solver": SOLVER_VERSION,
         "tol": BVP_TOL,
+        "solver_source_sha256": {k: hashlib.sha256(b).hexdigest() for k, b in sources.items()},
+        "numpy": np.__version__,
+        "scipy": scipy.__version__,
     }
+
+
+def cache_key(design=STANDARD_NET, *, beta_max=DEFAULT_BETA_MAX, n_points=DEFAULT_N_POINTS):
+    """Return the cache key (64 hex digits) of a table: what produced it, hashed.
+
+    SHA-256 of the design's fields, the grid (beta_max in rad, n_points), the BVP
+    tolerance, the SHA-256 of each :data:`SOLVER_MODULES` source file and the
+    numpy and scipy versions.
+    """
+    spec = _key_spec(design, beta_max, n_points)
     return hashlib.sha256(json.dumps(spec, sort_keys=True).encode()).hexdigest()
+
+
+def _key(design, beta_max, n_points):
+    return cache_key(design, beta_max=beta_max, n_points=n_points)
 
 
 def cache_path(design=STANDARD_NET, *, beta_max=DEFAULT_BETA_MAX, n_points=DEFAULT_N_POINTS):
@@ -315,15 +371,32 @@ def _load(path, key, design, beta_max, n_points):
 
 
 def _save(path, key, table):
+    """Write the table atomically (temp file in the same folder, then ``os.replace``).
+
+    Returns True if written.  An unwritable cache (OSError: read-only, full disk)
+    only costs the recomputation next time: False.  On any failure the temporary
+    file is removed, so a failed save leaves nothing behind and an existing file
+    at ``path`` is untouched.  (A local temp + replace; the package's shared
+    atomic-write helper, when there is one, does the same job.)
+    """
+    tmp = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp_", suffix=".npz")
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp_net_coned_", suffix=".npz")
         with os.fdopen(fd, "wb") as fh:
             np.savez(fh, key=np.array(key), **{n: getattr(table, n) for n in _ARRAYS})
+            fh.flush()
+            os.fsync(fh.fileno())
         os.replace(tmp, path)
+        tmp = None
     except OSError:
-        # an unwritable cache only costs the recomputation next time
         return False
+    finally:
+        if tmp is not None:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass
     return True
 
 
