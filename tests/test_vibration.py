@@ -285,3 +285,80 @@ def test_sparse_shift_invert_matches_dense_eigen_solve():
     dense, _ = solve_quadratic(mats.M, mats.H, mats.K)
     sparse, _ = solve_quadratic(mats.M, mats.H, mats.K, n_wanted=6)
     np.testing.assert_allclose(np.sort(sparse[:6].real), np.sort(dense[:6].real), atol=1e-8)
+
+
+# ---------------------------------------------------------------- the report's hub (b/R = 0.15)
+
+
+def test_default_hub_is_the_reports_fifteen_percent(capsys):
+    # CR-247 Section II: a clamp ring "having a diameter of perhaps fifteen percent of the
+    # disk diameter"; Section X: "about fifteen percent of the rotor diameter": b/R = 0.15.
+    assert net_modes("standard", n_modes=1).hub_radius_over_R == 0.15
+    assert net_modes("isotensoid", n_modes=1).hub_radius_over_R == 0.15
+    assert main(["modes", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["hub_radius_over_R"] == 0.15
+    # other hubs stay available
+    assert main(["modes", "--hub-radius", "0.075", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["hub_radius_over_R"] == 0.075
+
+
+def test_eq62_against_the_exact_flat_isotensoid_at_the_reports_hub():
+    # Eq (62) at b/R = 0.15: 1 + 0.15/pi = 1.04775.  The exact flat isotensoid, inverted by
+    # hand (gamma_b = asin(b/R), k = pi/(pi - 2 gamma_b), f^2 = (1 + k^2)/2), is 1.05434: eq 62
+    # (first order in b) underestimates the increment over 1/rev by 12 % at this hub (it was
+    # 6 % at b/R = 0.075).  FE at 48 elements against the hand formula: 1e-6 (h^4 error).
+    b = 0.15
+    g = math.asin(b)
+    k = math.pi / (math.pi - 2 * g)
+    exact = math.sqrt((1 + k * k) / 2)
+    assert exact == pytest.approx(1.054342, abs=1e-6)
+    assert eq62_frequency_per_rev(b) == pytest.approx(1 + b / math.pi, rel=1e-15)
+    fe = net_modes("isotensoid", b, n_modes=1).first_out_of_plane_per_rev
+    assert fe == pytest.approx(exact, rel=1e-6)
+    assert (exact - 1) / (b / math.pi) == pytest.approx(1.138, abs=0.001)
+
+
+def test_fig33_caption_1_26_compared_with_figs_33_and_34_at_the_reports_hub():
+    # The transcription prints 1.26 cycles/rev beside Fig 33; it may belong to Fig 34.  At
+    # b/R = 0.15 neither first mode is within the stated 5 % (FIG33_MATCH_TOLERANCE): the
+    # out-of-plane mode is 1.054 (isotensoid, exact) / 1.072 (standard), modulus-free, so
+    # 1.26 cannot be Fig 33's; the in-plane one is 0.791 / 1.109 at E/s_ref = 250 and reaches
+    # 1.26 at E/s_ref ~ 509 / 312 (checked by re-solving at that modulus, to 1e-5).
+    from rotornet_ctrl.vibration import FIG33_MATCH_TOLERANCE, fig33_caption_comparison
+
+    c = fig33_caption_comparison()
+    assert c["hub_radius_over_R"] == 0.15 and FIG33_MATCH_TOLERANCE == 0.05
+    assert c["matches"] == []
+    assert c["isotensoid"]["out_of_plane_per_rev"] == pytest.approx(
+        isotensoid_out_of_plane_exact(0.15), rel=1e-6)
+    for net in ("standard", "isotensoid"):
+        for kind in ("out_of_plane_per_rev", "in_plane_per_rev"):
+            assert abs(c[net][kind] / 1.26 - 1) > FIG33_MATCH_TOLERANCE, (net, kind)
+        e = c[net]["modulus_over_stress_for_in_plane"]
+        m = net_modes(net, 0.15, n_modes=1, modulus_over_stress=e)
+        assert m.first_in_plane_per_rev == pytest.approx(1.26, rel=1e-5)
+        assert m.first_out_of_plane_per_rev == pytest.approx(c[net]["out_of_plane_per_rev"],
+                                                             rel=1e-12)
+    assert c["standard"]["in_plane_per_rev"] == pytest.approx(1.1091, abs=1e-4)
+    assert c["isotensoid"]["in_plane_per_rev"] == pytest.approx(0.7906, abs=1e-4)
+    assert 250 < c["standard"]["modulus_over_stress_for_in_plane"] < \
+        c["isotensoid"]["modulus_over_stress_for_in_plane"] < 600
+    assert "cannot be Fig 33" in c["verdict"]
+
+
+def test_coned_30_at_the_reports_hub_first_flapping_is_the_forward_wave(coned30):
+    # Fig 35 at b/R = 0.15: the first flapping mode is below 1/rev (0.679) as the report
+    # says, but it is the forward wave, strongly coupled to in-plane motion (normal KE share
+    # 0.62); the backward flapping wave stays just above 1/rev (1.008).  At b/R = 0.075 the
+    # backward wave was the one below (0.9885) - the first in-plane mode (0.34 there, 1.11
+    # here) then lay far below the flapping ones.  Values to 1e-3 (mesh converged to 1e-4).
+    i = coned30.index_of_first("flapping")
+    assert coned30.directions[i] == "forward"
+    assert coned30.frequencies_per_rev[i] == pytest.approx(0.6786, abs=1e-3)
+    assert coned30.normal_fraction[i] == pytest.approx(0.618, abs=0.01)
+    back = [f for f, k, d in zip(coned30.frequencies_per_rev, coned30.kinds, coned30.directions,
+                                 strict=True) if k == "flapping" and d == "backward"]
+    assert back[0] == pytest.approx(1.0083, abs=1e-3)
+    old = net_modes("standard", 0.075, coning_deg=30.0, n_modes=4)
+    j = old.index_of_first("flapping")
+    assert old.directions[j] == "backward" and old.frequencies_per_rev[j] < 1.0

@@ -41,7 +41,8 @@ def build(outdir, quick):
     add("fig04_fibre_pattern", "Fig 4",
         "Flat fibre pattern of the standard net: circular-arc fibres through the origin "
         "(sin gamma = r/R_ref), truncated at gamma_tip = 70 deg (a = 0.94 R_ref), tabs to "
-        f"R = {d.effective_radius_over_Rref():.4f} R_ref, hub ring b = 0.075 R",
+        f"R = {d.effective_radius_over_Rref():.4f} R_ref, hub ring b = {d.hub_radius_over_R:g} R "
+        "(a ring diameter of 15 % of the disk's, Sections II and X)",
         pn.plot_fibre_pattern(d), ["x_over_Rref", "y_over_Rref"], zip(x, y))
 
     # Fig 5: cylinder development
@@ -106,7 +107,8 @@ def build(outdir, quick):
     add("fig10_hub_force", "Fig 10",
         "Hub force balance vs B: eq (6) F_b = s_b a_f sin(beta_b) cos(gamma_b) against the "
         "integrated Newtonian pressure (identical to solver tolerance) and eq (7) (drops "
-        "cos gamma_b: 0.3 % high at b = 0.075 R, 1.1 % at b = 0.15 R)",
+        f"cos gamma_b: {100 * (1 / math.cos(d.hub_fibre_angle()) - 1):.1f} % high at "
+        f"b = {d.hub_radius_over_R:g} R)",
         pn.plot_hub_force(tab),
         ["B", "beta_hub_rad", "cos_gamma_hub", "hub_stress_over_sref", "Fb_over_sb_af_eq6",
          "CD_net_hub_force", "CD_net_pressure", "CD_net_eq7"], rows)

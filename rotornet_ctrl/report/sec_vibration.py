@@ -8,8 +8,11 @@ from rotornet_ctrl.report import Artifact, write_csv as _csv, save_figure as _sa
 TITLE = "Net vibration (Section IX, Figs 33-36, eq 62)"
 ORDER = 60
 
-#: Hub radius of the mode-shape figures: the standard net's clamp ring (Section II).
-_B = 0.075
+def _hub():
+    """Hub radius b/R of the mode-shape figures: the standard net's clamp ring (0.15)."""
+    from rotornet_ctrl.net import STANDARD_NET
+
+    return STANDARD_NET.hub_radius_over_R
 
 
 
@@ -61,6 +64,9 @@ def build(outdir, quick):
         net_modes,
     )
 
+    from rotornet_ctrl.vibration import fig33_caption_comparison
+
+    _B = _hub()
     ne = 16 if quick else 48
     arts = []
     header = ["r_over_R", "z_over_R", "on_tab", "U_radial", "V_tangential", "W_axial"]
@@ -82,26 +88,36 @@ def build(outdir, quick):
 
     b126_iso = brentq(lambda b: isotensoid_out_of_plane_exact(b) - 1.26, 0.0, 0.9, xtol=1e-10)
 
+    cmp126 = fig33_caption_comparison(_B, n_elements=ne, tol=1e-3 if quick else 1e-6)
     i = flat.index_of_first("out-of-plane")
+    f33 = flat.frequencies_per_rev[i]
     add_mode("fig33_out_of_plane_mode", "Fig 33",
-             f"First out-of-plane mode (n = 1) of the flat standard net, b/R = {_B}: "
-             f"{flat.frequencies_per_rev[i]:.4f} cycles/rev in the rotating frame (eq 62: "
-             f"{eq62_frequency_per_rev(_B):.4f}). The report's caption reads 1.26: in this model "
-             f"that needs b/R = {b126_std:.3f} (standard net) or {b126_iso:.3f} (isotensoid); "
-             "in the nonrotating frame this mode is at 0.03 and 2.03/rev",
+             f"First out-of-plane mode (n = 1) of the flat standard net, b/R = {_B:g}: "
+             f"{f33:.4f} cycles/rev in the rotating frame (flat isotensoid, exact: "
+             f"{cmp126['isotensoid']['out_of_plane_per_rev']:.4f}; eq 62: "
+             f"{eq62_frequency_per_rev(_B):.4f}). The transcription's caption reads 1.26: this "
+             f"mode does not depend on the fibre modulus and reaches 1.26 only at b/R = "
+             f"{b126_std:.3f} (standard net) or {b126_iso:.3f} (isotensoid); in the nonrotating "
+             f"frame it is at {abs(f33 - 1):.2f} and {f33 + 1:.2f}/rev",
              flat, i, "3d")
     i = flat.index_of_first("in-plane")
     add_mode("fig34_in_plane_mode", "Fig 34",
-             f"First in-plane mode (n = 1) of the flat standard net, b/R = {_B}: "
+             f"First in-plane mode (n = 1) of the flat standard net, b/R = {_B:g}: "
              f"{flat.frequencies_per_rev[i]:.4f} cycles/rev ({flat.directions[i]} wave), top view; "
              "the shear concentrates near the hub where the fibres are nearly radial "
-             f"(trellis freedom; E/s_ref = {flat.modulus_over_stress:g})",
+             f"(trellis freedom; E/s_ref = {flat.modulus_over_stress:g}; the flat isotensoid's: "
+             f"{cmp126['isotensoid']['in_plane_per_rev']:.4f}). This mode scales with the fibre "
+             f"modulus, which the report does not give: the caption's 1.26 would be it at "
+             f"E/s_ref = {cmp126['standard']['modulus_over_stress_for_in_plane']:.0f} (standard) "
+             f"or {cmp126['isotensoid']['modulus_over_stress_for_in_plane']:.0f} (isotensoid)",
              flat, i, "top")
     i = coned.index_of_first("flapping")
+    f35 = coned.frequencies_per_rev[i]
     add_mode("fig35_coned_flapping_mode", "Fig 35",
-             f"First flapping mode of the standard net coned to {coned.coning_deg:.1f} deg at the "
-             f"hub (B = {coned.loading:.4f}): {coned.frequencies_per_rev[i]:.4f} cycles/rev "
-             f"({coned.directions[i]} wave), below 1/rev as the report says; coupled "
+             f"First flapping mode of the standard net (b/R = {_B:g}) coned to "
+             f"{coned.coning_deg:.1f} deg at the hub (B = {coned.loading:.4f}): {f35:.4f} "
+             f"cycles/rev ({coned.directions[i]} wave), "
+             f"{'below 1/rev as the report says' if f35 < 1 else 'NOT below 1/rev (the report: below)'}; coupled "
              f"(normal share of kinetic energy {coned.normal_fraction[i]:.2f}); pressure a "
              f"fixed-magnitude follower preload (with the Newtonian cos^2 stiffness added: "
              f"{coned_newt.first_flapping_per_rev:.4f})",
@@ -143,10 +159,17 @@ def build(outdir, quick):
          [tuple(float(x) for x in row) for row in zip(
              cs.coning_deg, cs.loading, cs.flapping_backward_per_rev, cs.flapping_forward_per_rev,
              cs.tangential_per_rev, strict=True)])
+    below = [name for name, f in (("backward", cs.flapping_backward_per_rev[-1]),
+                                  ("forward", cs.flapping_forward_per_rev[-1])) if f < 1.0]
     arts.append(Artifact(png, "Figs 35-36",
-                         "First modes of the standard net against hub coning: the backward "
-                         "flapping wave falls below 1/rev, the Coriolis coupling splits it from "
-                         "the forward one (which rises)"))
+                         f"First modes of the standard net (b/R = {_B:g}) against hub coning: the "
+                         "Coriolis coupling splits the flapping wave into a backward and a forward "
+                         f"one; at {cs.coning_deg[-1]:g} deg the "
+                         f"{' and '.join(below) if below else 'no'} flapping wave"
+                         f"{'s are' if len(below) > 1 else ' is'} below 1/rev "
+                         f"(backward {cs.flapping_backward_per_rev[-1]:.3f}, forward "
+                         f"{cs.flapping_forward_per_rev[-1]:.3f}, first tangential "
+                         f"{cs.tangential_per_rev[-1]:.3f})"))
     arts.append(Artifact(csvp, "Figs 35-36", f"data of {png.name}"))
 
     summary = {
@@ -162,6 +185,7 @@ def build(outdir, quick):
             "hub_radius_over_R_standard": b126_std,
             "hub_radius_over_R_isotensoid": b126_iso,
             "hub_radius_over_R_eq62": 0.26 * math.pi,
+            "at_report_hub_radius": cmp126,
         },
     }
     jp = outdir / "vibration_modes.json"

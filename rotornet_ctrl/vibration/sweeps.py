@@ -17,7 +17,7 @@ from rotornet_ctrl.vibration.modes import (
 )
 
 __all__ = ["HubSweep", "hub_radius_sweep", "ConingSweep", "coning_sweep",
-           "hub_radius_for_frequency"]
+           "hub_radius_for_frequency", "fig33_caption_comparison", "FIG33_MATCH_TOLERANCE"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -187,3 +187,92 @@ def hub_radius_for_frequency(target_per_rev, net="standard", n_elements=DEFAULT_
         raise ValueError(f"target_per_rev = {f_t:.6g} is outside the range (1, {hi + f_t:.6g}) "
                          f"that b/R in [0, 0.8] gives for net {net!r}")
     return float(brentq(f, 0.0, 0.8, xtol=tol))
+
+
+#: Relative tolerance within which a model frequency "matches" the Fig 33 caption's
+#: 1.26 cycles/rev: the caption's three digits are worth 0.4 %; the model's tab and
+#: hub idealisations (not the report's, which are not described) are worth a few
+#: percent; 5 % covers both and still separates the candidates (which differ by > 10 %).
+FIG33_MATCH_TOLERANCE = 0.05
+
+
+def fig33_caption_comparison(hub_radius_over_R=None, target_per_rev=1.26,
+                             n_elements=DEFAULT_N_ELEMENTS, tol=1e-6):
+    """Compare the Fig 33 caption's frequency with the first flat modes of Fig 33 and Fig 34.
+
+    The transcription of CR-247 prints "omega_bar = 1.26 CYCLES/REV." under Fig 33
+    (first out-of-plane mode of a flat isotensoid disk); it may belong to Fig 34
+    (first in-plane mode).  At the given hub radius this computes, for the flat
+    isotensoid and the standard net, the first out-of-plane frequency (independent
+    of the fibre modulus) and the first in-plane frequency at the default
+    E/s_ref, and the E/s_ref at which the in-plane mode would be at the target
+    (the in-plane frequency rises monotonically with E/s_ref).
+
+    Parameters
+    ----------
+    hub_radius_over_R : float, optional
+        b/R (dimensionless); the standard net's (0.15, Sections II and X) by default.
+    target_per_rev : float, optional
+        The caption's frequency (cycles/rev, rotating frame).
+    n_elements : int, optional
+        Quadratic elements along the net.
+    tol : float, optional
+        Relative tolerance on the E/s_ref root.
+
+    Returns
+    -------
+    dict
+        ``hub_radius_over_R``, ``target_per_rev``, ``match_tolerance_rel``
+        (:data:`FIG33_MATCH_TOLERANCE`); per net (``"standard"``, ``"isotensoid"``):
+        ``out_of_plane_per_rev``, ``in_plane_per_rev``, ``modulus_over_stress``
+        (the default E/s_ref), ``modulus_over_stress_for_in_plane`` (E/s_ref giving
+        the target; None if not in [10, 1e5]); ``matches``: the ``"<net> <kind>"``
+        entries within the tolerance at the default modulus; ``verdict``: one sentence.
+    """
+    import math
+
+    from scipy.optimize import brentq
+
+    from rotornet_ctrl.vibration.modes import DEFAULT_MODULUS_OVER_STRESS
+
+    b = STANDARD_NET.hub_radius_over_R if hub_radius_over_R is None else hub_radius_over_R
+    f_t = v.check_positive("target_per_rev", target_per_rev)
+    out = {"hub_radius_over_R": float(b), "target_per_rev": float(f_t),
+           "match_tolerance_rel": FIG33_MATCH_TOLERANCE}
+    matches = []
+    for net in ("standard", "isotensoid"):
+        m = net_modes(net, b, n_modes=1, n_elements=n_elements)
+
+        def g(log_e, net=net):
+            return net_modes(net, b, n_modes=1, n_elements=n_elements,
+                             modulus_over_stress=math.exp(log_e)).first_in_plane_per_rev - f_t
+
+        lo, hi = math.log(10.0), math.log(1e5)
+        e_t = float(math.exp(brentq(g, lo, hi, xtol=tol))) if g(lo) * g(hi) < 0 else None
+        out[net] = {"out_of_plane_per_rev": float(m.first_out_of_plane_per_rev),
+                    "in_plane_per_rev": float(m.first_in_plane_per_rev),
+                    "modulus_over_stress": float(DEFAULT_MODULUS_OVER_STRESS),
+                    "modulus_over_stress_for_in_plane": e_t}
+        for kind in ("out_of_plane", "in_plane"):
+            if abs(out[net][f"{kind}_per_rev"] / f_t - 1.0) <= FIG33_MATCH_TOLERANCE:
+                matches.append(f"{net} {kind.replace('_', '-')}")
+    out["matches"] = matches
+    iso, std = out["isotensoid"], out["standard"]
+    out["verdict"] = (
+        f"At b/R = {b:g} neither first mode is at {f_t:g} cycles/rev within "
+        f"{FIG33_MATCH_TOLERANCE:.0%}" if not matches else
+        f"At b/R = {b:g} within {FIG33_MATCH_TOLERANCE:.0%} of {f_t:g}: {', '.join(matches)}"
+    ) + (
+        f": the out-of-plane mode (Fig 33, independent of the fibre modulus) is at "
+        f"{iso['out_of_plane_per_rev']:.3f} (isotensoid) and {std['out_of_plane_per_rev']:.3f} "
+        f"(standard net), so {f_t:g} cannot be Fig 33's at this hub; the in-plane mode "
+        f"(Fig 34) is at {iso['in_plane_per_rev']:.3f} and {std['in_plane_per_rev']:.3f} for "
+        f"E/s_ref = {DEFAULT_MODULUS_OVER_STRESS:g} and would be at {f_t:g} for E/s_ref = "
+        + (f"{iso['modulus_over_stress_for_in_plane']:.0f}"
+           if iso["modulus_over_stress_for_in_plane"] else "(none)")
+        + " (isotensoid) or "
+        + (f"{std['modulus_over_stress_for_in_plane']:.0f}"
+           if std["modulus_over_stress_for_in_plane"] else "(none)")
+        + " (standard): the caption could be Fig 34's, for a fibre modulus the report does "
+          "not state.")
+    return out
