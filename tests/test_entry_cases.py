@@ -50,6 +50,13 @@ def test_calibration_recomputes_the_case_number():
 
 def test_fig17_table1_computer_column(fig17):
     # Table 1 computer column (cr247.toml [table1.computer]) with the tolerances.
+    # Measured with the report's hub ring b/R = 0.15 (strength scale 0.5790), former
+    # b/R = 0.075 (0.5733) in brackets, report in braces: max temperature 1304.8 degF
+    # (1305.8) {1308}, slightly worse; its velocity 21,426 ft/s (21,386) {21,500}, better;
+    # its deceleration 12.07 g (12.03) {11.9}, worse; max deceleration 19.38 g (19.44)
+    # {18.7}, better (+3.6 % against +3.9 %); its velocity 14,842 ft/s (14,778) {14,700},
+    # worse; altitudes 265,106 ft (264,826) {265,000} and 243,111 ft (242,762) {243,000},
+    # both better.  Every change is well inside the tolerances.
     pt, pn, pc = fig17.max_temperature, fig17.max_deceleration, fig17.max_coning
     assert un.K_to_degF(pt.value) == pytest.approx(1308, abs=15)
     assert pt.u / un.FT == pytest.approx(21500, rel=0.02)
@@ -102,7 +109,7 @@ def test_fig17_spin_rate_has_a_minimum_near_the_temperature_peak(fig17):
 def test_fig19_spin_decay_exceeds_the_coning_limit():
     # Section VI / Fig 19: the 60 lb rotor, started from the constant-margin spin rate at the
     # temperature peak and integrated both ways along the held trajectory, cones past the
-    # 30 deg design limit.
+    # 30 deg design limit (38.1 deg with b/R = 0.15; 37.8 deg with the former 0.075).
     res = simulate(load_case("cr247-fig19"))
     assert "held" in res.program
     assert math.degrees(res.max_coning.value) > math.degrees(constants.DESIGN_MAX_CONING)

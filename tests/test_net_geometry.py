@@ -44,6 +44,8 @@ def test_reference_values_match_toml():
     assert sn["R_over_Rref"] == R_OVER_RREF
     assert sn["tip_tab_mass_over_truncated_fiber_mass"] == TAB_RATIO
     assert sn["tip_tab_radius_increase"] == TAB_INCREASE
+    # Sections II and X: b/R = clamp diameter / disk diameter = 0.15, the default
+    assert sn["hub_radius_over_R"] == STANDARD_NET.hub_radius_over_R
 
 
 @settings(max_examples=60, deadline=None)

@@ -298,6 +298,13 @@ def test_cli_json_table(cache, capsys):
                 "hub_stress_over_sref", "loading"):
         assert key in rows[0]
     assert rows[0]["drag_coefficient"] == pytest.approx(2.0, abs=1e-8)
+    # the default hub ring is the report's b/R = 0.15 (Sections II, X); the flat net alone
+    # then carries 2 (1 - 0.15^2) = 1.955 of the flat C_D, the hub cap 2 (0.15)^2 = 0.045
+    assert out["hub_radius_over_R"] == 0.15
+    assert out["hub_cap_drag_coefficient"] == pytest.approx(0.045, rel=1e-12)
+    assert rows[0]["drag_coefficient_net"] == pytest.approx(1.955, abs=1e-8)
+    assert main(["net", "--hub-radius", "0.075", "--loading", "0.2", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["hub_radius_over_R"] == 0.075
 
 
 def test_cli_single_loading(cache, capsys):
