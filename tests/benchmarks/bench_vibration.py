@@ -41,10 +41,10 @@ def main():
     mesh = build_mesh(regions)
     mats = assemble(regions, mesh, 1)
     rows = [
-        ("flat isotensoid, net_modes", lambda: net_modes("isotensoid", 0.075)),
-        ("flat standard, net_modes", lambda: net_modes("standard", 0.075)),
+        ("flat isotensoid, net_modes", lambda: net_modes("isotensoid", 0.15)),
+        ("flat standard, net_modes", lambda: net_modes("standard", 0.15)),
         ("coned 30 deg, net_modes (incl. coned BVP)",
-         lambda: net_modes("standard", 0.075, coning_deg=30.0)),
+         lambda: net_modes("standard", 0.15, coning_deg=30.0)),
         ("coned 30 deg: coned BVP only",
          lambda: solve_coned_at_beta(math.radians(30.0), STANDARD_NET)),
         ("coned 30 deg: FE assembly only", lambda: assemble(regions, mesh, 1)),
