@@ -173,3 +173,33 @@ def test_run_is_a_pure_function_of_the_case():
     case = load_case("cr247-table1")
     a, b = simulate(case), simulate(dataclasses.replace(case))
     assert a.summary() == b.summary()
+
+
+def test_case_hub_radius_key_selects_the_net_table(tmp_path):
+    # The built-in cases carry the report's hub ring b/R = 0.15 (Sections II, X); a case may
+    # choose another.  With b/R = 0.075 and the strength scale calibrated for it before
+    # (0.5733, this file's former calibration) the constant-margin coning peak is again
+    # 33 deg (to the same 0.01 deg as the 4-digit rounding allows) - the table of that hub
+    # is the one flown - and an impossible hub radius is refused naming the key.
+    from rotornet_ctrl.entry.case import case_path
+
+    case = load_case("cr247-fig17")
+    assert case.rotor.hub_radius_over_R == 0.15
+    assert RotorModel(case.rotor).table.design.hub_radius_over_R == 0.15
+    text = case_path("cr247-fig17").read_text()
+    assert "hub_radius_over_R = 0.15" in text
+    old = text.replace("hub_radius_over_R = 0.15", "hub_radius_over_R = 0.075").replace(
+        "strength_scale = 0.5790", "strength_scale = 0.5733")
+    p = tmp_path / "hub0075.toml"
+    p.write_text(old)
+    c2 = load_case(p)
+    assert RotorModel(c2.rotor).table.design.hub_radius_over_R == 0.075
+    res = simulate(c2)
+    assert math.degrees(res.max_coning.value) == pytest.approx(33.0, abs=0.01)
+    # the former Table 1 comparison numbers at b/R = 0.075 (README before the change)
+    assert un.K_to_degF(res.max_temperature.value) == pytest.approx(1305.8, abs=0.1)
+    assert res.max_deceleration.value / G == pytest.approx(19.44, abs=0.01)
+    bad = tmp_path / "bad.toml"
+    bad.write_text(text.replace("hub_radius_over_R = 0.15", "hub_radius_over_R = 0.99"))
+    with pytest.raises(ValueError, match="hub_radius_over_R"):
+        load_case(bad)

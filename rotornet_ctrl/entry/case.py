@@ -20,6 +20,7 @@ Schema (report unit of a bare number in brackets; * = required)::
     [vehicle]     weight* [lb] (payload + rotor, W = m g0), area* [ft^2] (pi R^2)
     [rotor]       weight* [lb], material*, strength_scale = 1, margin_of_safety = 1,
                   effective_density [slug/ft^3] (default: the material's), net = "standard",
+                  hub_radius_over_R = 0.15 (b/R of the net's hub ring, in (0, a/R)),
                   max_temperature [degF] (usage limit; default the zero-strength temperature)
     [entry]       velocity* [ft/s], angle* [deg] (below horizontal), altitude* [ft]
     [end]         end_speed [ft/s] = 1000 ft/s, floor_altitude [ft] = 0,
@@ -170,7 +171,7 @@ _SCHEMA = {
     "vehicle": {"weight": ("lbf", "N"), "area": ("ft^2", "m^2")},
     "rotor": {"weight": ("lbf", "N"), "material": None, "strength_scale": float,
               "margin_of_safety": float, "effective_density": ("slug/ft^3", "kg/m^3"),
-              "net": None, "max_temperature": ("degF", "K")},
+              "net": None, "hub_radius_over_R": float, "max_temperature": ("degF", "K")},
     "entry": {"velocity": ("ft/s", "m/s"), "angle": ("deg", "rad"), "altitude": ("ft", "m")},
     "end": {"end_speed": ("ft/s", "m/s"), "floor_altitude": ("ft", "m"),
             "exit_altitude": ("ft", "m"), "max_time": ("s", "s")},
@@ -305,6 +306,7 @@ def _parse(path, data, name):
                           margin_of_safety=r.get("rotor", "margin_of_safety", 1.0),
                           effective_density=r.positive("rotor", "effective_density"),
                           net=r.get("rotor", "net", "standard"),
+                          hub_radius_over_R=r.get("rotor", "hub_radius_over_R"),
                           max_temperature=r.positive("rotor", "max_temperature"))
     except ValueError as exc:
         r.fail("rotor", str(exc))

@@ -48,23 +48,32 @@ class LeftModelRange(ValueError):
 
 
 @functools.lru_cache(maxsize=8)
-def net_table(net_name="standard"):
+def net_table(net_name="standard", hub_radius_over_R=None):
     """Return the coned-net table for a named net design (cached).
 
     Parameters
     ----------
     net_name : str
         ``"standard"``: the report's standard net (``rotornet_ctrl.net.STANDARD_NET``).
+    hub_radius_over_R : float, optional
+        Hub clamp-ring radius b/R (dimensionless); None: the standard net's 0.15
+        (Sections II and X: a ring diameter of fifteen percent of the disk's).
+        C_D, B, R_c, I_c and the hub stress all depend on it.
 
     Returns
     -------
     object
         The table from ``rotornet_ctrl.net.coned_table``.
     """
+    import dataclasses as _dc
+
     from rotornet_ctrl import net
 
     v.check_choice("net", net_name, ["standard"])
-    return net.coned_table(net.STANDARD_NET)
+    design = net.STANDARD_NET
+    if hub_radius_over_R is not None and hub_radius_over_R != design.hub_radius_over_R:
+        design = _dc.replace(design, hub_radius_over_R=float(hub_radius_over_R))
+    return net.coned_table(design)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -87,6 +96,8 @@ class RotorSpec:
         rho_e (kg/m^3); None: the material's density.
     net : str
         Net design name for the coned table (``"standard"``).
+    hub_radius_over_R : float or None
+        Hub clamp-ring radius b/R of the net (-); None: the standard net's 0.15.
     eps_vf : float
         Emissivity times view factor (-), eq (9).
     heating_coeff_english : float
@@ -103,6 +114,7 @@ class RotorSpec:
     margin_of_safety: float = 1.0
     effective_density: float | None = None
     net: str = "standard"
+    hub_radius_over_R: float | None = None
     eps_vf: float = c.EPS_VF_REPORT
     heating_coeff_english: float = c.RIM_HEATING_COEFF_ENGLISH
     max_temperature: float | None = None
@@ -114,6 +126,12 @@ class RotorSpec:
         v.check_nonnegative("margin_of_safety", self.margin_of_safety)
         if self.effective_density is not None:
             v.check_positive("effective_density", self.effective_density, "kg/m^3")
+        if self.hub_radius_over_R is not None:
+            from rotornet_ctrl.net import STANDARD_NET
+
+            a_over_R = 1.0 / (1.0 + STANDARD_NET.tab_radius_increase)
+            v.check_range("hub_radius_over_R", self.hub_radius_over_R, 0.0, a_over_R,
+                          lo_open=True, hi_open=True)
         v.check_positive("eps_vf", self.eps_vf)
         v.check_positive("heating_coeff_english", self.heating_coeff_english)
         if self.max_temperature is not None:
@@ -148,7 +166,7 @@ class RotorModel:
         from rotornet_ctrl.materials import get_material
 
         self.spec = spec
-        self.table = table if table is not None else net_table(spec.net)
+        self.table = table if table is not None else net_table(spec.net, spec.hub_radius_over_R)
         base = get_material(spec.material)
         self.material = base.scaled(spec.strength_scale) if spec.strength_scale != 1.0 else base
         self.rho_e = spec.effective_density or self.material.density
