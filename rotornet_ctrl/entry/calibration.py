@@ -11,7 +11,9 @@ on the peak as a function of log(scale).  Everything else in the Fig 17 / Table 
 comparison is then prediction.
 
 Run ``python -m rotornet_ctrl.entry.calibration`` to recompute the number written
-in ``rotornet_ctrl/cases/cr247-fig17.toml``.
+in ``rotornet_ctrl/cases/cr247-fig17.toml``: 0.578977 with the report's hub ring
+b/R = 0.15 (the net table's C_D, B, R_c and I_c depend on it; the case file carries
+0.5790, rounded up); it was 0.573265 with the former b/R = 0.075.
 """
 
 import dataclasses
