@@ -362,7 +362,10 @@ def _eigs_near_zero(A, B, n_wanted):
         lu = spla.splu((As - sigma * Bs).tocsc())
         op = spla.LinearOperator(A.shape, matvec=lambda x: lu.solve(Bs @ x), dtype=float)
         k = min(n_wanted + 8, A.shape[0] - 2)
-        mu, z = spla.eigs(op, k=k, which="LM", tol=1e-12, maxiter=5000)
+        # A fixed start vector (ARPACK's default is random): the same modes to the last
+        # digit on every run, so regenerated report files do not change by rounding noise.
+        v0 = np.random.default_rng(20250101).standard_normal(A.shape[0])
+        mu, z = spla.eigs(op, k=k, which="LM", tol=1e-12, maxiter=5000, v0=v0)
     except (RuntimeError, spla.ArpackError, spla.ArpackNoConvergence, ValueError):
         return None, None
     lam = sigma + 1.0 / mu
