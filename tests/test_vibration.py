@@ -142,10 +142,11 @@ def test_coned_30_first_flapping_below_one_per_rev(coned30):
 def test_newtonian_pressure_stiffness_raises_flapping(coned30):
     # p ~ cos^2(beta) (eq 4) falls as a generator tilts back: a restoring
     # aerodynamic stiffness that the fixed-magnitude follower preload lacks, so the
-    # first flapping frequency must rise (at 30 deg it then exceeds 1/rev: the
-    # sub-1/rev result of Fig 35 belongs to the preload-only vibration analysis).
+    # first flapping frequency must rise (at 30 deg with b/R = 0.15: 0.679 -> 0.746, still
+    # below 1/rev; with the former b/R = 0.075 it rose from 0.988 past 1/rev).
     newt = net_modes("standard", 0.15, coning_deg=30.0, n_modes=8, pressure_model="newtonian")
     assert newt.first_flapping_per_rev > coned30.first_flapping_per_rev
+    assert newt.first_flapping_per_rev == pytest.approx(0.7456, abs=1e-3)
     assert newt.pressure_model == "newtonian"
 
 
