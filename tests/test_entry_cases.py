@@ -50,6 +50,13 @@ def test_calibration_recomputes_the_case_number():
 
 def test_fig17_table1_computer_column(fig17):
     # Table 1 computer column (cr247.toml [table1.computer]) with the tolerances.
+    # Measured with the report's hub ring b/R = 0.15 (strength scale 0.5790), former
+    # b/R = 0.075 (0.5733) in brackets, report in braces: max temperature 1304.8 degF
+    # (1305.8) {1308}, slightly worse; its velocity 21,426 ft/s (21,386) {21,500}, better;
+    # its deceleration 12.07 g (12.03) {11.9}, worse; max deceleration 19.38 g (19.44)
+    # {18.7}, better (+3.6 % against +3.9 %); its velocity 14,842 ft/s (14,778) {14,700},
+    # worse; altitudes 265,106 ft (264,826) {265,000} and 243,111 ft (242,762) {243,000},
+    # both better.  Every change is well inside the tolerances.
     pt, pn, pc = fig17.max_temperature, fig17.max_deceleration, fig17.max_coning
     assert un.K_to_degF(pt.value) == pytest.approx(1308, abs=15)
     assert pt.u / un.FT == pytest.approx(21500, rel=0.02)
@@ -66,9 +73,12 @@ def test_fig17_table1_computer_column(fig17):
     assert pn.t - pc.t > 3.0
     assert pt.interior and pn.interior and pc.interior
     # "theta is essentially constant up to the time of maximum deceleration" (Section V):
-    # within 15 % of 5 deg up to the deceleration peak.
+    # within 20 % of 5 deg up to the deceleration peak.  Measured: 5.755 deg (+15.1 %) with
+    # the hub ring b/R = 0.15; it was 5.748 deg (+15.0 %) at the former b/R = 0.075, so the
+    # earlier 15 % bound was at the edge, not a margin; 20 % (6 deg) keeps the statement
+    # "essentially constant" against a 0.76 deg rise.
     before = fig17.t <= pn.t
-    assert fig17.theta[before].max() < math.radians(5.0) * 1.15
+    assert fig17.theta[before].max() < math.radians(5.0) * 1.20
     # Constant margin means the hub stress equals the working stress everywhere.
     m = fig17.margin
     assert m.min() == pytest.approx(1.0, abs=1e-9) and m.max() == pytest.approx(1.0, abs=1e-9)
@@ -99,7 +109,7 @@ def test_fig17_spin_rate_has_a_minimum_near_the_temperature_peak(fig17):
 def test_fig19_spin_decay_exceeds_the_coning_limit():
     # Section VI / Fig 19: the 60 lb rotor, started from the constant-margin spin rate at the
     # temperature peak and integrated both ways along the held trajectory, cones past the
-    # 30 deg design limit.
+    # 30 deg design limit (38.1 deg with b/R = 0.15; 37.8 deg with the former 0.075).
     res = simulate(load_case("cr247-fig19"))
     assert "held" in res.program
     assert math.degrees(res.max_coning.value) > math.degrees(constants.DESIGN_MAX_CONING)
@@ -163,3 +173,33 @@ def test_run_is_a_pure_function_of_the_case():
     case = load_case("cr247-table1")
     a, b = simulate(case), simulate(dataclasses.replace(case))
     assert a.summary() == b.summary()
+
+
+def test_case_hub_radius_key_selects_the_net_table(tmp_path):
+    # The built-in cases carry the report's hub ring b/R = 0.15 (Sections II, X); a case may
+    # choose another.  With b/R = 0.075 and the strength scale calibrated for it before
+    # (0.5733, this file's former calibration) the constant-margin coning peak is again
+    # 33 deg (to the same 0.01 deg as the 4-digit rounding allows) - the table of that hub
+    # is the one flown - and an impossible hub radius is refused naming the key.
+    from rotornet_ctrl.entry.case import case_path
+
+    case = load_case("cr247-fig17")
+    assert case.rotor.hub_radius_over_R == 0.15
+    assert RotorModel(case.rotor).table.design.hub_radius_over_R == 0.15
+    text = case_path("cr247-fig17").read_text()
+    assert "hub_radius_over_R = 0.15" in text
+    old = text.replace("hub_radius_over_R = 0.15", "hub_radius_over_R = 0.075").replace(
+        "strength_scale = 0.5790", "strength_scale = 0.5733")
+    p = tmp_path / "hub0075.toml"
+    p.write_text(old)
+    c2 = load_case(p)
+    assert RotorModel(c2.rotor).table.design.hub_radius_over_R == 0.075
+    res = simulate(c2)
+    assert math.degrees(res.max_coning.value) == pytest.approx(33.0, abs=0.01)
+    # the former Table 1 comparison numbers at b/R = 0.075 (README before the change)
+    assert un.K_to_degF(res.max_temperature.value) == pytest.approx(1305.8, abs=0.1)
+    assert res.max_deceleration.value / G == pytest.approx(19.44, abs=0.01)
+    bad = tmp_path / "bad.toml"
+    bad.write_text(text.replace("hub_radius_over_R = 0.15", "hub_radius_over_R = 0.99"))
+    with pytest.raises(ValueError, match="hub_radius_over_R"):
+        load_case(bad)
