@@ -25,7 +25,8 @@ Read with :mod:`tomllib`; written by hand (a few scalar and array keys), with
 
 import math
 import tomllib
-from pathlib import Path
+
+from rotornet_ctrl._io import atomic_write, check_output_file, read_text
 
 from rotornet_ctrl.augmentation.loop import AugmentationGains
 from rotornet_ctrl.augmentation.tuning import GainSchedule
@@ -49,7 +50,7 @@ def _arr(xs):
     return "[" + ", ".join(_f(x) for x in xs) + "]"
 
 
-def write_gains(path, gains, schedule=None, comment=None):
+def write_gains(path, gains, schedule=None, comment=None, force=False):
     """Write gains (and optionally a schedule) to a TOML file.
 
     Parameters
@@ -62,6 +63,8 @@ def write_gains(path, gains, schedule=None, comment=None):
         A schedule to store beside it.
     comment : str, optional
         One-line comment written at the top (e.g. how the gains were tuned).
+    force : bool, optional
+        Replace an existing file that is not a gains file (refused otherwise).
 
     Returns
     -------
@@ -86,18 +89,24 @@ def write_gains(path, gains, schedule=None, comment=None):
         if schedule.gains[0].ks is not None:
             lines += [f"ks_N_m_per_rad = {_arr(g.ks for g in schedule.gains)}",
                       f"cs_N_m_s_per_rad = {_arr(g.cs for g in schedule.gains)}"]
-    path = Path(path)
-    path.write_text("\n".join(lines) + "\n")
+    path = check_output_file(path, "gains file", kind=is_gains_file, force=force)
+    with atomic_write(path) as fh:  # a failed write leaves the previous gains file valid
+        fh.write("\n".join(lines) + "\n")
     return path
 
 
-def _load(path):
-    path = Path(path)
+def is_gains_file(data):
+    """Whether ``data`` (bytes) is a gains file (TOML with an ``[augmentation]`` table)."""
     try:
-        with path.open("rb") as fh:
-            return tomllib.load(fh)
-    except FileNotFoundError:
-        raise ValueError(f"gains file = {str(path)!r} does not exist") from None
+        return "augmentation" in tomllib.loads(data.decode("utf-8"))
+    except (UnicodeDecodeError, tomllib.TOMLDecodeError):
+        return False
+
+
+def _load(path):
+    text = read_text(path, "gains file")
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"gains file = {str(path)!r} is not valid TOML: {exc}") from None
 
@@ -127,6 +136,12 @@ def read_gains(path):
         For a missing file, invalid TOML, a missing or unknown key, or a bad value.
     """
     data = _load(path)
+    fixed = _fixed(data)
+    _schedule(data, fixed)  # a malformed [schedule] is refused, not silently ignored
+    return fixed
+
+
+def _fixed(data):
     unknown = set(data) - {"augmentation", "schedule"}
     if unknown:
         raise ValueError(f"gains file: unknown table {sorted(unknown)[0]!r}; "
@@ -160,11 +175,16 @@ def read_gains(path):
 
 def read_schedule(path):
     """Read the ``[schedule]`` table of a gains file as a :class:`GainSchedule` (or None)."""
-    fixed = read_gains(path)
     data = _load(path)
+    return _schedule(data, _fixed(data))
+
+
+def _schedule(data, fixed):
     if "schedule" not in data:
         return None
     t = data["schedule"]
+    if not isinstance(t, dict):
+        raise ValueError("gains file: schedule must be a table ([schedule])")
     bad = set(t) - _SCHEDULE_KEYS
     if bad:
         raise ValueError(f"schedule.{sorted(bad)[0]} is not a known key")
@@ -174,10 +194,17 @@ def read_schedule(path):
     for key in need:
         if key not in t:
             raise ValueError(f"schedule.{key} is missing")
+    if not isinstance(t["variable"], str) or not t["variable"].strip():
+        raise ValueError(f"schedule.variable = {t['variable']!r} must be a non-empty string")
+    if not isinstance(t["points"], list) or len(t["points"]) < 2:
+        raise ValueError("schedule.points must be an array of at least 2 numbers")
     n = len(t["points"])
     for key in need[1:]:
         if not isinstance(t[key], list) or len(t[key]) != n:
             raise ValueError(f"schedule.{key} must be an array of {n} numbers")
+        for i, x in enumerate(t[key]):
+            if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
+                raise ValueError(f"schedule.{key}[{i}] = {x!r} is not a finite number")
     gains = []
     for i in range(n):
         ks = t["ks_N_m_per_rad"][i] if fixed.actuator == "series" else None
@@ -185,4 +212,7 @@ def read_schedule(path):
         gains.append(AugmentationGains(float(t["gain"][i]), math.radians(float(t["phase_deg"][i])),
                                        None if ks is None else float(ks),
                                        None if cs is None else float(cs), fixed.gyro_lag))
-    return GainSchedule(str(t["variable"]), [float(x) for x in t["points"]], tuple(gains))
+    try:
+        return GainSchedule(str(t["variable"]), [float(x) for x in t["points"]], tuple(gains))
+    except ValueError as exc:
+        raise ValueError(f"gains file: [schedule]: {exc}") from None

@@ -10,6 +10,7 @@ import numpy as np
 
 from rotornet_ctrl import constants as c
 from rotornet_ctrl import units as un
+from rotornet_ctrl._io import atomic_write
 
 __all__ = ["Peak", "EntryResult", "HISTORY_FIELDS"]
 
@@ -193,13 +194,14 @@ class EntryResult:
         """Write (or return, if ``path`` is None) the summary as JSON text."""
         text = json.dumps(self.summary(), indent=2)
         if path is not None:
-            Path(path).write_text(text + "\n")
+            with atomic_write(path) as fh:
+                fh.write(text + "\n")
         return text
 
     def to_csv(self, path):
         """Write the time histories as CSV (SI; header ``name [unit]``)."""
         cols = [getattr(self, n) for n, _ in HISTORY_FIELDS]
-        with open(path, "w", newline="") as fh:
+        with atomic_write(path, newline="") as fh:
             w = csv.writer(fh)
             w.writerow([f"{n} [{unit}]" for n, unit in HISTORY_FIELDS])
             for row in zip(*cols, strict=True):

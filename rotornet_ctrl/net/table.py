@@ -25,7 +25,6 @@ import hashlib
 import json
 import math
 import os
-import tempfile
 import zipfile
 from pathlib import Path
 
@@ -317,11 +316,11 @@ def _load(path, key, design, beta_max, n_points):
 def _save(path, key, table):
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp_", suffix=".npz")
-        with os.fdopen(fd, "wb") as fh:
+        from rotornet_ctrl._io import atomic_write
+
+        with atomic_write(path, binary=True) as fh:  # no temp file left on any failure
             np.savez(fh, key=np.array(key), **{n: getattr(table, n) for n in _ARRAYS})
-        os.replace(tmp, path)
-    except OSError:
+    except (OSError, ComputationError):
         # an unwritable cache only costs the recomputation next time
         return False
     return True

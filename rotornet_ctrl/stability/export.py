@@ -11,6 +11,8 @@ import json
 import math
 from pathlib import Path
 
+from rotornet_ctrl._io import atomic_write
+
 __all__ = ["write_boundary_csv", "write_boundary_json"]
 
 
@@ -44,7 +46,7 @@ def write_boundary_csv(res, path):
         ``cg_height_over_R`` (h/R, unstable above).
     """
     path = Path(path)
-    with open(path, "w", newline="") as fh:
+    with atomic_write(path, newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["hub_radius_over_R", "kind", "coning_deg", "cg_height_over_R"])
         for c in res.curves:
@@ -78,5 +80,7 @@ def write_boundary_json(res, path):
         If the result holds a non-finite number.
     """
     path = Path(path)
-    path.write_text(json.dumps(_finite(res.as_dict()), indent=2) + "\n")
+    text = json.dumps(_finite(res.as_dict()), indent=2) + "\n"
+    with atomic_write(path) as fh:
+        fh.write(text)
     return path
