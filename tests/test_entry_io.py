@@ -88,7 +88,7 @@ def test_run_that_leaves_the_model_ends_with_a_reason(tmp_path):
     # with a stated reason and finite histories, never NaN.
     text = FIG17.replace("strength_scale = 0.5733", "strength_scale = 0.01")
     text = text.replace('[program]\nkind = "constant-margin"',
-                        '[program]\nkind = "constant-margin"\nmax_coning = "60 deg"')
+                        '[program]\nkind = "constant-margin"\nmax_coning = "50 deg"')
     res = simulate(load_case(_write(tmp_path, text)))
     assert res.termination_kind == "left-model"
     assert "net table" in res.termination

@@ -1,10 +1,10 @@
 """``rotornet simulate CASE``: fly an entry case and print its peaks."""
 
 import sys
-from pathlib import Path
 
 COMMAND = "simulate"
-HELP = "fly an entry case (built-in name or TOML path): peaks, histories, figures"
+HELP = ("fly an entry case (built-in name or TOML path): peaks, histories, figures; "
+        "exit 3 with --fail-on-event if the run ends on a failure event")
 
 _PROGRAMS = ("constant-cd", "constant-margin", "spin-decay", "constant-stress")
 
@@ -19,10 +19,18 @@ def add_arguments(p):
     traj.add_argument("--coupled", dest="hold", action="store_const", const=False,
                       help="spin decay with the drag fed back into the trajectory")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--out", metavar="DIR", help="write histories (CSV) and summary (JSON) here")
+    p.add_argument("--out", metavar="DIR",
+                   help="write histories (CSV) and summary (JSON) here (checked before the run; "
+                        "files are replaced atomically)")
     p.add_argument("--plot", action="store_true",
                    help="write the Fig 17a/b-style figures (PNG) into --out (default .)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--force", action="store_true",
+                   help="replace existing files in --out that are not this command's outputs")
+    p.add_argument("--fail-on-event", action="store_true",
+                   help="exit 3 (after the normal output) if the run ends on a failure event "
+                        "(shock detachment, hub stress at ultimate, temperature limit, leaving "
+                        "the model) or a held run cones past the limit; the reason on stderr")
 
 
 def summary_json(res):
@@ -77,6 +85,15 @@ def run(args):
     from rotornet_ctrl.entry import load_case, simulate
 
     case = load_case(args.case)
+    kind = args.program or case.program.kind
+    if args.hold is not None and kind != "spin-decay":
+        raise ValueError(f"{'--hold-trajectory' if args.hold else '--coupled'}: only the "
+                         f"spin-decay program has a trajectory choice (program is {kind})")
+    if args.hold and case.program.initial_spin_rate is not None:
+        raise ValueError("--hold-trajectory: the case's program.initial_spin_rate would be "
+                         "ignored (the held run starts from the constant-margin spin rate at "
+                         "the temperature peak, Fig 19)")
+    paths = _check_outputs(args, case, kind)  # before any computation
     progress, bar = _progress(args.quiet)
     opts = {} if args.hold is None else {"hold_trajectory": args.hold}
     try:
@@ -85,17 +102,18 @@ def run(args):
         if bar is not None:
             bar.close()
     summary = summary_json(res)
-    if args.out or args.plot:
-        out = Path(args.out or ".")
-        out.mkdir(parents=True, exist_ok=True)
-        stem = f"{case.name}_{(args.program or case.program.kind)}"
-        if args.out:
-            res.to_csv(out / f"{stem}.csv")
+    if paths:
+        from rotornet_ctrl._io import atomic_write, ensure_dir
+
+        ensure_dir(args.out if args.out is not None else ".")
+        if args.out is not None:
+            res.to_csv(paths["csv"])
             import json
 
             from rotornet_ctrl._json import jsonable
 
-            (out / f"{stem}.json").write_text(json.dumps(jsonable(summary), indent=2) + "\n")
+            with atomic_write(paths["json"]) as fh:
+                fh.write(json.dumps(jsonable(summary), indent=2) + "\n")
         if args.plot:
             import matplotlib
 
@@ -105,18 +123,29 @@ def run(args):
             from rotornet_ctrl.plots.entry import plot_rotor_response, plot_vehicle_motion
 
             figs = [("motion", plot_vehicle_motion(res)), ("rotor", plot_rotor_response(res))]
-            if (args.program or case.program.kind) == "spin-decay":
+            if kind == "spin-decay":
                 # Fig 19: the spin-decay program beside the constant-margin one it starts from
                 from rotornet_ctrl.plots.entry import plot_spin_decay_comparison
 
                 cm = simulate(case, "constant-margin")
                 figs.append(("fig19", plot_spin_decay_comparison(cm, res)))
             for tag, fig in figs:
-                fig.savefig(out / f"{stem}_{tag}.png", dpi=110, bbox_inches="tight")
-                plt.close(fig)
+                try:
+                    with atomic_write(paths[tag], binary=True) as fh:
+                        fig.savefig(fh, format="png", dpi=110, bbox_inches="tight")
+                finally:
+                    plt.close(fig)
+    status = 0
+    if args.fail_on_event:
+        from rotornet_ctrl.entry.runner import limit_violation
+
+        why = limit_violation(case, res)
+        if why:
+            print(f"rotornet: result violates a limit: {why}", file=sys.stderr)
+            status = 3
     if args.json:
         emit_json(summary)
-        return 0
+        return status
     s = summary
     print(f"{res.case_name}: {res.program}")
     print(f"  max temperature   {s['max_temperature_degF']:8.0f} degF at "
@@ -130,4 +159,27 @@ def run(args):
     print(f"  max coning        {s['max_coning_deg']:8.1f} deg  at "
           f"{s['altitude_at_max_coning_ft']:9.0f} ft")
     print(f"  end: {res.termination}")
-    return 0
+    return status
+
+
+def _check_outputs(args, case, kind):
+    """Check --out (and the files it will receive) before computing; return {tag: path}."""
+    from rotornet_ctrl._io import check_output_dir, check_output_file, inside, safe_name
+
+    if args.out is None and not args.plot:
+        return {}
+    out = check_output_dir(args.out if args.out is not None else ".", "--out")
+    stem = safe_name(f"{case.name}_{kind}")  # the case name is user text
+    files = {}
+    if args.out is not None:
+        files["csv"], files["json"] = (f"{stem}.csv", "csv"), (f"{stem}.json", "json")
+    if args.plot:
+        for tag in ("motion", "rotor") + (("fig19",) if kind == "spin-decay" else ()):
+            files[tag] = (f"{stem}_{tag}.png", "png")
+    paths = {}
+    for tag, (name, what) in files.items():
+        path = inside(out, name)
+        # a folder still to be created has nothing in the way
+        paths[tag] = check_output_file(path, "--out", kind=what, force=args.force) \
+            if out.is_dir() else path
+    return paths

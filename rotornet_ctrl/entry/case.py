@@ -24,9 +24,16 @@ Schema (report unit of a bare number in brackets; * = required)::
     [entry]       velocity* [ft/s], angle* [deg] (below horizontal), altitude* [ft]
     [end]         end_speed [ft/s] = 1000 ft/s, floor_altitude [ft] = 0,
                   exit_altitude [ft] (default the entry altitude), max_time [s] = 3600
-    [program]     kind* , drag_coefficient = 1.75, lift_to_drag = 0,
-                  hub_stress [ksi], initial_spin_rate [rpm], friction = true,
-                  trajectory = "coupled" | "held", max_coning [deg] = 33
+    [program]     kind* , max_coning [deg] = 33 (at most 50 deg, the net table's range);
+                  constant-cd only: drag_coefficient = 1.75, lift_to_drag = 0;
+                  constant-stress only: hub_stress [ksi];
+                  spin-decay only: initial_spin_rate [rpm] (not with "held"),
+                  friction = true, trajectory = "coupled" | "held"
+                  (a key of another program is refused: it would be ignored)
+
+Physically impossible inputs are refused with the reason: an entry speed above that of
+any Sun-bound body at the planet (:func:`max_entry_speed`, 73.6 km/s at Earth), a
+rotor heavier than its payload.
     [numerics]    rtol = 1e-8, max_steps = 50000
 """
 
@@ -38,10 +45,12 @@ from pathlib import Path
 
 from rotornet_ctrl import constants as c
 from rotornet_ctrl import units as un
+from rotornet_ctrl._io import read_text
 from rotornet_ctrl.atmosphere import US1962, ExponentialAtmosphere, MarsMeanAtmosphere
 from rotornet_ctrl.entry.dynamics import EARTH, MARS, Planet
 from rotornet_ctrl.entry.programs import PROGRAM_KINDS
 from rotornet_ctrl.entry.rotor import RotorSpec
+from rotornet_ctrl.net.table import DEFAULT_BETA_MAX as _BETA_TABLE_MAX
 
 __all__ = ["EntryState", "EndConditions", "ProgramSpec", "EntryCase", "load_case",
            "list_cases", "case_path"]
@@ -179,6 +188,32 @@ _SCHEMA = {
                 "friction": bool, "trajectory": None, "max_coning": ("deg", "rad")},
     "numerics": {"rtol": float, "max_steps": int},
 }
+#: Program keys that only one program kind uses (the others would silently ignore them).
+_PROGRAM_KEYS = {"drag_coefficient": "constant-cd", "lift_to_drag": "constant-cd",
+                 "hub_stress": "constant-stress", "initial_spin_rate": "spin-decay",
+                 "friction": "spin-decay", "trajectory": "spin-decay"}
+
+# Largest entry speed of a body bound to the Sun (m/s): a heliocentric speed at most the
+# solar escape speed at the planet's perihelion, met head-on by the planet's own orbital
+# speed there, plus the planet's escape speed: v_max = sqrt((v_esc,sun + v_orb)^2 + v_esc^2).
+# GM_sun = 1.32712440018e20 m^3/s^2 (IAU 2015 nominal / IERS); semi-major axes and
+# eccentricities from the NASA planetary fact sheets (Earth 149.598e6 km, e = 0.0167; Mars
+# 227.956e6 km, e = 0.0935).  Earth: 73.6 km/s (72.8 km/s for a circular orbit, the known
+# upper bound of meteor speeds); Mars: 62.5 km/s.  Anything faster is not a planetary entry.
+_GM_SUN = 1.32712440018e20
+_ORBITS = {"earth": (149.598e9, 0.0167), "mars": (227.956e9, 0.0935)}
+
+
+def max_entry_speed(planet_name, planet):
+    """Upper bound of the entry speed of a Sun-bound body at ``planet`` (m/s)."""
+    a, e = _ORBITS[planet_name]
+    q = a * (1.0 - e)
+    v_esc_sun = math.sqrt(2.0 * _GM_SUN / q)
+    v_orb = math.sqrt(_GM_SUN * (1.0 + e) / q)
+    v_esc = math.sqrt(2.0 * planet.surface_gravity * planet.radius)
+    return math.hypot(v_esc_sun + v_orb, v_esc)
+
+
 _REQUIRED = {"": ["description"], "atmosphere": ["kind"], "vehicle": ["weight", "area"],
              "rotor": ["weight", "material"], "entry": ["velocity", "angle", "altitude"],
              "program": ["kind"]}
@@ -293,6 +328,14 @@ def _parse(path, data, name):
     if not w_rotor < weight:
         r.fail("rotor.weight", f"must be less than vehicle.weight ({weight / un.LBF:.6g} lb): "
                "the vehicle weight is payload plus rotor")
+    if w_rotor > weight - w_rotor:
+        # CR-247 Section V: carrying the whole vehicle's deceleration in the hub fibres
+        # (eqs 13, 16) "is essentially correct for small rotor weight fractions"; the
+        # report's rotors are a few percent of the payload.  A rotor heavier than its
+        # payload is outside that model.
+        r.fail("rotor.weight", f"{w_rotor / un.LBF:.6g} lb is {w_rotor / (weight - w_rotor):.3g} "
+               "times the payload (vehicle.weight - rotor.weight); the model (CR-247 eqs 13, 16) "
+               "holds for small rotor weight fractions: at most the payload weight")
     material = r.get("rotor", "material")
     from rotornet_ctrl.materials import MATERIALS
 
@@ -315,6 +358,11 @@ def _parse(path, data, name):
     if rotor.net != "standard":
         r.fail("rotor.net", f"{rotor.net!r} is not one of standard")
     velocity = r.positive("entry", "velocity")
+    v_max = max_entry_speed(pname, planet)
+    if velocity > v_max:
+        r.fail("entry.velocity", f"{velocity / un.FT:.6g} ft/s ({velocity / 1e3:.4g} km/s) is "
+               f"above any entry at {pname} of a body bound to the Sun ({v_max / 1e3:.1f} km/s "
+               f"= {v_max / un.FT:.0f} ft/s)")
     angle = r.get("entry", "angle")
     if not -math.pi / 2 < angle <= math.pi / 2:
         r.fail("entry.angle", f"{math.degrees(angle):.6g} deg is outside (-90, 90] deg")
@@ -335,6 +383,14 @@ def _parse(path, data, name):
     kind = r.get("program", "kind")
     if kind not in PROGRAM_KINDS:
         r.fail("program.kind", f"{kind!r} is not one of {', '.join(PROGRAM_KINDS)}")
+    for key, owner in _PROGRAM_KEYS.items():
+        if key in r.data["program"] and owner != kind:
+            r.fail(f"program.{key}", f"not used by program {kind!r} (only {owner} uses it); "
+                   "remove it or change program.kind")
+    if r.data["program"].get("trajectory") == "held" and \
+            "initial_spin_rate" in r.data["program"]:
+        r.fail("program.initial_spin_rate", 'not used with trajectory = "held" (the held run '
+               "starts from the constant-margin spin rate at the temperature peak, Fig 19)")
     traj = r.get("program", "trajectory", "coupled")
     if traj not in ("coupled", "held"):
         r.fail("program.trajectory", f"{traj!r} is not one of coupled, held")
@@ -344,8 +400,11 @@ def _parse(path, data, name):
                        r.positive("program", "initial_spin_rate"),
                        r.get("program", "friction", True), traj)
     max_coning = r.positive("program", "max_coning", c.SHOCK_DETACHMENT_MAX_CONING)
-    if max_coning >= math.pi / 2:
-        r.fail("program.max_coning", "must be below 90 deg")
+    if max_coning > _BETA_TABLE_MAX:
+        # a limit above the coned-net table's range could never end a run
+        r.fail("program.max_coning", f"{math.degrees(max_coning):.6g} deg is above the coned-net "
+               f"table's largest coning ({math.degrees(_BETA_TABLE_MAX):.0f} deg), so it could "
+               "never act")
     rtol = r.positive("numerics", "rtol", 1e-8)
     if not 1e-13 <= rtol <= 1e-3:
         r.fail("numerics.rtol", f"{rtol:g} is outside [1e-13, 1e-3]")
@@ -411,7 +470,7 @@ def load_case(name_or_path):
     """
     path = case_path(str(name_or_path))
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(read_text(path, "case"))
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"{path}: not valid TOML: {exc}") from None
     stem = path.name[:-5] if path.name.endswith(".toml") else path.name

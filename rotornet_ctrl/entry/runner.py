@@ -30,7 +30,8 @@ from rotornet_ctrl.entry.result import HISTORY_FIELDS, EntryResult, Peak
 from rotornet_ctrl.entry.rotor import LeftModelRange, RotorModel
 from rotornet_ctrl.errors import ComputationError
 
-__all__ = ["simulate", "spin_decay_along", "build_system", "EntrySystem", "make_program"]
+__all__ = ["simulate", "spin_decay_along", "build_system", "EntrySystem", "make_program",
+           "limit_violation", "FAILURE_KINDS"]
 
 _MIN_STEP = 1e-6  # s: how closely a model-range boundary is bracketed
 _DT_OUT = 0.5  # s: largest spacing of the recorded histories
@@ -207,6 +208,9 @@ def _integrate(case, system, progress=None):
     events = _events(case, system)
     rows = [system.record(t, x)]
     g_prev = [g(rows[0]) for _, _, g, _ in events]
+    for (ek, er, _, d), g0 in zip(events, g_prev, strict=True):
+        if d > 0 and g0 >= 0:  # a limit already passed at entry: the run cannot start
+            return rows, None, ek, f"{er} at entry (t = 0)"
     ts, interps = [t], []
     max_step = np.inf
     first_step = None
@@ -487,26 +491,70 @@ def spin_decay_along(case, trajectory, *, rotor=None, friction=True, t_start=Non
         out.extend(row(float(t), float(sol.sol(t)[0])) for t in pts)
         sols.append(sol)
     rows = rows_b + [row(t0, w0)] + rows_f  # both in increasing time
+    # the hub-stress event applies here too (every program): the rotor fails where its
+    # hub stress first reaches the ultimate strength, located to the history spacing
+    broken = [i for i, r_ in enumerate(rows) if r_["hub_stress"] >= r_["ultimate_strength"]]
+    if broken:
+        i_b = broken[0]
+        rows = rows[:i_b + 1]
+        kind = "hub-stress-ultimate"
+        reason = ("hub stress reached the ultimate strength"
+                  + (" at entry (t = 0)" if i_b == 0 else f" at t = {rows[-1]['t']:.2f} s"))
     text = (f"spin-decay along the stored {tr.program} trajectory (held, Fig 19), from "
             f"t = {t0:.2f} s, omega = {w0:.4g} rad/s, " + ("friction eq 26" if friction
                                                             else "no friction"))
     arrays = {name: np.array([r[name] for r in rows], dtype=float) for name, _ in HISTORY_FIELDS}
     # Same flight as the stored run: its temperature and deceleration peaks carry over
     # (the rotor columns at those times come from the spin-decay rows).
-    i_c = int(np.argmax(arrays["beta_b"]))
 
     def peak_from(src, key, t_at):
         r = row(t_at, float(np.interp(t_at, arrays["t"], arrays["omega"])))
         return Peak(key, r[key] if src is None else src.value, t_at, r["h"], r["u"], r["theta"],
                     r["deceleration"], r["temperature"], r["beta_b"], r["omega"],
                     True if src is None else src.interior)
-    pc = rows[i_c]
-    max_coning = Peak("beta_b", pc["beta_b"], pc["t"], pc["h"], pc["u"], pc["theta"],
-                      pc["deceleration"], pc["temperature"], pc["beta_b"], pc["omega"],
-                      0 < i_c < len(rows) - 1)
+    def peak_of(key):
+        i = int(np.argmax(arrays[key]))
+        p = rows[i]
+        return Peak(key, p[key], p["t"], p["h"], p["u"], p["theta"], p["deceleration"],
+                    p["temperature"], p["beta_b"], p["omega"], 0 < i < len(rows) - 1)
+    max_coning = peak_of("beta_b")
+    if broken:  # the run ended before the stored trajectory's peaks: peaks of what was flown
+        return EntryResult(case.name, text, reason, kind, **arrays,
+                           max_temperature=peak_of("temperature"),
+                           max_deceleration=peak_of("deceleration"), max_coning=max_coning)
     return EntryResult(case.name, text, reason, kind, **arrays,
                        max_temperature=peak_from(tr.max_temperature, "temperature",
                                                  tr.max_temperature.t),
                        max_deceleration=peak_from(tr.max_deceleration, "deceleration",
                                                   tr.max_deceleration.t),
                        max_coning=max_coning)
+
+
+#: Termination kinds that mean the rotor failed or left what the model covers: a run
+#: that ends on one of them "computed, but the result violates a limit" (CLI exit 3
+#: with ``--fail-on-event``).  ``end-speed``, ``ground``, ``skip-out`` and ``end-time``
+#: are the ends the case asked for.
+FAILURE_KINDS = ("shock-detachment", "hub-stress-ultimate", "temperature-limit", "left-model")
+
+
+def limit_violation(case, result):
+    """Return why ``result`` violates a limit of ``case`` (one line), or None.
+
+    A run that ended on a failure event (:data:`FAILURE_KINDS`), or a held spin-decay
+    run (Fig 19, which continues along the stored trajectory as the report does) whose
+    coning passed the case's shock-detachment limit.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case flown (its ``max_coning`` limit, rad).
+    result : EntryResult
+        The run.
+    """
+    if result.termination_kind in FAILURE_KINDS:
+        return result.termination
+    pc = result.max_coning
+    if pc.value > case.max_coning:
+        return (f"hub coning {math.degrees(pc.value):.1f} deg at t = {pc.t:.1f} s passed the "
+                f"shock-detachment limit ({math.degrees(case.max_coning):.1f} deg)")
+    return None
