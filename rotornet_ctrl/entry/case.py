@@ -18,7 +18,8 @@ Schema (report unit of a bare number in brackets; * = required)::
                              temperature [degF], surface_pressure [psf]
     [dynamics]    gravity = true, curvature = true
     [vehicle]     weight* [lb] (payload + rotor, W = m g0), area* [ft^2] (pi R^2)
-    [rotor]       weight* [lb], material*, strength_scale = 1, margin_of_safety = 1,
+    [rotor]       weight* [lb], material*, strength_scale = 1, margin_of_safety = 1 (> 0:
+                  at 0 the hub works at its ultimate strength and fails at once),
                   effective_density [slug/ft^3] (default: the material's), net = "standard",
                   max_temperature [degF] (usage limit; default the zero-strength temperature)
     [entry]       velocity* [ft/s], angle* [deg] (below horizontal), altitude* [ft]
@@ -345,7 +346,7 @@ def _parse(path, data, name):
         rotor = RotorSpec(mass=w_rotor / c.G0, radius=math.sqrt(area / math.pi),
                           material=material,
                           strength_scale=r.positive("rotor", "strength_scale", 1.0),
-                          margin_of_safety=r.get("rotor", "margin_of_safety", 1.0),
+                          margin_of_safety=r.positive("rotor", "margin_of_safety", 1.0),
                           effective_density=r.positive("rotor", "effective_density"),
                           net=r.get("rotor", "net", "standard"),
                           max_temperature=r.positive("rotor", "max_temperature"))

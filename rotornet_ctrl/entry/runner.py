@@ -209,7 +209,7 @@ def _integrate(case, system, progress=None):
     rows = [system.record(t, x)]
     g_prev = [g(rows[0]) for _, _, g, _ in events]
     for (ek, er, _, d), g0 in zip(events, g_prev, strict=True):
-        if d > 0 and g0 >= 0:  # a limit already passed at entry: the run cannot start
+        if d > 0 and g0 > 0:  # a limit already passed at entry: the run cannot start
             return rows, None, ek, f"{er} at entry (t = 0)"
     ts, interps = [t], []
     max_step = np.inf
@@ -420,6 +420,9 @@ def spin_decay_along(case, trajectory, *, rotor=None, friction=True, t_start=Non
     tr = trajectory
     keep = np.concatenate([[True], np.diff(tr.t) > 1e-9])
     tt = tr.t[keep]
+    if tt.size < 2:
+        raise ComputationError(f"case {case.name!r}: the stored {tr.program} trajectory ended "
+                               f"at once ({tr.termination}); no spin decay along it")
     # one vector-valued spline of the stored flight: h, u, theta, D/m, range
     spline = CubicSpline(tt, np.vstack([tr.h[keep], tr.u[keep], tr.theta[keep],
                                         tr.deceleration[keep], tr.range[keep]]), axis=1)
