@@ -198,7 +198,10 @@ def write_divergence_boundary_files(res, outdir, stem="fig37_boundary", dpi=120)
     png_path = outdir / f"{stem}.png"
     fig = plot_divergence_boundary(res)
     try:
-        fig.savefig(png_path, dpi=dpi)
+        from rotornet_ctrl._io import atomic_write
+
+        with atomic_write(png_path, binary=True) as fh:
+            fig.savefig(fh, format="png", dpi=dpi)
     finally:
         plt.close(fig)
     return [csv_path, json_path, png_path]
