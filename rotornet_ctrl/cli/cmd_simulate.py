@@ -135,17 +135,9 @@ def run(args):
                         fig.savefig(fh, format="png", dpi=110, bbox_inches="tight")
                 finally:
                     plt.close(fig)
-    status = 0
-    if args.fail_on_event:
-        from rotornet_ctrl.entry.runner import limit_violation
-
-        why = limit_violation(case, res)
-        if why:
-            print(f"rotornet: result violates a limit: {why}", file=sys.stderr)
-            status = 3
     if args.json:
         emit_json(summary)
-        return status
+        return _status(args, case, res)
     s = summary
     print(f"{res.case_name}: {res.program}")
     print(f"  max temperature   {s['max_temperature_degF']:8.0f} degF at "
@@ -159,7 +151,20 @@ def run(args):
     print(f"  max coning        {s['max_coning_deg']:8.1f} deg  at "
           f"{s['altitude_at_max_coning_ft']:9.0f} ft")
     print(f"  end: {res.termination}")
-    return status
+    return _status(args, case, res)
+
+
+def _status(args, case, res):
+    """Exit code: 3 with --fail-on-event if the run violates a limit (reason on stderr)."""
+    if not args.fail_on_event:
+        return 0
+    from rotornet_ctrl.entry.runner import limit_violation
+
+    why = limit_violation(case, res)
+    if why:
+        print(f"rotornet: result violates a limit: {why}", file=sys.stderr)
+        return 3
+    return 0
 
 
 def _check_outputs(args, case, kind):
