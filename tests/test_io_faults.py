@@ -386,6 +386,22 @@ def test_interrupted_report_leaves_the_previous_one(tmp_path, monkeypatch):
     assert not (tmp_path / "new").exists()
 
 
+def test_a_killed_runs_staging_folder_is_swept(tmp_path, monkeypatch):
+    from rotornet_ctrl.report import build_report
+
+    out = tmp_path / "reports"
+    _use_sections(monkeypatch, [_Fake("a", 1, ["a1.csv"])])
+    build_report(out)
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True).stdout.strip()
+    (out / f".staging-{dead}-abc").mkdir()
+    (out / f".staging-{dead}-abc" / "half.csv").write_text("x")
+    live = out / f".staging-{os.getpid()}-xyz"  # a run still going: left alone
+    live.mkdir()
+    build_report(out)
+    assert not (out / f".staging-{dead}-abc").exists() and live.exists()
+
+
 def test_interrupt_through_the_cli_exits_130_and_keeps_the_folder(tmp_path, monkeypatch,
                                                                     capsys):
     from rotornet_ctrl.report import build_report

@@ -15,7 +15,8 @@ it rebuilds.  matplotlib is used with the Agg backend and every figure is closed
 The folder is consistent after any run or interrupt: the sections are built into a
 staging folder inside the output folder and only moved into place when all of them
 have been built; an interrupt or a failure removes the staging folder and leaves the
-previous report as it was.  A manifest (``.report-manifest.json``) records each
+previous report as it was (a run killed outright leaves its staging folder, removed
+by the next run).  A manifest (``.report-manifest.json``) records each
 section's files, captions and mode (full or ``--quick``); a run with ``--only``
 replaces those sections' entries (removing their files that the new build no longer
 writes) and keeps the others, and ``README.md`` is always written from the whole
@@ -167,7 +168,8 @@ def build_report(outdir, quick=False, only=None, log=None, force=False):
                          "into it (use --force)")
     created = not outdir.exists()
     ensure_dir(outdir)
-    staging = Path(tempfile.mkdtemp(prefix=_STAGING, dir=outdir))
+    _sweep_stale_staging(outdir)
+    staging = Path(tempfile.mkdtemp(prefix=f"{_STAGING}{os.getpid()}-", dir=outdir))
     committed = False
     try:
         done, seen = [], set()
@@ -189,6 +191,18 @@ def build_report(outdir, quick=False, only=None, log=None, force=False):
         if created and not committed:
             with contextlib.suppress(OSError):
                 outdir.rmdir()  # only if still empty
+
+
+def _sweep_stale_staging(outdir):
+    """Remove staging folders left by a run that was killed (its process is gone)."""
+    for d in outdir.glob(f"{_STAGING}*"):
+        try:
+            pid = int(d.name[len(_STAGING):].split("-", 1)[0])
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            shutil.rmtree(d, ignore_errors=True)
+        except (ValueError, OSError):
+            pass  # not ours, or a live process (perhaps another user's run): leave it
 
 
 def _is_report_folder(outdir):
