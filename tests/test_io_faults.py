@@ -285,7 +285,7 @@ def test_read_only_file_system_is_refused_before_the_run(tmp_path):
 
 @needs_mounts
 def test_full_file_system_leaves_no_partial_files(tmp_path):
-    # A 16 kB tmpfs: the history CSV (about 250 kB) does not fit.  Before: a truncated CSV
+    # A 16 kB tmpfs: the history CSV (about 60 kB) does not fit.  Before: a truncated CSV
     # that looked complete; now exit 1, one line, nothing half-written in the folder.
     script = (f"{sys.executable} -m rotornet_ctrl.cli simulate cr247-table1 "
               f"--out {tmp_path}/mnt --quiet; echo rc=$?; ls -A {tmp_path}/mnt")

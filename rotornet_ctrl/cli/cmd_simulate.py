@@ -15,9 +15,11 @@ def add_arguments(p):
     p.add_argument("--program", choices=_PROGRAMS, help="override the case's program")
     traj = p.add_mutually_exclusive_group()
     traj.add_argument("--hold-trajectory", dest="hold", action="store_const", const=True,
-                      help="spin decay along the held constant-margin trajectory (Fig 19)")
+                      help="spin decay along the held constant-margin trajectory "
+                           "(Fig 19; spin-decay only)")
     traj.add_argument("--coupled", dest="hold", action="store_const", const=False,
-                      help="spin decay with the drag fed back into the trajectory")
+                      help="spin decay with the drag fed back into the trajectory "
+                           "(spin-decay only)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--out", metavar="DIR",
                    help="write histories (CSV) and summary (JSON) here (checked before the run; "
