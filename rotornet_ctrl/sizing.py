@@ -122,6 +122,18 @@ def _angle(name, value):
     return v.check_range(name, value, 0.0, math.pi / 2, "rad", lo_open=True)
 
 
+def _design_coning(name, value):
+    # CR-247 Section IV: the heating estimate "requires that the shock be detached", and
+    # on a sphere-capped cone that needs beta below about 33 deg (its Ref 14); the closed
+    # forms built on that heating do not describe a design coned further.
+    b = _angle(name, value)
+    if b > c.SHOCK_DETACHMENT_MAX_CONING:
+        raise ValueError(f"{name} = {math.degrees(b):.6g} deg is above the shock-detachment "
+                         f"limit ({math.degrees(c.SHOCK_DETACHMENT_MAX_CONING):.0f} deg, CR-247 "
+                         "Section IV): the heating relations need a detached shock")
+    return b
+
+
 @dataclasses.dataclass(frozen=True)
 class IdealizedTrajectory:
     """Table 2: the idealized ballistic entry at maximum temperature and deceleration.
@@ -723,6 +735,23 @@ class RotorSize:
     entry_angle: object = None
     altitude: object = None
 
+    @property
+    def outside_model(self):
+        """Why the closed forms do not describe this design (one line), or None.
+
+        The closed forms carry the whole deceleration in the hub fibres (eqs 13, 16),
+        "essentially correct for small rotor weight fractions" (CR-247 Section V): a
+        rotor heavier than its payload (W_R/W_P > 1, eq 38) is outside them.  The
+        formulas are still evaluated (their scaling holds as algebra); ``rotornet
+        size`` refuses such a result (exit 1).
+        """
+        f = float(np.max(self.weight_fraction))
+        if f > 1.0:
+            return (f"the sized rotor weighs {f:.3g} times its payload (eq 38): the closed "
+                    "forms hold only for small rotor weight fractions (CR-247 Section V); "
+                    "a lower speed or load factor gives a lighter rotor")
+        return None
+
 
 def size_rotor(weight, entry_velocity, load_factor, temperature, material, safety_factor,
                program="constant-margin", drag_coefficient=DRAG_COEFFICIENT_IDEALIZED,
@@ -783,12 +812,24 @@ def size_rotor(weight, entry_velocity, load_factor, temperature, material, safet
     ValueError
         For bad input (non-positive weight, speed, load factor, a temperature
         beyond the material, an unknown material or program, an angle outside
-        (0, 90] deg, a glide with |L/D| > 1 where eqs 55-58 do not hold).
+        (0, 90] deg or a design coning above the 33 deg shock-detachment limit, an
+        entry speed above any Earth entry of a Sun-bound body, a glide with
+        |L/D| > 1 where eqs 55-58 do not hold).
+    ComputationError
+        If the sized rotor outweighs its payload (W_R/W_P > 1), outside the small
+        weight-fraction model.
     """
     v.check_choice("program", program, PROGRAMS)
     mat = material if isinstance(material, Material) else get_material(material)
     w = np.asarray(v.check_positive("weight", weight, "N"))
     uu = np.asarray(v.check_positive("entry_velocity", entry_velocity, "m/s"))
+    from rotornet_ctrl.entry.case import max_entry_speed
+    from rotornet_ctrl.entry.dynamics import EARTH
+
+    v_max = max_entry_speed("earth", EARTH)
+    if np.any(uu > v_max):
+        raise ValueError(f"entry_velocity = {float(np.max(uu)):.6g} m/s is above any Earth entry "
+                         f"of a body bound to the Sun ({v_max / 1e3:.1f} km/s)")
     n_load = np.asarray(v.check_positive("load_factor", load_factor))
     tau = np.asarray(v.check_positive("temperature", temperature, "K"))
     sf = v.check_range("safety_factor", safety_factor, 1.0, math.inf)
@@ -808,8 +849,8 @@ def size_rotor(weight, entry_velocity, load_factor, temperature, material, safet
     lift_to_drag = n_ratio = entry_angle = None
     beta_n = None
     if program == "glide":
-        beta = _angle("coning_angle", BETA_N_CONSTANT_STRESS if coning_angle is None
-                      else coning_angle)
+        beta = _design_coning("coning_angle", BETA_N_CONSTANT_STRESS if coning_angle is None
+                              else coning_angle)
         big_u = v.check_positive("orbit_velocity", orbit_velocity, "m/s")
         n_ratio = (uu / big_u) ** 2
         lift_to_drag = (1.0 - n_ratio) / n_load
@@ -831,13 +872,13 @@ def size_rotor(weight, entry_velocity, load_factor, temperature, material, safet
         radius = (2.0 * k**2 / (K_MAX_TEMPERATURE * cd * math.pi) * uu**4 * n_load * w
                   / q**2) ** (1.0 / 3.0)
         if program == "constant-margin":
-            beta = _angle("coning_angle", BETA_TAU_CONSTANT_MARGIN if coning_angle is None
-                          else coning_angle)
+            beta = _design_coning("coning_angle", BETA_TAU_CONSTANT_MARGIN
+                                  if coning_angle is None else coning_angle)
             beta_tau = beta
             n_design = LOAD_FACTOR_RATIO_MAX_TEMPERATURE * n_load
         else:
-            beta_n = _angle("coning_angle", BETA_N_CONSTANT_STRESS if coning_angle is None
-                            else coning_angle)
+            beta_n = _design_coning("coning_angle", BETA_N_CONSTANT_STRESS
+                                    if coning_angle is None else coning_angle)
             beta = beta_n
             beta_tau = constant_stress_coning_at_max_temperature(beta_n)
             n_design = n_load  # eq 52: hub equilibrium at max deceleration, lambda_N = lambda_tau

@@ -588,3 +588,39 @@ def test_fail_on_event_exits_3_and_keeps_the_json(capsys):
     # a run that ends where it should: exit 0
     code, _, _ = _cli(capsys, "simulate", "cr247-table1", "--fail-on-event", "--quiet")
     assert code == 0
+
+
+# ------------------------------------------------------- sizing: impossible designs
+
+_SIZE = ["size", "--weight", "10000", "--load-factor", "10", "--temperature", "1600",
+         "--material", "silica", "--safety-factor", "5"]
+
+
+@pytest.mark.parametrize("extra, code, expected", [
+    # Before: a glide coned to 90 deg sized "normally" (W_R/W_P = 1.7 %).
+    (["--velocity", "36000", "--program", "glide", "--coning-angle", "90"], 2,
+     "shock-detachment limit"),
+    (["--velocity", "36000", "--coning-angle", "34"], 2, "shock-detachment limit"),
+    # Before: 1e6 ft/s (305 km/s) sized, with a rotor 1.5 times its payload.
+    (["--velocity", "1e6"], 2, "above any Earth entry"),
+    # Before: a 1000 g entry gave a rotor 8.3 times its payload, printed as a design.
+    (["--velocity", "36000", "--load-factor", "1000"], 1, "times its payload"),
+])
+def test_size_refuses_impossible_designs(capsys, extra, code, expected):
+    got, out, err = _cli(capsys, *_SIZE[:3], *_SIZE[5:], *extra,
+                         *([] if "--load-factor" in extra else _SIZE[3:5]))
+    assert got == code and expected in err and out == ""
+
+
+def test_size_flags_a_rotor_heavier_than_its_payload_in_the_library():
+    # the closed form is still evaluated (its scaling is algebra), and says it left the model
+    from rotornet_ctrl import sizing as sz
+    from rotornet_ctrl import units as u
+
+    ok = sz.size_rotor(10000 * u.LBF, 36000 * u.FT, 10.0, (1600 + 459.67) / 1.8, "silica", 5.0)
+    assert ok.outside_model is None and ok.weight_fraction < 0.1
+    big = sz.size_rotor(10000 * u.LBF, 36000 * u.FT, 1000.0, (1600 + 459.67) / 1.8, "silica",
+                        5.0)
+    # W_R/W_P ~ N^(4/3) (eq 41): 100 times the load factor, 464 times the fraction
+    assert big.weight_fraction == pytest.approx(ok.weight_fraction * 100 ** (4 / 3), rel=1e-9)
+    assert "times its payload" in big.outside_model

@@ -101,6 +101,10 @@ def run(args):
                      drag_coefficient=args.cd, eps_vf=args.eps_vf, coning_angle=beta,
                      scale_height=args.scale_height, surface_density=args.surface_density,
                      material_temperature=args.material_temperature)
+    if res.outside_model:
+        from rotornet_ctrl.errors import ComputationError
+
+        raise ComputationError(res.outside_model)
     out = result_dict(res, args.weight)
     if args.json:
         emit_json(out)
