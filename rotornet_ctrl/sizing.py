@@ -122,6 +122,19 @@ def _angle(name, value):
     return v.check_range(name, value, 0.0, math.pi / 2, "rad", lo_open=True)
 
 
+def _entry_speed(entry_velocity):
+    """Positive speeds (m/s) no faster than any Earth entry of a Sun-bound body."""
+    from rotornet_ctrl.entry.case import max_entry_speed
+    from rotornet_ctrl.entry.dynamics import EARTH
+
+    uu = np.asarray(v.check_positive("entry_velocity", entry_velocity, "m/s"))
+    v_max = max_entry_speed("earth", EARTH)
+    if np.any(uu > v_max):
+        raise ValueError(f"entry_velocity = {float(np.max(uu)):.6g} m/s is above any Earth entry "
+                         f"of a body bound to the Sun ({v_max / 1e3:.1f} km/s)")
+    return uu
+
+
 def _design_coning(name, value):
     # CR-247 Section IV: the heating estimate "requires that the shock be detached", and
     # on a sphere-capped cone that needs beta below about 33 deg (its Ref 14); the closed
@@ -324,7 +337,7 @@ def idealized_ballistic(weight, area, drag_coefficient, entry_velocity, entry_an
     w = np.asarray(v.check_positive("weight", weight, "N"))
     a = np.asarray(v.check_positive("area", area, "m^2"))
     cd = np.asarray(v.check_positive("drag_coefficient", drag_coefficient))
-    ui = np.asarray(v.check_positive("entry_velocity", entry_velocity, "m/s"))
+    ui = _entry_speed(entry_velocity)
     th = np.asarray(_angle("entry_angle", entry_angle))
     hs = np.asarray(v.check_positive("scale_height", scale_height, "m"))
     r = np.sqrt(a / math.pi) if radius is None else np.asarray(
@@ -822,14 +835,7 @@ def size_rotor(weight, entry_velocity, load_factor, temperature, material, safet
     v.check_choice("program", program, PROGRAMS)
     mat = material if isinstance(material, Material) else get_material(material)
     w = np.asarray(v.check_positive("weight", weight, "N"))
-    uu = np.asarray(v.check_positive("entry_velocity", entry_velocity, "m/s"))
-    from rotornet_ctrl.entry.case import max_entry_speed
-    from rotornet_ctrl.entry.dynamics import EARTH
-
-    v_max = max_entry_speed("earth", EARTH)
-    if np.any(uu > v_max):
-        raise ValueError(f"entry_velocity = {float(np.max(uu)):.6g} m/s is above any Earth entry "
-                         f"of a body bound to the Sun ({v_max / 1e3:.1f} km/s)")
+    uu = _entry_speed(entry_velocity)
     n_load = np.asarray(v.check_positive("load_factor", load_factor))
     tau = np.asarray(v.check_positive("temperature", temperature, "K"))
     sf = v.check_range("safety_factor", safety_factor, 1.0, math.inf)

@@ -612,6 +612,12 @@ def test_size_refuses_impossible_designs(capsys, extra, code, expected):
     assert got == code and expected in err and out == ""
 
 
+def test_idealized_refuses_an_entry_faster_than_any(capsys):
+    code, out, err = _cli(capsys, "idealized", "--weight", "2000", "--area", "2000", "--cd",
+                          "1.75", "--velocity", "1e6", "--angle", "5", "--scale-height", "23000")
+    assert code == 2 and "above any Earth entry" in err and out == ""
+
+
 def test_size_flags_a_rotor_heavier_than_its_payload_in_the_library():
     # the closed form is still evaluated (its scaling is algebra), and says it left the model
     from rotornet_ctrl import sizing as sz
