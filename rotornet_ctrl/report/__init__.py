@@ -278,8 +278,8 @@ def _commit(outdir, staging, done, quick, full):
     for sec, arts, files in done:
         new[sec.name] = {"title": sec.title, "order": sec.order,
                          "mode": "quick" if quick else "full",
-                         "artifacts": [[str(Path(a.path).relative_to(staging)), a.rebuilds,
-                                        a.caption] for a in arts],
+                         "artifacts": [[str(Path(a.path).resolve().relative_to(
+                             staging.resolve())), a.rebuilds, a.caption] for a in arts],
                          "files": files}
     # files of the rebuilt (or, in a full run, of every earlier) section no longer written
     keep = {f for e in new.values() for f in e["files"]}
