@@ -9,6 +9,7 @@ import numpy as np
 
 from rotornet_ctrl import units as un
 from rotornet_ctrl._json import dumps, format_number
+from rotornet_ctrl._io import atomic_write
 
 __all__ = ["Peak", "EntryResult", "HISTORY_FIELDS"]
 
@@ -191,13 +192,14 @@ class EntryResult:
         obj["peaks"] = {name: dataclasses.asdict(getattr(self, name)) for name in _PEAKS}
         text = dumps(obj, indent=2)
         if path is not None:
-            Path(path).write_text(text + "\n")
+            with atomic_write(path) as fh:
+                fh.write(text + "\n")
         return text
 
     def to_csv(self, path):
         """Write the time histories as CSV (SI; header ``name [unit]``, 10 significant digits)."""
         cols = [getattr(self, n) for n, _ in HISTORY_FIELDS]
-        with open(path, "w", newline="") as fh:
+        with atomic_write(path, newline="") as fh:
             w = csv.writer(fh)
             w.writerow([f"{n} [{unit}]" for n, unit in HISTORY_FIELDS])
             for row in zip(*cols, strict=True):

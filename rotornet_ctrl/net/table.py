@@ -33,7 +33,6 @@ import importlib.util
 import json
 import math
 import os
-import tempfile
 import zipfile
 from pathlib import Path
 
@@ -376,27 +375,17 @@ def _save(path, key, table):
     Returns True if written.  An unwritable cache (OSError: read-only, full disk)
     only costs the recomputation next time: False.  On any failure the temporary
     file is removed, so a failed save leaves nothing behind and an existing file
-    at ``path`` is untouched.  (A local temp + replace; the package's shared
-    atomic-write helper, when there is one, does the same job.)
+    at ``path`` is untouched (:func:`rotornet_ctrl._io.atomic_write`).
     """
-    tmp = None
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp_net_coned_", suffix=".npz")
-        with os.fdopen(fd, "wb") as fh:
+        from rotornet_ctrl._io import atomic_write
+
+        with atomic_write(path, binary=True) as fh:  # no temp file left on any failure
             np.savez(fh, key=np.array(key), **{n: getattr(table, n) for n in _ARRAYS})
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-        tmp = None
-    except OSError:
+    except (OSError, ComputationError):
+        # an unwritable cache only costs the recomputation next time
         return False
-    finally:
-        if tmp is not None:
-            try:
-                os.unlink(tmp)
-            except OSError:
-                pass
     return True
 
 

@@ -9,6 +9,7 @@ depend on the command line.  No matplotlib here.
 import csv
 from pathlib import Path
 
+from rotornet_ctrl._io import atomic_write
 from rotornet_ctrl._json import dumps
 
 __all__ = ["write_boundary_csv", "write_boundary_json"]
@@ -33,7 +34,7 @@ def write_boundary_csv(res, path):
         ``cg_height_over_R`` (h/R, unstable above).
     """
     path = Path(path)
-    with open(path, "w", newline="") as fh:
+    with atomic_write(path, newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["hub_radius_over_R", "kind", "coning_deg", "cg_height_over_R"])
         for c in res.curves:
@@ -67,5 +68,7 @@ def write_boundary_json(res, path):
         If the result holds a non-finite number.
     """
     path = Path(path)
-    path.write_text(dumps(res.as_dict()))
+    text = dumps(res.as_dict())
+    with atomic_write(path) as fh:
+        fh.write(text)
     return path
