@@ -7,6 +7,7 @@ first offending element.
 """
 
 import math
+import re
 
 import numpy as np
 
@@ -16,7 +17,39 @@ __all__ = [
     "check_nonnegative",
     "check_range",
     "check_choice",
+    "check_int",
+    "echo",
+    "ECHO_CHARS",
 ]
+
+#: Longest echo of a user's value in a message (characters of its repr).
+ECHO_CHARS = 40
+
+
+def echo(value, limit=ECHO_CHARS):
+    """Return ``repr(value)`` cut to about ``limit`` characters, for error messages.
+
+    A long value (a 100 kB argument, a huge unit string) is shown by its head and
+    its length, so a message stays one readable line.
+
+    Examples
+    --------
+    >>> echo("2000 m")
+    "'2000 m'"
+    >>> echo("x" * 1000)
+    "'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx'... (1000 characters)"
+    """
+    try:
+        text = repr(value)
+    except Exception:  # a repr that fails must not hide the real error
+        text = f"<{type(value).__name__}>"
+    if len(text) <= limit:
+        return text
+    n = len(value) if isinstance(value, (str, bytes)) else len(text)
+    head = text[: max(limit - 4, 8)]
+    if isinstance(value, str):
+        head = head + head[0]  # close the quote
+    return f"{head}... ({n} characters)"
 
 
 def _first_bad(arr, bad):
@@ -60,7 +93,7 @@ def check_finite(name, value, unit=""):
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} = {value!r} is not a number") from None
+        raise ValueError(f"{name} = {echo(value)} is not a number") from None
     bad = ~np.isfinite(arr)
     if bad.any():
         suffix = f" {unit}" if unit else ""
@@ -146,5 +179,28 @@ def check_choice(name, value, choices):
     """
     if value not in choices:
         allowed = ", ".join(repr(c) for c in choices)
-        raise ValueError(f"{name} = {value!r} is not one of {allowed}")
+        raise ValueError(f"{name} = {echo(value)} is not one of {allowed}")
     return value
+
+
+def check_int(name, value, lo, hi):
+    """Check that ``value`` is an integer with ``lo <= value <= hi``; return it as int.
+
+    Text is accepted when it is a plain decimal integer of at most 20 characters
+    (the range check then gives the real reason a 400-digit number is refused).
+
+    Examples
+    --------
+    >>> check_int("harmonic", "3", 0, 50)
+    3
+    """
+    if isinstance(value, str):
+        text = value.strip()
+        if len(text) > 20 or re.fullmatch(r"[+-]?[0-9]+", text) is None:
+            raise ValueError(f"{name} = {echo(value)} is not an integer in [{lo}, {hi}]")
+        value = int(text)
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ValueError(f"{name} = {echo(value)} is not an integer in [{lo}, {hi}]")
+    if not lo <= value <= hi:
+        raise ValueError(f"{name} = {int(value)} is outside the allowed range [{lo}, {hi}]")
+    return int(value)

@@ -12,6 +12,7 @@ gravity, which is what the report means by W.
 """
 
 import math
+import re
 
 __all__ = [
     "FT",
@@ -32,6 +33,8 @@ __all__ = [
     "degR_to_K",
     "K_to_degR",
     "parse_quantity",
+    "MAX_QUANTITY_CHARS",
+    "PRINTED_UNITS",
     "both_units",
 ]
 
@@ -97,35 +100,79 @@ def K_to_degR(t_k):
 
 _UREG = None
 
+#: Longest quantity text accepted ("2000 lb", "1600 degF", "30 rad/s" need a dozen
+#: characters; 200 leaves room for any real unit expression and bounds the parser's cost).
+MAX_QUANTITY_CHARS = 200
+
+# Units the CLI prints that pint does not define.  "psf" (lbf/ft^2) is the report's
+# pressure unit (dynamic pressure, Fig 7); pint has "psi" but not "psf".
+_EXTRA_DEFINITIONS = ("psf = pound_force / foot ** 2",)
+
 
 def _ureg():
     global _UREG
     if _UREG is None:
         import pint  # the edge only: the physics core never imports pint
 
-        _UREG = pint.UnitRegistry()
+        reg = pint.UnitRegistry()
+        for d in _EXTRA_DEFINITIONS:
+            reg.define(d)
+        _UREG = reg
     return _UREG
 
 
+# A leading decimal number as Python's float() spells it (with "_" digit groups), or
+# nan/inf.  re.match of this pattern is linear in the text: each character is looked
+# at a bounded number of times (no nested quantifiers), so a long argument is refused
+# in microseconds, where the old longest-prefix float() search was quadratic.
+_NUMBER = re.compile(
+    r"""[+-]?(?:
+          (?:\d(?:_?\d)*(?:\.(?:\d(?:_?\d)*)?)?|\.\d(?:_?\d)*)(?:[eE][+-]?\d(?:_?\d)*)?
+        | inf(?:inity)?(?![a-z])
+        | nan(?![a-z])
+    )""",
+    re.VERBOSE | re.IGNORECASE,
+)
+
+
 def _split_number_unit(text):
+    """Split ``" 12.5e3 ft/s"`` into ``(12500.0, "ft/s")``; ``(None, text)`` if no number."""
     text = text.strip()
-    i = 0
-    # longest leading substring that parses as a float
-    best = None
-    for j in range(len(text), 0, -1):
-        try:
-            best = float(text[:j])
-            i = j
-            break
-        except ValueError:
-            continue
-    if best is None:
+    m = _NUMBER.match(text)
+    if m is None:
         return None, text
-    return best, text[i:].strip()
+    try:
+        number = float(m.group(0))
+    except (ValueError, OverflowError):  # pragma: no cover - the pattern is float()'s
+        return None, text
+    return number, text[m.end():].strip()
+
+
+def _radian_power(ureg, units):
+    """Exponent of radian in the root units of ``units`` (pint counts radian as 1)."""
+    root = ureg.get_root_units(units)[1]
+    return dict(root._units).get("radian", 0)
+
+
+def _is_offset_temperature(units):
+    names = dict(units._units)
+    return len(names) == 1 and next(iter(names)) in (
+        "degree_Fahrenheit", "degree_Celsius", "degree_Rankine", "kelvin")
 
 
 def parse_quantity(value, report_unit, si_unit, name):
     """Turn a number or a "number unit" string into an SI float.
+
+    Rules beyond pint's dimension check (pint counts the radian as dimensionless):
+
+    * an angle (``si_unit`` rad or deg) needs an angle unit (deg, rad, arcmin,
+      arcsec, turn...) or a bare number: ``"5 %"`` and ``"0.1 m/m"`` are refused;
+    * a rate in rad per time (``"rad/s"``) takes rpm, rad/s, deg/s, rev/s... and
+      also a frequency (Hz, 1/s, 1/min), read as cycles (revolutions) per time:
+      ``"7 Hz"`` is 7 rev/s = 420 rpm = 43.98 rad/s;
+    * an absolute temperature (K, degF, degR, degC) is refused when written as a
+      difference (``"1600 delta_degF"``); ``"1600 degF"`` is absolute;
+    * at most :data:`MAX_QUANTITY_CHARS` characters; the result must be finite.
 
     Parameters
     ----------
@@ -148,7 +195,8 @@ def parse_quantity(value, report_unit, si_unit, name):
     ------
     ValueError
         If the text is not a number with a unit, the unit is unknown, or its
-        dimension does not match (message names ``name``).
+        dimension does not match (message names ``name``, echoes at most a few dozen
+        characters of the value and says what is expected).
 
     Examples
     --------
@@ -156,37 +204,80 @@ def parse_quantity(value, report_unit, si_unit, name):
     8896.4
     >>> round(parse_quantity(1600, "degF", "K", "temperature"), 2)
     1144.26
+    >>> round(parse_quantity("7 Hz", "rpm", "rad/s", "spin") / RPM, 6)
+    420.0
     """
     import pint
 
+    from rotornet_ctrl._validate import echo
+
     ureg = _ureg()
+    shown = echo(value)
+    expected = f"a number, or a number and a unit convertible to {si_unit} (bare: {report_unit})"
     if isinstance(value, (int, float)) and not isinstance(value, bool):
-        number, unit = float(value), ""
+        try:
+            number, unit = float(value), ""
+        except OverflowError:
+            raise ValueError(f"{name} = {shown} is too large; expected {expected}") from None
     elif isinstance(value, str):
+        if len(value) > MAX_QUANTITY_CHARS:
+            raise ValueError(f"{name} = {shown} is {len(value)} characters long; at most "
+                             f"{MAX_QUANTITY_CHARS} are accepted ({expected})")
         number, unit = _split_number_unit(value)
         if number is None:
-            raise ValueError(f"{name} = {value!r} is not a number with an optional unit")
+            raise ValueError(f"{name} = {shown} is not {expected}")
     else:
-        raise ValueError(f"{name} = {value!r} is not a number with an optional unit")
+        raise ValueError(f"{name} = {shown} is not {expected}")
     if not math.isfinite(number):
-        raise ValueError(f"{name} = {value!r} is not finite; a finite number is required")
+        raise ValueError(f"{name} = {shown} is not finite; a finite number is required")
     unit = unit or report_unit
-    try:
-        q = ureg.Quantity(number, ureg.parse_units(unit))
-    except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError, AttributeError,
-            AssertionError, TypeError, ValueError):
-        raise ValueError(f"{name} = {value!r}: unknown unit {unit!r}") from None
     target = ureg.parse_units(si_unit)
     try:
-        return float(q.to(target).magnitude)
-    except pint.errors.DimensionalityError:
-        # A weight written as a mass (the report's "lb"): W = m g0.
-        if q.check("[mass]") and ureg.Quantity(1, target).check("[force]"):
-            return float((q * ureg.Quantity(9.80665, "m/s^2")).to(target).magnitude)
-        raise ValueError(
-            f"{name} = {value!r}: unit {unit!r} is not a {ureg.Quantity(1, target).dimensionality}"
-            f" quantity (expected something convertible to {si_unit}, e.g. {report_unit})"
-        ) from None
+        units = ureg.parse_units(unit)
+        q = ureg.Quantity(number, units)
+    except (pint.errors.PintError, AttributeError, AssertionError, TypeError, ValueError,
+            KeyError, IndexError, ZeroDivisionError, OverflowError, RecursionError,
+            SyntaxError):
+        raise ValueError(f"{name} = {shown}: unknown unit {echo(unit)}; expected "
+                         f"a unit convertible to {si_unit}, e.g. {report_unit}") from None
+    want_rad = _radian_power(ureg, target)
+    got_rad = _radian_power(ureg, units)
+    factor = 1.0
+    dim_target = ureg.Quantity(1, target).dimensionality
+    # A torque per radian written without the radian ("N*m") keeps pint's reading.
+    if want_rad != got_rad and not (want_rad < 0 and got_rad == 0):
+        if want_rad == 1 and got_rad == 0 and ureg.Quantity(1, units).check("1/[time]"):
+            factor = 2.0 * math.pi  # Hz, 1/s: cycles per time -> rad per time
+        else:
+            if want_rad == 1 and not dict(dim_target):
+                need = "an angle unit (deg, rad, arcmin, arcsec, turn) or a bare number"
+            else:
+                need = f"a unit with the angle (radian) part of {si_unit}"
+            raise ValueError(f"{name} = {shown}: unit {echo(unit)} is not accepted here; "
+                             f"expected {need}, e.g. {report_unit}")
+    if _is_offset_temperature(target) and not _is_offset_temperature(units) \
+            and q.check("[temperature]"):
+        raise ValueError(f"{name} = {shown}: {echo(unit)} is a temperature difference; an "
+                         f"absolute temperature is asked for (e.g. degF, degR, K)")
+    try:
+        try:
+            result = float(q.to(target).magnitude) * factor
+        except pint.errors.DimensionalityError:
+            # A weight written as a mass (the report's "lb"): W = m g0.
+            if q.check("[mass]") and ureg.Quantity(1, target).check("[force]"):
+                result = float((q * ureg.Quantity(9.80665, "m/s^2")).to(target).magnitude)
+            else:
+                raise ValueError(
+                    f"{name} = {shown}: unit {echo(unit)} is not a {dim_target} quantity "
+                    f"(expected something convertible to {si_unit}, e.g. {report_unit})"
+                ) from None
+    except (pint.errors.PintError, OverflowError, ZeroDivisionError) as exc:
+        raise ValueError(f"{name} = {shown}: cannot convert to {si_unit} "
+                         f"({type(exc).__name__})") from None
+    if not math.isfinite(result):
+        raise ValueError(f"{name} = {shown} is {result} in {si_unit}; a finite value is "
+                         "required")
+    return result
 
 
 # Conversions from SI to the report's unit, keyed by the report-unit suffix; used by
@@ -209,6 +300,30 @@ _FROM_SI = {
     "rpm": lambda x: x / RPM,
     "btu_ft2_s": lambda x: x / (BTU / FT**2),
     "g": lambda x: x / 9.80665,
+}
+
+
+#: The unit each report-unit suffix of :func:`both_units` stands for, as the text
+#: output spells it; every one is accepted by :func:`parse_quantity` (tests check
+#: each against ``_FROM_SI``), so what the CLI prints it also reads.
+PRINTED_UNITS = {
+    "ft": "ft",
+    "ft_s": "ft/s",
+    "ft2": "ft^2",
+    "in": "in",
+    "lb": "lbf",
+    "slug": "slug",
+    "slug_ft2": "slug*ft^2",
+    "slug_ft3": "slug/ft^3",
+    "degF": "degF",
+    "degR": "degR",
+    "deg": "deg",
+    "psf": "psf",
+    "psi": "psi",
+    "ksi": "ksi",
+    "rpm": "rpm",
+    "btu_ft2_s": "Btu/ft^2/s",
+    "g": "g0",
 }
 
 

@@ -8,17 +8,39 @@ A thin layer over the library.  Each subcommand lives in its own module
     def add_arguments(parser)   # argparse set-up
     def run(args) -> int        # does the work, returns the exit code
 
-and is found automatically.  Errors: a ``ValueError`` (bad input) prints one line
-on stderr and exits 2; a :class:`~rotornet_ctrl.errors.ComputationError` prints
-one line and exits 1.  No traceback either way.
+and is found automatically.
+
+Exit status (the contract scripts can rely on; README "Exit status"):
+
+  0    computed.
+  1    valid input whose computation failed or left the model's range (the line
+       says which quantity and why): ComputationError, a non-finite result.
+  2    input invalid by itself (a value, unit, key, file or path), found before
+       any computation: ValueError, argparse usage errors.
+  3    computed, but the result violates a limit or is unstable (the convention
+       for commands that give a verdict, when asked to fail on it).
+  130  interrupted (Ctrl-C).
+  141  stdout closed by the reader (``rotornet net --json | head -c 100``):
+       nothing more is written, no message (128 + SIGPIPE, as a shell reports it).
+
+On any error exactly one line goes to stderr and nothing to stdout; never a
+traceback.  Library warnings (numpy, pint, Python) are captured and not shown;
+rotornet_ctrl's own warnings are shown one line each after a successful run.
 """
 
 import argparse
 import importlib
+import os
 import pkgutil
 import sys
+import warnings
+
+import numpy as np
 
 from rotornet_ctrl import __version__
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl.cli._common import (EXIT_BROKEN_PIPE, EXIT_FAILED, EXIT_INTERRUPTED,
+                                       EXIT_INVALID, EXIT_OK)
 from rotornet_ctrl.errors import ComputationError
 
 __all__ = ["main", "build_parser"]
@@ -47,7 +69,8 @@ def _command_modules():
 
 def build_parser():
     """Build the argument parser with every subcommand registered."""
-    parser = _Parser(prog="rotornet", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="rotornet", description=__doc__.splitlines()[0],
+                     epilog=_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"rotornet_ctrl {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for mod in _command_modules():
@@ -57,8 +80,64 @@ def build_parser():
     return parser
 
 
+_EPILOG = "Exit status:" + __doc__.split('"Exit status"):', 1)[1]
+
+#: Longest command-line argument accepted (a path may be long; a value is at most
+#: rotornet_ctrl.units.MAX_QUANTITY_CHARS).
+MAX_ARGUMENT_CHARS = 4096
+#: Longest error line written to stderr.
+MAX_MESSAGE_CHARS = 500
+
+
+def _one_line(message):
+    """Make ``message`` one printable line of bounded length."""
+    text = " ".join(str(message).split("\n"))
+    text = "".join(ch if ch.isprintable() else repr(ch)[1:-1] for ch in text)
+    if len(text) > MAX_MESSAGE_CHARS:
+        text = text[: MAX_MESSAGE_CHARS - 30] + f"... ({len(text)} characters)"
+    return text
+
+
+def _fail(message, code):
+    print(_one_line(message), file=sys.stderr)
+    return code
+
+
+def _check_argv(argv):
+    for i, a in enumerate(argv):
+        if not isinstance(a, str):
+            raise _UsageError(f"rotornet: argument {i + 1} is not text: {v.echo(a)}")
+        if len(a) > MAX_ARGUMENT_CHARS:
+            raise _UsageError(f"rotornet: argument {i + 1} ({v.echo(a)}) is {len(a)} characters "
+                              f"long; at most {MAX_ARGUMENT_CHARS} are accepted")
+
+
+def _show_own_warnings(caught):
+    seen = set()
+    for w in caught:
+        if not issubclass(w.category, UserWarning) or issubclass(w.category, RuntimeWarning):
+            continue
+        if "rotornet_ctrl" not in str(w.filename):
+            continue
+        msg = _one_line(f"rotornet: warning: {w.message}")
+        if msg not in seen:
+            seen.add(msg)
+            print(msg, file=sys.stderr)
+
+
+def _quiet_broken_pipe():
+    # Python docs, "Note on SIGPIPE" (library/signal.html): point stdout at devnull so
+    # that the interpreter's final flush does not raise again, then exit.
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (AttributeError, OSError, ValueError):  # stdout is not a file (in-process use)
+        pass
+    return EXIT_BROKEN_PIPE
+
+
 def main(argv=None):
-    """Run the command line; return the exit code.
+    """Run the command line; return the exit code (see the module doc for the codes).
 
     Parameters
     ----------
@@ -68,27 +147,59 @@ def main(argv=None):
     Returns
     -------
     int
-        0 on success, 1 for a failed computation, 2 for bad input.
+        0 computed, 1 computation failed, 2 bad input, 3 verdict (see module doc),
+        130 interrupted, 141 stdout closed by the reader.
     """
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            with np.errstate(all="warn"):
+                code = _run(argv)
+        if code == EXIT_OK:
+            _show_own_warnings(caught)
+        sys.stdout.flush()
+        return code
+    except BrokenPipeError:
+        return _quiet_broken_pipe()
+    except KeyboardInterrupt:
+        return _fail("rotornet: interrupted", EXIT_INTERRUPTED)
+
+
+def _run(argv):
+    try:
+        _check_argv(argv)
         parser = build_parser()
-        args = parser.parse_args(argv)
+        try:
+            args = parser.parse_args(argv)
+        except SystemExit as exc:  # --help, --version: argparse printed and exits
+            return exc.code if isinstance(exc.code, int) else EXIT_INVALID
         if not getattr(args, "_run", None):
             parser.print_help(sys.stderr)
-            return 2
-        return int(args._run(args) or 0)
+            return EXIT_INVALID
+        code = int(args._run(args) or 0)
+        sys.stdout.flush()  # a closed pipe is found here, inside the handlers
+        return code
+    except (BrokenPipeError, KeyboardInterrupt):
+        raise
     except _UsageError as exc:
-        print(str(exc), file=sys.stderr)
-        return 2
+        return _fail(str(exc), EXIT_INVALID)
     except ValueError as exc:
-        print(f"rotornet: error: {exc}", file=sys.stderr)
-        return 2
+        return _fail(f"rotornet: error: {exc}", EXIT_INVALID)
     except ComputationError as exc:
-        print(f"rotornet: computation failed: {exc}", file=sys.stderr)
-        return 1
-    except KeyboardInterrupt:
-        print("rotornet: interrupted", file=sys.stderr)
-        return 130
+        return _fail(f"rotornet: computation failed: {exc}", EXIT_FAILED)
+    except MemoryError:
+        return _fail("rotornet: computation failed: out of memory (a size option too "
+                     "large for this machine?)", EXIT_FAILED)
+    except RecursionError:
+        return _fail("rotornet: computation failed: recursion too deep (input nested too "
+                     "deeply?)", EXIT_FAILED)
+    except OSError as exc:
+        where = f" {exc.filename}" if getattr(exc, "filename", None) else ""
+        return _fail(f"rotornet: computation failed: cannot access{where}: "
+                     f"{exc.strerror or exc}", EXIT_FAILED)
+    except Exception as exc:  # the edge: one line, never a traceback (a bug to report)
+        return _fail(f"rotornet: internal error: {type(exc).__name__}: {exc}", EXIT_FAILED)
 
 
 if __name__ == "__main__":  # pragma: no cover
