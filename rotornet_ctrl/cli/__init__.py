@@ -52,6 +52,13 @@ class _Parser(argparse.ArgumentParser):
     def error(self, message):
         raise _UsageError(f"{self.prog}: {message}")
 
+    def _check_value(self, action, value):
+        # argparse's own message echoes the whole value; cut it (a 100 kB argument)
+        if action.choices is not None and value not in action.choices:
+            allowed = ", ".join(repr(c) for c in action.choices)
+            raise argparse.ArgumentError(
+                action, f"invalid choice: {v.echo(value)} (choose from {allowed})")
+
 
 class _UsageError(Exception):
     pass

@@ -25,10 +25,11 @@ _CS_UNITS = ("ft*lbf*s/radian", "N*m*s/radian")
 
 def add_arguments(p):
     """Register the options."""
-    from rotornet_ctrl.cli._common import quantity
+    from rotornet_ctrl.cli._common import quantity, real
 
     p.add_argument("case", metavar="CASE", help="'default' or a built-in entry case (peak deceleration)")
-    p.add_argument("--gain", type=float, default=None, help="|A|, rad of hub tilt per rad of gyro error")
+    p.add_argument("--gain", type=real("gain", 0.0, 1e3), default=None,
+                   help="|A|, rad of hub tilt per rad of gyro error, in [0, 1000]")
     p.add_argument("--phase", type=quantity("deg", "rad", "phase"), default=None,
                    help="phase of A (deg; + in the spin direction)")
     p.add_argument("--ks", type=quantity(*_KS_UNITS, "ks"), default=None,

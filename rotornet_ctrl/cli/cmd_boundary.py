@@ -23,8 +23,11 @@ def add_arguments(p):
     p.add_argument("case", metavar="CASE",
                    help="'default' (FlightCondition.report_default), a built-in entry case or a "
                         ".toml case file")
-    p.add_argument("--hub-radii", nargs="+", type=float, metavar="B", default=None,
-                   help="hub radii as b/R (default 0.05 0.075 0.10 0.15)")
+    from rotornet_ctrl.cli._common import real
+
+    p.add_argument("--hub-radii", nargs="+", type=real("hub_radii", 0.0, 1.0, hi_open=True),
+                   metavar="B", default=None,
+                   help="hub radii as b/R in [0, 1) (default 0.05 0.075 0.10 0.15)")
     p.add_argument("--quick", action="store_true", help="coarser grid (same tolerances)")
     p.add_argument("--out", metavar="DIR", default=None, help="write CSV, JSON and PNG here")
     from rotornet_ctrl.cli.cmd_stability import add_net_tilt_argument

@@ -16,13 +16,14 @@ HELP = ("idealized ballistic entry (Table 2): temperature, velocity and decelera
 
 
 def add_arguments(p):
-    from rotornet_ctrl.cli._common import quantity
+    from rotornet_ctrl.cli._common import quantity, real
 
     p.add_argument("--weight", required=True, type=quantity("lbf", "N", "weight"),
                    help="vehicle weight W (bare number: lb)")
     p.add_argument("--area", required=True, type=quantity("ft^2", "m^2", "area"),
                    help="flat-disk area A (bare number: ft^2)")
-    p.add_argument("--cd", required=True, type=float, help="constant drag coefficient C_D")
+    p.add_argument("--cd", required=True,
+                   type=real("cd", 0.0, 100.0, lo_open=True), help="constant drag coefficient C_D")
     p.add_argument("--velocity", required=True, type=quantity("ft/s", "m/s", "velocity"),
                    help="entry velocity u_i (bare number: ft/s)")
     p.add_argument("--angle", required=True, type=quantity("deg", "deg", "angle"),
@@ -32,7 +33,7 @@ def add_arguments(p):
                    help="atmospheric scale height h_s (bare number: ft)")
     p.add_argument("--radius", type=quantity("ft", "m", "radius"), default=None,
                    help="radius in the heating law (default sqrt(A/pi); bare number: ft)")
-    p.add_argument("--eps-vf", type=float, default=1.4,
+    p.add_argument("--eps-vf", type=real("eps_vf", 0.0, 100.0, lo_open=True), default=1.4,
                    help="emissivity times view factor (default 1.4, eq 9)")
     p.add_argument("--surface-density", type=quantity("slug/ft^3", "kg/m^3", "surface_density"),
                    default=None,

@@ -2,7 +2,7 @@
 
 import math
 
-from rotornet_ctrl.cli._common import emit_json, quantity
+from rotornet_ctrl.cli._common import check_result, emit_json, integer, quantity, real
 
 COMMAND = "modes"
 HELP = ("net vibration modes of one circumferential harmonic (cycles/rev, rotating frame): "
@@ -14,17 +14,18 @@ def add_arguments(p):
     p.add_argument("--net", choices=("standard", "isotensoid"), default="standard",
                    help="standard: truncated 70 deg net with 5 %% tip tabs (Section III); "
                         "isotensoid: flat untruncated disk, no tips (default: standard)")
-    p.add_argument("--hub-radius", type=float, default=None, metavar="B",
+    p.add_argument("--hub-radius", type=real("hub_radius", 0.0, 1.0, hi_open=True),
+                   default=None, metavar="B",
                    help="hub clamp-ring radius as b/R (default 0.075, Section II)")
     p.add_argument("--coning", type=quantity("deg", "rad", "coning"), default=0.0, metavar="DEG",
                    help="hub coning angle of the coned equilibrium (deg; '0.5 rad' accepted); "
                         "0 = flat net (default)")
-    p.add_argument("--harmonic", type=int, default=1, metavar="N",
-                   help="circumferential harmonic n (default 1, the tilting family)")
-    p.add_argument("--modes", type=int, default=4, metavar="K",
-                   help="modes listed (flat: of each kind; coned: in all; default 4)")
-    p.add_argument("--elements", type=int, default=None, metavar="NE",
-                   help="quadratic elements along the net (default 48)")
+    p.add_argument("--harmonic", type=integer("harmonic", 0, 100), default=1, metavar="N",
+                   help="circumferential harmonic n, 0..100 (default 1, the tilting family)")
+    p.add_argument("--modes", type=integer("modes", 1, 100), default=4, metavar="K",
+                   help="modes listed, 1..100 (flat: of each kind; coned: in all; default 4)")
+    p.add_argument("--elements", type=integer("elements", 4, 400), default=None, metavar="NE",
+                   help="quadratic elements along the net, 4..400 (default 48)")
     p.add_argument("--pressure", choices=("follower", "newtonian"), default="follower",
                    help="coned net: static pressure as a fixed-magnitude follower preload "
                         "(default, Section IX) or with the Newtonian cos^2 stiffness added")
@@ -91,6 +92,7 @@ def run(args):
     if args.json:
         emit_json(res)
         return 0
+    check_result(res)
     shape = f"coned, beta_b = {m.coning_deg:.2f} deg, B = {m.loading:.4g}" if m.coned else "flat"
     print(f"net {m.net} ({shape}), b/R = {m.hub_radius_over_R:.4g}, harmonic n = {m.harmonic}")
     print(f"eq (62): 1 + b/(pi R) = {res['eq62_per_rev']:.5f} cycles/rev")

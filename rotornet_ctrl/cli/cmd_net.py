@@ -10,6 +10,7 @@ C_D is referred to the flat-disk area pi R^2 and includes the flat hub cap
 import math
 
 from rotornet_ctrl import _validate as v
+from rotornet_ctrl.cli._common import real
 
 COMMAND = "net"
 HELP = ("filamentary net: truncation, tabs, coned equilibrium under Newtonian load "
@@ -17,17 +18,21 @@ HELP = ("filamentary net: truncation, tabs, coned equilibrium under Newtonian lo
 
 
 def add_arguments(p):
-    p.add_argument("--tip-mass-ratio", type=float, default=None, metavar="X",
+    p.add_argument("--tip-mass-ratio", type=real("tip_mass_ratio", 0.0, 100.0),
+                   default=None, metavar="X",
                    help="tip-tab mass over truncated-fibre mass (default: tabs of the net's "
                         "areal density at the truncation radius, the standard net)")
-    p.add_argument("--gamma-tip", type=float, default=70.0, metavar="DEG",
+    p.add_argument("--gamma-tip", type=real("gamma_tip", 0.0, 90.0, lo_open=True, hi_open=True),
+                   default=70.0, metavar="DEG",
                    help="fibre angle at the truncation radius, degrees in (0, 90) (default 70)")
-    p.add_argument("--hub-radius", type=float, default=0.075, metavar="B_OVER_R",
+    p.add_argument("--hub-radius", type=real("hub_radius", 0.0, 1.0, hi_open=True),
+                   default=0.075, metavar="B_OVER_R",
                    help="hub clamp-ring radius over the effective radius R (default 0.075: "
                         "a ring 15 %% of the disk diameter, Section II)")
-    p.add_argument("--tab-radius-increase", type=float, default=0.05, metavar="FRACTION",
+    p.add_argument("--tab-radius-increase", type=real("tab_radius_increase", 0.0, 1.0),
+                   default=0.05, metavar="FRACTION",
                    help="radial extent of the tip tabs over the truncation radius (default 0.05)")
-    p.add_argument("--loading", type=float, default=None, metavar="B",
+    p.add_argument("--loading", type=real("loading", 0.0, 1e6), default=None, metavar="B",
                    help="loading parameter B of eq (5), >= 0: solve this one equilibrium")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 
@@ -50,7 +55,7 @@ def _row(beta, B, cd, cd_net, cd_p, cd7, rc, ic, ic22, sb, cgb):
 
 
 def run(args):
-    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.cli._common import check_result, emit_json
     from rotornet_ctrl.net import NetDesign, coned_table, solve_coned
 
     g = v.check_range("gamma_tip", args.gamma_tip, 0.0, 90.0, "deg", lo_open=True, hi_open=True)
@@ -94,7 +99,7 @@ def run(args):
     if args.json:
         emit_json(out)
         return 0
-    _print_human(out)
+    _print_human(check_result(out))
     return 0
 
 

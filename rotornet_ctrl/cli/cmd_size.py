@@ -14,7 +14,7 @@ HELP = ("size a Rotornet (Section VII): radius, rotor weight fraction, thickness
 
 
 def add_arguments(p):
-    from rotornet_ctrl.cli._common import quantity
+    from rotornet_ctrl.cli._common import quantity, real
     from rotornet_ctrl.materials import MATERIALS
     from rotornet_ctrl.sizing import PROGRAMS
 
@@ -22,18 +22,19 @@ def add_arguments(p):
                    help="payload weight W (bare number: lb)")
     p.add_argument("--velocity", required=True, type=quantity("ft/s", "m/s", "velocity"),
                    help="entry velocity u_i, or the glide speed (bare number: ft/s)")
-    p.add_argument("--load-factor", required=True, type=float,
+    p.add_argument("--load-factor", required=True, type=real("load_factor", 0.0, 1e4, lo_open=True),
                    help="maximum load factor N_N (ballistic) or N (glide), in g")
     p.add_argument("--temperature", required=True, type=quantity("degF", "K", "temperature"),
                    help="maximum rim temperature (bare number: degF)")
     p.add_argument("--material", required=True,
                    help=f"fibre: one of {', '.join(MATERIALS)}")
-    p.add_argument("--safety-factor", required=True, type=float,
+    p.add_argument("--safety-factor", required=True, type=real("safety_factor", 1.0, 100.0),
                    help="safety factor on the ultimate strength (>= 1)")
     p.add_argument("--program", default="constant-margin", choices=PROGRAMS,
                    help="operating program (default constant-margin)")
-    p.add_argument("--cd", type=float, default=1.75, help="drag coefficient (default 1.75)")
-    p.add_argument("--eps-vf", type=float, default=1.4,
+    p.add_argument("--cd", type=real("cd", 0.0, 100.0, lo_open=True),
+                   default=1.75, help="drag coefficient (default 1.75)")
+    p.add_argument("--eps-vf", type=real("eps_vf", 0.0, 100.0, lo_open=True), default=1.4,
                    help="emissivity times view factor (default 1.4)")
     p.add_argument("--coning-angle", type=quantity("deg", "deg", "coning_angle"), default=None,
                    help="hub coning at the design point (deg; defaults 25/30/30 by program)")

@@ -19,26 +19,28 @@ HELP = "tune |A|, phase, k_s, c_s for the worst-case damping along an entry; wri
 
 def add_arguments(p):
     """Register the options."""
-    from rotornet_ctrl.cli._common import quantity
+    from rotornet_ctrl.cli._common import integer, quantity, real
 
     p.add_argument("case", metavar="CASE", help="a built-in entry case, or 'default'")
     p.add_argument("--out", default=None, help="gains file to write (e.g. gains.toml)")
     p.add_argument("--actuator", choices=("series", "stiff"), default="series")
     p.add_argument("--objective", choices=("damping", "real_part"), default="damping")
-    p.add_argument("--points", type=int, default=12, help="flight conditions along the entry")
-    p.add_argument("--gain-max", type=float, default=None, help="largest |A| (rad/rad)")
+    p.add_argument("--points", type=integer("points", 1, 500),
+                   default=12, help="flight conditions along the entry")
+    p.add_argument("--gain-max", type=real("gain_max", 0.0, 1e3, lo_open=True),
+                   default=None, help="largest |A| (rad/rad)")
     p.add_argument("--moment-authority", type=quantity("ft*lbf/radian", "N*m/radian", "moment_authority"),
                    default=None, help="largest |A| k_s (ft lbf per rad of error, or with a unit)")
     p.add_argument("--gyro-lag", type=quantity("s", "s", "gyro_lag"), default=0.0,
                    help="gyro lag time constant (s)")
-    p.add_argument("--gain-tolerance", type=float, default=1.0,
+    p.add_argument("--gain-tolerance", type=real("gain_tolerance", 1.0, 10.0), default=1.0,
                    help="robustness: score each design also at |A| x/÷ this factor (default 1: none)")
     p.add_argument("--phase-tolerance", type=quantity("deg", "rad", "phase_tolerance"), default=0.0,
                    help="robustness: score each design also at phase +- this (deg; default 0)")
     p.add_argument("--mild-only", action="store_true",
                    help="keep only the conditions whose hub-locked open loop doubles slower "
                         "than 3.5 s (drops the violent divergence, a design constraint: Fig 37)")
-    p.add_argument("--schedule", type=int, default=0, metavar="N",
+    p.add_argument("--schedule", type=integer("schedule", 0, 50), default=0, metavar="N",
                    help="also tune a schedule at N nodes and compare it with the fixed set")
     from rotornet_ctrl.cli.cmd_augment import add_condition_arguments
 
