@@ -20,6 +20,8 @@ __all__ = [
     "check_int",
     "echo",
     "ECHO_CHARS",
+    "read_toml",
+    "MAX_TOML_BYTES",
 ]
 
 #: Longest echo of a user's value in a message (characters of its repr).
@@ -204,3 +206,79 @@ def check_int(name, value, lo, hi):
     if not lo <= value <= hi:
         raise ValueError(f"{name} = {int(value)} is outside the allowed range [{lo}, {hi}]")
     return int(value)
+
+
+#: Largest TOML input read (bytes).  A case or gains file is a few kB; the limit
+#: keeps a mistaken path (a log, a disk image) from being read into memory.
+MAX_TOML_BYTES = 1_000_000
+#: TOML 1.0: "Arbitrary 64-bit signed integers ... should be accepted and handled
+#: losslessly.  If an integer cannot be represented losslessly, an error must be
+#: thrown."  tomllib returns Python ints of any size, so the check is made here.
+_TOML_INT_RANGE = (-(2**63), 2**63 - 1)
+
+
+def read_toml(path, what):
+    """Read a TOML file into a dict, every fault a ValueError naming ``what`` and the file.
+
+    Refused: a missing, unreadable or non-regular file, one larger than
+    :data:`MAX_TOML_BYTES`, text that is not UTF-8 or not TOML, nesting too deep for
+    the parser (``RecursionError`` in tomllib), integers outside TOML's 64-bit range
+    and non-finite floats (``nan``, ``inf``: no rotornet input takes them).
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file.
+    what : str
+        What the file is, for messages ("case file", "gains file").
+
+    Returns
+    -------
+    dict
+        The parsed TOML document.
+    """
+    import tomllib
+    from pathlib import Path
+
+    p = Path(path)
+    where = f"{what} = {echo(str(p), 80)}"
+    try:
+        if not p.is_file():
+            if p.exists():
+                raise ValueError(f"{where} is not a regular file")
+            raise ValueError(f"{where} does not exist")
+        size = p.stat().st_size
+        if size > MAX_TOML_BYTES:
+            raise ValueError(f"{where} is {size} bytes; at most {MAX_TOML_BYTES} are read")
+        raw = p.read_bytes()[: MAX_TOML_BYTES + 1]
+    except OSError as exc:
+        raise ValueError(f"{where} cannot be read: {exc.strerror or exc}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{where} is not UTF-8 text (byte {exc.start})") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{where} is not valid TOML: {exc}") from None
+    except RecursionError:
+        raise ValueError(f"{where} is nested too deeply to parse") from None
+    _check_toml_numbers(data, where)
+    return data
+
+
+def _check_toml_numbers(data, where):
+    stack = [("", data)]
+    while stack:
+        key, x = stack.pop()
+        if isinstance(x, dict):
+            stack.extend((f"{key}.{k}" if key else str(k), val) for k, val in x.items())
+        elif isinstance(x, list):
+            stack.extend((f"{key}[{i}]", val) for i, val in enumerate(x))
+        elif isinstance(x, bool):
+            continue
+        elif isinstance(x, int) and not _TOML_INT_RANGE[0] <= x <= _TOML_INT_RANGE[1]:
+            raise ValueError(f"{where}: {key}: integer of {len(str(abs(x)))} digits is "
+                             "outside TOML's 64-bit range")
+        elif isinstance(x, float) and not math.isfinite(x):
+            raise ValueError(f"{where}: {key} = {x} is not finite; a finite number is required")

@@ -35,6 +35,7 @@ __all__ = [
     "parse_quantity",
     "MAX_QUANTITY_CHARS",
     "PRINTED_UNITS",
+    "SUFFIX_UNITS",
     "both_units",
 ]
 
@@ -106,7 +107,8 @@ MAX_QUANTITY_CHARS = 200
 
 # Units the CLI prints that pint does not define.  "psf" (lbf/ft^2) is the report's
 # pressure unit (dynamic pressure, Fig 7); pint has "psi" but not "psf".
-_EXTRA_DEFINITIONS = ("psf = pound_force / foot ** 2",)
+# "rev" (rev/s, rev/min) is the usual spelling of pint's "revolution".
+_EXTRA_DEFINITIONS = ("psf = pound_force / foot ** 2", "rev = revolution")
 
 
 def _ureg():
@@ -154,6 +156,26 @@ def _radian_power(ureg, units):
     return dict(root._units).get("radian", 0)
 
 
+def _units_for(ureg, unit, target):
+    """Parse ``unit``; a printed key suffix ("W_m2", "g") is read as what it stands for
+    when pint's own reading of the text does not fit the target ("g" is gram to pint,
+    standard gravity as the suffix of ``deceleration_g``)."""
+    alias = SUFFIX_UNITS.get(unit)
+    try:
+        units = ureg.parse_units(unit)
+    except Exception:
+        if alias is None:
+            raise
+        return ureg.parse_units(alias)
+    if alias is not None and alias != unit:
+        one = ureg.Quantity(1, target)
+        fits = ureg.Quantity(1, units).dimensionality == one.dimensionality or (
+            one.check("[force]") and ureg.Quantity(1, units).check("[mass]"))
+        if not fits:
+            return ureg.parse_units(alias)
+    return units
+
+
 def _is_offset_temperature(units):
     names = dict(units._units)
     return len(names) == 1 and next(iter(names)) in (
@@ -168,10 +190,12 @@ def parse_quantity(value, report_unit, si_unit, name):
     * an angle (``si_unit`` rad or deg) needs an angle unit (deg, rad, arcmin,
       arcsec, turn...) or a bare number: ``"5 %"`` and ``"0.1 m/m"`` are refused;
     * a rate in rad per time (``"rad/s"``) takes rpm, rad/s, deg/s, rev/s... and
-      also a frequency (Hz, 1/s, 1/min), read as cycles (revolutions) per time:
-      ``"7 Hz"`` is 7 rev/s = 420 rpm = 43.98 rad/s;
+      Hz, which counts cycles (revolutions): ``"7 Hz"`` is 7 rev/s = 420 rpm =
+      43.98 rad/s; a bare ``"1/s"`` is refused there as ambiguous (rad or rev?);
     * an absolute temperature (K, degF, degR, degC) is refused when written as a
       difference (``"1600 delta_degF"``); ``"1600 degF"`` is absolute;
+    * the key suffixes the CLI prints (``"ft_s"``, ``"W_m2"``, ``"btu_ft2_s"``,
+      :data:`SUFFIX_UNITS`) are read as the units they stand for;
     * at most :data:`MAX_QUANTITY_CHARS` characters; the result must be finite.
 
     Parameters
@@ -233,7 +257,7 @@ def parse_quantity(value, report_unit, si_unit, name):
     unit = unit or report_unit
     target = ureg.parse_units(si_unit)
     try:
-        units = ureg.parse_units(unit)
+        units = _units_for(ureg, unit, target)
         q = ureg.Quantity(number, units)
     except (pint.errors.PintError, AttributeError, AssertionError, TypeError, ValueError,
             KeyError, IndexError, ZeroDivisionError, OverflowError, RecursionError,
@@ -246,11 +270,14 @@ def parse_quantity(value, report_unit, si_unit, name):
     dim_target = ureg.Quantity(1, target).dimensionality
     # A torque per radian written without the radian ("N*m") keeps pint's reading.
     if want_rad != got_rad and not (want_rad < 0 and got_rad == 0):
-        if want_rad == 1 and got_rad == 0 and ureg.Quantity(1, units).check("1/[time]"):
-            factor = 2.0 * math.pi  # Hz, 1/s: cycles per time -> rad per time
+        if want_rad == 1 and got_rad == 0 and ureg.Quantity(1, units).check("1/[time]") \
+                and any(k.endswith("hertz") for k in dict(units._units)):
+            factor = 2.0 * math.pi  # Hz counts cycles: 1 Hz = 1 rev/s = 2 pi rad/s
         else:
             if want_rad == 1 and not dict(dim_target):
                 need = "an angle unit (deg, rad, arcmin, arcsec, turn) or a bare number"
+            elif want_rad == 1 and ureg.Quantity(1, units).check("1/[time]"):
+                need = "an angle per time (rpm, rev/s, rad/s, deg/s) or Hz (cycles/s)"
             else:
                 need = f"a unit with the angle (radian) part of {si_unit}"
             raise ValueError(f"{name} = {shown}: unit {echo(unit)} is not accepted here; "
@@ -322,8 +349,41 @@ PRINTED_UNITS = {
     "psi": "psi",
     "ksi": "ksi",
     "rpm": "rpm",
-    "btu_ft2_s": "Btu/ft^2/s",
+    # BTU above is the International Table Btu: pint's "Btu" is 1055.056 J (rounded,
+    # 1.4e-7 off), its "Btu_it" the exact one
+    "btu_ft2_s": "Btu_it/ft^2/s",
     "g": "g0",
+}
+
+#: Every ``<quantity>_<suffix>`` unit suffix of the JSON keys (and the text tables,
+#: which print them) with the unit it stands for: the report's (:data:`PRINTED_UNITS`)
+#: and SI.  :func:`parse_quantity` accepts each suffix as a unit spelling.
+SUFFIX_UNITS = {
+    **PRINTED_UNITS,
+    "m": "m",
+    "m_s": "m/s",
+    "m_s2": "m/s^2",
+    "m2": "m^2",
+    "in2": "in^2",
+    "kg": "kg",
+    "kg_m2": "kg*m^2",
+    "kg_m3": "kg/m^3",
+    "K": "K",
+    "rad": "rad",
+    "rad_s": "rad/s",
+    "Pa": "Pa",
+    "N": "N",
+    "W_m2": "W/m^2",
+    "s": "s",
+    "per_s": "1/s",
+    "m3_N": "m^3/N",
+    "ft3_lb": "ft^3/lbf",
+    "N_m3": "N/m^3",
+    "lb_ft3": "lbf/ft^3",
+    "N_m_per_rad": "N*m/rad",
+    "N_m_s_per_rad": "N*m*s/rad",
+    "ft_lbf_per_rad": "ft*lbf/rad",
+    "ft_lbf_s_per_rad": "ft*lbf*s/rad",
 }
 
 

@@ -24,7 +24,6 @@ Read with :mod:`tomllib`; written by hand (a few scalar and array keys), with
 """
 
 import math
-import tomllib
 from pathlib import Path
 
 from rotornet_ctrl.augmentation.loop import AugmentationGains
@@ -92,14 +91,9 @@ def write_gains(path, gains, schedule=None, comment=None):
 
 
 def _load(path):
-    path = Path(path)
-    try:
-        with path.open("rb") as fh:
-            return tomllib.load(fh)
-    except FileNotFoundError:
-        raise ValueError(f"gains file = {str(path)!r} does not exist") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"gains file = {str(path)!r} is not valid TOML: {exc}") from None
+    from rotornet_ctrl._validate import read_toml  # every read fault a ValueError
+
+    return read_toml(path, "gains file")
 
 
 def _num(table, key, where):

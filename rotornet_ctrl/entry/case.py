@@ -410,9 +410,8 @@ def load_case(name_or_path):
     (2000, 2000)
     """
     path = case_path(str(name_or_path))
-    try:
-        data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"{path}: not valid TOML: {exc}") from None
+    from rotornet_ctrl._validate import read_toml  # every read fault a ValueError
+
+    data = read_toml(path, "case file")
     stem = path.name[:-5] if path.name.endswith(".toml") else path.name
     return _parse(path, data, stem)
