@@ -259,9 +259,8 @@ def parse_quantity(value, report_unit, si_unit, name):
     try:
         units = _units_for(ureg, unit, target)
         q = ureg.Quantity(number, units)
-    except (pint.errors.PintError, AttributeError, AssertionError, TypeError, ValueError,
-            KeyError, IndexError, ZeroDivisionError, OverflowError, RecursionError,
-            SyntaxError):
+    except Exception:  # noqa: BLE001 - any failure to read user text is "unknown unit"
+        # (pint's tokenizer raises TokenError, SyntaxError, AssertionError, KeyError ...)
         raise ValueError(f"{name} = {shown}: unknown unit {echo(unit)}; expected "
                          f"a unit convertible to {si_unit}, e.g. {report_unit}") from None
     want_rad = _radian_power(ureg, target)

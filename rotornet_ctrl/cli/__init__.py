@@ -52,6 +52,13 @@ class _Parser(argparse.ArgumentParser):
     def error(self, message):
         raise _UsageError(f"{self.prog}: {message}")
 
+    def _get_values(self, action, arg_strings):
+        # Python 3.11's argparse drops a "--" value ("--cg-height=--") and hands the
+        # command an empty list instead of refusing; refuse it here.
+        if action.option_strings and action.nargs is None and arg_strings == ["--"]:
+            raise argparse.ArgumentError(action, "expected one argument, got '--'")
+        return super()._get_values(action, arg_strings)
+
     def _check_value(self, action, value):
         # argparse's own message echoes the whole value; cut it (a 100 kB argument)
         if action.choices is not None and value not in action.choices:
