@@ -125,11 +125,12 @@ def _ureg():
 
 # A leading decimal number as Python's float() spells it (with "_" digit groups), or
 # nan/inf.  re.match of this pattern is linear in the text: each character is looked
-# at a bounded number of times (no nested quantifiers), so a long argument is refused
-# in microseconds, where the old longest-prefix float() search was quadratic.
+# at a bounded number of times (possessive "*+": no backtracking state is kept), so a
+# long argument is split in microseconds, where the old longest-prefix float() search
+# was quadratic (tests/benchmarks/bench_parse.py).
 _NUMBER = re.compile(
     r"""[+-]?(?:
-          (?:\d(?:_?\d)*(?:\.(?:\d(?:_?\d)*)?)?|\.\d(?:_?\d)*)(?:[eE][+-]?\d(?:_?\d)*)?
+          (?:\d(?:_?\d)*+(?:\.(?:\d(?:_?\d)*+)?)?|\.\d(?:_?\d)*+)(?:[eE][+-]?\d(?:_?\d)*+)?
         | inf(?:inity)?(?![a-z])
         | nan(?![a-z])
     )""",
