@@ -102,7 +102,7 @@ def test_materials_command(capsys):
         (["--angle", "0"], "angle = 0 deg is outside"),
         (["--area", "-3"], "area = "),
         (["--velocity", "0"], "entry_velocity = 0"),
-        (["--cd", "0"], "cd = 0 must be > 0"),
+        (["--cd", "0"], "cd = 0 is outside the allowed range (0, 100]"),
         (["--velocity", "26000 kg"], "velocity"),
         (["--radius", "0"], "radius = 0"),
     ],

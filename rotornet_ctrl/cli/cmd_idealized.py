@@ -43,7 +43,7 @@ def add_arguments(p):
 
 
 def run(args):
-    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.cli._common import check_result, emit_json
     from rotornet_ctrl.sizing import idealized_ballistic, idealized_summary
 
     angle = v.check_range("angle", args.angle, 0.0, 90.0, "deg", lo_open=True)
@@ -56,6 +56,7 @@ def run(args):
     if args.json:
         emit_json(out)
         return 0
+    check_result(out)
     print("Idealized ballistic entry (CR-247 Table 2; exponential atmosphere, constant C_D)")
     rows = [
         ("max temperature", "max_temperature", "degF", "K"),

@@ -18,7 +18,7 @@ def add_arguments(p):
 
 
 def run(args):
-    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.cli._common import check_result, emit_json
     from rotornet_ctrl.units import both_units
     from rotornet_ctrl.materials import MATERIALS
 
@@ -44,6 +44,7 @@ def run(args):
     if args.json:
         emit_json({"materials": items})
         return 0
+    check_result(items, "materials")
     print(f"{'material':<12s} {'density':>8s} {'zero str.':>10s} {'optimum':>9s} "
           f"{'s_ult(opt)':>11s}" + (f" {'s_ult(T)':>9s}" if args.temperature else ""))
     print(f"{'':<12s} {'kg/m^3':>8s} {'degF':>10s} {'degF':>9s} {'ksi':>11s}"

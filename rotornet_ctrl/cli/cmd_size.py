@@ -93,7 +93,7 @@ def result_dict(res, weight):
 
 
 def run(args):
-    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.cli._common import check_result, emit_json
     from rotornet_ctrl.sizing import size_rotor
 
     beta = None if args.coning_angle is None else math.radians(args.coning_angle)
@@ -106,6 +106,7 @@ def run(args):
     if args.json:
         emit_json(out)
         return 0
+    check_result(out)
     print(f"Rotornet sizing, {res.program} (CR-247 Section VII), {res.material} SF "
           f"{res.safety_factor:g}")
     rows = [
