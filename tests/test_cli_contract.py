@@ -64,6 +64,7 @@ def test_wrong_dimension_names_the_dimension_and_the_expected_unit(capsys):
 def test_range_is_stated_for_bounded_options(capsys):
     assert_error(capsys, ["modes", "--elements", "0"], 2, "elements", "[4, 400]")
     assert_error(capsys, ["net", "--gamma-tip", "95"], 2, "gamma_tip", "(0, 90)")
+    assert_error(capsys, ["modes", "--hub-radius", "1"], 2, "hub_radius_over_R", "[0, 1)")
 
 
 # --- overflow and size ------------------------------------------------------------
@@ -73,7 +74,7 @@ def test_range_is_stated_for_bounded_options(capsys):
     (["modes", "--elements", str(10**9)], ["elements", "[4, 400]"]),
     (["modes", "--modes", "-1"], ["modes", "[1, 100]"]),
     (["net", "--loading", "1e308"], ["loading", "[0, 1e+06]"]),
-    (["net", "--hub-radius", "nan"], ["hub_radius", "not finite"]),
+    (["net", "--hub-radius", "nan"], ["hub_radius_over_R", "not finite"]),
     (["net", "--tab-radius-increase", "inf"], ["tab_radius_increase", "not finite"]),
     (SIZE[:-2] + ["--safety-factor", "1e400"], ["safety_factor", "not finite"]),
     (with_option(SIZE, "--weight", "1e308"), ["weight", "finite"]),  # 1e308 lbf = inf N
@@ -347,6 +348,10 @@ def test_every_exception_is_one_line(capsys, monkeypatch, exc, code, word):
 
     monkeypatch.setattr(cmd_cases, "run", boom)
     assert_error(capsys, ["cases"], code, word)
+
+
+def test_no_command_is_one_line(capsys):
+    assert_error(capsys, [], 2, "command is required")
 
 
 def test_help_states_the_exit_codes(capsys):

@@ -189,8 +189,8 @@ def _run(argv):
         except SystemExit as exc:  # --help, --version: argparse printed and exits
             return exc.code if isinstance(exc.code, int) else EXIT_INVALID
         if not getattr(args, "_run", None):
-            parser.print_help(sys.stderr)
-            return EXIT_INVALID
+            return _fail("rotornet: error: a command is required (rotornet --help lists "
+                         "them)", EXIT_INVALID)
         code = int(args._run(args) or 0)
         sys.stdout.flush()  # a closed pipe is found here, inside the handlers
         return code

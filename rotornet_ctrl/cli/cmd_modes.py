@@ -14,7 +14,7 @@ def add_arguments(p):
     p.add_argument("--net", choices=("standard", "isotensoid"), default="standard",
                    help="standard: truncated 70 deg net with 5 %% tip tabs (Section III); "
                         "isotensoid: flat untruncated disk, no tips (default: standard)")
-    p.add_argument("--hub-radius", type=real("hub_radius", 0.0, 1.0, hi_open=True),
+    p.add_argument("--hub-radius", type=real("hub_radius_over_R", 0.0, 1.0, hi_open=True),
                    default=None, metavar="B",
                    help="hub clamp-ring radius as b/R (default 0.075, Section II)")
     p.add_argument("--coning", type=quantity("deg", "rad", "coning"), default=0.0, metavar="DEG",

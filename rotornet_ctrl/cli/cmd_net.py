@@ -25,7 +25,7 @@ def add_arguments(p):
     p.add_argument("--gamma-tip", type=real("gamma_tip", 0.0, 90.0, lo_open=True, hi_open=True),
                    default=70.0, metavar="DEG",
                    help="fibre angle at the truncation radius, degrees in (0, 90) (default 70)")
-    p.add_argument("--hub-radius", type=real("hub_radius", 0.0, 1.0, hi_open=True),
+    p.add_argument("--hub-radius", type=real("hub_radius_over_R", 0.0, 1.0, hi_open=True),
                    default=0.075, metavar="B_OVER_R",
                    help="hub clamp-ring radius over the effective radius R (default 0.075: "
                         "a ring 15 %% of the disk diameter, Section II)")
