@@ -7,8 +7,12 @@ before the quantity asked for exists) raises :class:`ComputationError`, which sa
 why.  The command line maps the first to exit code 2 and the second to 1.
 """
 
-__all__ = ["ComputationError"]
+__all__ = ["ComputationError", "RotornetWarning"]
 
 
 class ComputationError(RuntimeError):
     """A valid computation failed; the message says why (never a silent NaN)."""
+
+
+class RotornetWarning(UserWarning):
+    """A result computed, with a caveat the user must see (the CLI prints it, one line)."""

@@ -330,6 +330,38 @@ def test_library_warnings_do_not_leak_own_warnings_are_one_line(capsys, monkeypa
     assert (code, out, err) == (0, "done\n", [])
 
 
+def test_own_warnings_are_shown_once_after_success(capsys, monkeypatch):
+    from rotornet_ctrl.cli import cmd_cases
+    from rotornet_ctrl.errors import RotornetWarning
+
+    def caveat(args):
+        for _ in range(3):
+            warnings.warn("condition off equilibrium\nsecond line", RotornetWarning,
+                          stacklevel=1)
+        return 0
+
+    monkeypatch.setattr(cmd_cases, "run", caveat)
+    code, out, err = run(capsys, ["cases"])
+    assert (code, out) == (0, "")
+    assert err == ["rotornet: warning: condition off equilibrium second line"]
+
+
+def test_unreadable_file_is_an_input_error(tmp_path, monkeypatch):
+    from pathlib import Path as P
+
+    from rotornet_ctrl._validate import read_toml
+
+    f = tmp_path / "g.toml"
+    f.write_text("a = 1\n")
+
+    def denied(self):
+        raise PermissionError(13, "Permission denied", str(self))
+
+    monkeypatch.setattr(P, "read_bytes", denied)
+    with pytest.raises(ValueError, match="gains file = .* cannot be read: Permission denied"):
+        read_toml(f, "gains file")
+
+
 @pytest.mark.parametrize("exc, code, word", [
     (KeyError("x"), 1, "internal error: KeyError"),
     (ZeroDivisionError("float division by zero"), 1, "internal error"),

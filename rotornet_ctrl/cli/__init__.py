@@ -41,7 +41,7 @@ from rotornet_ctrl import __version__
 from rotornet_ctrl import _validate as v
 from rotornet_ctrl.cli._common import (EXIT_BROKEN_PIPE, EXIT_FAILED, EXIT_INTERRUPTED,
                                        EXIT_INVALID, EXIT_OK)
-from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.errors import ComputationError, RotornetWarning
 
 __all__ = ["main", "build_parser"]
 
@@ -126,12 +126,18 @@ def _check_argv(argv):
                               f"long; at most {MAX_ARGUMENT_CHARS} are accepted")
 
 
+_PACKAGE_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
 def _show_own_warnings(caught):
+    # rotornet_ctrl's own caveats (RotornetWarning, or a UserWarning raised in the
+    # package) are for the user; numpy/pint/Python warnings are not.
     seen = set()
     for w in caught:
-        if not issubclass(w.category, UserWarning) or issubclass(w.category, RuntimeWarning):
-            continue
-        if "rotornet_ctrl" not in str(w.filename):
+        own = issubclass(w.category, RotornetWarning) or (
+            w.category is UserWarning
+            and os.path.abspath(str(w.filename)).startswith(_PACKAGE_DIR + os.sep))
+        if not own:
             continue
         msg = _one_line(f"rotornet: warning: {w.message}")
         if msg not in seen:
