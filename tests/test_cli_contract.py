@@ -132,6 +132,36 @@ def test_nonfinite_result_is_a_computation_error_naming_the_quantity(capsys, mon
     assert_error(capsys, ["cases"], 1, "growth_rate_per_s = nan")
 
 
+@pytest.mark.parametrize("printed, code", [
+    ("time to double       inf s\n", 1), ("growth -nan 1/s\n", 1), ("x = INF\n", 1),
+    ("information on infinite and nano things\n", 0), ("x = 1.5e+300\n", 0),
+])
+def test_text_output_is_checked_finite(capsys, monkeypatch, printed, code):
+    from rotornet_ctrl.cli import cmd_cases
+
+    def text(args):
+        print("header")
+        print(printed, end="")
+        return 0
+
+    monkeypatch.setattr(cmd_cases, "run", text)
+    if code:
+        assert_error(capsys, ["cases"], 1, "not finite", printed.strip()[:10])
+    else:
+        assert run(capsys, ["cases"])[:2] == (0, "header\n" + printed)
+
+
+def test_half_printed_output_is_dropped_on_error(capsys, monkeypatch):
+    from rotornet_ctrl.cli import cmd_cases
+
+    def half(args):
+        print("first table row")
+        raise ComputationError("solver did not converge at row 2")
+
+    monkeypatch.setattr(cmd_cases, "run", half)
+    assert_error(capsys, ["cases"], 1, "row 2")
+
+
 # --- units --------------------------------------------------------------------------
 
 @pytest.mark.parametrize("text", ["5 %", "0.1 m/m", "3 dimensionless", "0.2 percent"])

@@ -23,15 +23,18 @@ Exit status (the contract scripts can rely on; README "Exit status"):
   141  stdout closed by the reader (``rotornet net --json | head -c 100``):
        nothing more is written, no message (128 + SIGPIPE, as a shell reports it).
 
-On any error exactly one line goes to stderr and nothing to stdout; never a
+On any error exactly one line goes to stderr and nothing to stdout (the output is
+held until the command ends, and checked for non-finite numbers); never a
 traceback.  Library warnings (numpy, pint, Python) are captured and not shown;
 rotornet_ctrl's own warnings are shown one line each after a successful run.
 """
 
 import argparse
 import importlib
+import io
 import os
 import pkgutil
+import re
 import sys
 import warnings
 
@@ -40,7 +43,7 @@ import numpy as np
 from rotornet_ctrl import __version__
 from rotornet_ctrl import _validate as v
 from rotornet_ctrl.cli._common import (EXIT_BROKEN_PIPE, EXIT_FAILED, EXIT_INTERRUPTED,
-                                       EXIT_INVALID, EXIT_OK)
+                                       EXIT_INVALID, EXIT_OK, EXIT_VERDICT)
 from rotornet_ctrl.errors import ComputationError, RotornetWarning
 
 __all__ = ["main", "build_parser"]
@@ -171,14 +174,34 @@ def main(argv=None):
         130 interrupted, 141 stdout closed by the reader.
     """
     argv = sys.argv[1:] if argv is None else list(argv)
+    real_stdout = sys.stdout
+    state = {"help": False}
     try:
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            with np.errstate(all="warn"):
-                code = _run(argv)
+        # stdout is held until the command ends: on an error nothing of a half-printed
+        # result reaches the reader, and the text is checked for non-finite numbers.
+        held = io.StringIO()
+        try:
+            sys.stdout = held
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                with np.errstate(all="warn"):
+                    code = _run(argv, state)
+        finally:
+            sys.stdout = real_stdout
+        text = held.getvalue()
+        if code not in (EXIT_OK, EXIT_VERDICT):
+            return code  # the one error line is on stderr; the held stdout is dropped
+        if not state["help"]:
+            bad = _NON_FINITE.search(text)
+            if bad:
+                line = text[text.rfind("\n", 0, bad.start()) + 1:].split("\n", 1)[0]
+                return _fail(f"rotornet: computation failed: a result is not finite "
+                             f"({bad.group(0).strip()!r} in {v.echo(line.strip(), 80)})",
+                             EXIT_FAILED)
         if code == EXIT_OK:
             _show_own_warnings(caught)
-        sys.stdout.flush()
+        real_stdout.write(text)
+        real_stdout.flush()
         return code
     except BrokenPipeError:
         return _quiet_broken_pipe()
@@ -186,20 +209,24 @@ def main(argv=None):
         return _fail("rotornet: interrupted", EXIT_INTERRUPTED)
 
 
-def _run(argv):
+#: A number printed as nan or inf (a word of its own: not "information", "infinite").
+_NON_FINITE = re.compile(r"(?<![A-Za-z0-9_.])[-+]?(?:nan|inf(?:inity)?)(?![A-Za-z0-9_])",
+                         re.IGNORECASE)
+
+
+def _run(argv, state):
     try:
         _check_argv(argv)
         parser = build_parser()
         try:
             args = parser.parse_args(argv)
         except SystemExit as exc:  # --help, --version: argparse printed and exits
+            state["help"] = True
             return exc.code if isinstance(exc.code, int) else EXIT_INVALID
         if not getattr(args, "_run", None):
             return _fail("rotornet: error: a command is required (rotornet --help lists "
                          "them)", EXIT_INVALID)
-        code = int(args._run(args) or 0)
-        sys.stdout.flush()  # a closed pipe is found here, inside the handlers
-        return code
+        return int(args._run(args) or 0)
     except (BrokenPipeError, KeyboardInterrupt):
         raise
     except _UsageError as exc:
