@@ -169,7 +169,7 @@ hostile = st.one_of(
     _TEXT,
 )
 
-FUZZ = settings(max_examples=12, deadline=timedelta(seconds=60), derandomize=True,
+FUZZ = settings(max_examples=12, deadline=timedelta(seconds=60),
                 suppress_health_check=[HealthCheck.function_scoped_fixture,
                                        HealthCheck.filter_too_much, HealthCheck.too_slow])
 
