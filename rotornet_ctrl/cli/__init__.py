@@ -149,7 +149,7 @@ def _show_own_warnings(caught):
 
 
 def _quiet_broken_pipe():
-    # Python docs, "Note on SIGPIPE" (library/signal.html): point stdout at devnull so
+    # https://docs.python.org/3/library/signal.html#note-on-sigpipe: point stdout at devnull so
     # that the interpreter's final flush does not raise again, then exit.
     try:
         devnull = os.open(os.devnull, os.O_WRONLY)
