@@ -65,6 +65,11 @@ def test_range_is_stated_for_bounded_options(capsys):
     assert_error(capsys, ["modes", "--elements", "0"], 2, "elements", "[4, 400]")
     assert_error(capsys, ["net", "--gamma-tip", "95"], 2, "gamma_tip", "(0, 90)")
     assert_error(capsys, ["modes", "--hub-radius", "1"], 2, "hub_radius_over_R", "[0, 1)")
+    # quantities: the range in the report's unit whatever unit was written
+    assert_error(capsys, ["modes", "--coning", "1 rad"], 2, "coning = 57.2958 deg",
+                 "[0, 45] deg")
+    assert_error(capsys, ["materials", "--temperature", "-500 degF"], 2,
+                 "(-459.67, 100000] degF")
 
 
 # --- overflow and size ------------------------------------------------------------

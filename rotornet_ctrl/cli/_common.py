@@ -20,7 +20,7 @@ from rotornet_ctrl import units as u
 from rotornet_ctrl._json import jsonable
 from rotornet_ctrl.errors import ComputationError
 
-__all__ = ["quantity", "real", "integer", "emit_json", "check_result",
+__all__ = ["quantity", "bounded_quantity", "real", "integer", "emit_json", "check_result",
            "EXIT_OK", "EXIT_FAILED", "EXIT_INVALID", "EXIT_VERDICT", "EXIT_INTERRUPTED",
            "EXIT_BROKEN_PIPE"]
 
@@ -63,6 +63,27 @@ def quantity(report_unit, si_unit, name):
     (7924.8, 7924.8)
     """
     return _argparse_type(name, lambda text: u.parse_quantity(text, report_unit, si_unit, name))
+
+
+def bounded_quantity(report_unit, si_unit, name, lo, hi, *, lo_open=False, hi_open=False):
+    """Like :func:`quantity`, and the value must lie in ``[lo, hi]`` (report units).
+
+    The message states the range in the report's unit, whatever unit the user wrote.
+
+    Examples
+    --------
+    >>> f = bounded_quantity("deg", "rad", "coning", 0.0, 90.0, hi_open=True)
+    >>> round(f("0.5 rad"), 3)
+    0.5
+    """
+
+    def parse(text):
+        x = u.parse_quantity(text, report_unit, si_unit, name)
+        shown = u.parse_quantity(f"{x!r} {si_unit}", si_unit, report_unit, name)
+        v.check_range(name, shown, lo, hi, report_unit, lo_open=lo_open, hi_open=hi_open)
+        return x
+
+    return _argparse_type(name, parse)
 
 
 def real(name, lo=-math.inf, hi=math.inf, *, lo_open=False, hi_open=False):

@@ -16,7 +16,7 @@ HELP = ("idealized ballistic entry (Table 2): temperature, velocity and decelera
 
 
 def add_arguments(p):
-    from rotornet_ctrl.cli._common import quantity, real
+    from rotornet_ctrl.cli._common import bounded_quantity, quantity, real
 
     p.add_argument("--weight", required=True, type=quantity("lbf", "N", "weight"),
                    help="vehicle weight W (bare number: lb)")
@@ -26,7 +26,8 @@ def add_arguments(p):
                    type=real("cd", 0.0, 100.0, lo_open=True), help="constant drag coefficient C_D")
     p.add_argument("--velocity", required=True, type=quantity("ft/s", "m/s", "velocity"),
                    help="entry velocity u_i (bare number: ft/s)")
-    p.add_argument("--angle", required=True, type=quantity("deg", "deg", "angle"),
+    p.add_argument("--angle", required=True,
+                   type=bounded_quantity("deg", "deg", "angle", 0.0, 90.0, lo_open=True),
                    help="entry angle below the horizontal, (0, 90] (bare number: deg)")
     p.add_argument("--scale-height", required=True,
                    type=quantity("ft", "m", "scale_height"),

@@ -10,9 +10,10 @@ HELP = ("list the fibre materials: density, zero-strength temperature, optimum o
 
 
 def add_arguments(p):
-    from rotornet_ctrl.cli._common import quantity
+    from rotornet_ctrl.cli._common import bounded_quantity
 
-    p.add_argument("--temperature", type=quantity("degF", "K", "temperature"), default=None,
+    p.add_argument("--temperature", default=None,
+                   type=bounded_quantity("degF", "K", "temperature", -459.67, 1e5, lo_open=True),
                    help="also give each strength at this temperature (bare number: degF)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 

@@ -2,7 +2,7 @@
 
 import math
 
-from rotornet_ctrl.cli._common import check_result, emit_json, integer, quantity, real
+from rotornet_ctrl.cli._common import bounded_quantity, check_result, emit_json, integer, real
 
 COMMAND = "modes"
 HELP = ("net vibration modes of one circumferential harmonic (cycles/rev, rotating frame): "
@@ -17,9 +17,10 @@ def add_arguments(p):
     p.add_argument("--hub-radius", type=real("hub_radius_over_R", 0.0, 1.0, hi_open=True),
                    default=None, metavar="B",
                    help="hub clamp-ring radius as b/R (default 0.075, Section II)")
-    p.add_argument("--coning", type=quantity("deg", "rad", "coning"), default=0.0, metavar="DEG",
+    p.add_argument("--coning", type=bounded_quantity("deg", "rad", "coning", 0.0, 45.0),
+                   default=0.0, metavar="DEG",
                    help="hub coning angle of the coned equilibrium (deg; '0.5 rad' accepted); "
-                        "0 = flat net (default)")
+                        "0 = flat net (default); 0..45 deg")
     p.add_argument("--harmonic", type=integer("harmonic", 0, 100), default=1, metavar="N",
                    help="circumferential harmonic n, 0..100 (default 1, the tilting family)")
     p.add_argument("--modes", type=integer("modes", 1, 100), default=4, metavar="K",

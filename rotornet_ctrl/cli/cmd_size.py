@@ -14,7 +14,7 @@ HELP = ("size a Rotornet (Section VII): radius, rotor weight fraction, thickness
 
 
 def add_arguments(p):
-    from rotornet_ctrl.cli._common import quantity, real
+    from rotornet_ctrl.cli._common import bounded_quantity, quantity, real
     from rotornet_ctrl.materials import MATERIALS
     from rotornet_ctrl.sizing import PROGRAMS
 
@@ -24,7 +24,8 @@ def add_arguments(p):
                    help="entry velocity u_i, or the glide speed (bare number: ft/s)")
     p.add_argument("--load-factor", required=True, type=real("load_factor", 0.0, 1e4, lo_open=True),
                    help="maximum load factor N_N (ballistic) or N (glide), in g")
-    p.add_argument("--temperature", required=True, type=quantity("degF", "K", "temperature"),
+    p.add_argument("--temperature", required=True,
+                   type=bounded_quantity("degF", "K", "temperature", -459.67, 1e5, lo_open=True),
                    help="maximum rim temperature (bare number: degF)")
     p.add_argument("--material", required=True,
                    help=f"fibre: one of {', '.join(MATERIALS)}")
@@ -36,9 +37,13 @@ def add_arguments(p):
                    default=1.75, help="drag coefficient (default 1.75)")
     p.add_argument("--eps-vf", type=real("eps_vf", 0.0, 100.0, lo_open=True), default=1.4,
                    help="emissivity times view factor (default 1.4)")
-    p.add_argument("--coning-angle", type=quantity("deg", "deg", "coning_angle"), default=None,
+    p.add_argument("--coning-angle", default=None,
+                   type=bounded_quantity("deg", "deg", "coning_angle", 0.0, 90.0, lo_open=True,
+                                         hi_open=True),
                    help="hub coning at the design point (deg; defaults 25/30/30 by program)")
-    p.add_argument("--material-temperature", type=quantity("degF", "K", "material_temperature"),
+    p.add_argument("--material-temperature",
+                   type=bounded_quantity("degF", "K", "material_temperature", -459.67, 1e5,
+                                         lo_open=True),
                    default=None,
                    help="temperature of the working stress if not --temperature (degF)")
     p.add_argument("--scale-height", type=quantity("ft", "m", "scale_height"), default=None,
