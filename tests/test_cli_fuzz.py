@@ -206,7 +206,7 @@ def test_hostile_value_keeps_the_contract(command, dest, action, value, tmp_path
 @pytest.mark.slow
 @pytest.mark.parametrize("command, dest, action", _SLOW,
                          ids=[f"{c}-{d}" for c, d, _ in _SLOW])
-@settings(FUZZ, max_examples=5)
+@settings(FUZZ, max_examples=3)  # augment-map --quick is ~8 s a run
 @given(value=hostile)
 def test_hostile_free_text_of_heavy_commands(command, dest, action, value, tmp_path_factory,
                                              monkeypatch):
