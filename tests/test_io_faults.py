@@ -598,7 +598,8 @@ _SIZE = ["size", "--weight", "10000", "--load-factor", "10", "--temperature", "1
 
 @pytest.mark.parametrize("extra, code, expected", [
     # Before: a glide coned to 90 deg sized "normally" (W_R/W_P = 1.7 %).
-    (["--velocity", "36000", "--program", "glide", "--coning-angle", "90"], 2,
+    # (90 deg itself is now refused by the option's own range (0, 90) deg)
+    (["--velocity", "36000", "--program", "glide", "--coning-angle", "89"], 2,
      "shock-detachment limit"),
     (["--velocity", "36000", "--coning-angle", "34"], 2, "shock-detachment limit"),
     # Before: 1e6 ft/s (305 km/s) sized, with a rotor 1.5 times its payload.

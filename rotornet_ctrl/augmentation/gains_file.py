@@ -26,7 +26,7 @@ Read with :mod:`tomllib`; written by hand (a few scalar and array keys), with
 import math
 import tomllib
 
-from rotornet_ctrl._io import atomic_write, check_output_file, read_text
+from rotornet_ctrl._io import atomic_write, check_output_file
 
 from rotornet_ctrl.augmentation.loop import AugmentationGains
 from rotornet_ctrl.augmentation.tuning import GainSchedule
@@ -104,11 +104,9 @@ def is_gains_file(data):
 
 
 def _load(path):
-    text = read_text(path, "gains file")
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"gains file = {str(path)!r} is not valid TOML: {exc}") from None
+    from rotornet_ctrl._validate import read_toml  # every read fault a ValueError
+
+    return read_toml(path, "gains file")
 
 
 def _num(table, key, where):

@@ -24,9 +24,12 @@ Meanings (the same in every command's ``--help``)
 ``--fail-unstable``
     Exit with status :data:`EXIT_UNSTABLE` (3, "computed, but the result violates
     a limit or is unstable") when the verdict is unstable; without it a verdict
-    never changes the exit status (0).  The same code ``rotornet simulate`` uses
-    for a run that ends on a failure event.
+    never changes the exit status (0).  The same code ``rotornet simulate
+    --fail-on-event`` uses for a run that ends on a failure event
+    (:data:`rotornet_ctrl.cli._common.EXIT_VERDICT`).
 """
+
+from rotornet_ctrl.cli._common import EXIT_VERDICT
 
 
 __all__ = ["EXIT_UNSTABLE", "add_case_argument", "add_point_argument", "add_program_argument",
@@ -37,7 +40,7 @@ __all__ = ["EXIT_UNSTABLE", "add_case_argument", "add_point_argument", "add_prog
 #: Exit status of a command whose computation succeeded but whose result is unstable
 #: (or violates a limit), with ``--fail-unstable``.  0 ok, 1 failed computation, 2 bad
 #: input, 3 this.
-EXIT_UNSTABLE = 3
+EXIT_UNSTABLE = EXIT_VERDICT
 
 _KS_UNITS = ("N*m/radian", "N*m/radian")
 _CS_UNITS = ("N*m*s/radian", "N*m*s/radian")
@@ -88,10 +91,10 @@ def add_vehicle_arguments(p, cg_height=True, hub_radius=True):
 
 def add_loop_arguments(p):
     """Add the loop options ``--gain --phase --ks --cs --gyro-lag --gains``."""
-    from rotornet_ctrl.cli._common import quantity
+    from rotornet_ctrl.cli._common import quantity, real
 
-    p.add_argument("--gain", type=float, default=None,
-                   help="|A|, rad of hub tilt per rad of gyro error")
+    p.add_argument("--gain", type=real("gain", 0.0, 1e3), default=None,
+                   help="|A|, rad of hub tilt per rad of gyro error, in [0, 1000]")
     p.add_argument("--phase", type=quantity("deg", "rad", "phase"), default=None,
                    help="phase of A (deg; + in the spin direction)")
     p.add_argument("--ks", type=quantity(*_KS_UNITS, "ks"), default=None,
@@ -119,11 +122,14 @@ def verdict_exit(args, stable):
 def _fraction_or_length(text, R, name):
     from rotornet_ctrl import units as u
 
+    from rotornet_ctrl import _validate as v
+
     s = str(text).strip()
     try:
-        return float(s) * R
+        x = float(s)
     except ValueError:
         return u.parse_quantity(s, "m", "m", name)
+    return v.check_finite(name, x, "(fraction of R)") * R
 
 
 def vehicle_changes(args):

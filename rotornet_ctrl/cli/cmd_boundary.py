@@ -28,8 +28,11 @@ def add_arguments(p):
                             "base of the search")
     co.add_point_argument(p, "peak-deceleration")
     co.add_program_argument(p)
-    p.add_argument("--hub-radii", nargs="+", type=float, metavar="B", default=None,
-                   help="hub radii as b/R (default 0.05 0.075 0.10 0.15)")
+    from rotornet_ctrl.cli._common import real
+
+    p.add_argument("--hub-radii", nargs="+", type=real("hub_radii", 0.0, 1.0, hi_open=True),
+                   metavar="B", default=None,
+                   help="hub radii as b/R in [0, 1) (default 0.05 0.075 0.10 0.15)")
     p.add_argument("--quick", action="store_true", help="coarser grid (same tolerances)")
     p.add_argument("--out", metavar="DIR", default=None, help="write CSV, JSON and PNG here")
     co.add_vehicle_arguments(p, cg_height=False, hub_radius=False)

@@ -10,15 +10,16 @@ HELP = ("list the fibre materials: density, zero-strength temperature, optimum o
 
 
 def add_arguments(p):
-    from rotornet_ctrl.cli._common import quantity
+    from rotornet_ctrl.cli._common import bounded_quantity
 
-    p.add_argument("--temperature", type=quantity("degF", "K", "temperature"), default=None,
+    p.add_argument("--temperature", default=None,
+                   type=bounded_quantity("degF", "K", "temperature", -459.67, 1e5, lo_open=True),
                    help="also give each strength at this temperature (bare number: degF)")
     p.add_argument("--json", action="store_true", help="one JSON object on stdout")
 
 
 def run(args):
-    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.cli._common import check_result, emit_json
     from rotornet_ctrl.units import both_units
     from rotornet_ctrl.materials import MATERIALS
 
@@ -44,6 +45,7 @@ def run(args):
     if args.json:
         emit_json({"materials": items})
         return 0
+    check_result(items, "materials")
     print(f"{'material':<12s} {'density':>8s} {'zero str.':>10s} {'optimum':>9s} "
           f"{'s_ult(opt)':>11s}" + (f" {'s_ult(T)':>9s}" if args.temperature else ""))
     print(f"{'':<12s} {'kg/m^3':>8s} {'degF':>10s} {'degF':>9s} {'ksi':>11s}"
