@@ -25,7 +25,7 @@ frames, signs and assumptions):
    linearisation), averaged over psi exactly, and integrated along the generator
    by replacing s**k with the mass moments ``Mn_k`` (kinetic energy, deceleration
    field) or the area moments ``A_k`` (Newtonian pressure).
-3. Lagrange's equations of the quadratic Lagrangian (``LagrangesMethod``) plus the
+3. Lagrange's equations of the quadratic Lagrangian (read off its coefficients) plus the
    generalised forces of the hub damper, the actuator and the linearised Newtonian
    pressure give M q'' + (D + G) q' + K_tot q = B u.  The steady coned state is
    checked to be an equilibrium of the eight coordinates; the collective hinge
@@ -108,36 +108,119 @@ t = me.dynamicsymbols._t
 Cpsi, Spsi = sp.symbols("C_psi S_psi", real=True)
 
 
+def _series(expr, order):
+    """Coefficients [c_0, ..., c_order] of ``expr`` as a polynomial in eps (truncated).
+
+    Walks the expression tree and multiplies truncated coefficient lists, so no term
+    beyond eps**order is ever formed: expanding the full products first (and dropping
+    the high orders afterwards) was most of the derivation's run time.  ``expr`` must
+    be polynomial in eps (the trigonometric functions of eps Q already replaced by
+    their series); the coefficients come back unexpanded.
+    """
+    memo = {}
+
+    def mul(a, c):
+        return [sp.Add(*[a[i] * c[k - i] for i in range(k + 1)
+                         if a[i] != 0 and c[k - i] != 0]) for k in range(order + 1)]
+
+    def walk(e):
+        if not e.has(eps):
+            return [e] + [sp.S.Zero] * order
+        if e in memo:
+            return memo[e]
+        if e == eps:
+            out = [sp.S.Zero, sp.S.One] + [sp.S.Zero] * (order - 1)
+            out = out[:order + 1]
+        elif e.is_Add:
+            parts = [walk(a) for a in e.args]
+            out = [sp.Add(*[p[k] for p in parts]) for k in range(order + 1)]
+        elif e.is_Mul:
+            out = None
+            for a in e.args:
+                out = walk(a) if out is None else mul(out, walk(a))
+        elif e.is_Pow and e.exp.is_Integer and e.exp > 0:
+            base = walk(e.base)
+            out = base
+            for _ in range(int(e.exp) - 1):
+                out = mul(out, base)
+        else:
+            raise ValueError(f"not polynomial in epsilon: {e}")
+        memo[e] = out
+        return out
+
+    return walk(sp.sympify(expr))
+
+
 def _trunc(expr, order):
-    """Keep the terms of ``expr`` up to eps**order (expr expanded)."""
-    expr = sp.expand(expr)
-    return sp.Add(*[expr.coeff(eps, k) * eps**k for k in range(order + 1)])
+    """Keep the terms of ``expr`` up to eps**order (coefficients expanded)."""
+    return sp.Add(*[sp.expand(c) * eps**k for k, c in enumerate(_series(expr, order))])
 
 
 def _coeff(expr, k):
-    return sp.expand(expr).coeff(eps, k)
+    """The coefficient of eps**k of ``expr`` (polynomial in eps), expanded."""
+    return sp.expand(_series(expr, k)[k])
+
+
+def _terms(expr):
+    """(coefficient, {base: exponent}) of each term of the expanded ``expr``."""
+    for term in sp.Add.make_args(sp.expand(expr)):
+        yield term, term.as_powers_dict()
 
 
 def _psi_average(expr):
     """Average a polynomial in cos(psi), sin(psi) over one revolution, exactly."""
-    expr = sp.expand(expr.subs({sp.cos(psi): Cpsi, sp.sin(psi): Spsi}))
-    poly = sp.Poly(expr, Cpsi, Spsi)
-    out = 0
-    for (m, n), c in poly.terms():
+    expr = sp.expand(expr.xreplace({sp.cos(psi): Cpsi, sp.sin(psi): Spsi}))
+    out = []
+    for term, pw in _terms(expr):
+        m, n = int(pw.get(Cpsi, 0)), int(pw.get(Spsi, 0))
         if m % 2 or n % 2:
             continue
+        c = term / (Cpsi**m * Spsi**n)
         # <cos^m sin^n> = (m-1)!! (n-1)!! / (m+n)!!  (m, n even)
-        out += c * sp.factorial2(m - 1) * sp.factorial2(n - 1) / sp.factorial2(m + n)
-    return sp.expand(out)
+        out.append(c * sp.factorial2(m - 1) * sp.factorial2(n - 1) / sp.factorial2(m + n))
+    assert not sp.Add(*out).has(psi), "psi left after the azimuth average"
+    return sp.expand(sp.Add(*out))
 
 
 def _s_integral(expr, moments):
     """Replace s**k by the moment symbol moments[k] (the integral along the generator)."""
-    poly = sp.Poly(sp.expand(expr), s)
-    out = 0
-    for (k,), c in poly.terms():
-        out += c * moments[k]
-    return sp.expand(out)
+    out = []
+    for term, pw in _terms(expr):
+        k = int(pw.get(s, 0))
+        out.append(term / s**k * moments[k])
+    return sp.expand(sp.Add(*out))
+
+
+def _quadratic_matrix(expr, x, y=None):
+    """Matrix H with expr = x^T H y (y None: expr = x^T H x / 2, H symmetric).
+
+    ``expr`` must be a polynomial that is bilinear in (x, y) (quadratic in x).
+    """
+    xs = list(x)
+    ys = xs if y is None else list(y)
+    H = sp.zeros(len(xs), len(ys))
+    ix = {v: i for i, v in enumerate(xs)}
+    iy = {v: i for i, v in enumerate(ys)}
+    for term, pw in _terms(expr):
+        fx = [(v, e) for v, e in pw.items() if v in ix]
+        fy = [(v, e) for v, e in pw.items() if v in iy]
+        if y is None:
+            if sum(e for _, e in fx) != 2:
+                raise ValueError(f"not quadratic: {term}")
+            if len(fx) == 1:
+                v = fx[0][0]
+                H[ix[v], ix[v]] += 2 * term / v**2
+            else:
+                (v1, _), (v2, _) = fx
+                c = term / (v1 * v2)
+                H[ix[v1], ix[v2]] += c
+                H[ix[v2], ix[v1]] += c
+        else:
+            if len(fx) != 1 or len(fy) != 1 or fx[0][1] != 1 or fy[0][1] != 1:
+                raise ValueError(f"not bilinear: {term}")
+            v1, v2 = fx[0][0], fy[0][0]
+            H[ix[v1], iy[v2]] += term / (v1 * v2)
+    return H.applyfunc(sp.expand)
 
 
 def derive():
@@ -276,7 +359,9 @@ def derive():
     area = {0: A0, 1: A1, 2: A2, 3: A3}
     Qaero = []
     for Qi in list(Q) + [Z_]:
-        J_i = R_el.diff(Qi).applyfunc(lambda e: _trunc(sp.expand(e / eps), 1))
+        # dR/dQ_i / eps to first order: R_el.diff(Qi) starts at eps**1
+        J_i = R_el.diff(Qi).applyfunc(
+            lambda e: (lambda c: sp.expand(c[1]) + eps * sp.expand(c[2]))(_series(e, 2)))
         integrand = _trunc((fvec.T * J_i)[0], 1)
         Qaero.append(2 * sp.pi * _s_integral(_psi_average(integrand), area))
     drag = -2 * sp.pi * _s_integral(_psi_average(f0[2]), area)
@@ -294,25 +379,22 @@ def derive():
     hinge_dec = sp.expand(hinge.subs({qbar: 0}) - hinge_cf)       # deceleration
     assert sp.expand(hinge - hinge_cf - hinge_aero - hinge_dec) == 0
 
-    # -- quadratic Lagrangian -> LagrangesMethod --------------------------------
-    back = {Qi: qi for Qi, qi in zip(Q, qf, strict=True)}
-    back |= {Qdi: qdi for Qdi, qdi in zip(Qd, qd, strict=True)}
-    back[Z_] = 0
-
-    def second(expr):
-        return _coeff(expr, 2).xreplace(back)
-
-    T2 = second(T)
-    V2 = second(V)
-    lm = me.LagrangesMethod(T2 - V2, qf)
-    eom = sp.Matrix(lm.form_lagranges_equations()).applyfunc(sp.expand)
-    qdd = [qi.diff(t, 2) for qi in qf]
-    # eom = d/dt dL/dq' - dL/dq = M q'' + G q' + K_T q
-    Mmat = eom.jacobian(qdd).applyfunc(sp.expand)
-    Gmat = eom.jacobian(qd).applyfunc(sp.expand)
-    K_T = eom.jacobian(qf).applyfunc(sp.expand)
-    assert (eom - Mmat * sp.Matrix(qdd) - Gmat * sp.Matrix(qd) - K_T * sp.Matrix(qf)
-            ).applyfunc(sp.expand) == sp.zeros(8, 1), "the quadratic Lagrangian is linear"
+    # -- Lagrange's equations of the quadratic Lagrangian -------------------------
+    # L2 = T2 - V2 = qd^T M qd / 2 + qd^T F q - q^T K_T q / 2 (T2, V2 the eps**2 parts;
+    # no linear terms: the steady state is an equilibrium, checked above) gives
+    # d/dt dL/dqd - dL/dq = M q'' + (F - F^T) q' + K_T q exactly, so M, G = F - F^T
+    # and K_T are read off the coefficients of the quadratic form (the same as
+    # LagrangesMethod on L2, without differentiating the full expressions).
+    T2 = _coeff(T, 2).xreplace({Z_: 0})
+    V2 = _coeff(V, 2).xreplace({Z_: 0})
+    assert not V2.has(*Qd), "the potential does not depend on the rates"
+    T_dd = sp.Add(*[t_ for t_, pw in _terms(T2) if sum(pw.get(v_, 0) for v_ in Qd) == 2])
+    T_dq = sp.Add(*[t_ for t_, pw in _terms(T2) if sum(pw.get(v_, 0) for v_ in Qd) == 1])
+    T_qq = sp.expand(T2 - T_dd - T_dq)
+    Mmat = _quadratic_matrix(T_dd, Qd)
+    Fmat = _quadratic_matrix(T_dq, Qd, Q)
+    Gmat = (Fmat - Fmat.T).applyfunc(sp.expand)
+    K_T = (_quadratic_matrix(V2, Q) - _quadratic_matrix(T_qq, Q)).applyfunc(sp.expand)
     # split the displacement terms by origin
     K_T_inertia = K_T.subs({a_d: 0, k_h: 0}).applyfunc(sp.expand)
     K_dec = (K_T.subs({k_h: 0}) - K_T_inertia).applyfunc(sp.expand)
@@ -320,9 +402,9 @@ def derive():
 
     # damper, actuator and aerodynamics: generalised forces Q = -D q' - K_a q + B u;
     # the linear aerodynamic forces are the eps^1 terms (eps^0 vanish: checked above)
-    Qa_lin = sp.Matrix([_coeff(Qaero[i], 1) for i in range(8)]).xreplace(back)
-    D_aero = -Qa_lin.jacobian(qd).applyfunc(sp.expand)
-    K_aero = -Qa_lin.jacobian(qf).applyfunc(sp.expand)
+    Qa_lin = sp.Matrix([_coeff(Qaero[i], 1) for i in range(8)]).xreplace({Z_: 0})
+    D_aero = -Qa_lin.jacobian(Qd).applyfunc(sp.expand)
+    K_aero = -Qa_lin.jacobian(Q).applyfunc(sp.expand)
     D_hub = sp.zeros(8, 8)
     D_hub[2, 2] = c_h
     D_hub[6, 6] = c_h
