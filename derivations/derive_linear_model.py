@@ -87,6 +87,7 @@ PARAMS = [
     (A1, "generator area moment integral_0^L s ds (m^2)"),
     (A2, "generator area moment integral_0^L s^2 ds (m^3)"),
     (A3, "generator area moment integral_0^L s^3 ds (m^4)"),
+    (None, None),  # replaced by KAPPA below (defined with its comment)
 ]
 
 COORDS = ["x_p", "alpha_x", "gamma_x", "eta_x", "y_p", "alpha_y", "gamma_y", "eta_y"]
@@ -103,6 +104,9 @@ eps = sp.Symbol("epsilon")
 # as a (nearly) rigid body with respect to the hub").  Both are generated.
 KAPPA = sp.Symbol("kappa", real=True)
 NET_TILT = {"flap": 0, "rigid": 1}
+PARAMS[-1] = (KAPPA, "lead-lag participation of the net tilt mode (dimensionless): 0 generators flap "
+                     "only (net_tilt='flap'), 1 (nearly) rigid tilt of the cone "
+                     "(net_tilt='rigid', CR-247 Section IX); NET_TILT maps the names")
 s, psi = sp.symbols("s psi", real=True)
 t = me.dynamicsymbols._t
 Cpsi, Spsi = sp.symbols("C_psi S_psi", real=True)
@@ -546,8 +550,9 @@ def render_tex(res):
         "% (X_p, A, Gamma, H) = (x_p + i y_p, alpha_x + i alpha_y, gamma_x + i gamma_y,",
         "% eta_x + i eta_y).  Equation: M q'' + (D_hub + D_aero + G) q' + (K_inertia + K_decel",
         "% + K_spring + K_aero) q = B u.  kappa: lead-lag participation of the net tilt mode",
-        "% (0: generators flap only, linear_matrices; 1: (nearly) rigid tilt of the cone,",
-        "% linear_matrices_rigid_tilt).  Assembled (after the parts): M q'' + (D + G) q'",
+        "% (0: generators flap only, net_tilt='flap'; 1: (nearly) rigid tilt of the cone,",
+        "% net_tilt='rigid'; both one generated function of kappa).  Assembled (after the",
+        "% parts): M q'' + (D + G) q'",
         "% + (K + K_c) q = B u, y = C q, as rotornet_ctrl.dynamics.model.matrices builds them.",
     ]
     for name in MATRIX_ORDER:
@@ -644,33 +649,34 @@ def render_py(res):
                              "* 1.0")
                 k += 1
             else:
-                lines.append(f"    {nm} = numpy.zeros(_shape + {shp})")
+                # filled with the batch axes last (each entry a contiguous write: an
+                # element-by-element fill of (..., 8, 8) strides through memory and
+                # was most of the cost of a large batch), returned as a (..., 8, 8) view
+                lines.append(f"    {nm} = numpy.zeros({shp} + _shape)")
                 for i in range(shp[0]):
                     for j in range(shp[1]):
                         e = red[k]
                         k += 1
                         if e != 0:
-                            lines.append(f"    {nm}[..., {i}, {j}] = {printer.doprint(e)}")
+                            lines.append(f"    {nm}[{i}, {j}] = {printer.doprint(e)}")
+                lines.append(f"    {nm} = numpy.moveaxis({nm}, (0, 1), (-2, -1))")
             outs.append(nm)
         lines.append(f"    return {', '.join(outs)}")
         return "\n".join(lines)
 
-    mats = [res[n].subs(KAPPA, NET_TILT["flap"]) for n in MATRIX_ORDER]
-    mats_rigid = [res[n].subs(KAPPA, NET_TILT["rigid"]) for n in MATRIX_ORDER]
+    mats = [res[n] for n in MATRIX_ORDER]
     doc_names = {
         "linear_matrices": MATRIX_ORDER,
-        "linear_matrices_rigid_tilt": MATRIX_ORDER,
         "equilibrium_terms": ["hinge_cf", "hinge_aero_per_qbar", "hinge_dec_per_a_d",
                               "drag_per_qbar"],
     }
     f1 = func("linear_matrices",
-              "Return " + ", ".join(MATRIX_ORDER) + " (each (..., 8, 8)).",
+              "Return " + ", ".join(MATRIX_ORDER) + " (each (..., 8, 8)).\n\n"
+              "    ``kappa`` picks the kinematics of the net tilt mode (``NET_TILT``): 0 the\n"
+              "    generators flap only, 1 they also turn about the cone normal, so that the\n"
+              "    cone tilts (nearly) rigidly relative to the hub (CR-247 Section IX).  The\n"
+              "    arrays are views of storage with the batch axes last (``numpy.moveaxis``).",
               mats, [(8, 8)] * len(mats))
-    f1r = func("linear_matrices_rigid_tilt",
-               "Return " + ", ".join(MATRIX_ORDER) + " (each (..., 8, 8)), rigid-tilt net.\n\n"
-               "    The net mode with the lead-lag turn (kappa = 1): the cone tilts (nearly)\n"
-               "    rigidly relative to the hub, as CR-247 Section IX states.",
-               mats_rigid, [(8, 8)] * len(mats_rigid))
     eq_exprs = [res["hinge_cf"], sp.expand(res["hinge_aero"] / qbar),
                 sp.expand(res["hinge_dec"] / a_d), sp.expand(res["drag"] / qbar)]
     for e in eq_exprs[1:]:
@@ -691,9 +697,9 @@ def render_py(res):
         "",
         "Equation: M q'' + (D_hub + D_aero + G) q' + (K_inertia + K_decel + K_spring + K_aero) q",
         "= B u with q = COORDINATES, u = the generalised moments on (gamma_x, gamma_y).",
-        "``linear_matrices``: the net tilt mode flaps every generator about its hinge tangent",
-        "only (kappa = 0); ``linear_matrices_rigid_tilt``: with the lead-lag turn that makes",
-        "it the (nearly) rigid tilt of the cone of CR-247 Section IX (kappa = 1).",
+        "``linear_matrices``: with ``kappa = 0`` the net tilt mode flaps every generator about",
+        "its hinge tangent only; with ``kappa = 1`` it adds the lead-lag turn that makes it the",
+        "(nearly) rigid tilt of the cone of CR-247 Section IX (``NET_TILT`` maps the names).",
         "",
         "Argument order of every function (SI):",
         "",
@@ -701,12 +707,14 @@ def render_py(res):
     for p_, d in PARAMS:
         header.append(f"- ``{p_}``: {d}")
     header += ['"""', "", "import numpy", "",
-               "__all__ = [\"ARGUMENTS\", \"COORDINATES\", \"MATRICES\", \"linear_matrices\", "
-               "\"linear_matrices_rigid_tilt\", \"equilibrium_terms\"]", "",
+               "__all__ = [\"ARGUMENTS\", \"COORDINATES\", \"MATRICES\", \"NET_TILT\", "
+               "\"linear_matrices\", \"equilibrium_terms\"]", "",
                f"ARGUMENTS = {tuple(arg_names)!r}",
                f"COORDINATES = {tuple(COORDS)!r}",
-               f"MATRICES = {tuple(MATRIX_ORDER)!r}", "", ""]
-    body = "\n".join(header) + f1 + "\n\n\n" + f1r + "\n\n\n" + f2 + "\n"
+               f"MATRICES = {tuple(MATRIX_ORDER)!r}",
+               "#: kappa of each net_tilt name (the argument ``kappa``)",
+               f"NET_TILT = {dict((k, float(v_)) for k, v_ in NET_TILT.items())!r}", "", ""]
+    body = "\n".join(header) + f1 + "\n\n\n" + f2 + "\n"
     return body
 
 

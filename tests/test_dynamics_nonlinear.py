@@ -53,10 +53,10 @@ MASS_MOMENTS = [float(np.sum(WS * MU * S**k)) for k in range(3)]
 AREA_MOMENTS = [PAR["L"] ** (k + 1) / (k + 1) for k in range(4)]
 
 
-def _args(qbar, a_d, **over):
+def _args(qbar, a_d, kappa=1.0, **over):
     p = dict(PAR)
     p.update(over)
-    vals = dict(p, qbar=qbar, a_d=a_d, Mn0=MASS_MOMENTS[0], Mn1=MASS_MOMENTS[1],
+    vals = dict(p, qbar=qbar, a_d=a_d, kappa=kappa, Mn0=MASS_MOMENTS[0], Mn1=MASS_MOMENTS[1],
                 Mn2=MASS_MOMENTS[2], A0=AREA_MOMENTS[0], A1=AREA_MOMENTS[1],
                 A2=AREA_MOMENTS[2], A3=AREA_MOMENTS[3])
     return [np.asarray(vals[n], dtype=float) for n in gen.ARGUMENTS]
@@ -218,7 +218,7 @@ def linearisations(request):
                                    x0, 16)
     B_num = _complex_step_jacobian(lambda uu: rhs(0.0, x0.astype(complex), uu, params),
                                    np.zeros(2), 2)
-    lm = _assemble(_args(q, a), tilt)
+    lm = _assemble(_args(q, a, KAPPA[tilt]))
     A_sym, B_sym, _ = _first_order_from(lm)
     return dict(f0=np.real(f0), A_num=A_num, B_num=B_num, A_sym=A_sym, B_sym=B_sym, q=q, a=a,
                 tilt=tilt)
@@ -245,7 +245,7 @@ def test_linearisation_matches_numeric_jacobian(linearisations):
 def test_recovered_second_order_matrices_match(linearisations):
     """Each origin separately: velocity and displacement matrices from the numeric Jacobian."""
     q, a, tilt = linearisations["q"], linearisations["a"], linearisations["tilt"]
-    lm = _assemble(_args(q, a), tilt)
+    lm = _assemble(_args(q, a, KAPPA[tilt]))
     A_num = linearisations["A_num"]
     K_num = -lm.M @ A_num[8:, :8]
     C_num = -lm.M @ A_num[8:, 8:]
@@ -256,7 +256,7 @@ def test_recovered_second_order_matrices_match(linearisations):
     assert np.abs(C_num - lm.velocity).max() < 1e-5 * np.abs(lm.G).max()
     assert np.abs(K_num - lm.stiffness).max() < 1e-5 * np.abs(lm.stiffness).max()
     # the column load on its own: the decelaration part of the numeric stiffness
-    lm0 = _assemble(_args(q, 0.0), tilt)
+    lm0 = _assemble(_args(q, 0.0, KAPPA[tilt]))
     rhs0 = _complex_step_jacobian(
         lambda x: rhs(0.0, x, np.zeros(2, dtype=complex),
                       dict(qbar=q, a_d=0.0, kappa=KAPPA[tilt])),
@@ -300,6 +300,6 @@ def test_numeric_model_tells_the_two_net_kinematics_apart(linearisations):
     largest entry, observed 2-6; the bound 1e-2 is 1000x the agreement tolerance)."""
     other = {"rigid": "flap", "flap": "rigid"}[linearisations["tilt"]]
     A_other, _, _ = _first_order_from(_assemble(_args(linearisations["q"],
-                                                      linearisations["a"]), other))
+                                                      linearisations["a"], KAPPA[other])))
     scale = np.abs(A_other).max(axis=1, keepdims=True)
     assert np.max(np.abs(linearisations["A_num"] - A_other) / scale) > 1e-2

@@ -260,7 +260,8 @@ class FlightCondition:
                     J_h=self.hub_polar_inertia, k_h=self.hub_stiffness, c_h=self.hub_damping,
                     b=self.hub_radius, beta=self.coning, Omega=self.spin_rate,
                     qbar=self.dynamic_pressure, u=self.speed, a_d=self.deceleration,
-                    Mn0=mn[0], Mn1=mn[1], Mn2=mn[2], A0=am[0], A1=am[1], A2=am[2], A3=am[3])
+                    Mn0=mn[0], Mn1=mn[1], Mn2=mn[2], A0=am[0], A1=am[1], A2=am[2], A3=am[3],
+                    kappa=gen.NET_TILT[self.net_tilt])
         return [np.asarray(vals[n], dtype=float) for n in gen.ARGUMENTS]
 
     def drag(self):

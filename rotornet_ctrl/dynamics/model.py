@@ -131,15 +131,13 @@ class ComplexModel:
         return np.concatenate([ev, np.conj(ev)], axis=-1)
 
 
-_GENERATED = {"flap": gen.linear_matrices, "rigid": gen.linear_matrices_rigid_tilt}
-
-
-def _assemble(args, net_tilt="rigid"):
+def _assemble(args):
     """Build LinearMatrices from generated-function arguments (no validation).
 
-    ``net_tilt`` picks the generated kinematics of the net mode ("flap" or "rigid").
+    ``args`` in ``_generated.ARGUMENTS`` order (the last, ``kappa``, picks the
+    kinematics of the net tilt mode, ``_generated.NET_TILT``).
     """
-    parts = dict(zip(gen.MATRICES, _GENERATED[net_tilt](*args), strict=True))
+    parts = dict(zip(gen.MATRICES, gen.linear_matrices(*args), strict=True))
     Ktot = parts["K_inertia"] + parts["K_decel"] + parts["K_spring"] + parts["K_aero"]
     Kt = np.swapaxes(Ktot, -1, -2)
     shape = Ktot.shape[:-2]
@@ -173,7 +171,7 @@ def matrices(cond):
     >>> lm.M.shape, bool(np.allclose(lm.G, -lm.G.T))
     ((8, 8), True)
     """
-    return _assemble(cond.generated_arguments(), cond.net_tilt)
+    return _assemble(cond.generated_arguments())
 
 
 def _first_order_from(lm):
