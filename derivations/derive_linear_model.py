@@ -186,6 +186,38 @@ def _psi_average(expr):
     return sp.expand(sp.Add(*out))
 
 
+def _harmonics(expr):
+    """{(m, n, k): coefficient} of ``expr`` as a polynomial in cos(psi), sin(psi), eps."""
+    expr = sp.expand(expr.xreplace({sp.cos(psi): Cpsi, sp.sin(psi): Spsi}))
+    out = {}
+    for term, pw in _terms(expr):
+        key = (int(pw.get(Cpsi, 0)), int(pw.get(Spsi, 0)), int(pw.get(eps, 0)))
+        c = term / (Cpsi**key[0] * Spsi**key[1] * eps**key[2])
+        out.setdefault(key, []).append(c)
+    return {k: sp.Add(*v) for k, v in out.items()}
+
+
+def _avg_dot(a, b, order):
+    """Azimuth average of the dot product a . b, truncated at eps**order (expanded).
+
+    The same as ``_psi_average(_trunc(a . b, order))`` but multiplies only the pairs of
+    terms that survive: total eps power <= order and even powers of cos and sin (the
+    others average to zero), instead of expanding the whole product first.
+    """
+    ha = [_harmonics(x) for x in a]
+    hb = ha if b is a else [_harmonics(x) for x in b]
+    acc = {k: [] for k in range(order + 1)}
+    for da, db in zip(ha, hb, strict=True):
+        for (m1, n1, k1), c1 in da.items():
+            for (m2, n2, k2), c2 in db.items():
+                m, n, k = m1 + m2, n1 + n2, k1 + k2
+                if k > order or m % 2 or n % 2:
+                    continue
+                w = sp.factorial2(m - 1) * sp.factorial2(n - 1) / sp.factorial2(m + n)
+                acc[k].append(w * c1 * c2)
+    return sp.Add(*[sp.expand(sp.Add(*acc[k])) * eps**k for k in range(order + 1)])
+
+
 def _s_integral(expr, moments):
     """Replace s**k by the moment symbol moments[k] (the integral along the generator)."""
     out = []
@@ -227,8 +259,12 @@ def _quadratic_matrix(expr, x, y=None):
     return H.applyfunc(sp.expand)
 
 
-def derive():
-    """Derive the linear model; return a dict of sympy results (see the module docstring)."""
+def derive(step=lambda name: None):
+    """Derive the linear model; return a dict of sympy results (see the module docstring).
+
+    ``step(name)`` is called as each stage starts (progress display).
+    """
+    step("kinematics (frames, positions, velocities)")
     qf = me.dynamicsymbols(" ".join(COORDS))
     qd = [me.dynamicsymbols(n, 1) for n in COORDS]
     xp, ax, gx, ex, yp, ay, gy, ey = qf
@@ -314,8 +350,9 @@ def derive():
     wP = [_trunc(comp(w_P, e), 2) for e in (P.x, P.y)]
     wH = [_trunc(comp(w_hub, e), 2) for e in (H.x, H.y, H.z)]
 
+    step("kinetic energy (azimuth average, generator integral)")
     # -- kinetic energy ---------------------------------------------------
-    T_net = _s_integral(_psi_average(_trunc(sp.Rational(1, 2) * (V_el.T * V_el)[0], 2)),
+    T_net = _s_integral(sp.expand(_avg_dot(V_el, V_el, 2) / 2),
                         {0: Mn0, 1: Mn1, 2: Mn2})
     T_hub = _trunc(sp.Rational(1, 2) * m_h * (V_hub.T * V_hub)[0]
                    + sp.Rational(1, 2) * I_h * (wH[0] ** 2 + wH[1] ** 2)
@@ -332,6 +369,7 @@ def derive():
     V_spr = sp.Rational(1, 2) * k_h * eps**2 * (Q[2] ** 2 + Q[6] ** 2)
     V = sp.expand(V_dec + V_spr)
 
+    step("Newtonian pressure (generalised forces)")
     # -- Newtonian pressure on the net ---------------------------------------
     # p = rho (V_rel . n)^2 on the windward face, force -p n dA, with
     # n dA = (r_s x r_psi) ds dpsi.  The spin velocity Omega r_psi is tangent to
@@ -366,10 +404,10 @@ def derive():
         # dR/dQ_i / eps to first order: R_el.diff(Qi) starts at eps**1
         J_i = R_el.diff(Qi).applyfunc(
             lambda e: (lambda c: sp.expand(c[1]) + eps * sp.expand(c[2]))(_series(e, 2)))
-        integrand = _trunc((fvec.T * J_i)[0], 1)
-        Qaero.append(2 * sp.pi * _s_integral(_psi_average(integrand), area))
+        Qaero.append(2 * sp.pi * _s_integral(_avg_dot(list(fvec), list(J_i), 1), area))
     drag = -2 * sp.pi * _s_integral(_psi_average(f0[2]), area)
 
+    step("equilibrium checks, hinge balance")
     # -- equilibrium checks and the collective hinge balance -----------------
     zero = {Qi: 0 for Qi in Q} | {Qdi: 0 for Qdi in Qd} | {Z_: 0}
     L = T - V
@@ -383,6 +421,7 @@ def derive():
     hinge_dec = sp.expand(hinge.subs({qbar: 0}) - hinge_cf)       # deceleration
     assert sp.expand(hinge - hinge_cf - hinge_aero - hinge_dec) == 0
 
+    step("Lagrange's equations (M, G, K)")
     # -- Lagrange's equations of the quadratic Lagrangian -------------------------
     # L2 = T2 - V2 = qd^T M qd / 2 + qd^T F q - q^T K_T q / 2 (T2, V2 the eps**2 parts;
     # no linear terms: the steady state is an equilibrium, checked above) gives
@@ -433,6 +472,7 @@ def derive():
     )
     # canonical trigonometric form: reduce every entry modulo sin^2 + cos^2 = 1
     # (at most linear in sin(beta)), which shortens the LaTeX and the generated code
+    step("trigonometric reduction, structure checks")
     for key, val in res.items():
         res[key] = val.applyfunc(_trig_reduce) if hasattr(val, "applyfunc") else _trig_reduce(val)
     _structure_checks(res)
@@ -443,12 +483,21 @@ _S, _C = sp.symbols("S_beta C_beta")
 
 
 def _trig_reduce(expr):
-    """Rewrite a polynomial in sin(beta), cos(beta) with sin(beta) to at most the first power."""
-    e = sp.expand(sp.sympify(expr).subs({sp.sin(beta): _S, sp.cos(beta): _C}))
+    """Rewrite a polynomial in sin(beta), cos(beta) with sin(beta) to at most the first power.
+
+    Term by term sin^p = sin^(p mod 2) (1 - cos^2)^(p // 2): the remainder of the division
+    by sin^2 + cos^2 - 1 (lex order sin > cos), unique, as ``sympy.reduced`` gives it.
+    """
+    e = sp.expand(sp.sympify(expr).xreplace({sp.sin(beta): _S, sp.cos(beta): _C}))
     if e == 0:
         return e
-    rem = sp.reduced(e, [_S**2 + _C**2 - 1], _S, _C)[1]
-    return sp.expand(rem).subs({_S: sp.sin(beta), _C: sp.cos(beta)})
+    out = []
+    for term, pw in _terms(e):
+        p = int(pw.get(_S, 0))
+        if p >= 2:
+            term = term / _S**p * _S**(p % 2) * (1 - _C**2) ** (p // 2)
+        out.append(term)
+    return sp.expand(sp.Add(*out)).xreplace({_S: sp.sin(beta), _C: sp.cos(beta)})
 
 
 def _cross(a, b_):
@@ -718,11 +767,57 @@ def render_py(res):
     return body
 
 
-def outputs():
-    """Derive and render; return {relative path: text} of every committed text output."""
-    res = derive()
+class _Progress:
+    """Progress on stderr: tqdm on a terminal, else one line per step with the time."""
+
+    def __init__(self, total):
+        import time
+
+        self._time = time.perf_counter
+        self._t0 = self._time()
+        self._n = 0
+        self._total = total
+        self._bar = None
+        if sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self._bar = tqdm(total=total, desc="derive", file=sys.stderr, leave=False)
+
+    def __call__(self, name):
+        self._n += 1
+        if self._bar is not None:
+            self._bar.set_postfix_str(name)
+            self._bar.update(1)
+        else:
+            print(f"derive [{self._n}/{self._total}] {name} (t = {self._time() - self._t0:.1f} s)",
+                  file=sys.stderr, flush=True)
+
+    def close(self):
+        if self._bar is not None:
+            self._bar.close()
+        print(f"derive: done in {self._time() - self._t0:.1f} s", file=sys.stderr, flush=True)
+
+
+#: stages reported by outputs(): those of derive() and the three renderings
+_N_STEPS = 9
+
+
+def outputs(progress=True):
+    """Derive and render; return {relative path: text} of every committed text output.
+
+    ``progress``: report each stage on stderr (a tqdm bar on a terminal).
+    """
+    bar = _Progress(_N_STEPS) if progress else None
+    step = bar if bar is not None else (lambda name: None)
+    res = derive(step)
+    step("LaTeX and Markdown")
     tex = render_tex(res)
-    return {OUT_TEX: tex, OUT_MD: render_md(tex), OUT_PY: render_py(res)}
+    md = render_md(tex)
+    step("generated code (cse, numpy)")
+    py = render_py(res)
+    if bar is not None:
+        bar.close()
+    return {OUT_TEX: tex, OUT_MD: md, OUT_PY: py}
 
 
 def compare(outs, root=ROOT):
