@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 
 from rotornet_ctrl.dynamics import _generated as gen
-from rotornet_ctrl.dynamics.model import _assemble, _first_order_from
+from rotornet_ctrl.dynamics.model import _assemble
 
 # -- the test vehicle (all effects on; numbers of Rotornet magnitude) ----------
 NS, NPSI = 6, 24
@@ -219,7 +219,7 @@ def linearisations(request):
     B_num = _complex_step_jacobian(lambda uu: rhs(0.0, x0.astype(complex), uu, params),
                                    np.zeros(2), 2)
     lm = _assemble(_args(q, a, KAPPA[tilt]))
-    A_sym, B_sym, _ = _first_order_from(lm)
+    A_sym, B_sym = lm.first_order()
     return dict(f0=np.real(f0), A_num=A_num, B_num=B_num, A_sym=A_sym, B_sym=B_sym, q=q, a=a,
                 tilt=tilt)
 
@@ -299,7 +299,7 @@ def test_numeric_model_tells_the_two_net_kinematics_apart(linearisations):
     generated matrices of the other (the lead-lag turn changes A by O(1) of a row's
     largest entry, observed 2-6; the bound 1e-2 is 1000x the agreement tolerance)."""
     other = {"rigid": "flap", "flap": "rigid"}[linearisations["tilt"]]
-    A_other, _, _ = _first_order_from(_assemble(_args(linearisations["q"],
-                                                      linearisations["a"], KAPPA[other])))
+    A_other, _ = _assemble(_args(linearisations["q"], linearisations["a"],
+                                 KAPPA[other])).first_order()
     scale = np.abs(A_other).max(axis=1, keepdims=True)
     assert np.max(np.abs(linearisations["A_num"] - A_other) / scale) > 1e-2

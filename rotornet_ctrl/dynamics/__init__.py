@@ -29,6 +29,7 @@ from .model import (
     COMPLEX_STATE_NAMES,
     COORDINATES,
     INPUTS,
+    OUTPUT_CHOICES,
     OUTPUTS,
     STATE_NAMES,
     ComplexModel,
@@ -42,7 +43,7 @@ from .model import (
 
 __all__ = [
     "FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES", "VEHICLE_FIELDS",
-    "COORDINATES", "INPUTS", "OUTPUTS", "STATE_NAMES", "COMPLEX_COORDINATES",
+    "COORDINATES", "INPUTS", "OUTPUTS", "OUTPUT_CHOICES", "STATE_NAMES", "COMPLEX_COORDINATES",
     "COMPLEX_STATE_NAMES", "LinearMatrices", "ComplexModel", "matrices", "first_order",
     "state_space", "complex_form", "hub_locked",
 ]

@@ -23,8 +23,8 @@ from . import _generated as gen
 
 __all__ = [
     "COORDINATES", "INPUTS", "OUTPUTS", "STATE_NAMES", "COMPLEX_COORDINATES",
-    "COMPLEX_STATE_NAMES", "LinearMatrices", "ComplexModel", "matrices", "first_order",
-    "state_space", "complex_form", "hub_locked",
+    "COMPLEX_STATE_NAMES", "OUTPUT_CHOICES", "LinearMatrices", "ComplexModel", "matrices",
+    "first_order", "state_space", "complex_form", "hub_locked",
 ]
 
 #: Generalised coordinates, in matrix order (plane x then plane y).  x_p, y_p:
@@ -96,10 +96,20 @@ class LinearMatrices:
         """Total velocity matrix D + G (..., n, n)."""
         return self.D + self.G
 
+    def first_order(self):
+        """Return (A, B) of the real first-order form, state (coordinates, their rates).
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            A (..., 2n, 2n) in 1/s and 1/s^2 blocks; B (..., 2n, inputs).
+        """
+        return _first_order_form(self.M, self.velocity, self.stiffness, self.B)
+
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class ComplexModel:
-    """The complex 8-state form dX/dt = A X + B U, Y = C X (numpy only).
+    """The complex form: second-order M, D, K and first-order dX/dt = A X + B U, Y = C X.
 
     Attributes
     ----------
@@ -109,17 +119,37 @@ class ComplexModel:
         Complex input matrix (..., 8, 1); U = hub_moment_x + i hub_moment_y (N m).
     C : numpy.ndarray
         Complex output matrix (..., 1, 8); Y = gyro_x + i gyro_y (rad).
+    M : numpy.ndarray
+        Complex second-order mass matrix (..., 4, 4) over ``COMPLEX_COORDINATES``
+        (kg, kg m, kg m^2); real and symmetric (the planes do not couple by inertia).
+    D : numpy.ndarray
+        Complex velocity matrix (..., 4, 4): damping plus gyroscopic, D + G of the real
+        form (N s/m, N m s/rad ...); the gyroscopic part is imaginary.
+    K : numpy.ndarray
+        Complex displacement matrix (..., 4, 4): K + Kc of the real form (N/m, N m/rad).
+    b : numpy.ndarray
+        Complex generalised-force column (..., 4, 1) of U (the hub tilt row).
 
     Notes
     -----
-    Never hand these to python-control: 0.10 casts complex matrices to real,
-    dropping the imaginary part with only a ComplexWarning.  The real 16-state
-    eigenvalues are ``eigenvalues()`` together with their complex conjugates.
+    M X'' + D X' + K X = b U is the second-order form of the same system.  Never hand
+    these to python-control: 0.10 casts complex matrices to real, dropping the
+    imaginary part with only a ComplexWarning.  The real 16-state eigenvalues are
+    ``eigenvalues()`` together with their complex conjugates.
     """
 
     A: np.ndarray
     B: np.ndarray
     C: np.ndarray
+    M: np.ndarray
+    D: np.ndarray
+    K: np.ndarray
+    b: np.ndarray
+
+    @property
+    def mass_diagonal(self):
+        """Diagonal of the complex mass matrix (..., 4), real (kg; kg m^2)."""
+        return np.real(np.diagonal(self.M, axis1=-2, axis2=-1))
 
     def eigenvalues(self):
         """Return the 8 complex eigenvalues (1/s), shape (..., 8)."""
@@ -135,20 +165,28 @@ def _assemble(args):
     """Build LinearMatrices from generated-function arguments (no validation).
 
     ``args`` in ``_generated.ARGUMENTS`` order (the last, ``kappa``, picks the
-    kinematics of the net tilt mode, ``_generated.NET_TILT``).
+    kinematics of the net tilt mode, ``_generated.NET_TILT``).  The sums are taken in
+    the generated arrays' storage order (batch axes last, contiguous), so a large
+    batch costs a few vector operations; B and C are the same for every condition and
+    come back as read-only broadcast views.
     """
     parts = dict(zip(gen.MATRICES, gen.linear_matrices(*args), strict=True))
     Ktot = parts["K_inertia"] + parts["K_decel"] + parts["K_spring"] + parts["K_aero"]
     Kt = np.swapaxes(Ktot, -1, -2)
     shape = Ktot.shape[:-2]
-    B = np.zeros(shape + (8, 2))
-    B[..., 2, 0] = 1.0
-    B[..., 6, 1] = 1.0
-    C = np.zeros(shape + (2, 8))
-    C[..., 0, 1] = 1.0
-    C[..., 1, 5] = 1.0
     return LinearMatrices(M=parts["M"], D=parts["D_hub"] + parts["D_aero"], G=parts["G"],
-                          K=0.5 * (Ktot + Kt), Kc=0.5 * (Ktot - Kt), B=B, C=C, parts=parts)
+                          K=0.5 * (Ktot + Kt), Kc=0.5 * (Ktot - Kt),
+                          B=np.broadcast_to(_B, shape + _B.shape),
+                          C=np.broadcast_to(_C, shape + _C.shape), parts=parts)
+
+
+# actuator input and gyro output matrices of the real form (the same for every condition)
+_B = np.zeros((8, 2))
+_B[COORDINATES.index("gamma_x"), 0] = 1.0
+_B[COORDINATES.index("gamma_y"), 1] = 1.0
+_C = np.zeros((2, 8))
+_C[0, COORDINATES.index("alpha_x")] = 1.0
+_C[1, COORDINATES.index("alpha_y")] = 1.0
 
 
 def matrices(cond):
@@ -174,84 +212,122 @@ def matrices(cond):
     return _assemble(cond.generated_arguments())
 
 
-def _first_order_from(lm):
-    M = lm.M
+def _first_order_form(M, V, K, Bq):
+    """The one first-order builder: x = (q, q'), x' = A x + B u from M q'' + V q' + K q = Bq u.
+
+    Real or complex, batched over leading axes.  One LU of M for all right-hand sides.
+
+    Returns
+    -------
+    A : numpy.ndarray
+        (..., 2n, 2n).
+    B : numpy.ndarray
+        (..., 2n, m).
+    """
     n = M.shape[-1]
-    shape = M.shape[:-2]
+    shape = np.broadcast_shapes(M.shape[:-2], V.shape[:-2], K.shape[:-2], Bq.shape[:-2])
+    m = Bq.shape[-1]
+    rhs = np.concatenate([np.broadcast_to(K, shape + (n, n)), np.broadcast_to(V, shape + (n, n)),
+                          np.broadcast_to(Bq, shape + (n, m))], axis=-1)
     try:
-        MiK = np.linalg.solve(M, lm.stiffness)
-        MiC = np.linalg.solve(M, lm.velocity)
-        MiB = np.linalg.solve(M, lm.B)
+        X = np.linalg.solve(M, rhs)
     except np.linalg.LinAlgError as exc:
         raise ComputationError(f"singular mass matrix: {exc}") from None
-    A = np.zeros(shape + (2 * n, 2 * n))
+    dtype = X.dtype
+    A = np.zeros(shape + (2 * n, 2 * n), dtype=dtype)
     A[..., :n, n:] = np.eye(n)
-    A[..., n:, :n] = -MiK
-    A[..., n:, n:] = -MiC
-    B = np.zeros(shape + (2 * n, lm.B.shape[-1]))
-    B[..., n:, :] = MiB
-    ny = lm.C.shape[-2]
-    C = np.zeros(shape + (ny + 2 * n, 2 * n))
-    C[..., :ny, :n] = lm.C
-    C[..., ny:, :] = np.eye(2 * n)
-    return A, B, C
+    A[..., n:, :] = -X[..., :2 * n]
+    B = np.zeros(shape + (2 * n, m), dtype=dtype)
+    B[..., n:, :] = X[..., 2 * n:]
+    return A, B
 
 
-def first_order(cond):
+#: Output names ``first_order``/``state_space`` can return: the gyro, then every state.
+OUTPUT_CHOICES = tuple(OUTPUTS) + tuple(STATE_NAMES)
+
+
+def _output_matrix(outputs):
+    """Rows (len(outputs), 16) of the chosen outputs over ``STATE_NAMES``."""
+    if isinstance(outputs, str) or not len(outputs):
+        raise ValueError(f"outputs = {outputs!r} must be a non-empty sequence of names from "
+                         f"{', '.join(OUTPUT_CHOICES)}")
+    C = np.zeros((len(outputs), 2 * len(COORDINATES)))
+    for i, name in enumerate(outputs):
+        if name in OUTPUTS:
+            C[i, :len(COORDINATES)] = _C[OUTPUTS.index(name)]
+        elif name in STATE_NAMES:
+            C[i, STATE_NAMES.index(name)] = 1.0
+        else:
+            raise ValueError(f"outputs: {name!r} is not an output; allowed: "
+                             f"{', '.join(OUTPUT_CHOICES)}")
+    return C
+
+
+def first_order(cond, outputs=OUTPUT_CHOICES):
     """Return the real 16-state first-order form (A, B, C) of a flight condition.
 
-    State ``STATE_NAMES`` (coordinates then rates), inputs ``INPUTS``, outputs
-    ``OUTPUTS`` followed by the 16 states.
+    State ``STATE_NAMES`` (coordinates then rates), inputs ``INPUTS``.
 
     Parameters
     ----------
     cond : FlightCondition
         The flight condition (SI); batched fields give a leading batch shape.
+    outputs : sequence of str, optional
+        Output names from ``OUTPUT_CHOICES``: ``OUTPUTS`` (gyro, rad) and the states.
+        Default: the gyro outputs followed by the 16 states.
 
     Returns
     -------
     tuple of numpy.ndarray
-        A (..., 16, 16) in 1/s, B (..., 16, 2), C (..., 18, 16).
+        A (..., 16, 16) in 1/s, B (..., 16, 2), C (..., len(outputs), 16); C is the
+        same for every condition of a batch (a read-only broadcast view).
     """
-    return _first_order_from(matrices(cond))
+    Cout = _output_matrix(outputs)
+    A, B = matrices(cond).first_order()
+    return A, B, np.broadcast_to(Cout, A.shape[:-2] + Cout.shape)
 
 
-def state_space(cond):
+def state_space(cond, outputs=OUTPUT_CHOICES):
     """Return the real 16-state system as a python-control ``StateSpace``.
 
     Parameters
     ----------
     cond : FlightCondition
         A single (not batched) flight condition (SI).
+    outputs : sequence of str, optional
+        Output names from ``OUTPUT_CHOICES``, e.g. ``("gyro_x", "gyro_y")`` for the gyro
+        only (rad); default the gyro outputs followed by the 16 states.
 
     Returns
     -------
     control.StateSpace
-        States ``STATE_NAMES``; inputs ``INPUTS`` (N m); outputs ``OUTPUTS`` (rad)
-        followed by the 16 states.
+        States ``STATE_NAMES``; inputs ``INPUTS`` (N m); the chosen outputs.
+
+    Examples
+    --------
+    >>> from rotornet_ctrl.dynamics import FlightCondition
+    >>> sys = state_space(FlightCondition.report_default(), outputs=("gyro_x", "gyro_y"))
+    >>> sys.noutputs, sys.nstates
+    (2, 16)
     """
     import control
 
     if cond.shape != ():
         raise ValueError(f"state_space needs a single flight condition, got shape {cond.shape}; "
                          "use first_order or complex_form for batches")
-    A, B, C = first_order(cond)
+    A, B, C = first_order(cond, outputs)
     D = np.zeros((C.shape[0], B.shape[1]))
-    return control.ss(A, B, C, D, states=list(STATE_NAMES), inputs=list(INPUTS),
-                      outputs=list(OUTPUTS) + list(STATE_NAMES), name="rotornet_8dof")
+    return control.ss(A, B, np.array(C), D, states=list(STATE_NAMES), inputs=list(INPUTS),
+                      outputs=list(outputs), name="rotornet_8dof")
 
 
-def _complex_second_order(lm):
-    def cx(A):
-        return A[..., 0:4, 0:4] + 1j * A[..., 4:8, 0:4]
-
-    return cx(lm.M), cx(lm.velocity), cx(lm.stiffness), \
-        lm.B[..., 0:4, 0:1] + 1j * lm.B[..., 4:8, 0:1], \
-        lm.C[..., 0:1, 0:4] + 1j * lm.C[..., 1:2, 0:4]
+def _complex_block(X):
+    """``P + iQ`` of a real two-plane matrix ``[[P, -Q], [Q, P]]`` (..., 8, 8) -> (..., 4, 4)."""
+    return X[..., 0:4, 0:4] + 1j * X[..., 4:8, 0:4]
 
 
 def complex_form(cond):
-    """Return the complex 8-state form of a flight condition (numpy arrays only).
+    """Return the complex form of a flight condition (numpy arrays only).
 
     Parameters
     ----------
@@ -261,26 +337,18 @@ def complex_form(cond):
     Returns
     -------
     ComplexModel
-        A (..., 8, 8), B (..., 8, 1), C (..., 1, 8), complex, over
-        ``COMPLEX_STATE_NAMES``.
+        First order A (..., 8, 8), B (..., 8, 1), C (..., 1, 8) over
+        ``COMPLEX_STATE_NAMES`` and second order M, D, K (..., 4, 4), b (..., 4, 1)
+        over ``COMPLEX_COORDINATES``, complex.
     """
-    return _complex_from(matrices(cond))
-
-
-def _complex_from(lm):
-    Mc, Cc, Kc, Bc, Cout = _complex_second_order(lm)
-    shape = Mc.shape[:-2]
-    A = np.zeros(shape + (8, 8), dtype=complex)
-    A[..., :4, 4:] = np.eye(4)
-    A[..., 4:, :4] = -np.linalg.solve(Mc, Kc)
-    A[..., 4:, 4:] = -np.linalg.solve(Mc, Cc)
-    B = np.zeros(shape + (8, 1), dtype=complex)
-    B[..., 4:, :] = np.linalg.solve(Mc, Bc)
-    C = np.zeros(shape + (1, 8), dtype=complex)
-    C[..., :, :4] = Cout
-    return ComplexModel(A=A, B=B, C=C)
-
-
+    lm = matrices(cond)
+    M, D, K = (_complex_block(X) for X in (lm.M, lm.velocity, lm.stiffness))
+    b = lm.B[..., 0:4, 0:1] + 1j * lm.B[..., 4:8, 0:1]
+    A, B = _first_order_form(M, D, K, b)
+    c = lm.C[..., 0:1, 0:4] + 1j * lm.C[..., 1:2, 0:4]
+    C = np.zeros(A.shape[:-2] + (1, 8), dtype=complex)
+    C[..., :, :4] = c
+    return ComplexModel(A=A, B=B, C=C, M=M, D=D, K=K, b=b)
 def hub_locked(lm):
     """Return the model with the hub tilt removed (hub rigidly fixed to the payload).
 
