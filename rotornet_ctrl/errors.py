@@ -5,10 +5,17 @@ and what is allowed).  A computation that was given valid input but could not be
 carried out (a solver that did not converge, an event that ends a trajectory
 before the quantity asked for exists) raises :class:`ComputationError`, which says
 why.  The command line maps the first to exit code 2 and the second to 1.
+A result that is computed but rests on a doubtful input is a warning
+(:class:`OffEquilibriumWarning`).
 """
 
-__all__ = ["ComputationError"]
+__all__ = ["ComputationError", "OffEquilibriumWarning"]
 
 
 class ComputationError(RuntimeError):
     """A valid computation failed; the message says why (never a silent NaN)."""
+
+
+class OffEquilibriumWarning(RuntimeWarning):
+    """A flight condition is not a steady state of the model (the message says which
+    residual and how large); for the rigid-tilt net its second-order form is ill-defined."""

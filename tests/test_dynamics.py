@@ -10,6 +10,7 @@ from scipy.optimize import linear_sum_assignment
 
 from rotornet_ctrl import dynamics as dyn
 from rotornet_ctrl.constants import G0
+from rotornet_ctrl.errors import OffEquilibriumWarning
 from rotornet_ctrl.dynamics import _generated as gen
 from rotornet_ctrl.dynamics.model import _assemble
 
@@ -51,7 +52,7 @@ def test_mass_matrix_is_the_rigid_body_inertia_when_all_tilts_agree(cond):
 
 def test_gyroscopic_matrix_skew_and_proportional_to_spin(cond):
     G1 = dyn.matrices(cond).G
-    G2 = dyn.matrices(cond.replace(spin_rate=2 * cond.spin_rate)).G
+    G2 = dyn.matrices(cond.rebalanced(spin_rate=2 * cond.spin_rate)).G
     assert np.array_equal(G1, -G1.T)
     assert np.abs(G1).max() > 0
     # rounding only: the generated G is linear in Omega
@@ -271,13 +272,13 @@ def test_state_space_rejects_batches(cond):
 def test_vectorised_build_equals_loop(cond):
     hs = np.linspace(-0.5, 1.5, 5)
     bs = np.array([0.3, 0.5, 0.7, 0.9, 1.1])
-    batch = cond.replace(cg_height=hs, hub_radius=bs)
+    batch = cond.rebalanced(cg_height=hs, hub_radius=bs)
     lmb = dyn.matrices(batch)
     A, B, C = dyn.first_order(batch)
     cm = dyn.complex_form(batch)
     assert lmb.M.shape == (5, 8, 8) and A.shape == (5, 16, 16) and cm.A.shape == (5, 8, 8)
     for i in range(5):
-        one = cond.replace(cg_height=float(hs[i]), hub_radius=float(bs[i]))
+        one = cond.rebalanced(cg_height=float(hs[i]), hub_radius=float(bs[i]))
         np.testing.assert_allclose(lmb.K[i], dyn.matrices(one).K, rtol=1e-14, atol=0)
         np.testing.assert_allclose(A[i], dyn.first_order(one)[0], rtol=1e-12, atol=1e-12)
 
@@ -399,8 +400,11 @@ def test_column_load_about_the_hub(cond):
 
 def test_without_aerodynamics_the_system_is_conservative(cond):
     """No pressure, no damper: no circulatory terms, and the eigenvalues of the complex
-    form come in pairs (lambda, -conj(lambda)) (gyroscopic conservative system)."""
-    c = cond.replace(dynamic_pressure=0.0, hub_damping=0.0)
+    form come in pairs (lambda, -conj(lambda)) (gyroscopic conservative system).
+    Without pressure the cone is off equilibrium on purpose (a structural check of the
+    matrices, not a flight state): the rigid-tilt condition warns."""
+    with pytest.warns(OffEquilibriumWarning, match="hinge-moment residual"):
+        c = cond.replace(dynamic_pressure=0.0, hub_damping=0.0)
     lm = dyn.matrices(c)
     assert np.abs(lm.Kc).max() == 0.0 and np.abs(lm.D).max() == 0.0
     ev = dyn.complex_form(c).eigenvalues()

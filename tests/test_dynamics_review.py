@@ -15,6 +15,7 @@ import pytest
 
 from rotornet_ctrl import dynamics as dyn
 from rotornet_ctrl.dynamics import _generated as gen
+from rotornet_ctrl.errors import OffEquilibriumWarning
 
 ETA = dyn.COORDINATES.index("eta_x")
 ETA_Y = dyn.COORDINATES.index("eta_y")
@@ -23,11 +24,26 @@ ETA_Y = dyn.COORDINATES.index("eta_y")
 HUB_UNDER_HELD_NET = np.array([0.0, 1.0, 0.0, -1.0])
 
 
-def _balanced(cond):
-    """The same condition with the dynamic pressure that balances the hinge moments."""
+def _balanced(base, **changes):
+    """``base`` with ``changes`` and the dynamic pressure that balances the hinge moments.
+
+    Built as a flap-only condition (never checked) and given back its net tilt at the
+    end, so a rigid-tilt result is checked once: hinge balanced, axial force balanced
+    only if the deceleration still matches the drag (it does not where a test sets it to
+    0 on purpose; that condition warns, OffEquilibriumWarning, naming the axial force).
+    """
+    cond = base.replace(net_tilt="flap", **changes)
     cf, ha, hd, _ = gen.equilibrium_terms(*cond.generated_arguments())
     q = -(cf + float(cond.deceleration) * hd) / ha
-    return cond.replace(dynamic_pressure=float(q))
+    return cond.replace(dynamic_pressure=float(q), net_tilt=base.net_tilt)
+
+
+def _balanced_axially_off(base, **changes):
+    """:func:`_balanced` for a rigid-tilt state whose deceleration is set off the drag."""
+    with pytest.warns(OffEquilibriumWarning, match="axial-force") as rec:
+        cond = _balanced(base, **changes)
+    assert all("hinge-moment" not in str(w.message) for w in rec)
+    return cond
 
 
 def _hand_hinge_moment(cond, theta):
@@ -63,7 +79,7 @@ def test_aero_on_cyclic_flap_stiffness_equals_hand_hinge_derivative(beta_deg, b_
     rounding ~1e-10 relative).
     """
     base = dyn.FlightCondition.report_default(coning=math.radians(beta_deg), net_tilt="flap")
-    cond = _balanced(base.replace(hub_radius=b_over_R * float(base.net_radius)))
+    cond = _balanced(base, hub_radius=b_over_R * float(base.net_radius))
     beta = float(cond.coning)
     assert abs(_hand_hinge_moment(cond, beta)) < 1e-9 * abs(
         float(cond.spin_rate) ** 2 * float(cond.net_moments[2]))
@@ -88,7 +104,7 @@ def test_hub_on_axis_newtonian_flap_frequency_is_one_plus_sin_squared(beta_deg):
     the centrifugal-only sqrt(cos 2 beta).  Tolerance 1e-10: closed form, rounding only.
     """
     base = dyn.FlightCondition.report_default(coning=math.radians(beta_deg), net_tilt="flap")
-    cond = _balanced(base.replace(hub_radius=0.0, deceleration=0.0))
+    cond = _balanced(base, hub_radius=0.0, deceleration=0.0)
     lm = dyn.matrices(cond)
     om = float(cond.spin_rate)
     nu2 = 1 + lm.stiffness[ETA, ETA] / (lm.M[ETA, ETA] * om**2)
@@ -131,7 +147,7 @@ def test_rigid_tilt_net_on_the_axis_is_a_gimbal(beta_deg):
     """
     base = dyn.FlightCondition.report_default(coning=math.radians(beta_deg), cg_height=0.0,
                                               net_tilt="rigid")
-    cond = _balanced(base.replace(hub_radius=0.0, deceleration=0.0))
+    cond = _balanced_axially_off(base, hub_radius=0.0, deceleration=0.0)
     lm = dyn.matrices(cond)
     om, beta = float(cond.spin_rate), float(cond.coning)
     mn2 = float(cond.net_moments[2])
@@ -164,8 +180,8 @@ def test_rigid_tilt_hub_stiffness_is_the_ring_tension_term(beta_deg):
                                               net_tilt="rigid")
 
     def ratio(b_over_R):
-        cond = _balanced(base.replace(hub_radius=b_over_R * float(base.net_radius),
-                                      deceleration=0.0))
+        cond = _balanced_axially_off(base, hub_radius=b_over_R * float(base.net_radius),
+                                     deceleration=0.0)
         lm = dyn.matrices(cond)
         k = HUB_UNDER_HELD_NET @ lm.stiffness[:4, :4] @ HUB_UNDER_HELD_NET
         om, q, b, beta = (float(x) for x in (cond.spin_rate, cond.dynamic_pressure,

@@ -18,11 +18,13 @@ Coordinates, frames and signs: ``derivations/README.md``.
 """
 
 from .condition import (
+    EQUILIBRIUM_TOLERANCE,
     NET_TILT_CHOICES,
     REPORT_VEHICLE,
     VEHICLE_FIELDS,
     FlightCondition,
     net_generator_moments,
+    net_inboard,
 )
 from .model import (
     COMPLEX_COORDINATES,
@@ -42,7 +44,8 @@ from .model import (
 )
 
 __all__ = [
-    "FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES", "VEHICLE_FIELDS",
+    "FlightCondition", "net_generator_moments", "net_inboard", "REPORT_VEHICLE",
+    "NET_TILT_CHOICES", "VEHICLE_FIELDS", "EQUILIBRIUM_TOLERANCE",
     "COORDINATES", "INPUTS", "OUTPUTS", "OUTPUT_CHOICES", "STATE_NAMES", "COMPLEX_COORDINATES",
     "COMPLEX_STATE_NAMES", "LinearMatrices", "ComplexModel", "matrices", "first_order",
     "state_space", "complex_form", "hub_locked",

@@ -7,22 +7,25 @@ hub plane (toward the payload, away from the flow), so a positive ``cg_height``
 is the destabilising "column" arrangement of CR-247 Section IX.
 """
 
+import contextlib
+import contextvars
 import dataclasses
 import functools
 import math
+import warnings
 
 import numpy as np
 
 from rotornet_ctrl import _validate as v
 from rotornet_ctrl import units as un
 from rotornet_ctrl.constants import G0
-from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.errors import ComputationError, OffEquilibriumWarning
 from rotornet_ctrl.net import STANDARD_NET, NetDesign
 
 from . import _generated as gen
 
-__all__ = ["FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES",
-           "VEHICLE_FIELDS"]
+__all__ = ["FlightCondition", "net_generator_moments", "net_inboard", "REPORT_VEHICLE",
+           "NET_TILT_CHOICES", "VEHICLE_FIELDS", "EQUILIBRIUM_TOLERANCE"]
 
 #: Kinematics of the net tilt mode: generators flapping only, or the (nearly) rigid
 #: tilt of the cone (CR-247 Section IX); see ``derivations/README.md``.
@@ -63,9 +66,7 @@ def net_generator_moments(design, net_mass, net_radius, hub_radius):
     mR, R, b = np.broadcast_arrays(*(np.asarray(x, dtype=float)
                                      for x in (net_mass, net_radius, hub_radius)))
     x = b / R
-    ux, inv = np.unique(x.ravel(), return_inverse=True)
-    mom = np.array([_radial_moments(design, float(xi)) for xi in ux])
-    mom = mom[inv].reshape(x.shape + (3,))
+    mom = _moments_table(design, x)
     r0, r1, r2 = mom[..., 0], mom[..., 1], mom[..., 2]
     m0 = mR * r0
     m1 = mR * R * (r1 - x * r0)
@@ -77,6 +78,74 @@ def net_generator_moments(design, net_mass, net_radius, hub_radius):
 def _radial_moments(design, b_over_R):
     """(k = 0, 1, 2) radial moments of the net outboard of b/R (cached: sweeps repeat b)."""
     return tuple(design.radial_moment(k, b_over_R) for k in range(3))
+
+
+def net_inboard(design, net_mass, net_radius, hub_radius):
+    """Return the mass and polar inertia of the net inside the hub ring (r < b).
+
+    That part of the disk is clamped in the hub, so it moves with the hub: a flat
+    disk in the hub plane, centred on the axis, spinning with the hub.  Its mass adds
+    to the hub mass, its polar moment integral_0^b r^2 dm to the hub's polar inertia
+    and half of it (perpendicular-axis theorem, a flat body) to the hub's transverse
+    inertia about the hub centre.
+
+    Parameters
+    ----------
+    design : NetDesign
+        The net (mass distribution of net and tip tabs).
+    net_mass : float or array_like
+        Net mass m_R, net plus tabs, over the whole disk (kg).
+    net_radius : float or array_like
+        Effective radius R (m).
+    hub_radius : float or array_like
+        Hub ring radius b (m), 0 <= b < R.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(mass, polar_inertia)`` in kg and kg m^2 (broadcast shape); both 0 for b = 0.
+
+    Examples
+    --------
+    >>> from rotornet_ctrl.net import NetDesign
+    >>> flat = NetDesign(gamma_tip=math.pi / 2, tab_radius_increase=0.0, hub_radius_over_R=0.0)
+    >>> [round(float(x), 6) for x in net_inboard(flat, 1.0, 1.0, 0.0)]
+    [0.0, 0.0]
+    """
+    mR, R, b = np.broadcast_arrays(*(np.asarray(x, dtype=float)
+                                     for x in (net_mass, net_radius, hub_radius)))
+    mom = _moments_table(design, b / R)
+    whole = _radial_moments(design, 0.0)
+    mass = mR * (whole[0] - mom[..., 0])
+    polar = mR * R**2 * (whole[2] - mom[..., 2])
+    return mass, polar
+
+
+def _moments_table(design, x):
+    """Radial moments (..., 3) outboard of each b/R in ``x`` (evaluated once per value)."""
+    ux, inv = np.unique(np.ravel(x), return_inverse=True)
+    mom = np.array([_radial_moments(design, float(xi)) for xi in ux])
+    return mom[inv].reshape(np.shape(x) + (3,))
+
+
+#: Largest relative equilibrium residual (:meth:`FlightCondition.equilibrium_residuals`)
+#: a directly constructed rigid-tilt condition may have without a warning.  A steady
+#: state written out to 6 significant digits and read back stays below it (rounding
+#: of 5e-7 per field, a few fields in each residual); anything larger is another state.
+EQUILIBRIUM_TOLERANCE = 1e-5
+
+# set while the equilibrium constructors build conditions (their probes are off
+# equilibrium on purpose, their results are on it): no check, no warning
+_BUILDING_EQUILIBRIUM = contextvars.ContextVar("building_equilibrium", default=False)
+
+
+@contextlib.contextmanager
+def _equilibrium_build():
+    token = _BUILDING_EQUILIBRIUM.set(True)
+    try:
+        yield
+    finally:
+        _BUILDING_EQUILIBRIUM.reset(token)
 
 
 #: The report's manned ballistic vehicle (Fig 17 trajectory, Fig 19 rotor), SI.
@@ -118,15 +187,21 @@ class FlightCondition:
     hub_damping : float or array_like
         Hub tilt damper c_h (N m s/rad), >= 0.
     hub_polar_inertia : float or array_like
-        Spinning hub's polar inertia J_h (kg m^2), >= 0.
+        Spinning hub's own polar inertia J_h (kg m^2), >= 0, without the net inside
+        the ring (added by the model, see ``net_mass``).
     hub_transverse_inertia : float or array_like
-        Hub transverse inertia about the hub centre I_h (kg m^2), >= 0.
+        Hub's own transverse inertia about the hub centre I_h (kg m^2), >= 0, without
+        the net inside the ring.
     hub_mass : float or array_like
-        Hub mass m_h at the hub centre (kg), >= 0.
+        Hub's own mass m_h at the hub centre (kg), >= 0, without the net inside the ring.
     net_mass : float or array_like
         Net mass m_R, net plus tip tabs over the whole disk (kg), > 0.  The part
-        inside the hub ring (``design.radial_moment(0, b/R)`` < 1 of it outboard)
-        is taken as part of the hub clamp and carries no motion of its own.
+        outboard of the hub ring (``design.radial_moment(0, b/R)`` of it) forms the
+        coned generators; the part inside the ring is clamped in the hub and moves
+        with it (:func:`net_inboard`): its mass adds to the hub mass, its polar
+        moment to the hub's polar inertia and half of that to the hub's transverse
+        inertia (:attr:`hub_mass_total` ...), and it is decelerated with the rest
+        (:attr:`total_mass` = payload + hub + the whole net).
     net_radius : float or array_like
         Effective net radius R (m), > 0.
     coning : float or array_like
@@ -216,6 +291,32 @@ class FlightCondition:
             self.shape  # noqa: B018 - broadcast check
         except ValueError as exc:
             raise ValueError(f"FlightCondition fields do not broadcast together: {exc}") from None
+        if self.net_tilt == "rigid" and not _BUILDING_EQUILIBRIUM.get():
+            self._warn_if_off_equilibrium()
+
+    def _warn_if_off_equilibrium(self):
+        """Warn when the state is not steady: the rigid-tilt model needs the steady cone.
+
+        With the lead-lag turn (``net_tilt="rigid"``) the generalised forces of an
+        unbalanced hinge moment or axial force enter the second-order terms through the
+        tilt kinematics, so off equilibrium the linear model is not the linearisation of
+        anything (the flap-only net holds the cone by a constraint, see the Notes).
+        """
+        bad = []
+        for name, res in zip(("hinge-moment", "axial-force"), self.equilibrium_residuals(),
+                             strict=True):
+            r = np.abs(np.asarray(res, float))
+            worst = float(np.max(r)) if r.size else 0.0
+            if not worst <= EQUILIBRIUM_TOLERANCE:
+                at = tuple(int(i) for i in np.unravel_index(np.argmax(r), r.shape))
+                where = "" if r.ndim == 0 else f" at batch index {at}"
+                bad.append(f"{name} residual {worst:.3g}{where}")
+        if bad:
+            warnings.warn(OffEquilibriumWarning(
+                f"rigid-tilt FlightCondition off equilibrium: relative {', '.join(bad)} "
+                f"(tolerance {EQUILIBRIUM_TOLERANCE:g}); its second-order form is "
+                "ill-defined. Build it with FlightCondition.from_equilibrium, .rebalanced(...), "
+                "report_default or from_trajectory_point, or use net_tilt='flap'"), stacklevel=4)
 
     # -- derived quantities -------------------------------------------------
     @property
@@ -230,8 +331,35 @@ class FlightCondition:
 
     @property
     def total_mass(self):
-        """Payload + hub + net outboard of the hub ring (kg): the mass the drag decelerates."""
-        return self.payload_mass + self.hub_mass + self.net_moments[0]
+        """Payload + hub + the whole net (kg): the mass the drag decelerates.
+
+        The net outboard of the hub ring (``net_moments[0]``) plus the part inside it,
+        which moves with the hub (:attr:`hub_mass_total`).
+        """
+        return self.payload_mass + self.hub_mass_total + self.net_moments[0]
+
+    @property
+    def net_inboard(self):
+        """(mass, polar inertia) of the net inside the hub ring (kg, kg m^2): :func:`net_inboard`."""
+        return net_inboard(self.design, self.net_mass, self.net_radius, self.hub_radius)
+
+    @property
+    def hub_mass_total(self):
+        """Mass moving with the hub (kg): the hub's own plus the net inside the ring."""
+        return np.asarray(self.hub_mass, float) + self.net_inboard[0]
+
+    @property
+    def hub_polar_inertia_total(self):
+        """Polar inertia spinning with the hub (kg m^2): the hub's own plus the inboard net's."""
+        return np.asarray(self.hub_polar_inertia, float) + self.net_inboard[1]
+
+    @property
+    def hub_transverse_inertia_total(self):
+        """Transverse inertia of the hub about its centre (kg m^2), inboard net included.
+
+        The inboard net is a flat disk in the hub plane: half its polar moment.
+        """
+        return np.asarray(self.hub_transverse_inertia, float) + 0.5 * self.net_inboard[1]
 
     @property
     def net_moments(self):
@@ -255,9 +383,11 @@ class FlightCondition:
         """Return the arguments of the generated functions, in ``_generated.ARGUMENTS`` order."""
         mn = self.net_moments
         am = self.area_moments
+        m_in, J_in = self.net_inboard  # the net inside the ring moves with the hub
         vals = dict(m_P=self.payload_mass, I_P=self.payload_inertia, h=self.cg_height,
-                    m_h=self.hub_mass, I_h=self.hub_transverse_inertia,
-                    J_h=self.hub_polar_inertia, k_h=self.hub_stiffness, c_h=self.hub_damping,
+                    m_h=self.hub_mass + m_in, I_h=self.hub_transverse_inertia + 0.5 * J_in,
+                    J_h=self.hub_polar_inertia + J_in, k_h=self.hub_stiffness,
+                    c_h=self.hub_damping,
                     b=self.hub_radius, beta=self.coning, Omega=self.spin_rate,
                     qbar=self.dynamic_pressure, u=self.speed, a_d=self.deceleration,
                     Mn0=mn[0], Mn1=mn[1], Mn2=mn[2], A0=am[0], A1=am[1], A2=am[2], A3=am[3],
@@ -449,22 +579,24 @@ class FlightCondition:
             If no positive dynamic pressure balances the cone (the deceleration
             hinge moment outweighs the pressure's).
         """
-        probe = cls(payload_mass=payload_mass, payload_inertia=payload_inertia,
-                    cg_height=cg_height, hub_radius=hub_radius, hub_stiffness=hub_stiffness,
-                    hub_damping=hub_damping, hub_polar_inertia=hub_polar_inertia,
-                    hub_transverse_inertia=hub_transverse_inertia, hub_mass=hub_mass,
-                    net_mass=net_mass, net_radius=net_radius, coning=coning,
-                    spin_rate=spin_rate, dynamic_pressure=0.0, deceleration=0.0,
-                    speed=speed, design=design, net_tilt=net_tilt)
-        cf, ha, hd, dq = gen.equilibrium_terms(*probe.generated_arguments())
-        denom = ha + hd * dq / probe.total_mass
-        if np.any(denom <= 0):
-            raise ComputationError(
-                "no steady cone: the deceleration field's hinge moment outweighs the "
-                "pressure's at this mass distribution (hinge_aero + hinge_dec D/m <= 0)")
-        q = -cf / denom
-        a = q * dq / probe.total_mass
-        return probe.replace(dynamic_pressure=q, deceleration=a)
+        with _equilibrium_build():
+            probe = cls(payload_mass=payload_mass, payload_inertia=payload_inertia,
+                        cg_height=cg_height, hub_radius=hub_radius, hub_stiffness=hub_stiffness,
+                        hub_damping=hub_damping, hub_polar_inertia=hub_polar_inertia,
+                        hub_transverse_inertia=hub_transverse_inertia, hub_mass=hub_mass,
+                        net_mass=net_mass, net_radius=net_radius, coning=coning,
+                        spin_rate=spin_rate, dynamic_pressure=0.0, deceleration=0.0,
+                        speed=speed, design=design, net_tilt=net_tilt)
+            cf, ha, hd, dq = gen.equilibrium_terms(*probe.generated_arguments())
+            m = probe.total_mass
+            denom = ha + hd * dq / m
+            if np.any(denom <= 0):
+                raise ComputationError(
+                    "no steady cone: the deceleration field's hinge moment outweighs the "
+                    "pressure's at this mass distribution (hinge_aero + hinge_dec D/m <= 0)")
+            q = -cf / denom
+            a = q * dq / m
+            return probe.replace(dynamic_pressure=q, deceleration=a)
 
     @classmethod
     def report_default(cls, *, cg_height=0.5, hub_stiffness=2.0e6, hub_damping=2.0e3,
