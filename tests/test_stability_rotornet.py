@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from rotornet_ctrl import dynamics
+from rotornet_ctrl.errors import OffEquilibriumWarning
 from rotornet_ctrl.stability import boundary as bd
 from rotornet_ctrl.stability import modes
 from rotornet_ctrl.stability import rotornet as rn
@@ -347,9 +348,12 @@ def test_campbell_scaling_law(base):
     # With no aerodynamics, no deceleration and no hub spring/damper, every force is
     # centrifugal (~Omega^2) or gyroscopic (~Omega): the roots scale with Omega, so
     # frequencies in cycles/rev and damping ratios are the same at every spin rate.
-    c = base.replace(dynamic_pressure=0.0, deceleration=0.0, hub_stiffness=0.0, hub_damping=0.0)
+    # (off equilibrium on purpose, a scaling check of the matrices: the condition warns)
     om = np.linspace(20.0, 90.0, 8)
-    conds = c.replace(spin_rate=om)
+    with pytest.warns(OffEquilibriumWarning):
+        c = base.replace(dynamic_pressure=0.0, deceleration=0.0, hub_stiffness=0.0,
+                         hub_damping=0.0)
+        conds = c.replace(spin_rate=om)
     A, _ = rn.complex_matrix(conds)
     from rotornet_ctrl.stability import loci
 

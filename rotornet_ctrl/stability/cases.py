@@ -61,8 +61,9 @@ def vehicle_for_case(case_name, base=None):
     FlightCondition
         ``base`` with the case's total mass, net mass and net radius, lengths scaled
         by ``R / R_base``, the hub mass by ``m / m_base`` and inertias, hub spring
-        and damper by ``(m / m_base) (R / R_base)^2``; the flight-state fields are
-        ``base``'s (replaced by each trajectory point).
+        and damper by ``(m / m_base) (R / R_base)^2``; coning, spin rate and speed are
+        ``base``'s, the steady state rebalanced for the new vehicle
+        (``FlightCondition.rebalanced``; replaced by each trajectory point).
     """
     from rotornet_ctrl import entry
     from rotornet_ctrl.constants import G0
@@ -80,7 +81,7 @@ def vehicle_for_case(case_name, base=None):
     if not m - m_net - m_hub > 0:
         raise ComputationError(f"case {case_name!r}: no payload mass left after the net "
                                f"({m_net:.3g} kg) and hub ({m_hub:.3g} kg) of {m:.3g} kg")
-    return base.replace(
+    return base.rebalanced(
         payload_mass=m - m_net - m_hub, payload_inertia=base.payload_inertia * mr2,
         cg_height=base.cg_height * lam, hub_radius=base.hub_radius * lam,
         hub_stiffness=base.hub_stiffness * mr2, hub_damping=base.hub_damping * mr2,
