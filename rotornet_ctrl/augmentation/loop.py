@@ -48,6 +48,7 @@ import math
 import numpy as np
 
 from rotornet_ctrl import _validate as v
+from rotornet_ctrl.dynamics import stiff_hub_reduction
 from rotornet_ctrl.errors import ComputationError
 
 __all__ = [
@@ -371,21 +372,9 @@ def closed_loop_matrix(plant, gain, phase, ks=None, cs=None, gyro_lag=0.0):
         edot_row = _unit(m, ir)
     A_ = A[..., None]
     if ks is None:
-        c2 = _unit(m, ihr) - A_ * edot_row  # (..., m) rate constraint row
-        c2F = np.einsum("...i,...ij->...j", c2, Fa)
-        c2b = np.einsum("...i,...i->...", c2, ba)
-        if np.any(np.abs(c2b) < 1e-300):
-            raise ComputationError("the actuator cannot move the hub tilt (c2 b = 0)")
-        Fcl = Fa - ba[..., :, None] * (c2F / c2b[..., None])[..., None, :]
-        keep = [i for i in range(m) if i not in (ih, ihr)]
-        # T: x = T x_r, hub = A e, hub rate = A de/dt.
-        shape = np.broadcast_shapes(Fcl.shape[:-2], A.shape)
-        T = np.zeros(shape + (m, len(keep)), dtype=complex)
-        for j, k in enumerate(keep):
-            T[..., k, j] = 1.0
-        T[..., ih, :] = A_ * e_row[keep]
-        T[..., ihr, :] = A_ * edot_row[keep]
-        F = np.einsum("...ij,...jk->...ik", Fcl[..., keep, :], T)
+        # the one stiff-actuator reduction (rotornet_ctrl.dynamics.stiff_hub_reduction)
+        F, keep = stiff_hub_reduction(Fa, ba[..., :, None], e_row[None, :], edot_row[None, :],
+                                      A[..., None, None], [ih], [ihr])
         return F, tuple(names[k] for k in keep)
     ks_ = np.asarray(ks)[..., None]
     cs_ = np.asarray(cs)[..., None]
@@ -601,20 +590,8 @@ def closed_loop_system(plant_ss, spec, gains):
         E[:, ia] = np.eye(2)
         Ed = np.zeros((2, m))
         Ed[:, ir] = np.eye(2)
-    H = np.zeros((2, m))
-    H[:, ihr] = np.eye(2)
-    c2 = H - K @ Ed
-    c2B = c2 @ B
-    if abs(np.linalg.det(c2B)) < 1e-300:
-        raise ComputationError("the actuator cannot move the hub tilt (c2 B singular)")
-    Fcl = F - B @ np.linalg.solve(c2B, c2 @ F)
-    keep = [i for i in range(m) if i not in ih + ihr]
-    T = np.zeros((m, len(keep)))
-    for j, k in enumerate(keep):
-        T[k, j] = 1.0
-    T[ih, :] = (K @ E)[:, keep]
-    T[ihr, :] = (K @ Ed)[:, keep]
-    Fr = Fcl[keep, :] @ T
+    # the one stiff-actuator reduction (rotornet_ctrl.dynamics.stiff_hub_reduction)
+    Fr, keep = stiff_hub_reduction(F, B, E, Ed, K, ih, ihr)
     kept = [names[k] for k in keep]
     return control.StateSpace(
         Fr, np.zeros((len(keep), 2)), np.eye(len(keep)), np.zeros((len(keep), 2)),

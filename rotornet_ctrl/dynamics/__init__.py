@@ -41,6 +41,7 @@ from .model import (
     hub_locked,
     matrices,
     state_space,
+    stiff_hub_reduction,
 )
 
 __all__ = [
@@ -48,5 +49,5 @@ __all__ = [
     "NET_TILT_CHOICES", "VEHICLE_FIELDS", "EQUILIBRIUM_TOLERANCE",
     "COORDINATES", "INPUTS", "OUTPUTS", "OUTPUT_CHOICES", "STATE_NAMES", "COMPLEX_COORDINATES",
     "COMPLEX_STATE_NAMES", "LinearMatrices", "ComplexModel", "matrices", "first_order",
-    "state_space", "complex_form", "hub_locked",
+    "state_space", "complex_form", "hub_locked", "stiff_hub_reduction",
 ]

@@ -24,7 +24,7 @@ from . import _generated as gen
 __all__ = [
     "COORDINATES", "INPUTS", "OUTPUTS", "STATE_NAMES", "COMPLEX_COORDINATES",
     "COMPLEX_STATE_NAMES", "OUTPUT_CHOICES", "LinearMatrices", "ComplexModel", "matrices",
-    "first_order", "state_space", "complex_form", "hub_locked",
+    "first_order", "state_space", "complex_form", "hub_locked", "stiff_hub_reduction",
 ]
 
 #: Generalised coordinates, in matrix order (plane x then plane y).  x_p, y_p:
@@ -374,3 +374,65 @@ def hub_locked(lm):
     return LinearMatrices(M=sub(lm.M), D=sub(lm.D), G=sub(lm.G), K=sub(lm.K), Kc=sub(lm.Kc),
                           B=np.zeros(lm.B[..., keep, :].shape), C=lm.C[..., :, keep],
                           parts=parts, coordinates=tuple(lm.coordinates[i] for i in keep))
+
+
+def stiff_hub_reduction(F, B, e_rows, edot_rows, gain, hub, hub_rate):
+    """Exact reduction of a first-order plant under a stiff hub-tilt actuator.
+
+    A stiff (position) actuator holds the hub tilt relative to the payload at the
+    commanded tilt, ``x[hub] = gain e`` and ``x[hub_rate] = gain de/dt``, where
+    ``e = e_rows x`` is the signal it follows (the gyro's attitude, possibly through
+    a lag state) and ``de/dt = edot_rows x``; the actuator supplies whatever moment
+    ``lambda`` along ``B`` the constraint needs.  Differentiating the rate constraint,
+    c2 (F x + B lambda) = 0 with c2 = (rows of hub_rate) - gain edot_rows, gives
+    lambda = -(c2 B)^-1 c2 F x; then x = T x_r expresses the hub states through the
+    kept ones, so the reduced matrix is F_r = S (F - B (c2 B)^-1 c2 F) T exactly.
+    The limit ``gain = 0`` is the hub locked to the payload (:func:`hub_locked`).
+    Real (two planes, ``gain`` the 2x2 rotation block) or complex (one column,
+    ``gain`` the complex A), batched over leading axes.
+
+    Parameters
+    ----------
+    F : numpy.ndarray
+        State matrix (..., m, m) (1/s); its hub restraint is irrelevant (overridden).
+    B : numpy.ndarray
+        State derivative per unit actuator moment (..., m, p).
+    e_rows, edot_rows : numpy.ndarray
+        (..., p, m): the followed signal and its time derivative as rows over the state.
+    gain : numpy.ndarray
+        (..., p, p): hub tilt per unit signal (rad/rad).
+    hub, hub_rate : sequence of int
+        The p state indices of the hub tilt and of its rate.
+
+    Returns
+    -------
+    F_r : numpy.ndarray
+        Reduced state matrix (..., m - 2p, m - 2p).
+    keep : list of int
+        The indices of the kept states, in order.
+
+    Raises
+    ------
+    ComputationError
+        If the actuator cannot move the hub tilt (c2 B singular).
+    """
+    F = np.asarray(F)
+    B = np.asarray(B)
+    m = F.shape[-1]
+    hub, hub_rate = list(hub), list(hub_rate)
+    H = np.zeros((len(hub_rate), m))
+    H[np.arange(len(hub_rate)), hub_rate] = 1.0
+    gE = gain @ e_rows
+    gEd = gain @ edot_rows
+    c2 = H - gEd
+    c2B = c2 @ B
+    if np.any(np.abs(np.linalg.det(c2B)) < 1e-300):
+        raise ComputationError("the actuator cannot move the hub tilt (c2 B singular)")
+    Fcl = F - B @ np.linalg.solve(c2B, c2 @ F)
+    keep = [i for i in range(m) if i not in hub + hub_rate]
+    shape = np.broadcast_shapes(Fcl.shape[:-2], gE.shape[:-2])
+    T = np.zeros(shape + (m, len(keep)), dtype=np.result_type(Fcl, gE))
+    T[..., keep, np.arange(len(keep))] = 1.0
+    T[..., hub, :] = gE[..., :, keep]
+    T[..., hub_rate, :] = gEd[..., :, keep]
+    return Fcl[..., keep, :] @ T, keep
