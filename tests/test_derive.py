@@ -13,9 +13,14 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_committed_outputs_are_current(capsys):
-    """A fresh SymPy derivation reproduces the committed LaTeX and generated module."""
+    """A fresh SymPy derivation reproduces the committed LaTeX and generated module,
+    reporting each stage on stderr (not a terminal here: one line per stage)."""
     assert main(["derive", "--check"]) == 0
-    assert "up to date" in capsys.readouterr().out
+    out = capsys.readouterr()
+    assert "up to date" in out.out
+    stages = [ln for ln in out.err.splitlines() if ln.startswith("derive [")]
+    assert len(stages) == 9 and stages[0].startswith("derive [1/9] kinematics")
+    assert "derive: done in" in out.err
 
 
 def _fake_tree(tmp_path):
