@@ -799,7 +799,7 @@ class _Progress:
 
 
 #: stages reported by outputs(): those of derive() and the three renderings
-_N_STEPS = 9
+_N_STEPS = 8
 
 
 def outputs(progress=True):

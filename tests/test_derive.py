@@ -19,7 +19,7 @@ def test_committed_outputs_are_current(capsys):
     out = capsys.readouterr()
     assert "up to date" in out.out
     stages = [ln for ln in out.err.splitlines() if ln.startswith("derive [")]
-    assert len(stages) == 9 and stages[0].startswith("derive [1/9] kinematics")
+    assert len(stages) == 8 and stages[0].startswith("derive [1/8] kinematics")
     assert "derive: done in" in out.err
 
 
