@@ -14,6 +14,7 @@ arrays to real, dropping the imaginary part with only a ComplexWarning.
 """
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -86,12 +87,12 @@ class LinearMatrices:
     parts: dict
     coordinates: tuple = COORDINATES
 
-    @property
+    @functools.cached_property
     def stiffness(self):
         """Total displacement matrix K + Kc (..., n, n)."""
         return self.K + self.Kc
 
-    @property
+    @functools.cached_property
     def velocity(self):
         """Total velocity matrix D + G (..., n, n)."""
         return self.D + self.G
@@ -171,13 +172,23 @@ def _assemble(args):
     come back as read-only broadcast views.
     """
     parts = dict(zip(gen.MATRICES, gen.linear_matrices(*args), strict=True))
-    Ktot = parts["K_inertia"] + parts["K_decel"] + parts["K_spring"] + parts["K_aero"]
+    # sums into one new buffer each (a large batch is memory-bound: few allocations)
+    Ktot = parts["K_inertia"] + parts["K_decel"]
+    Ktot += parts["K_spring"]
+    Ktot += parts["K_aero"]
     Kt = np.swapaxes(Ktot, -1, -2)
+    K = Ktot + Kt
+    K *= 0.5
+    D = parts["D_hub"] + parts["D_aero"]
+    V = D + parts["G"]
     shape = Ktot.shape[:-2]
-    return LinearMatrices(M=parts["M"], D=parts["D_hub"] + parts["D_aero"], G=parts["G"],
-                          K=0.5 * (Ktot + Kt), Kc=0.5 * (Ktot - Kt),
-                          B=np.broadcast_to(_B, shape + _B.shape),
-                          C=np.broadcast_to(_C, shape + _C.shape), parts=parts)
+    lm = LinearMatrices(M=parts["M"], D=D, G=parts["G"], K=K, Kc=Ktot - K,
+                        B=np.broadcast_to(_B, shape + _B.shape),
+                        C=np.broadcast_to(_C, shape + _C.shape), parts=parts)
+    # K + Kc and D + G are the generated sums themselves (cached properties)
+    lm.__dict__["stiffness"] = Ktot
+    lm.__dict__["velocity"] = V
+    return lm
 
 
 # actuator input and gyro output matrices of the real form (the same for every condition)
@@ -229,15 +240,16 @@ def _first_order_form(M, V, K, Bq):
     m = Bq.shape[-1]
     rhs = np.concatenate([np.broadcast_to(K, shape + (n, n)), np.broadcast_to(V, shape + (n, n)),
                           np.broadcast_to(Bq, shape + (n, m))], axis=-1)
+    np.negative(rhs[..., :2 * n], out=rhs[..., :2 * n])
     try:
         X = np.linalg.solve(M, rhs)
     except np.linalg.LinAlgError as exc:
         raise ComputationError(f"singular mass matrix: {exc}") from None
-    dtype = X.dtype
-    A = np.zeros(shape + (2 * n, 2 * n), dtype=dtype)
+    A = np.empty(shape + (2 * n, 2 * n), dtype=X.dtype)
+    A[..., :n, :n] = 0.0
     A[..., :n, n:] = np.eye(n)
-    A[..., n:, :] = -X[..., :2 * n]
-    B = np.zeros(shape + (2 * n, m), dtype=dtype)
+    A[..., n:, :] = X[..., :2 * n]
+    B = np.zeros(shape + (2 * n, m), dtype=X.dtype)
     B[..., n:, :] = X[..., 2 * n:]
     return A, B
 
