@@ -15,6 +15,7 @@ arrays to real, dropping the imaginary part with only a ComplexWarning.
 
 import dataclasses
 import functools
+import math
 
 import numpy as np
 
@@ -226,7 +227,7 @@ def matrices(cond):
 def _first_order_form(M, V, K, Bq):
     """The one first-order builder: x = (q, q'), x' = A x + B u from M q'' + V q' + K q = Bq u.
 
-    Real or complex, batched over leading axes.  One LU of M for all right-hand sides.
+    Real or complex, batched over leading axes; one inverse of M for all right-hand sides.
 
     Returns
     -------
@@ -241,8 +242,10 @@ def _first_order_form(M, V, K, Bq):
     rhs = np.concatenate([np.broadcast_to(K, shape + (n, n)), np.broadcast_to(V, shape + (n, n)),
                           np.broadcast_to(Bq, shape + (n, m))], axis=-1)
     np.negative(rhs[..., :2 * n], out=rhs[..., :2 * n])
+    # M is symmetric positive definite (a kinetic energy) and small: its inverse times
+    # the right-hand sides costs a quarter of numpy's batched solve with 2n + m columns
     try:
-        X = np.linalg.solve(M, rhs)
+        X = np.linalg.inv(M) @ rhs
     except np.linalg.LinAlgError as exc:
         raise ComputationError(f"singular mass matrix: {exc}") from None
     A = np.empty(shape + (2 * n, 2 * n), dtype=X.dtype)
@@ -295,7 +298,7 @@ def first_order(cond, outputs=OUTPUT_CHOICES):
         same for every condition of a batch (a read-only broadcast view).
     """
     Cout = _output_matrix(outputs)
-    A, B = matrices(cond).first_order()
+    A, B = _in_chunks(cond, lambda args: _assemble(args).first_order())
     return A, B, np.broadcast_to(Cout, A.shape[:-2] + Cout.shape)
 
 
@@ -353,14 +356,47 @@ def complex_form(cond):
         ``COMPLEX_STATE_NAMES`` and second order M, D, K (..., 4, 4), b (..., 4, 1)
         over ``COMPLEX_COORDINATES``, complex.
     """
-    lm = matrices(cond)
-    M, D, K = (_complex_block(X) for X in (lm.M, lm.velocity, lm.stiffness))
-    b = lm.B[..., 0:4, 0:1] + 1j * lm.B[..., 4:8, 0:1]
-    A, B = _first_order_form(M, D, K, b)
-    c = lm.C[..., 0:1, 0:4] + 1j * lm.C[..., 1:2, 0:4]
+    def build(args):
+        lm = _assemble(args)
+        M, D, K = (_complex_block(X) for X in (lm.M, lm.velocity, lm.stiffness))
+        b = lm.B[..., 0:4, 0:1] + 1j * lm.B[..., 4:8, 0:1]
+        A, B = _first_order_form(M, D, K, b)
+        return A, B, M, D, K, b
+
+    A, B, M, D, K, b = _in_chunks(cond, build)
+    c = _C[0:1, 0:4] + 1j * _C[1:2, 0:4]
     C = np.zeros(A.shape[:-2] + (1, 8), dtype=complex)
     C[..., :, :4] = c
     return ComplexModel(A=A, B=B, C=C, M=M, D=D, K=K, b=b)
+
+
+#: Conditions per chunk of a large batch (see _in_chunks).
+_CHUNK = 1024
+
+
+def _in_chunks(cond, build):
+    """Apply ``build(generated arguments)`` to a large batch a chunk at a time.
+
+    The same computation, done on slices of the flattened batch and written into the
+    full-size results: the temporaries of a chunk (a few MB) are reused from the heap
+    instead of mapping and touching fresh memory for every full-size intermediate,
+    which dominated the build of a 200 x 200 map.  Scalars stay scalars.
+    """
+    args = cond.generated_arguments()
+    shape = np.broadcast_shapes(*(np.shape(a) for a in args))
+    size = math.prod(shape)
+    if size <= _CHUNK:
+        return build(args)
+    flat = [np.broadcast_to(a, shape).reshape(-1) if np.ndim(a) else a for a in args]
+    outs = None
+    for start in range(0, size, _CHUNK):
+        sl = slice(start, start + _CHUNK)
+        part = build([a[sl] if np.ndim(a) else a for a in flat])
+        if outs is None:
+            outs = [np.empty((size,) + p.shape[1:], dtype=p.dtype) for p in part]
+        for o, p in zip(outs, part, strict=True):
+            o[sl] = p
+    return tuple(o.reshape(shape + o.shape[1:]) for o in outs)
 def hub_locked(lm):
     """Return the model with the hub tilt removed (hub rigidly fixed to the payload).
 
