@@ -98,15 +98,20 @@ class LinearMatrices:
         """Total velocity matrix D + G (..., n, n)."""
         return self.D + self.G
 
-    def first_order(self):
+    def first_order(self, out=None):
         """Return (A, B) of the real first-order form, state (coordinates, their rates).
+
+        Parameters
+        ----------
+        out : tuple of numpy.ndarray, optional
+            (A, B) arrays of the result's shapes to write into.
 
         Returns
         -------
         tuple of numpy.ndarray
             A (..., 2n, 2n) in 1/s and 1/s^2 blocks; B (..., 2n, inputs).
         """
-        return _first_order_form(self.M, self.velocity, self.stiffness, self.B)
+        return _first_order_form(self.M, self.velocity, self.stiffness, self.B, out)
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -224,10 +229,11 @@ def matrices(cond):
     return _assemble(cond.generated_arguments())
 
 
-def _first_order_form(M, V, K, Bq):
+def _first_order_form(M, V, K, Bq, out=None):
     """The one first-order builder: x = (q, q'), x' = A x + B u from M q'' + V q' + K q = Bq u.
 
     Real or complex, batched over leading axes; one inverse of M for all right-hand sides.
+    ``out``: optional (A, B) arrays of the result's shape to write into.
 
     Returns
     -------
@@ -248,11 +254,14 @@ def _first_order_form(M, V, K, Bq):
         X = np.linalg.inv(M) @ rhs
     except np.linalg.LinAlgError as exc:
         raise ComputationError(f"singular mass matrix: {exc}") from None
-    A = np.empty(shape + (2 * n, 2 * n), dtype=X.dtype)
+    if out is None:
+        out = (np.empty(shape + (2 * n, 2 * n), dtype=X.dtype),
+               np.empty(shape + (2 * n, m), dtype=X.dtype))
+    A, B = out
     A[..., :n, :n] = 0.0
     A[..., :n, n:] = np.eye(n)
     A[..., n:, :] = X[..., :2 * n]
-    B = np.zeros(shape + (2 * n, m), dtype=X.dtype)
+    B[..., :n, :] = 0.0
     B[..., n:, :] = X[..., 2 * n:]
     return A, B
 
@@ -298,7 +307,7 @@ def first_order(cond, outputs=OUTPUT_CHOICES):
         same for every condition of a batch (a read-only broadcast view).
     """
     Cout = _output_matrix(outputs)
-    A, B = _in_chunks(cond, lambda args: _assemble(args).first_order())
+    A, B = _in_chunks(cond, lambda args, out: _assemble(args).first_order(out))
     return A, B, np.broadcast_to(Cout, A.shape[:-2] + Cout.shape)
 
 
@@ -356,11 +365,11 @@ def complex_form(cond):
         ``COMPLEX_STATE_NAMES`` and second order M, D, K (..., 4, 4), b (..., 4, 1)
         over ``COMPLEX_COORDINATES``, complex.
     """
-    def build(args):
+    def build(args, out):
         lm = _assemble(args)
         M, D, K = (_complex_block(X) for X in (lm.M, lm.velocity, lm.stiffness))
         b = lm.B[..., 0:4, 0:1] + 1j * lm.B[..., 4:8, 0:1]
-        A, B = _first_order_form(M, D, K, b)
+        A, B = _first_order_form(M, D, K, b, None if out is None else out[:2])
         return A, B, M, D, K, b
 
     A, B, M, D, K, b = _in_chunks(cond, build)
@@ -375,7 +384,7 @@ _CHUNK = 1024
 
 
 def _in_chunks(cond, build):
-    """Apply ``build(generated arguments)`` to a large batch a chunk at a time.
+    """Apply ``build(generated arguments, out)`` to a large batch a chunk at a time.
 
     The same computation, done on slices of the flattened batch and written into the
     full-size results: the temporaries of a chunk (a few MB) are reused from the heap
@@ -386,16 +395,22 @@ def _in_chunks(cond, build):
     shape = np.broadcast_shapes(*(np.shape(a) for a in args))
     size = math.prod(shape)
     if size <= _CHUNK:
-        return build(args)
+        return build(args, None)
     flat = [np.broadcast_to(a, shape).reshape(-1) if np.ndim(a) else a for a in args]
     outs = None
     for start in range(0, size, _CHUNK):
         sl = slice(start, start + _CHUNK)
-        part = build([a[sl] if np.ndim(a) else a for a in flat])
+        chunk = [a[sl] if np.ndim(a) else a for a in flat]
         if outs is None:
+            part = build(chunk, None)
             outs = [np.empty((size,) + p.shape[1:], dtype=p.dtype) for p in part]
-        for o, p in zip(outs, part, strict=True):
-            o[sl] = p
+            targets = [o[sl] for o in outs]
+        else:
+            targets = [o[sl] for o in outs]
+            part = build(chunk, targets)  # writes what it can into the targets
+        for t, p in zip(targets, part, strict=True):
+            if p is not t:
+                t[...] = p
     return tuple(o.reshape(shape + o.shape[1:]) for o in outs)
 def hub_locked(lm):
     """Return the model with the hub tilt removed (hub rigidly fixed to the payload).
