@@ -5,7 +5,6 @@ balance) instead of vanishing" and "A directly constructed rigid-tilt condition 
 equilibrium warns (its second-order form is ill-defined)".
 """
 
-import math
 import warnings
 
 import numpy as np

@@ -604,14 +604,15 @@ class FlightCondition:
         """Return the report's manned vehicle (Fig 17 / Fig 19) at its temperature peak.
 
         From the report (see ``REPORT_VEHICLE``): 2000 lb vehicle, 60 lb rotor,
-        A = 2000 ft^2 (R = 7.69 m), b = 0.075 R (Section II), coning 25 deg
+        A = 2000 ft^2 (R = 7.69 m), the hub ring b = ``REPORT_VEHICLE["hub_radius_over_R"]`` R
+        (Section II), coning 25 deg
         (constant margin at peak heating, Section VII), u = 21 500 ft/s and 11.9 g
         (Table 1, computer column).  The spin rate is the one whose equilibrium
         gives that deceleration at that coning angle.
 
         Our assumptions (the report gives no payload or hub data): hub mass 20 kg,
         a ring at the clamp radius (J_h = m_h b^2, I_h = J_h / 2), taken out of the
-        2000 lb; payload a uniform cylinder of radius 0.9 m and length 3 m
+        2000 lb, plus the net inside the ring, which moves with the hub (the class); payload a uniform cylinder of radius 0.9 m and length 3 m
         (I_P = m (3 r^2 + L^2) / 12 = 0.94 * m_P m^2); hub spring 2e6 N m/rad and
         damper 2e3 N m s/rad (a stiff mount); cg 0.5 m aft of the hub plane.
 
