@@ -207,7 +207,9 @@ def main(argv=None):
               f"{r['part_alpha']:.3f} | {r['part_gamma']:.3f} | {r['part_eta']:.3f} | "
               f"{ea.real:+.2f}{ea.imag:+.2f}i |")
     # eq (62): flat net, rigid generators vs the membrane's first mode
-    flat = cond.replace(coning=1e-9, dynamic_pressure=0.0, deceleration=0.0)
+    # only the mass moments are used: a flap-only container, not a flight state (no
+    # off-equilibrium warning)
+    flat = cond.replace(coning=1e-9, dynamic_pressure=0.0, deceleration=0.0, net_tilt="flap")
     Mn0, Mn1, Mn2 = (float(x) for x in flat.net_moments)
     b = float(flat.hub_radius)
     nu = math.sqrt(1 + b * Mn1 / Mn2)
