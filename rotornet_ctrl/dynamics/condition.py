@@ -232,8 +232,13 @@ class FlightCondition:
     Constructed directly, ``dynamic_pressure`` and ``deceleration`` are taken as
     given; if they do not satisfy the steady balance (see
     :meth:`equilibrium_residuals`) the cone is held at ``coning`` by a constraint
-    and the payload cg is the axial reference.  :meth:`from_equilibrium`,
-    :meth:`report_default` and :meth:`from_trajectory_point` give consistent states.
+    and the payload cg is the axial reference.  For ``net_tilt="rigid"`` that is not
+    a linearisation of anything (the lead-lag kinematics carries the unbalanced
+    forces into the second-order terms), so such a condition warns
+    (:class:`~rotornet_ctrl.errors.OffEquilibriumWarning`, naming the residual and its
+    size) when a residual exceeds ``EQUILIBRIUM_TOLERANCE``.  :meth:`from_equilibrium`,
+    :meth:`rebalanced`, :meth:`report_default` and :meth:`from_trajectory_point` give
+    consistent states and never warn.
     """
 
     payload_mass: object
