@@ -233,8 +233,9 @@ class FlightCondition:
     given; if they do not satisfy the steady balance (see
     :meth:`equilibrium_residuals`) the cone is held at ``coning`` by a constraint
     and the payload cg is the axial reference.  For ``net_tilt="rigid"`` that is not
-    a linearisation of anything (the lead-lag kinematics carries the unbalanced
-    forces into the second-order terms), so such a condition warns
+    well defined: the stiffness then depends on the second-order form chosen for the
+    lead-lag turn, which drops out only when every generator is in equilibrium
+    (``derivations/derive_linear_model.py``), so such a condition warns
     (:class:`~rotornet_ctrl.errors.OffEquilibriumWarning`, naming the residual and its
     size) when a residual exceeds ``EQUILIBRIUM_TOLERANCE``.  :meth:`from_equilibrium`,
     :meth:`rebalanced`, :meth:`report_default` and :meth:`from_trajectory_point` give
@@ -302,10 +303,11 @@ class FlightCondition:
     def _warn_if_off_equilibrium(self):
         """Warn when the state is not steady: the rigid-tilt model needs the steady cone.
 
-        With the lead-lag turn (``net_tilt="rigid"``) the generalised forces of an
-        unbalanced hinge moment or axial force enter the second-order terms through the
-        tilt kinematics, so off equilibrium the linear model is not the linearisation of
-        anything (the flap-only net holds the cone by a constraint, see the Notes).
+        With the lead-lag turn (``net_tilt="rigid"``) an unbalanced hinge moment or axial
+        force multiplies the second-order part of the tilt kinematics, which is a
+        modelling choice that drops out only at equilibrium, so off equilibrium the
+        stiffness is not defined by the physics (the flap-only net holds the cone by a
+        constraint, see the class Notes).
         """
         bad = []
         for name, res in zip(("hinge-moment", "axial-force"), self.equilibrium_residuals(),
