@@ -25,7 +25,7 @@ frames, signs and assumptions):
    linearisation), averaged over psi exactly, and integrated along the generator
    by replacing s**k with the mass moments ``Mn_k`` (kinetic energy, deceleration
    field) or the area moments ``A_k`` (Newtonian pressure).
-3. Lagrange's equations of the quadratic Lagrangian (``LagrangesMethod``) plus the
+3. Lagrange's equations of the quadratic Lagrangian (read off its coefficients) plus the
    generalised forces of the hub damper, the actuator and the linearised Newtonian
    pressure give M q'' + (D + G) q' + K_tot q = B u.  The steady coned state is
    checked to be an equilibrium of the eight coordinates; the collective hinge
@@ -69,9 +69,9 @@ PARAMS = [
     (m_P, "payload mass (kg)"),
     (I_P, "payload transverse (pitch) inertia about its cg (kg m^2)"),
     (h, "payload cg distance aft of the hub plane, along the payload axis (m)"),
-    (m_h, "hub mass, at the hub centre (kg)"),
-    (I_h, "hub transverse inertia about the hub centre (kg m^2)"),
-    (J_h, "hub polar inertia (spinning) (kg m^2)"),
+    (m_h, "hub mass, at the hub centre, with the net inside the hub ring (kg)"),
+    (I_h, "hub transverse inertia about the hub centre, with the net inside the ring (kg m^2)"),
+    (J_h, "hub polar inertia (spinning), with the net inside the ring (kg m^2)"),
     (k_h, "hub tilt spring (N m/rad)"),
     (c_h, "hub tilt damper (N m s/rad)"),
     (b, "hub ring radius (m)"),
@@ -87,6 +87,7 @@ PARAMS = [
     (A1, "generator area moment integral_0^L s ds (m^2)"),
     (A2, "generator area moment integral_0^L s^2 ds (m^3)"),
     (A3, "generator area moment integral_0^L s^3 ds (m^4)"),
+    (None, None),  # replaced by KAPPA below (defined with its comment)
 ]
 
 COORDS = ["x_p", "alpha_x", "gamma_x", "eta_x", "y_p", "alpha_y", "gamma_y", "eta_y"]
@@ -103,45 +104,167 @@ eps = sp.Symbol("epsilon")
 # as a (nearly) rigid body with respect to the hub").  Both are generated.
 KAPPA = sp.Symbol("kappa", real=True)
 NET_TILT = {"flap": 0, "rigid": 1}
+PARAMS[-1] = (KAPPA, "lead-lag participation of the net tilt mode (dimensionless): 0 generators flap "
+                     "only (net_tilt='flap'), 1 (nearly) rigid tilt of the cone "
+                     "(net_tilt='rigid', CR-247 Section IX); NET_TILT maps the names")
 s, psi = sp.symbols("s psi", real=True)
 t = me.dynamicsymbols._t
 Cpsi, Spsi = sp.symbols("C_psi S_psi", real=True)
 
 
+def _series(expr, order):
+    """Coefficients [c_0, ..., c_order] of ``expr`` as a polynomial in eps (truncated).
+
+    Walks the expression tree and multiplies truncated coefficient lists, so no term
+    beyond eps**order is ever formed: expanding the full products first (and dropping
+    the high orders afterwards) was most of the derivation's run time.  ``expr`` must
+    be polynomial in eps (the trigonometric functions of eps Q already replaced by
+    their series); the coefficients come back unexpanded.
+    """
+    memo = {}
+
+    def mul(a, c):
+        return [sp.Add(*[a[i] * c[k - i] for i in range(k + 1)
+                         if a[i] != 0 and c[k - i] != 0]) for k in range(order + 1)]
+
+    def walk(e):
+        if not e.has(eps):
+            return [e] + [sp.S.Zero] * order
+        if e in memo:
+            return memo[e]
+        if e == eps:
+            out = [sp.S.Zero, sp.S.One] + [sp.S.Zero] * (order - 1)
+            out = out[:order + 1]
+        elif e.is_Add:
+            parts = [walk(a) for a in e.args]
+            out = [sp.Add(*[p[k] for p in parts]) for k in range(order + 1)]
+        elif e.is_Mul:
+            out = None
+            for a in e.args:
+                out = walk(a) if out is None else mul(out, walk(a))
+        elif e.is_Pow and e.exp.is_Integer and e.exp > 0:
+            base = walk(e.base)
+            out = base
+            for _ in range(int(e.exp) - 1):
+                out = mul(out, base)
+        else:
+            raise ValueError(f"not polynomial in epsilon: {e}")
+        memo[e] = out
+        return out
+
+    return walk(sp.sympify(expr))
+
+
 def _trunc(expr, order):
-    """Keep the terms of ``expr`` up to eps**order (expr expanded)."""
-    expr = sp.expand(expr)
-    return sp.Add(*[expr.coeff(eps, k) * eps**k for k in range(order + 1)])
+    """Keep the terms of ``expr`` up to eps**order (coefficients expanded)."""
+    return sp.Add(*[sp.expand(c) * eps**k for k, c in enumerate(_series(expr, order))])
 
 
 def _coeff(expr, k):
-    return sp.expand(expr).coeff(eps, k)
+    """The coefficient of eps**k of ``expr`` (polynomial in eps), expanded."""
+    return sp.expand(_series(expr, k)[k])
+
+
+def _terms(expr):
+    """(coefficient, {base: exponent}) of each term of the expanded ``expr``."""
+    for term in sp.Add.make_args(sp.expand(expr)):
+        yield term, term.as_powers_dict()
 
 
 def _psi_average(expr):
     """Average a polynomial in cos(psi), sin(psi) over one revolution, exactly."""
-    expr = sp.expand(expr.subs({sp.cos(psi): Cpsi, sp.sin(psi): Spsi}))
-    poly = sp.Poly(expr, Cpsi, Spsi)
-    out = 0
-    for (m, n), c in poly.terms():
+    expr = sp.expand(expr.xreplace({sp.cos(psi): Cpsi, sp.sin(psi): Spsi}))
+    out = []
+    for term, pw in _terms(expr):
+        m, n = int(pw.get(Cpsi, 0)), int(pw.get(Spsi, 0))
         if m % 2 or n % 2:
             continue
+        c = term / (Cpsi**m * Spsi**n)
         # <cos^m sin^n> = (m-1)!! (n-1)!! / (m+n)!!  (m, n even)
-        out += c * sp.factorial2(m - 1) * sp.factorial2(n - 1) / sp.factorial2(m + n)
-    return sp.expand(out)
+        out.append(c * sp.factorial2(m - 1) * sp.factorial2(n - 1) / sp.factorial2(m + n))
+    assert not sp.Add(*out).has(psi), "psi left after the azimuth average"
+    return sp.expand(sp.Add(*out))
+
+
+def _harmonics(expr):
+    """{(m, n, k): coefficient} of ``expr`` as a polynomial in cos(psi), sin(psi), eps."""
+    expr = sp.expand(expr.xreplace({sp.cos(psi): Cpsi, sp.sin(psi): Spsi}))
+    out = {}
+    for term, pw in _terms(expr):
+        key = (int(pw.get(Cpsi, 0)), int(pw.get(Spsi, 0)), int(pw.get(eps, 0)))
+        c = term / (Cpsi**key[0] * Spsi**key[1] * eps**key[2])
+        out.setdefault(key, []).append(c)
+    return {k: sp.Add(*v) for k, v in out.items()}
+
+
+def _avg_dot(a, b, order):
+    """Azimuth average of the dot product a . b, truncated at eps**order (expanded).
+
+    The same as ``_psi_average(_trunc(a . b, order))`` but multiplies only the pairs of
+    terms that survive: total eps power <= order and even powers of cos and sin (the
+    others average to zero), instead of expanding the whole product first.
+    """
+    ha = [_harmonics(x) for x in a]
+    hb = ha if b is a else [_harmonics(x) for x in b]
+    acc = {k: [] for k in range(order + 1)}
+    for da, db in zip(ha, hb, strict=True):
+        for (m1, n1, k1), c1 in da.items():
+            for (m2, n2, k2), c2 in db.items():
+                m, n, k = m1 + m2, n1 + n2, k1 + k2
+                if k > order or m % 2 or n % 2:
+                    continue
+                w = sp.factorial2(m - 1) * sp.factorial2(n - 1) / sp.factorial2(m + n)
+                acc[k].append(w * c1 * c2)
+    return sp.Add(*[sp.expand(sp.Add(*acc[k])) * eps**k for k in range(order + 1)])
 
 
 def _s_integral(expr, moments):
     """Replace s**k by the moment symbol moments[k] (the integral along the generator)."""
-    poly = sp.Poly(sp.expand(expr), s)
-    out = 0
-    for (k,), c in poly.terms():
-        out += c * moments[k]
-    return sp.expand(out)
+    out = []
+    for term, pw in _terms(expr):
+        k = int(pw.get(s, 0))
+        out.append(term / s**k * moments[k])
+    return sp.expand(sp.Add(*out))
 
 
-def derive():
-    """Derive the linear model; return a dict of sympy results (see the module docstring)."""
+def _quadratic_matrix(expr, x, y=None):
+    """Matrix H with expr = x^T H y (y None: expr = x^T H x / 2, H symmetric).
+
+    ``expr`` must be a polynomial that is bilinear in (x, y) (quadratic in x).
+    """
+    xs = list(x)
+    ys = xs if y is None else list(y)
+    H = sp.zeros(len(xs), len(ys))
+    ix = {v: i for i, v in enumerate(xs)}
+    iy = {v: i for i, v in enumerate(ys)}
+    for term, pw in _terms(expr):
+        fx = [(v, e) for v, e in pw.items() if v in ix]
+        fy = [(v, e) for v, e in pw.items() if v in iy]
+        if y is None:
+            if sum(e for _, e in fx) != 2:
+                raise ValueError(f"not quadratic: {term}")
+            if len(fx) == 1:
+                v = fx[0][0]
+                H[ix[v], ix[v]] += 2 * term / v**2
+            else:
+                (v1, _), (v2, _) = fx
+                c = term / (v1 * v2)
+                H[ix[v1], ix[v2]] += c
+                H[ix[v2], ix[v1]] += c
+        else:
+            if len(fx) != 1 or len(fy) != 1 or fx[0][1] != 1 or fy[0][1] != 1:
+                raise ValueError(f"not bilinear: {term}")
+            v1, v2 = fx[0][0], fy[0][0]
+            H[ix[v1], iy[v2]] += term / (v1 * v2)
+    return H.applyfunc(sp.expand)
+
+
+def derive(step=lambda name: None):
+    """Derive the linear model; return a dict of sympy results (see the module docstring).
+
+    ``step(name)`` is called as each stage starts (progress display).
+    """
+    step("kinematics (frames, positions, velocities)")
     qf = me.dynamicsymbols(" ".join(COORDS))
     qd = [me.dynamicsymbols(n, 1) for n in COORDS]
     xp, ax, gx, ex, yp, ay, gy, ey = qf
@@ -227,8 +350,9 @@ def derive():
     wP = [_trunc(comp(w_P, e), 2) for e in (P.x, P.y)]
     wH = [_trunc(comp(w_hub, e), 2) for e in (H.x, H.y, H.z)]
 
+    step("kinetic energy (azimuth average, generator integral)")
     # -- kinetic energy ---------------------------------------------------
-    T_net = _s_integral(_psi_average(_trunc(sp.Rational(1, 2) * (V_el.T * V_el)[0], 2)),
+    T_net = _s_integral(sp.expand(_avg_dot(V_el, V_el, 2) / 2),
                         {0: Mn0, 1: Mn1, 2: Mn2})
     T_hub = _trunc(sp.Rational(1, 2) * m_h * (V_hub.T * V_hub)[0]
                    + sp.Rational(1, 2) * I_h * (wH[0] ** 2 + wH[1] ** 2)
@@ -245,6 +369,7 @@ def derive():
     V_spr = sp.Rational(1, 2) * k_h * eps**2 * (Q[2] ** 2 + Q[6] ** 2)
     V = sp.expand(V_dec + V_spr)
 
+    step("Newtonian pressure (generalised forces)")
     # -- Newtonian pressure on the net ---------------------------------------
     # p = rho (V_rel . n)^2 on the windward face, force -p n dA, with
     # n dA = (r_s x r_psi) ds dpsi.  The spin velocity Omega r_psi is tangent to
@@ -276,11 +401,13 @@ def derive():
     area = {0: A0, 1: A1, 2: A2, 3: A3}
     Qaero = []
     for Qi in list(Q) + [Z_]:
-        J_i = R_el.diff(Qi).applyfunc(lambda e: _trunc(sp.expand(e / eps), 1))
-        integrand = _trunc((fvec.T * J_i)[0], 1)
-        Qaero.append(2 * sp.pi * _s_integral(_psi_average(integrand), area))
+        # dR/dQ_i / eps to first order: R_el.diff(Qi) starts at eps**1
+        J_i = R_el.diff(Qi).applyfunc(
+            lambda e: (lambda c: sp.expand(c[1]) + eps * sp.expand(c[2]))(_series(e, 2)))
+        Qaero.append(2 * sp.pi * _s_integral(_avg_dot(list(fvec), list(J_i), 1), area))
     drag = -2 * sp.pi * _s_integral(_psi_average(f0[2]), area)
 
+    step("equilibrium checks, hinge balance")
     # -- equilibrium checks and the collective hinge balance -----------------
     zero = {Qi: 0 for Qi in Q} | {Qdi: 0 for Qdi in Qd} | {Z_: 0}
     L = T - V
@@ -294,25 +421,23 @@ def derive():
     hinge_dec = sp.expand(hinge.subs({qbar: 0}) - hinge_cf)       # deceleration
     assert sp.expand(hinge - hinge_cf - hinge_aero - hinge_dec) == 0
 
-    # -- quadratic Lagrangian -> LagrangesMethod --------------------------------
-    back = {Qi: qi for Qi, qi in zip(Q, qf, strict=True)}
-    back |= {Qdi: qdi for Qdi, qdi in zip(Qd, qd, strict=True)}
-    back[Z_] = 0
-
-    def second(expr):
-        return _coeff(expr, 2).xreplace(back)
-
-    T2 = second(T)
-    V2 = second(V)
-    lm = me.LagrangesMethod(T2 - V2, qf)
-    eom = sp.Matrix(lm.form_lagranges_equations()).applyfunc(sp.expand)
-    qdd = [qi.diff(t, 2) for qi in qf]
-    # eom = d/dt dL/dq' - dL/dq = M q'' + G q' + K_T q
-    Mmat = eom.jacobian(qdd).applyfunc(sp.expand)
-    Gmat = eom.jacobian(qd).applyfunc(sp.expand)
-    K_T = eom.jacobian(qf).applyfunc(sp.expand)
-    assert (eom - Mmat * sp.Matrix(qdd) - Gmat * sp.Matrix(qd) - K_T * sp.Matrix(qf)
-            ).applyfunc(sp.expand) == sp.zeros(8, 1), "the quadratic Lagrangian is linear"
+    step("Lagrange's equations (M, G, K)")
+    # -- Lagrange's equations of the quadratic Lagrangian -------------------------
+    # L2 = T2 - V2 = qd^T M qd / 2 + qd^T F q - q^T K_T q / 2 (T2, V2 the eps**2 parts;
+    # no linear terms: the steady state is an equilibrium, checked above) gives
+    # d/dt dL/dqd - dL/dq = M q'' + (F - F^T) q' + K_T q exactly, so M, G = F - F^T
+    # and K_T are read off the coefficients of the quadratic form (the same as
+    # LagrangesMethod on L2, without differentiating the full expressions).
+    T2 = _coeff(T, 2).xreplace({Z_: 0})
+    V2 = _coeff(V, 2).xreplace({Z_: 0})
+    assert not V2.has(*Qd), "the potential does not depend on the rates"
+    T_dd = sp.Add(*[t_ for t_, pw in _terms(T2) if sum(pw.get(v_, 0) for v_ in Qd) == 2])
+    T_dq = sp.Add(*[t_ for t_, pw in _terms(T2) if sum(pw.get(v_, 0) for v_ in Qd) == 1])
+    T_qq = sp.expand(T2 - T_dd - T_dq)
+    Mmat = _quadratic_matrix(T_dd, Qd)
+    Fmat = _quadratic_matrix(T_dq, Qd, Q)
+    Gmat = (Fmat - Fmat.T).applyfunc(sp.expand)
+    K_T = (_quadratic_matrix(V2, Q) - _quadratic_matrix(T_qq, Q)).applyfunc(sp.expand)
     # split the displacement terms by origin
     K_T_inertia = K_T.subs({a_d: 0, k_h: 0}).applyfunc(sp.expand)
     K_dec = (K_T.subs({k_h: 0}) - K_T_inertia).applyfunc(sp.expand)
@@ -320,9 +445,9 @@ def derive():
 
     # damper, actuator and aerodynamics: generalised forces Q = -D q' - K_a q + B u;
     # the linear aerodynamic forces are the eps^1 terms (eps^0 vanish: checked above)
-    Qa_lin = sp.Matrix([_coeff(Qaero[i], 1) for i in range(8)]).xreplace(back)
-    D_aero = -Qa_lin.jacobian(qd).applyfunc(sp.expand)
-    K_aero = -Qa_lin.jacobian(qf).applyfunc(sp.expand)
+    Qa_lin = sp.Matrix([_coeff(Qaero[i], 1) for i in range(8)]).xreplace({Z_: 0})
+    D_aero = -Qa_lin.jacobian(Qd).applyfunc(sp.expand)
+    K_aero = -Qa_lin.jacobian(Q).applyfunc(sp.expand)
     D_hub = sp.zeros(8, 8)
     D_hub[2, 2] = c_h
     D_hub[6, 6] = c_h
@@ -347,6 +472,7 @@ def derive():
     )
     # canonical trigonometric form: reduce every entry modulo sin^2 + cos^2 = 1
     # (at most linear in sin(beta)), which shortens the LaTeX and the generated code
+    step("trigonometric reduction, structure checks")
     for key, val in res.items():
         res[key] = val.applyfunc(_trig_reduce) if hasattr(val, "applyfunc") else _trig_reduce(val)
     _structure_checks(res)
@@ -357,12 +483,21 @@ _S, _C = sp.symbols("S_beta C_beta")
 
 
 def _trig_reduce(expr):
-    """Rewrite a polynomial in sin(beta), cos(beta) with sin(beta) to at most the first power."""
-    e = sp.expand(sp.sympify(expr).subs({sp.sin(beta): _S, sp.cos(beta): _C}))
+    """Rewrite a polynomial in sin(beta), cos(beta) with sin(beta) to at most the first power.
+
+    Term by term sin^p = sin^(p mod 2) (1 - cos^2)^(p // 2): the remainder of the division
+    by sin^2 + cos^2 - 1 (lex order sin > cos), unique, as ``sympy.reduced`` gives it.
+    """
+    e = sp.expand(sp.sympify(expr).xreplace({sp.sin(beta): _S, sp.cos(beta): _C}))
     if e == 0:
         return e
-    rem = sp.reduced(e, [_S**2 + _C**2 - 1], _S, _C)[1]
-    return sp.expand(rem).subs({_S: sp.sin(beta), _C: sp.cos(beta)})
+    out = []
+    for term, pw in _terms(e):
+        p = int(pw.get(_S, 0))
+        if p >= 2:
+            term = term / _S**p * _S**(p % 2) * (1 - _C**2) ** (p // 2)
+        out.append(term)
+    return sp.expand(sp.Add(*out)).xreplace({_S: sp.sin(beta), _C: sp.cos(beta)})
 
 
 def _cross(a, b_):
@@ -464,8 +599,9 @@ def render_tex(res):
         "% (X_p, A, Gamma, H) = (x_p + i y_p, alpha_x + i alpha_y, gamma_x + i gamma_y,",
         "% eta_x + i eta_y).  Equation: M q'' + (D_hub + D_aero + G) q' + (K_inertia + K_decel",
         "% + K_spring + K_aero) q = B u.  kappa: lead-lag participation of the net tilt mode",
-        "% (0: generators flap only, linear_matrices; 1: (nearly) rigid tilt of the cone,",
-        "% linear_matrices_rigid_tilt).  Assembled (after the parts): M q'' + (D + G) q'",
+        "% (0: generators flap only, net_tilt='flap'; 1: (nearly) rigid tilt of the cone,",
+        "% net_tilt='rigid'; both one generated function of kappa).  Assembled (after the",
+        "% parts): M q'' + (D + G) q'",
         "% + (K + K_c) q = B u, y = C q, as rotornet_ctrl.dynamics.model.matrices builds them.",
     ]
     for name in MATRIX_ORDER:
@@ -562,33 +698,34 @@ def render_py(res):
                              "* 1.0")
                 k += 1
             else:
-                lines.append(f"    {nm} = numpy.zeros(_shape + {shp})")
+                # filled with the batch axes last (each entry a contiguous write: an
+                # element-by-element fill of (..., 8, 8) strides through memory and
+                # was most of the cost of a large batch), returned as a (..., 8, 8) view
+                lines.append(f"    {nm} = numpy.zeros({shp} + _shape)")
                 for i in range(shp[0]):
                     for j in range(shp[1]):
                         e = red[k]
                         k += 1
                         if e != 0:
-                            lines.append(f"    {nm}[..., {i}, {j}] = {printer.doprint(e)}")
+                            lines.append(f"    {nm}[{i}, {j}] = {printer.doprint(e)}")
+                lines.append(f"    {nm} = numpy.moveaxis({nm}, (0, 1), (-2, -1))")
             outs.append(nm)
         lines.append(f"    return {', '.join(outs)}")
         return "\n".join(lines)
 
-    mats = [res[n].subs(KAPPA, NET_TILT["flap"]) for n in MATRIX_ORDER]
-    mats_rigid = [res[n].subs(KAPPA, NET_TILT["rigid"]) for n in MATRIX_ORDER]
+    mats = [res[n] for n in MATRIX_ORDER]
     doc_names = {
         "linear_matrices": MATRIX_ORDER,
-        "linear_matrices_rigid_tilt": MATRIX_ORDER,
         "equilibrium_terms": ["hinge_cf", "hinge_aero_per_qbar", "hinge_dec_per_a_d",
                               "drag_per_qbar"],
     }
     f1 = func("linear_matrices",
-              "Return " + ", ".join(MATRIX_ORDER) + " (each (..., 8, 8)).",
+              "Return " + ", ".join(MATRIX_ORDER) + " (each (..., 8, 8)).\n\n"
+              "    ``kappa`` picks the kinematics of the net tilt mode (``NET_TILT``): 0 the\n"
+              "    generators flap only, 1 they also turn about the cone normal, so that the\n"
+              "    cone tilts (nearly) rigidly relative to the hub (CR-247 Section IX).  The\n"
+              "    arrays are views of storage with the batch axes last (``numpy.moveaxis``).",
               mats, [(8, 8)] * len(mats))
-    f1r = func("linear_matrices_rigid_tilt",
-               "Return " + ", ".join(MATRIX_ORDER) + " (each (..., 8, 8)), rigid-tilt net.\n\n"
-               "    The net mode with the lead-lag turn (kappa = 1): the cone tilts (nearly)\n"
-               "    rigidly relative to the hub, as CR-247 Section IX states.",
-               mats_rigid, [(8, 8)] * len(mats_rigid))
     eq_exprs = [res["hinge_cf"], sp.expand(res["hinge_aero"] / qbar),
                 sp.expand(res["hinge_dec"] / a_d), sp.expand(res["drag"] / qbar)]
     for e in eq_exprs[1:]:
@@ -609,9 +746,9 @@ def render_py(res):
         "",
         "Equation: M q'' + (D_hub + D_aero + G) q' + (K_inertia + K_decel + K_spring + K_aero) q",
         "= B u with q = COORDINATES, u = the generalised moments on (gamma_x, gamma_y).",
-        "``linear_matrices``: the net tilt mode flaps every generator about its hinge tangent",
-        "only (kappa = 0); ``linear_matrices_rigid_tilt``: with the lead-lag turn that makes",
-        "it the (nearly) rigid tilt of the cone of CR-247 Section IX (kappa = 1).",
+        "``linear_matrices``: with ``kappa = 0`` the net tilt mode flaps every generator about",
+        "its hinge tangent only; with ``kappa = 1`` it adds the lead-lag turn that makes it the",
+        "(nearly) rigid tilt of the cone of CR-247 Section IX (``NET_TILT`` maps the names).",
         "",
         "Argument order of every function (SI):",
         "",
@@ -619,20 +756,68 @@ def render_py(res):
     for p_, d in PARAMS:
         header.append(f"- ``{p_}``: {d}")
     header += ['"""', "", "import numpy", "",
-               "__all__ = [\"ARGUMENTS\", \"COORDINATES\", \"MATRICES\", \"linear_matrices\", "
-               "\"linear_matrices_rigid_tilt\", \"equilibrium_terms\"]", "",
+               "__all__ = [\"ARGUMENTS\", \"COORDINATES\", \"MATRICES\", \"NET_TILT\", "
+               "\"linear_matrices\", \"equilibrium_terms\"]", "",
                f"ARGUMENTS = {tuple(arg_names)!r}",
                f"COORDINATES = {tuple(COORDS)!r}",
-               f"MATRICES = {tuple(MATRIX_ORDER)!r}", "", ""]
-    body = "\n".join(header) + f1 + "\n\n\n" + f1r + "\n\n\n" + f2 + "\n"
+               f"MATRICES = {tuple(MATRIX_ORDER)!r}",
+               "#: kappa of each net_tilt name (the argument ``kappa``)",
+               f"NET_TILT = {dict((k, float(v_)) for k, v_ in NET_TILT.items())!r}", "", ""]
+    body = "\n".join(header) + f1 + "\n\n\n" + f2 + "\n"
     return body
 
 
-def outputs():
-    """Derive and render; return {relative path: text} of every committed text output."""
-    res = derive()
+class _Progress:
+    """Progress on stderr: tqdm on a terminal, else one line per step with the time."""
+
+    def __init__(self, total):
+        import time
+
+        self._time = time.perf_counter
+        self._t0 = self._time()
+        self._n = 0
+        self._total = total
+        self._bar = None
+        if sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self._bar = tqdm(total=total, desc="derive", file=sys.stderr, leave=False)
+
+    def __call__(self, name):
+        self._n += 1
+        if self._bar is not None:
+            self._bar.set_postfix_str(name)
+            self._bar.update(1)
+        else:
+            print(f"derive [{self._n}/{self._total}] {name} (t = {self._time() - self._t0:.1f} s)",
+                  file=sys.stderr, flush=True)
+
+    def close(self):
+        if self._bar is not None:
+            self._bar.close()
+        print(f"derive: done in {self._time() - self._t0:.1f} s", file=sys.stderr, flush=True)
+
+
+#: stages reported by outputs(): those of derive() and the three renderings
+_N_STEPS = 8
+
+
+def outputs(progress=True):
+    """Derive and render; return {relative path: text} of every committed text output.
+
+    ``progress``: report each stage on stderr (a tqdm bar on a terminal).
+    """
+    bar = _Progress(_N_STEPS) if progress else None
+    step = bar if bar is not None else (lambda name: None)
+    res = derive(step)
+    step("LaTeX and Markdown")
     tex = render_tex(res)
-    return {OUT_TEX: tex, OUT_MD: render_md(tex), OUT_PY: render_py(res)}
+    md = render_md(tex)
+    step("generated code (cse, numpy)")
+    py = render_py(res)
+    if bar is not None:
+        bar.close()
+    return {OUT_TEX: tex, OUT_MD: md, OUT_PY: py}
 
 
 def compare(outs, root=ROOT):

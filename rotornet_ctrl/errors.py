@@ -5,9 +5,11 @@ and what is allowed).  A computation that was given valid input but could not be
 carried out (a solver that did not converge, an event that ends a trajectory
 before the quantity asked for exists) raises :class:`ComputationError`, which says
 why.  The command line maps the first to exit code 2 and the second to 1.
+A result that is computed but rests on a doubtful input is a warning
+(:class:`OffEquilibriumWarning`).
 """
 
-__all__ = ["ComputationError", "RotornetWarning"]
+__all__ = ["ComputationError", "RotornetWarning", "OffEquilibriumWarning"]
 
 
 class ComputationError(RuntimeError):
@@ -16,3 +18,8 @@ class ComputationError(RuntimeError):
 
 class RotornetWarning(UserWarning):
     """A result computed, with a caveat the user must see (the CLI prints it, one line)."""
+
+
+class OffEquilibriumWarning(RotornetWarning, RuntimeWarning):
+    """A flight condition is not a steady state of the model (the message says which
+    residual and how large); for the rigid-tilt net its second-order form is ill-defined."""

@@ -163,7 +163,7 @@ def case_vehicle(case, net_tilt="rigid", **vehicle_changes):
         if not m - m_net - m_hub > 0:
             raise ComputationError(f"case {case!r}: no payload mass left after the net "
                                    f"({m_net:.3g} kg) and hub ({m_hub:.3g} kg) of {m:.3g} kg")
-        veh = base.replace(
+        veh = base.rebalanced(
             payload_mass=m - m_net - m_hub, payload_inertia=base.payload_inertia * mr2,
             cg_height=base.cg_height * lam, hub_radius=base.hub_radius * lam,
             hub_stiffness=base.hub_stiffness * mr2, hub_damping=base.hub_damping * mr2,

@@ -18,17 +18,20 @@ Coordinates, frames and signs: ``derivations/README.md``.
 """
 
 from .condition import (
+    EQUILIBRIUM_TOLERANCE,
     NET_TILT_CHOICES,
     REPORT_VEHICLE,
     VEHICLE_FIELDS,
     FlightCondition,
     net_generator_moments,
+    net_inboard,
 )
 from .model import (
     COMPLEX_COORDINATES,
     COMPLEX_STATE_NAMES,
     COORDINATES,
     INPUTS,
+    OUTPUT_CHOICES,
     OUTPUTS,
     STATE_NAMES,
     ComplexModel,
@@ -38,11 +41,13 @@ from .model import (
     hub_locked,
     matrices,
     state_space,
+    stiff_hub_reduction,
 )
 
 __all__ = [
-    "FlightCondition", "net_generator_moments", "REPORT_VEHICLE", "NET_TILT_CHOICES", "VEHICLE_FIELDS",
-    "COORDINATES", "INPUTS", "OUTPUTS", "STATE_NAMES", "COMPLEX_COORDINATES",
+    "FlightCondition", "net_generator_moments", "net_inboard", "REPORT_VEHICLE",
+    "NET_TILT_CHOICES", "VEHICLE_FIELDS", "EQUILIBRIUM_TOLERANCE",
+    "COORDINATES", "INPUTS", "OUTPUTS", "OUTPUT_CHOICES", "STATE_NAMES", "COMPLEX_COORDINATES",
     "COMPLEX_STATE_NAMES", "LinearMatrices", "ComplexModel", "matrices", "first_order",
-    "state_space", "complex_form", "hub_locked",
+    "state_space", "complex_form", "hub_locked", "stiff_hub_reduction",
 ]

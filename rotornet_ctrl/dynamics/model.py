@@ -14,6 +14,8 @@ arrays to real, dropping the imaginary part with only a ComplexWarning.
 """
 
 import dataclasses
+import functools
+import math
 
 import numpy as np
 
@@ -23,8 +25,8 @@ from . import _generated as gen
 
 __all__ = [
     "COORDINATES", "INPUTS", "OUTPUTS", "STATE_NAMES", "COMPLEX_COORDINATES",
-    "COMPLEX_STATE_NAMES", "LinearMatrices", "ComplexModel", "matrices", "first_order",
-    "state_space", "complex_form", "hub_locked",
+    "COMPLEX_STATE_NAMES", "OUTPUT_CHOICES", "LinearMatrices", "ComplexModel", "matrices",
+    "first_order", "state_space", "complex_form", "hub_locked", "stiff_hub_reduction",
 ]
 
 #: Generalised coordinates, in matrix order (plane x then plane y).  x_p, y_p:
@@ -86,20 +88,35 @@ class LinearMatrices:
     parts: dict
     coordinates: tuple = COORDINATES
 
-    @property
+    @functools.cached_property
     def stiffness(self):
         """Total displacement matrix K + Kc (..., n, n)."""
         return self.K + self.Kc
 
-    @property
+    @functools.cached_property
     def velocity(self):
         """Total velocity matrix D + G (..., n, n)."""
         return self.D + self.G
 
+    def first_order(self, out=None):
+        """Return (A, B) of the real first-order form, state (coordinates, their rates).
+
+        Parameters
+        ----------
+        out : tuple of numpy.ndarray, optional
+            (A, B) arrays of the result's shapes to write into.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            A (..., 2n, 2n) in 1/s and 1/s^2 blocks; B (..., 2n, inputs).
+        """
+        return _first_order_form(self.M, self.velocity, self.stiffness, self.B, out)
+
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class ComplexModel:
-    """The complex 8-state form dX/dt = A X + B U, Y = C X (numpy only).
+    """The complex form: second-order M, D, K and first-order dX/dt = A X + B U, Y = C X.
 
     Attributes
     ----------
@@ -109,17 +126,37 @@ class ComplexModel:
         Complex input matrix (..., 8, 1); U = hub_moment_x + i hub_moment_y (N m).
     C : numpy.ndarray
         Complex output matrix (..., 1, 8); Y = gyro_x + i gyro_y (rad).
+    M : numpy.ndarray
+        Complex second-order mass matrix (..., 4, 4) over ``COMPLEX_COORDINATES``
+        (kg, kg m, kg m^2); real and symmetric (the planes do not couple by inertia).
+    D : numpy.ndarray
+        Complex velocity matrix (..., 4, 4): damping plus gyroscopic, D + G of the real
+        form (N s/m, N m s/rad ...); the gyroscopic part is imaginary.
+    K : numpy.ndarray
+        Complex displacement matrix (..., 4, 4): K + Kc of the real form (N/m, N m/rad).
+    b : numpy.ndarray
+        Complex generalised-force column (..., 4, 1) of U (the hub tilt row).
 
     Notes
     -----
-    Never hand these to python-control: 0.10 casts complex matrices to real,
-    dropping the imaginary part with only a ComplexWarning.  The real 16-state
-    eigenvalues are ``eigenvalues()`` together with their complex conjugates.
+    M X'' + D X' + K X = b U is the second-order form of the same system.  Never hand
+    these to python-control: 0.10 casts complex matrices to real, dropping the
+    imaginary part with only a ComplexWarning.  The real 16-state eigenvalues are
+    ``eigenvalues()`` together with their complex conjugates.
     """
 
     A: np.ndarray
     B: np.ndarray
     C: np.ndarray
+    M: np.ndarray
+    D: np.ndarray
+    K: np.ndarray
+    b: np.ndarray
+
+    @property
+    def mass_diagonal(self):
+        """Diagonal of the complex mass matrix (..., 4), real (kg; kg m^2)."""
+        return np.real(np.diagonal(self.M, axis1=-2, axis2=-1))
 
     def eigenvalues(self):
         """Return the 8 complex eigenvalues (1/s), shape (..., 8)."""
@@ -131,26 +168,42 @@ class ComplexModel:
         return np.concatenate([ev, np.conj(ev)], axis=-1)
 
 
-_GENERATED = {"flap": gen.linear_matrices, "rigid": gen.linear_matrices_rigid_tilt}
-
-
-def _assemble(args, net_tilt="rigid"):
+def _assemble(args):
     """Build LinearMatrices from generated-function arguments (no validation).
 
-    ``net_tilt`` picks the generated kinematics of the net mode ("flap" or "rigid").
+    ``args`` in ``_generated.ARGUMENTS`` order (the last, ``kappa``, picks the
+    kinematics of the net tilt mode, ``_generated.NET_TILT``).  The sums are taken in
+    the generated arrays' storage order (batch axes last, contiguous), so a large
+    batch costs a few vector operations; B and C are the same for every condition and
+    come back as read-only broadcast views.
     """
-    parts = dict(zip(gen.MATRICES, _GENERATED[net_tilt](*args), strict=True))
-    Ktot = parts["K_inertia"] + parts["K_decel"] + parts["K_spring"] + parts["K_aero"]
+    parts = dict(zip(gen.MATRICES, gen.linear_matrices(*args), strict=True))
+    # sums into one new buffer each (a large batch is memory-bound: few allocations)
+    Ktot = parts["K_inertia"] + parts["K_decel"]
+    Ktot += parts["K_spring"]
+    Ktot += parts["K_aero"]
     Kt = np.swapaxes(Ktot, -1, -2)
+    K = Ktot + Kt
+    K *= 0.5
+    D = parts["D_hub"] + parts["D_aero"]
+    V = D + parts["G"]
     shape = Ktot.shape[:-2]
-    B = np.zeros(shape + (8, 2))
-    B[..., 2, 0] = 1.0
-    B[..., 6, 1] = 1.0
-    C = np.zeros(shape + (2, 8))
-    C[..., 0, 1] = 1.0
-    C[..., 1, 5] = 1.0
-    return LinearMatrices(M=parts["M"], D=parts["D_hub"] + parts["D_aero"], G=parts["G"],
-                          K=0.5 * (Ktot + Kt), Kc=0.5 * (Ktot - Kt), B=B, C=C, parts=parts)
+    lm = LinearMatrices(M=parts["M"], D=D, G=parts["G"], K=K, Kc=Ktot - K,
+                        B=np.broadcast_to(_B, shape + _B.shape),
+                        C=np.broadcast_to(_C, shape + _C.shape), parts=parts)
+    # K + Kc and D + G are the generated sums themselves (cached properties)
+    lm.__dict__["stiffness"] = Ktot
+    lm.__dict__["velocity"] = V
+    return lm
+
+
+# actuator input and gyro output matrices of the real form (the same for every condition)
+_B = np.zeros((8, 2))
+_B[COORDINATES.index("gamma_x"), 0] = 1.0
+_B[COORDINATES.index("gamma_y"), 1] = 1.0
+_C = np.zeros((2, 8))
+_C[0, COORDINATES.index("alpha_x")] = 1.0
+_C[1, COORDINATES.index("alpha_y")] = 1.0
 
 
 def matrices(cond):
@@ -173,87 +226,132 @@ def matrices(cond):
     >>> lm.M.shape, bool(np.allclose(lm.G, -lm.G.T))
     ((8, 8), True)
     """
-    return _assemble(cond.generated_arguments(), cond.net_tilt)
+    return _assemble(cond.generated_arguments())
 
 
-def _first_order_from(lm):
-    M = lm.M
+def _first_order_form(M, V, K, Bq, out=None):
+    """The one first-order builder: x = (q, q'), x' = A x + B u from M q'' + V q' + K q = Bq u.
+
+    Real or complex, batched over leading axes; one inverse of M for all right-hand sides.
+    ``out``: optional (A, B) arrays of the result's shape to write into.
+
+    Returns
+    -------
+    A : numpy.ndarray
+        (..., 2n, 2n).
+    B : numpy.ndarray
+        (..., 2n, m).
+    """
     n = M.shape[-1]
-    shape = M.shape[:-2]
+    shape = np.broadcast_shapes(M.shape[:-2], V.shape[:-2], K.shape[:-2], Bq.shape[:-2])
+    m = Bq.shape[-1]
+    rhs = np.concatenate([np.broadcast_to(K, shape + (n, n)), np.broadcast_to(V, shape + (n, n)),
+                          np.broadcast_to(Bq, shape + (n, m))], axis=-1)
+    np.negative(rhs[..., :2 * n], out=rhs[..., :2 * n])
+    # M is symmetric positive definite (a kinetic energy) and small: its inverse times
+    # the right-hand sides costs a quarter of numpy's batched solve with 2n + m columns
     try:
-        MiK = np.linalg.solve(M, lm.stiffness)
-        MiC = np.linalg.solve(M, lm.velocity)
-        MiB = np.linalg.solve(M, lm.B)
+        X = np.linalg.inv(M) @ rhs
     except np.linalg.LinAlgError as exc:
         raise ComputationError(f"singular mass matrix: {exc}") from None
-    A = np.zeros(shape + (2 * n, 2 * n))
+    if out is None:
+        out = (np.empty(shape + (2 * n, 2 * n), dtype=X.dtype),
+               np.empty(shape + (2 * n, m), dtype=X.dtype))
+    A, B = out
+    A[..., :n, :n] = 0.0
     A[..., :n, n:] = np.eye(n)
-    A[..., n:, :n] = -MiK
-    A[..., n:, n:] = -MiC
-    B = np.zeros(shape + (2 * n, lm.B.shape[-1]))
-    B[..., n:, :] = MiB
-    ny = lm.C.shape[-2]
-    C = np.zeros(shape + (ny + 2 * n, 2 * n))
-    C[..., :ny, :n] = lm.C
-    C[..., ny:, :] = np.eye(2 * n)
-    return A, B, C
+    A[..., n:, :] = X[..., :2 * n]
+    B[..., :n, :] = 0.0
+    B[..., n:, :] = X[..., 2 * n:]
+    return A, B
 
 
-def first_order(cond):
+#: Output names ``first_order``/``state_space`` can return: the gyro, then every state.
+OUTPUT_CHOICES = tuple(OUTPUTS) + tuple(STATE_NAMES)
+
+
+def _output_matrix(outputs):
+    """Rows (len(outputs), 16) of the chosen outputs over ``STATE_NAMES``."""
+    if isinstance(outputs, str) or not len(outputs):
+        raise ValueError(f"outputs = {outputs!r} must be a non-empty sequence of names from "
+                         f"{', '.join(OUTPUT_CHOICES)}")
+    C = np.zeros((len(outputs), 2 * len(COORDINATES)))
+    for i, name in enumerate(outputs):
+        if name in OUTPUTS:
+            C[i, :len(COORDINATES)] = _C[OUTPUTS.index(name)]
+        elif name in STATE_NAMES:
+            C[i, STATE_NAMES.index(name)] = 1.0
+        else:
+            raise ValueError(f"outputs: {name!r} is not an output; allowed: "
+                             f"{', '.join(OUTPUT_CHOICES)}")
+    return C
+
+
+def first_order(cond, outputs=OUTPUT_CHOICES):
     """Return the real 16-state first-order form (A, B, C) of a flight condition.
 
-    State ``STATE_NAMES`` (coordinates then rates), inputs ``INPUTS``, outputs
-    ``OUTPUTS`` followed by the 16 states.
+    State ``STATE_NAMES`` (coordinates then rates), inputs ``INPUTS``.
 
     Parameters
     ----------
     cond : FlightCondition
         The flight condition (SI); batched fields give a leading batch shape.
+    outputs : sequence of str, optional
+        Output names from ``OUTPUT_CHOICES``: ``OUTPUTS`` (gyro, rad) and the states.
+        Default: the gyro outputs followed by the 16 states.
 
     Returns
     -------
     tuple of numpy.ndarray
-        A (..., 16, 16) in 1/s, B (..., 16, 2), C (..., 18, 16).
+        A (..., 16, 16) in 1/s, B (..., 16, 2), C (..., len(outputs), 16); C is the
+        same for every condition of a batch (a read-only broadcast view).
     """
-    return _first_order_from(matrices(cond))
+    Cout = _output_matrix(outputs)
+    A, B = _in_chunks(cond, lambda args, out: _assemble(args).first_order(out))
+    return A, B, np.broadcast_to(Cout, A.shape[:-2] + Cout.shape)
 
 
-def state_space(cond):
+def state_space(cond, outputs=OUTPUT_CHOICES):
     """Return the real 16-state system as a python-control ``StateSpace``.
 
     Parameters
     ----------
     cond : FlightCondition
         A single (not batched) flight condition (SI).
+    outputs : sequence of str, optional
+        Output names from ``OUTPUT_CHOICES``, e.g. ``("gyro_x", "gyro_y")`` for the gyro
+        only (rad); default the gyro outputs followed by the 16 states.
 
     Returns
     -------
     control.StateSpace
-        States ``STATE_NAMES``; inputs ``INPUTS`` (N m); outputs ``OUTPUTS`` (rad)
-        followed by the 16 states.
+        States ``STATE_NAMES``; inputs ``INPUTS`` (N m); the chosen outputs.
+
+    Examples
+    --------
+    >>> from rotornet_ctrl.dynamics import FlightCondition
+    >>> sys = state_space(FlightCondition.report_default(), outputs=("gyro_x", "gyro_y"))
+    >>> sys.noutputs, sys.nstates
+    (2, 16)
     """
     import control
 
     if cond.shape != ():
         raise ValueError(f"state_space needs a single flight condition, got shape {cond.shape}; "
                          "use first_order or complex_form for batches")
-    A, B, C = first_order(cond)
+    A, B, C = first_order(cond, outputs)
     D = np.zeros((C.shape[0], B.shape[1]))
-    return control.ss(A, B, C, D, states=list(STATE_NAMES), inputs=list(INPUTS),
-                      outputs=list(OUTPUTS) + list(STATE_NAMES), name="rotornet_8dof")
+    return control.ss(A, B, np.array(C), D, states=list(STATE_NAMES), inputs=list(INPUTS),
+                      outputs=list(outputs), name="rotornet_8dof")
 
 
-def _complex_second_order(lm):
-    def cx(A):
-        return A[..., 0:4, 0:4] + 1j * A[..., 4:8, 0:4]
-
-    return cx(lm.M), cx(lm.velocity), cx(lm.stiffness), \
-        lm.B[..., 0:4, 0:1] + 1j * lm.B[..., 4:8, 0:1], \
-        lm.C[..., 0:1, 0:4] + 1j * lm.C[..., 1:2, 0:4]
+def _complex_block(X):
+    """``P + iQ`` of a real two-plane matrix ``[[P, -Q], [Q, P]]`` (..., 8, 8) -> (..., 4, 4)."""
+    return X[..., 0:4, 0:4] + 1j * X[..., 4:8, 0:4]
 
 
 def complex_form(cond):
-    """Return the complex 8-state form of a flight condition (numpy arrays only).
+    """Return the complex form of a flight condition (numpy arrays only).
 
     Parameters
     ----------
@@ -263,26 +361,57 @@ def complex_form(cond):
     Returns
     -------
     ComplexModel
-        A (..., 8, 8), B (..., 8, 1), C (..., 1, 8), complex, over
-        ``COMPLEX_STATE_NAMES``.
+        First order A (..., 8, 8), B (..., 8, 1), C (..., 1, 8) over
+        ``COMPLEX_STATE_NAMES`` and second order M, D, K (..., 4, 4), b (..., 4, 1)
+        over ``COMPLEX_COORDINATES``, complex.
     """
-    return _complex_from(matrices(cond))
+    def build(args, out):
+        lm = _assemble(args)
+        M, D, K = (_complex_block(X) for X in (lm.M, lm.velocity, lm.stiffness))
+        b = lm.B[..., 0:4, 0:1] + 1j * lm.B[..., 4:8, 0:1]
+        A, B = _first_order_form(M, D, K, b, None if out is None else out[:2])
+        return A, B, M, D, K, b
+
+    A, B, M, D, K, b = _in_chunks(cond, build)
+    c = _C[0:1, 0:4] + 1j * _C[1:2, 0:4]
+    C = np.zeros(A.shape[:-2] + (1, 8), dtype=complex)
+    C[..., :, :4] = c
+    return ComplexModel(A=A, B=B, C=C, M=M, D=D, K=K, b=b)
 
 
-def _complex_from(lm):
-    Mc, Cc, Kc, Bc, Cout = _complex_second_order(lm)
-    shape = Mc.shape[:-2]
-    A = np.zeros(shape + (8, 8), dtype=complex)
-    A[..., :4, 4:] = np.eye(4)
-    A[..., 4:, :4] = -np.linalg.solve(Mc, Kc)
-    A[..., 4:, 4:] = -np.linalg.solve(Mc, Cc)
-    B = np.zeros(shape + (8, 1), dtype=complex)
-    B[..., 4:, :] = np.linalg.solve(Mc, Bc)
-    C = np.zeros(shape + (1, 8), dtype=complex)
-    C[..., :, :4] = Cout
-    return ComplexModel(A=A, B=B, C=C)
+#: Conditions per chunk of a large batch (see _in_chunks).
+_CHUNK = 1024
 
 
+def _in_chunks(cond, build):
+    """Apply ``build(generated arguments, out)`` to a large batch a chunk at a time.
+
+    The same computation, done on slices of the flattened batch and written into the
+    full-size results: the temporaries of a chunk (a few MB) are reused from the heap
+    instead of mapping and touching fresh memory for every full-size intermediate,
+    which dominated the build of a 200 x 200 map.  Scalars stay scalars.
+    """
+    args = cond.generated_arguments()
+    shape = np.broadcast_shapes(*(np.shape(a) for a in args))
+    size = math.prod(shape)
+    if size <= _CHUNK:
+        return build(args, None)
+    flat = [np.broadcast_to(a, shape).reshape(-1) if np.ndim(a) else a for a in args]
+    outs = None
+    for start in range(0, size, _CHUNK):
+        sl = slice(start, start + _CHUNK)
+        chunk = [a[sl] if np.ndim(a) else a for a in flat]
+        if outs is None:
+            part = build(chunk, None)
+            outs = [np.empty((size,) + p.shape[1:], dtype=p.dtype) for p in part]
+            targets = [o[sl] for o in outs]
+        else:
+            targets = [o[sl] for o in outs]
+            part = build(chunk, targets)  # writes what it can into the targets
+        for t, p in zip(targets, part, strict=True):
+            if p is not t:
+                t[...] = p
+    return tuple(o.reshape(shape + o.shape[1:]) for o in outs)
 def hub_locked(lm):
     """Return the model with the hub tilt removed (hub rigidly fixed to the payload).
 
@@ -308,3 +437,65 @@ def hub_locked(lm):
     return LinearMatrices(M=sub(lm.M), D=sub(lm.D), G=sub(lm.G), K=sub(lm.K), Kc=sub(lm.Kc),
                           B=np.zeros(lm.B[..., keep, :].shape), C=lm.C[..., :, keep],
                           parts=parts, coordinates=tuple(lm.coordinates[i] for i in keep))
+
+
+def stiff_hub_reduction(F, B, e_rows, edot_rows, gain, hub, hub_rate):
+    """Exact reduction of a first-order plant under a stiff hub-tilt actuator.
+
+    A stiff (position) actuator holds the hub tilt relative to the payload at the
+    commanded tilt, ``x[hub] = gain e`` and ``x[hub_rate] = gain de/dt``, where
+    ``e = e_rows x`` is the signal it follows (the gyro's attitude, possibly through
+    a lag state) and ``de/dt = edot_rows x``; the actuator supplies whatever moment
+    ``lambda`` along ``B`` the constraint needs.  Differentiating the rate constraint,
+    c2 (F x + B lambda) = 0 with c2 = (rows of hub_rate) - gain edot_rows, gives
+    lambda = -(c2 B)^-1 c2 F x; then x = T x_r expresses the hub states through the
+    kept ones, so the reduced matrix is F_r = S (F - B (c2 B)^-1 c2 F) T exactly.
+    The limit ``gain = 0`` is the hub locked to the payload (:func:`hub_locked`).
+    Real (two planes, ``gain`` the 2x2 rotation block) or complex (one column,
+    ``gain`` the complex A), batched over leading axes.
+
+    Parameters
+    ----------
+    F : numpy.ndarray
+        State matrix (..., m, m) (1/s); its hub restraint is irrelevant (overridden).
+    B : numpy.ndarray
+        State derivative per unit actuator moment (..., m, p).
+    e_rows, edot_rows : numpy.ndarray
+        (..., p, m): the followed signal and its time derivative as rows over the state.
+    gain : numpy.ndarray
+        (..., p, p): hub tilt per unit signal (rad/rad).
+    hub, hub_rate : sequence of int
+        The p state indices of the hub tilt and of its rate.
+
+    Returns
+    -------
+    F_r : numpy.ndarray
+        Reduced state matrix (..., m - 2p, m - 2p).
+    keep : list of int
+        The indices of the kept states, in order.
+
+    Raises
+    ------
+    ComputationError
+        If the actuator cannot move the hub tilt (c2 B singular).
+    """
+    F = np.asarray(F)
+    B = np.asarray(B)
+    m = F.shape[-1]
+    hub, hub_rate = list(hub), list(hub_rate)
+    H = np.zeros((len(hub_rate), m))
+    H[np.arange(len(hub_rate)), hub_rate] = 1.0
+    gE = gain @ e_rows
+    gEd = gain @ edot_rows
+    c2 = H - gEd
+    c2B = c2 @ B
+    if np.any(np.abs(np.linalg.det(c2B)) < 1e-300):
+        raise ComputationError("the actuator cannot move the hub tilt (c2 B singular)")
+    Fcl = F - B @ np.linalg.solve(c2B, c2 @ F)
+    keep = [i for i in range(m) if i not in hub + hub_rate]
+    shape = np.broadcast_shapes(Fcl.shape[:-2], gE.shape[:-2])
+    T = np.zeros(shape + (m, len(keep)), dtype=np.result_type(Fcl, gE))
+    T[..., keep, np.arange(len(keep))] = 1.0
+    T[..., hub, :] = gE[..., :, keep]
+    T[..., hub_rate, :] = gEd[..., :, keep]
+    return Fcl[..., keep, :] @ T, keep

@@ -104,21 +104,11 @@ class RotornetModes:
 
 
 
-def _complex_block(X):
-    """``P + iQ`` of a real two-plane matrix ``[[P, -Q], [Q, P]]`` (..., 2n, 2n)."""
-    n = X.shape[-1] // 2
-    return X[..., :n, :n] + 1j * X[..., n:, :n]
-
-
 def complex_matrix(cond):
     """Complex 8-state matrix of the model and its mass diagonal (vectorised).
 
-    The same construction as ``dynamics.complex_form`` (each real 8 x 8 matrix
-    has the two-plane block form ``[[P, -Q], [Q, P]]``, so the complex form acts
-    on ``X = x + i y`` with ``P + iQ``), done here from one
-    ``dynamics.matrices`` call so that the mass diagonal (for the energy shares
-    of the mode shapes) comes with it.  A test compares it with
-    ``dynamics.complex_form``.
+    ``dynamics.complex_form`` (the one complex builder, which carries its mass
+    matrix), returned as the pair the mode analysis uses.
 
     Parameters
     ----------
@@ -132,11 +122,8 @@ def complex_matrix(cond):
     mass_diag : numpy.ndarray, shape (..., 4)
         Diagonal of the complex mass matrix (kg; kg m^2).
     """
-    lm = dynamics.matrices(cond)
-    M = _complex_block(np.asarray(lm.M, float))
-    A = _modes.first_order_form(M, _complex_block(np.asarray(lm.velocity, float)),
-                                _complex_block(np.asarray(lm.stiffness, float)))
-    return A, np.real(np.diagonal(M, axis1=-2, axis2=-1))
+    cm = dynamics.complex_form(cond)
+    return cm.A, cm.mass_diagonal
 
 
 def path_root(cond):
