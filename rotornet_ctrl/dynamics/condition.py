@@ -157,8 +157,9 @@ REPORT_VEHICLE = {
     "net_weight_lb": 60.0,
     # Fig 17 / Table 1: W/A = 1 lb/ft^2, A = 2000 ft^2 = pi R^2.
     "disk_area_ft2": 2000.0,
-    # Section II: clamp ring diameter "perhaps fifteen percent" of the disk's.
-    "hub_radius_over_R": 0.075,
+    # Section II: clamp ring diameter "perhaps fifteen percent" of the disk diameter, Section X
+    # "about fifteen percent of the rotor diameter": the radius ratio is the diameter ratio.
+    "hub_radius_over_R": STANDARD_NET.hub_radius_over_R,  # 0.15
     # Section VII (cr247.toml performance): constant-margin coning at peak heating.
     "coning_deg": 25.0,
     # Table 1 (computer column): speed and deceleration at the temperature peak.
@@ -606,7 +607,7 @@ class FlightCondition:
             return probe.replace(dynamic_pressure=q, deceleration=a)
 
     @classmethod
-    def report_default(cls, *, cg_height=0.5, hub_stiffness=2.0e6, hub_damping=2.0e3,
+    def report_default(cls, *, cg_height=0.9, hub_stiffness=2.0e6, hub_damping=2.0e3,
                        payload_inertia=None, coning=None, net_tilt="rigid"):
         """Return the report's manned vehicle (Fig 17 / Fig 19) at its temperature peak.
 
@@ -621,17 +622,19 @@ class FlightCondition:
         a ring at the clamp radius (J_h = m_h b^2, I_h = J_h / 2), taken out of the
         2000 lb, plus the net inside the ring, which moves with the hub (the class); payload a uniform cylinder of radius 0.9 m and length 3 m
         (I_P = m (3 r^2 + L^2) / 12 = 0.94 * m_P m^2); hub spring 2e6 N m/rad and
-        damper 2e3 N m s/rad (a stiff mount); cg 0.5 m aft of the hub plane.
+        damper 2e3 N m s/rad (a stiff mount); cg 0.9 m aft of the hub plane.
 
         The cg height is our assumption too: the report gives none.  It is chosen
         inside this model's divergence boundary (``net_tilt="rigid"``, 25 deg,
-        b/R = 0.075): the violent (divergent) root appears at h = 0.533 m (the
-        displacement matrix loses definiteness at 0.540 m; the static estimate
-        (1/2) b cot(beta) is 0.62 m).  Between h = 0.41 m and 0.53 m the slow
-        regressive whirl is mildly unstable (+0.0035 1/s at 0.5 m), the report's
-        "mild spiral instability" at nominal conditions; below 0.41 m the vehicle
-        is stable.  With ``net_tilt="flap"`` the same vehicle diverges at any cg
-        height in [-6, 6] m (``derivations/README.md``).
+        b/R = 0.15, hub ring radius b = 1.154 m): the slow whirl of the spiral is mildly unstable from h = 0.77 m, its frequency falls through zero
+        at 1.03 m and it coalesces into the violent (divergent) pair at h = 1.055 m
+        (the static estimate (1/2) b cot(beta) is 1.24 m).  0.9 m lies in the middle
+        of that mild-spiral band, 15 % inside the boundary: the spiral grows at
+        +0.0042 1/s (doubling in 2.7 min), the report's "mild spiral instability" at
+        nominal conditions; below 0.77 m the vehicle is stable.  (At the former
+        b/R = 0.075 the same construction gave 0.5 m: the band scales with b.)
+        With ``net_tilt="flap"`` the same vehicle diverges with the cg on the hub
+        plane (``derivations/README.md``).
 
         Parameters
         ----------
