@@ -1,0 +1,51 @@
+"""Spin-torque actuators for the closed-loop spin-rate control (issue 10, CR-247 Section VI).
+
+Each actuator is a small model whose states ride in the entry ODE beside the
+vehicle and the rotor spin.  It takes a demanded spin torque (N m) from the
+controller, applies its own saturation, rate limit and first-order lag, and
+returns the torque it actually puts on the rotor about the spin axis.
+
+* :class:`HubMotor`: torque between hub and payload; the payload counter-spins
+  (its spin rate is a state, with a limit).
+* :class:`RimRockets`: tangential thrusters at the rim, thrust throttled between
+  -F_max and F_max, propellant consumed at |F|/(Isp g0) and its mass leaving
+  the rim.
+* :class:`TipVanes`: windstream-driven vanes at the rim, modified-Newtonian
+  normal force on a flat plate at the relative incidence.
+
+All are built by :func:`make_actuator` from a kind name and keyword limits.
+"""
+
+from rotornet_ctrl.actuators.base import Actuator
+from rotornet_ctrl.actuators.hub_motor import HubMotor
+from rotornet_ctrl.actuators.rim_rockets import RimRockets
+from rotornet_ctrl.actuators.tip_vanes import TipVanes
+
+__all__ = ["Actuator", "HubMotor", "RimRockets", "TipVanes", "ACTUATOR_KINDS", "make_actuator"]
+
+#: Actuator kinds accepted by cases and the CLI (``none`` is no actuator).
+ACTUATOR_KINDS = ("hub-motor", "rim-rockets", "vanes")
+
+_CLASSES = {"hub-motor": HubMotor, "rim-rockets": RimRockets, "vanes": TipVanes}
+
+
+def make_actuator(kind, rotor_radius, **options):
+    """Build an actuator of ``kind`` for a rotor of radius ``rotor_radius`` (m).
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`ACTUATOR_KINDS`.
+    rotor_radius : float
+        Rotor radius R (m): the lever arm of rim rockets and vanes.
+    **options
+        The class's keyword parameters (SI); ``None`` values take the defaults.
+
+    Returns
+    -------
+    Actuator
+    """
+    if kind not in _CLASSES:
+        raise ValueError(f"actuator = {kind!r} is not one of {', '.join(ACTUATOR_KINDS)}")
+    opts = {k: val for k, val in options.items() if val is not None}
+    return _CLASSES[kind](rotor_radius=rotor_radius, **opts)

@@ -1,0 +1,111 @@
+"""Base class of the spin-torque actuators: saturation, rate limit and lag in one place."""
+
+import math
+
+from rotornet_ctrl import _validate as v
+
+__all__ = ["Actuator", "lagged_rate"]
+
+
+def lagged_rate(target, value, lag, rate_limit):
+    """Rate of a first-order lag toward ``target`` with a rate limit.
+
+    d(value)/dt = clip((target - value)/lag, -rate_limit, rate_limit); ``lag`` in s,
+    ``rate_limit`` in the value's unit per s (``inf`` for none).
+
+    Returns
+    -------
+    tuple of (float, bool)
+        The rate and whether the rate limit is active.
+    """
+    r = (target - value) / lag
+    if r > rate_limit:
+        return rate_limit, True
+    if r < -rate_limit:
+        return -rate_limit, True
+    return r, False
+
+
+class Actuator:
+    """A spin-torque actuator whose states ride in the entry ODE.
+
+    Subclasses set ``name``, ``state_names``, ``authority_name`` (what the least-
+    authority search varies) and implement :meth:`torque` and :meth:`rates`.
+
+    Parameters
+    ----------
+    rotor_radius : float
+        Rotor radius R (m).
+    lag : float
+        First-order lag time constant (s), > 0.
+    """
+
+    name = "actuator"
+    state_names = ()
+    authority_name = ""
+    authority_unit = ""
+
+    def __init__(self, rotor_radius, lag):
+        self.rotor_radius = v.check_positive("rotor_radius", rotor_radius, "m")
+        self.lag = v.check_positive("lag", lag, "s")
+
+    # -- what subclasses provide ------------------------------------------------
+    @property
+    def authority(self):
+        """The actuator's authority (its ``authority_name``, SI)."""
+        raise NotImplementedError
+
+    def with_authority(self, value):
+        """A copy with authority ``value`` (SI); the other parameters kept."""
+        raise NotImplementedError
+
+    def initial_state(self):
+        """Initial actuator states (list of float)."""
+        return [0.0] * len(self.state_names)
+
+    def torque(self, flight, omega, xa):
+        """Torque on the rotor about its spin axis (N m) for actuator states ``xa``."""
+        raise NotImplementedError
+
+    def rates(self, flight, omega, xa, demand):
+        """Actuator state rates for a demanded torque (N m); returns (rates, saturated)."""
+        raise NotImplementedError
+
+    def torque_limits(self, flight, omega, xa):
+        """(lowest, highest) torque (N m) the actuator can deliver now (for anti-windup)."""
+        raise NotImplementedError
+
+    def rim_mass(self, xa):
+        """Mass carried at the rim radius by the actuator (kg), part of the spin inertia."""
+        return 0.0
+
+    def mass_flow(self, xa):
+        """Mass leaving the rotor at the rim (kg/s), >= 0."""
+        return 0.0
+
+    def propellant_used(self, xa):
+        """Propellant consumed so far (kg)."""
+        return 0.0
+
+    def system_mass(self, propellant=0.0):
+        """Actuator mass (kg) by the class's stated rule, given propellant consumed (kg)."""
+        raise NotImplementedError
+
+    def mass_rule(self):
+        """One line stating the mass rule of :meth:`system_mass`."""
+        raise NotImplementedError
+
+    def describe(self):
+        """One line naming the actuator and its limits (SI)."""
+        return self.name
+
+    @staticmethod
+    def _clip(x, lo, hi):
+        return (lo, True) if x < lo else (hi, True) if x > hi else (x, False)
+
+    @staticmethod
+    def _finite_nonneg(name, x, unit):
+        if not (isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+                and x >= 0):
+            raise ValueError(f"{name} = {x!r} {unit}: must be a finite number >= 0")
+        return float(x)

@@ -1,0 +1,620 @@
+"""Spin-rate controller flown in the nonlinear entry simulator (CR-247 Section VI, issue 10).
+
+What the controller does (our choice, and why)
+----------------------------------------------
+``mode = "constraint"`` (default): keep the hub coning angle at or below its limit
+and the hub-stress margin at or above its minimum with the least spin impulse.
+Without torque the spin decays (eq 20 with friction eq 26) and the coning grows
+past the limit (Fig 19); any torque spent before the coning limit is approached
+is wasted, because a higher spin rate raises both the friction torque (eq 26,
+proportional to omega) and the hub stress.  So the controller is a one-sided
+"boundary rider": a drive loop acts only when omega falls below the spin rate
+omega_lo(rho, u) that puts the coning at beta_ref = limit - backoff, and a brake
+loop only when omega rises above omega_hi(rho, u) that puts the margin at its
+minimum.  Between them no torque is applied.  (For a spin equation that is first
+order in omega with friction growing with omega, riding the state constraint is
+the least-impulse policy; exact program tracking spends torque all along.)
+
+``mode = "program"``: track the constant-margin omega program (Section V) exactly,
+two-sided: what Section VI says "would probably require complication and weight".
+
+Each loop is a PI on the spin-rate error with conditional-integration anti-windup
+(the integrator stops when the actuator or the one-sided clamp saturates in the
+error's direction).  Gains are scheduled on the flight condition by the
+loop-shaping rule of :func:`pi_gains` applied to the local linearised plant
+omega' = a omega + b T (b = 1/I_eff, I_eff = I (J - 2k) + m_rim R^2 from eq 20;
+a from the friction and coning terms) with the actuator's lag: crossover
+``crossover`` (rad/s), PI zero a quarter of it.  :func:`design_points` linearises
+the simulator's right-hand side with ``control.linearize`` at points along the
+entry and states the gain and phase margins there.
+
+The controller's states (omega, the actuator's, the two integrators, the spin
+impulse and the time saturated) ride in the same ODE as the vehicle; the
+trajectory is coupled (the coning sets C_D).
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl.entry import programs as pg
+from rotornet_ctrl.entry.rotor import LeftModelRange, RotorModel
+from rotornet_ctrl.errors import ComputationError
+
+__all__ = ["SpinController", "ClosedLoopResult", "run_closed_loop", "least_authority",
+           "design_points", "spin_plant_nlsys", "pi_gains", "MODES", "FAILED_KINDS"]
+
+MODES = ("constraint", "program")
+#: Termination kinds that mean the rotor's limits were not kept.
+FAILED_KINDS = ("shock-detachment", "hub-stress-ultimate", "left-model", "temperature-limit")
+
+
+def pi_gains(b, a, lag, crossover):
+    """PI gains (Kp in N m/(rad/s), Ki in N m/rad) by loop shaping for omega' = a omega + b T.
+
+    The loop L(s) = C(s) P(s), P = b / ((s - a)(lag s + 1)), C = Kp (1 + w_i/s) with
+    w_i = crossover/4, is given |L(j crossover)| = 1.
+
+    Parameters
+    ----------
+    b : float
+        d(omega')/dT (1/(kg m^2)), > 0.
+    a : float
+        d(omega')/d(omega) (1/s).
+    lag : float
+        Actuator lag (s).
+    crossover : float
+        Gain-crossover frequency (rad/s).
+    """
+    wc = crossover
+    wi = 0.25 * wc
+    mag_p = b / (math.hypot(wc, a) * math.hypot(lag * wc, 1.0))
+    mag_c = math.hypot(1.0, wi / wc)
+    kp = 1.0 / (mag_p * mag_c)
+    return kp, kp * wi
+
+
+class SpinController(pg.SpinDecay):
+    """Spin-rate control program: eq (20) with an actuator and PI loops.
+
+    Parameters
+    ----------
+    rotor : RotorModel
+        The rotor.
+    initial_spin_rate : float
+        omega at the first flight point (rad/s).
+    actuator : Actuator
+        The actuator (``rotornet_ctrl.actuators``).
+    max_coning : float
+        Coning limit beta_max (rad) (the case's shock-detachment limit).
+    mode : str
+        ``"constraint"`` or ``"program"`` (module docstring).
+    coning_backoff : float
+        beta_ref = max_coning - backoff (rad), >= 0; default 0.5 deg.
+    min_margin : float
+        Minimum hub-stress margin of safety (-), >= 0; default half the rotor's design
+        M.S. (the constant-margin program meets the design M.S. exactly at the coning
+        limit, so a coning back-off cannot also hold the full design margin there).
+    crossover : float
+        Loop crossover (rad/s), > 0; default 1 rad/s (constraint), 3 rad/s (program).
+    friction : bool
+        Include the friction torque of eq (26).
+    """
+
+    name = "spin-control"
+
+    def __init__(self, rotor, initial_spin_rate, actuator, max_coning, mode="constraint",
+                 coning_backoff=math.radians(0.5), min_margin=None, crossover=None,
+                 friction=True):
+        super().__init__(rotor, initial_spin_rate, friction=friction)
+        if mode not in MODES:
+            raise ValueError(f"mode = {mode!r} is not one of {', '.join(MODES)}")
+        self.mode = mode
+        self.actuator = actuator
+        self.max_coning = v.check_positive("max_coning", max_coning, "rad")
+        if not 0.0 <= coning_backoff < self.max_coning:
+            raise ValueError(f"coning_backoff = {coning_backoff!r} rad must be in "
+                             f"[0, max_coning = {self.max_coning:.4g} rad)")
+        self.coning_backoff = float(coning_backoff)
+        self.min_margin = 0.5 * rotor.margin_of_safety if min_margin is None else float(min_margin)
+        if not (math.isfinite(self.min_margin) and self.min_margin >= 0.0):
+            raise ValueError(f"min_margin = {min_margin!r} must be a finite number >= 0")
+        self.crossover = v.check_positive(
+            "crossover", crossover if crossover is not None else
+            (1.0 if mode == "constraint" else 3.0), "rad/s")
+        na = len(actuator.state_names)
+        self._ia = slice(1, 1 + na)
+        self._iz = 1 + na
+        self.state_names = (("omega",) + tuple(actuator.state_names)
+                            + ("z_drive", "z_brake", "spin_impulse", "time_saturated"))
+        self._beta_ref = self.max_coning - self.coning_backoff
+
+    def initial_state(self, flight):
+        """Initial states: omega, the actuator's, zero integrators and integrals."""
+        return [self.initial_spin_rate] + self.actuator.initial_state() + [0.0] * 4
+
+    # -- plant quantities ----------------------------------------------------------
+    def _beta(self, flight, omega):
+        if not omega > 0.0:
+            raise LeftModelRange(f"spin rate {omega:.4g} rad/s fell to zero")
+        r = self.rotor
+        return r.beta_from_loading(r.loading_parameter(flight.rho, flight.u, omega))
+
+    def effective_inertia(self, beta, rim_mass=0.0):
+        """I_eff = I (J - 2k) + m_rim R^2 (kg m^2): omega' = (T - I k omega L)/I_eff (eq 20)."""
+        r = self.rotor
+        j, dj = r.inertia_ratio.value_and_deriv(beta)
+        b, db = r.loading.value_and_deriv(beta)
+        k = dj * b / db if db > 0 else 0.0
+        return r.inertia_flat * (j - 2.0 * k) + rim_mass * r.radius**2, k
+
+    def omega_rate_rim(self, beta, omega, torque, dlogrho_dt, dlogu_dt, rim_mass):
+        """d(omega)/dt (rad/s^2), eq (20) with a rim mass m_rim (kg) in the inertia."""
+        i_eff, k = self.effective_inertia(beta, rim_mass)
+        return (torque - self.rotor.inertia_flat * k * omega
+                * (dlogrho_dt + 2.0 * dlogu_dt)) / i_eff
+
+    def command(self, flight, z):
+        """Coning, spin, C_D and torque (friction plus actuator) at this flight point."""
+        r = self.rotor
+        omega = z[0]
+        beta = self._beta(flight, omega)
+        torque = self.torque(flight, omega) + self.actuator.torque(flight, omega, z[self._ia])
+        return pg.Command(beta, omega, r.cd.value(beta), 0.0, torque)
+
+    # -- references ----------------------------------------------------------------
+    def omega_low(self, flight):
+        """Spin rate (rad/s) that puts the coning at beta_ref = limit - backoff."""
+        return self.rotor.omega_from_loading(flight.rho, flight.u, self._beta_ref)
+
+    def omega_high(self, flight):
+        """Spin rate (rad/s) that puts the hub-stress margin at its minimum (inf if none)."""
+        r = self.rotor
+        s = flight.ultimate_strength / (1.0 + self.min_margin)
+        try:
+            beta = r.balance_beta(flight.rho, flight.u, s)
+        except LeftModelRange:
+            return math.inf
+        return r.omega_for_stress(beta, s)
+
+    def omega_program(self, flight):
+        """Constant-margin spin rate (rad/s), Section V."""
+        r = self.rotor
+        s = flight.ultimate_strength / (1.0 + r.margin_of_safety)
+        return r.omega_for_stress(r.balance_beta(flight.rho, flight.u, s), s)
+
+    def gains(self, flight, beta, omega, rim_mass):
+        """Scheduled (Kp, Ki) at this flight condition (:func:`pi_gains` on the local plant)."""
+        i_eff, _ = self.effective_inertia(beta, rim_mass)
+        # a: d(omega')/d(omega) of the friction term, T_F proportional to omega (eq 26);
+        # the coning term's dependence on omega is second order and left out of the rule
+        a = (self.torque(flight, 1.0) / i_eff) if self.friction else 0.0
+        return pi_gains(1.0 / i_eff, a, self.actuator.lag, self.crossover)
+
+    def _pi(self, e, z, kp, ki, lo, hi):
+        vv = kp * e + z
+        if vv > hi:
+            return hi, (0.0 if e > 0 else ki * e)
+        if vv < lo:
+            return lo, (0.0 if e < 0 else ki * e)
+        return vv, ki * e
+
+    def _advanced(self, flight, vehicle_rates, dt):
+        """The flight point ``dt`` (s) ahead along the vehicle rates (first order)."""
+        du, dth, dh, ds = vehicle_rates
+        r = self.rotor
+        rho = flight.rho * math.exp(flight.dlogrho_dh * dh * dt)
+        u = flight.u + du * dt
+        temp = r.rim_temperature(rho, u)
+        return dataclasses.replace(flight, t=flight.t + dt, u=u, theta=flight.theta + dth * dt,
+                                   h=flight.h + dh * dt, s=flight.s + ds * dt, rho=rho,
+                                   temperature=temp, ultimate_strength=r.ultimate_strength(temp))
+
+    def _reference(self, fn, flight, vehicle_rates):
+        """A reference spin rate (rad/s) and its rate along the flight (rad/s^2)."""
+        w = fn(flight)
+        if not math.isfinite(w):
+            return w, 0.0
+        # central difference over +-5 ms of flight: the references vary on the
+        # trajectory's time scale (seconds), so the truncation error is ~1e-5 relative
+        eps = 5e-3
+        try:
+            dw = (fn(self._advanced(flight, vehicle_rates, eps))
+                  - fn(self._advanced(flight, vehicle_rates, -eps))) / (2 * eps)
+        except LeftModelRange:
+            dw = 0.0
+        return w, dw if math.isfinite(dw) else 0.0
+
+    def demand(self, flight, z, beta, vehicle_rates):
+        """(demanded torque N m, d z_drive/dt, d z_brake/dt) of the PI loops.
+
+        Each loop adds the feedforward torque that makes omega' equal to its
+        reference's rate (eq 20 solved for T), less the friction torque.
+        """
+        omega = z[0]
+        xa = z[self._ia]
+        act = self.actuator
+        m_rim = act.rim_mass(xa)
+        kp, ki = self.gains(flight, beta, omega, m_rim)
+        lo, hi = act.torque_limits(flight, omega, xa)
+        zd, zb = z[self._iz], z[self._iz + 1]
+        du, _, dh, _ = vehicle_rates
+        i_eff, k = self.effective_inertia(beta, m_rim)
+        ell = flight.dlogrho_dh * dh + 2.0 * du / flight.u
+        base = self.rotor.inertia_flat * k * omega * ell - self.torque(flight, omega)
+
+        def loop(fn, z_, lo_, hi_):
+            if fn is self.omega_low:  # omega_lo ~ sqrt(rho) u (eq 5 at fixed B): exact rate
+                w_ref = fn(flight)
+                dw_ref = 0.5 * w_ref * ell
+            elif fn is self.omega_high:
+                w_ref = fn(flight)
+                # the brake loop is idle (clamped at zero torque, integrator at rest) far
+                # below the stress limit: skip its reference rate there
+                if not math.isfinite(w_ref) or (z_ == 0.0 and w_ref - omega > 0.05 * w_ref):
+                    return 0.0, 0.0
+                w_ref, dw_ref = self._reference(fn, flight, vehicle_rates)
+            else:
+                w_ref, dw_ref = self._reference(fn, flight, vehicle_rates)
+            return self._pi(w_ref - omega, z_ + i_eff * dw_ref + base, kp, ki, lo_, hi_)
+
+        if self.mode == "program":
+            t, dzd = loop(self.omega_program, zd, lo, hi)
+            return t, dzd, 0.0
+        td, dzd = loop(self.omega_low, zd, 0.0, max(hi, 0.0))
+        tb, dzb = loop(self.omega_high, zb, min(lo, 0.0), 0.0)
+        return td + tb, dzd, dzb
+
+    def state_rates(self, flight, z, command, vehicle_rates):
+        """Rates of omega, the actuator states, the integrators, impulse and saturation time."""
+        du, _, dh, _ = vehicle_rates
+        xa = z[self._ia]
+        act = self.actuator
+        w_dot = self.omega_rate_rim(command.beta, z[0], command.torque,
+                                    flight.dlogrho_dh * dh, du / flight.u, act.rim_mass(xa))
+        dem, dzd, dzb = self.demand(flight, z, command.beta, vehicle_rates)
+        ra, sat = act.rates(flight, z[0], xa, dem)
+        t_act = act.torque(flight, z[0], xa)
+        return [w_dot] + list(ra) + [dzd, dzb, abs(t_act),
+                                     1.0 if sat and dem != 0.0 else 0.0]
+
+    def angular_momentum(self, beta, omega, xa):
+        """Rotor angular momentum H = (I J(beta) + m_rim R^2) omega (kg m^2/s)."""
+        r = self.rotor
+        return (r.coned_inertia(beta) + self.actuator.rim_mass(xa) * r.radius**2) * omega
+
+    def describe(self):
+        """One line naming the controller, its mode and its actuator."""
+        what = ("coning <= %.1f deg (ref %.1f), margin >= %.2f" % (
+            math.degrees(self.max_coning), math.degrees(self._beta_ref), self.min_margin)
+                if self.mode == "constraint" else "constant-margin program tracking")
+        return (f"spin control ({what}; {self.actuator.describe()}; crossover "
+                f"{self.crossover:g} rad/s, " + ("friction eq 26)" if self.friction
+                                                  else "no friction)"))
+
+
+@dataclasses.dataclass(frozen=True)
+class ClosedLoopResult:
+    """A closed-loop entry run and its spin-control costs (SI).
+
+    Attributes
+    ----------
+    entry : EntryResult
+        The run (histories, peaks, termination).
+    controller : SpinController
+        The program flown.
+    drive_torque : numpy.ndarray
+        Actuator torque on the rotor at ``entry.t`` (N m).
+    angular_momentum : numpy.ndarray
+        Rotor angular momentum at ``entry.t`` (kg m^2/s).
+    max_coning_deg : float
+        Peak hub coning (deg).
+    min_margin : float
+        Least hub-stress margin of safety s_ult/s_b - 1 over the run (-).
+    peak_drive_torque_N_m, peak_braking_torque_N_m : float
+        Largest spin-up and spin-down actuator torques (N m, both >= 0).
+    spin_impulse_N_m_s : float
+        Integral of |T| dt of the actuator torque (N m s).
+    propellant_kg : float
+        Propellant burned (kg); 0 for motor and vanes.
+    time_saturated_s : float
+        Time the actuator was at a saturation or rate limit while demanded (s).
+    holds : bool
+        The run kept the limits (no limit event, coning at or below the limit).
+    """
+
+    entry: object
+    controller: SpinController
+    drive_torque: np.ndarray
+    angular_momentum: np.ndarray
+    max_coning_deg: float
+    min_margin: float
+    peak_drive_torque_N_m: float
+    peak_braking_torque_N_m: float
+    spin_impulse_N_m_s: float
+    propellant_kg: float
+    time_saturated_s: float
+    holds: bool
+
+    def summary(self):
+        """The issue's JSON keys (SI floats) and the actuator's mass by its rule."""
+        act = self.controller.actuator
+        return {"spin_control": act.name, "spin_control_mode": self.controller.mode,
+                "actuator": act.describe(), act.authority_name: act.authority,
+                "max_coning_deg": self.max_coning_deg, "min_margin": self.min_margin,
+                "peak_drive_torque_N_m": self.peak_drive_torque_N_m,
+                "peak_braking_torque_N_m": self.peak_braking_torque_N_m,
+                "spin_impulse_N_m_s": self.spin_impulse_N_m_s,
+                "propellant_kg": self.propellant_kg,
+                "time_saturated_s": self.time_saturated_s,
+                "actuator_mass_kg": act.system_mass(self.propellant_kg),
+                "actuator_mass_rule": act.mass_rule(), "limits_kept": self.holds}
+
+
+def initial_spin_rate(case, rotor=None):
+    """The spin-decay run's starting spin rate (rad/s) (as ``entry.simulate`` finds it).
+
+    The constant-margin spin rate at the maximum-temperature point, eq (20)
+    integrated back along the constant-margin trajectory to the entry point
+    (Section VI); the case's ``initial_spin_rate`` if it gives one.
+    """
+    from rotornet_ctrl.entry import runner
+
+    if case.program.initial_spin_rate is not None:
+        return case.program.initial_spin_rate
+    rotor = rotor or RotorModel(case.rotor)
+    cm = runner.simulate(case, "constant-margin")
+    held = runner.spin_decay_along(case, cm, rotor=rotor, friction=case.program.friction)
+    return float(held.omega[0])
+
+
+def _program_start(case, rotor):
+    from rotornet_ctrl.entry import runner
+
+    system = runner.build_system(case, "constant-margin", rotor)
+    e = case.entry
+    fp = system.flight_point(0.0, [e.velocity, e.angle, e.altitude, 0.0])
+    return system.program.command(fp, []).omega
+
+
+def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=None,
+                    friction=None, progress=None, **controller_options):
+    """Fly ``case`` with spin control by ``actuator`` (coupled trajectory).
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    actuator : Actuator
+        The actuator.
+    mode : str
+        ``"constraint"`` or ``"program"``.
+    omega0 : float, optional
+        Initial spin rate (rad/s); default that of the case's spin-decay run.
+    rotor : RotorModel, optional
+        Reuse a rotor model.
+    friction : bool, optional
+        Friction torque on (default the case's).
+    progress : callable, optional
+        As for ``entry.simulate``.
+    **controller_options
+        ``coning_backoff`` (rad), ``min_margin`` (-), ``crossover`` (rad/s).
+
+    Returns
+    -------
+    ClosedLoopResult
+    """
+    from rotornet_ctrl.entry import runner
+
+    rotor = rotor or RotorModel(case.rotor)
+    if omega0 is not None:
+        w0 = float(omega0)
+    elif mode == "program":  # start on the program: no initial transient to pay for
+        w0 = _program_start(case, rotor)
+    else:
+        w0 = initial_spin_rate(case, rotor)
+    fr = case.program.friction if friction is None else bool(friction)
+    ctl = SpinController(rotor, w0, actuator, case.max_coning, mode=mode, friction=fr,
+                         **controller_options)
+    system = runner.build_system(case, ctl, rotor)
+    rows, sol, kind, reason = runner._integrate(case, system, progress)
+    res = runner._result(case, system, rows, sol, kind, reason)
+    n = len(res.t)
+    nz = len(ctl.state_names)
+    zs = np.empty((n, nz))
+    for i, t in enumerate(res.t):
+        zs[i] = sol(t)[4:] if sol is not None else system.program.initial_state(None)
+    xa_idx = ctl._ia
+    tq = np.empty(n)
+    hh = np.empty(n)
+    for i in range(n):
+        fp = system.flight_point(res.t[i], sol(res.t[i]) if sol is not None else None)
+        tq[i] = actuator.torque(fp, zs[i, 0], zs[i, xa_idx])
+        hh[i] = ctl.angular_momentum(res.beta_b[i], zs[i, 0], zs[i, xa_idx])
+    z_end = zs[-1]
+    max_c = math.degrees(res.max_coning.value)
+    holds = kind not in FAILED_KINDS and res.max_coning.value <= case.max_coning * (1 + 1e-9)
+    return ClosedLoopResult(
+        res, ctl, tq, hh, max_c, float(np.min(res.margin)),
+        float(max(tq.max(), 0.0)), float(max(-tq.min(), 0.0)) + 0.0, float(z_end[ctl._iz + 2]),
+        float(actuator.propellant_used(z_end[xa_idx])), float(z_end[ctl._iz + 3]), holds)
+
+
+def least_authority(case, actuator, *, rel_tol=0.02, mode="constraint", omega0=None,
+                    max_doublings=12, **controller_options):
+    """Least actuator authority (bisection with the simulator) that keeps the limits.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    actuator : Actuator
+        Template actuator; its ``authority`` is the first guess (> 0) and the other
+        parameters are kept.
+    rel_tol : float
+        Relative width of the final bracket (-), in (0, 0.5).
+    mode, omega0, **controller_options
+        As for :func:`run_closed_loop`.
+
+    Returns
+    -------
+    tuple of (float, ClosedLoopResult)
+        The least authority found (the bracket's upper end: it holds; SI units of
+        ``actuator.authority_name``) and its run.  0 if the rotor holds without torque.
+
+    Raises
+    ------
+    ComputationError
+        If no authority up to 2**max_doublings times the guess holds.
+    """
+    if not 0.0 < rel_tol < 0.5:
+        raise ValueError(f"rel_tol = {rel_tol!r} must be in (0, 0.5)")
+    rotor = RotorModel(case.rotor)
+    w0 = omega0
+    if w0 is None:
+        w0 = _program_start(case, rotor) if mode == "program" else initial_spin_rate(case, rotor)
+
+    def run(a):
+        return run_closed_loop(case, actuator.with_authority(a), mode=mode, omega0=w0,
+                               rotor=rotor, **controller_options)
+    r0 = run(0.0)
+    if r0.holds:
+        return 0.0, r0
+    hi = actuator.authority if actuator.authority > 0 else 1.0
+    lo = 0.0
+    r_hi = run(hi)
+    k = 0
+    while not r_hi.holds:
+        lo, hi = hi, 2.0 * hi
+        k += 1
+        if k > max_doublings:
+            raise ComputationError(f"{actuator.name}: no {actuator.authority_name} up to "
+                                   f"{hi:.4g} {actuator.authority_unit} keeps the limits")
+        r_hi = run(hi)
+    while hi - lo > rel_tol * hi:
+        mid = 0.5 * (lo + hi)
+        r = run(mid)
+        if r.holds:
+            hi, r_hi = mid, r
+        else:
+            lo = mid
+    return hi, r_hi
+
+
+# -- linearisation -----------------------------------------------------------------
+class _TorqueInput(pg.SpinDecay):
+    """Spin decay with the drive torque an external input (for the plant's nlsys form)."""
+
+    name = "spin-torque-input"
+
+    def __init__(self, rotor, friction=True):
+        super().__init__(rotor, 1.0, friction=friction)
+        self.drive = 0.0
+
+    def drive_torque(self, flight, z):
+        """The external drive torque (N m)."""
+        return self.drive
+
+
+def spin_plant_nlsys(case, rotor=None, friction=None):
+    """The simulator's right-hand side as a python-control ``nlsys``: drive torque -> omega.
+
+    States u, theta, h, s, omega (the entry simulator's, spin decay); input the
+    drive torque (N m); outputs omega (rad/s) and beta_b (rad).  The update function
+    is ``EntrySystem.rhs`` itself, so ``control.linearize`` linearises the simulator.
+
+    Returns
+    -------
+    tuple of (control.NonlinearIOSystem, EntrySystem)
+    """
+    import control
+
+    from rotornet_ctrl.entry import runner
+
+    rotor = rotor or RotorModel(case.rotor)
+    prog = _TorqueInput(rotor, case.program.friction if friction is None else friction)
+    system = runner.build_system(case, prog, rotor)
+
+    def upd(t, x, u, params):
+        prog.drive = float(u[0])
+        return system.rhs(t, np.asarray(x, dtype=float))
+
+    def out(t, x, u, params):
+        prog.drive = float(u[0])
+        fp = system.flight_point(t, x)
+        return np.array([x[4], prog.command(fp, x[4:]).beta])
+
+    sys_ = control.nlsys(upd, out, states=["u", "theta", "h", "s", "omega"],
+                         inputs=["drive_torque"], outputs=["omega", "beta_b"], name="spin-plant")
+    return sys_, system
+
+
+@dataclasses.dataclass(frozen=True)
+class DesignPoint:
+    """Loop design at one point of the entry (SI).
+
+    Attributes
+    ----------
+    t, u, h : float
+        Time (s), speed (m/s), altitude (m) of the point.
+    a, b : float
+        Linearised d(omega')/d(omega) (1/s) and d(omega')/dT (1/(kg m^2)) (control.linearize).
+    kp, ki : float
+        PI gains (N m s/rad, N m/rad).
+    gain_margin_db, phase_margin_deg, crossover : float
+        Margins of the loop with the actuator lag and the crossover found (rad/s).
+    """
+
+    t: float
+    u: float
+    h: float
+    a: float
+    b: float
+    kp: float
+    ki: float
+    gain_margin_db: float
+    phase_margin_deg: float
+    crossover: float
+
+
+def design_points(case, trajectory, lag, crossover=1.0, n=8, rotor=None):
+    """Linearise the spin plant along ``trajectory`` and design the PI loop there.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    trajectory : EntryResult
+        A run giving the operating points (its u, theta, h, range, omega).
+    lag : float
+        Actuator lag (s).
+    crossover : float
+        Design crossover (rad/s).
+    n : int
+        Number of points (evenly spaced in time over the run).
+
+    Returns
+    -------
+    list of DesignPoint
+    """
+    import control
+
+    sys_, system = spin_plant_nlsys(case, rotor)
+    out = []
+    tr = trajectory
+    for t in np.linspace(tr.t[0], tr.t[-1], n + 2)[1:-1]:
+        x0 = [float(np.interp(t, tr.t, a)) for a in (tr.u, tr.theta, tr.h, tr.range, tr.omega)]
+        lin = control.linearize(sys_, x0, [0.0])
+        a, b = float(lin.A[4, 4]), float(lin.B[4, 0])
+        if not b > 0:
+            raise ComputationError(f"spin plant at t = {t:.2f} s has d(omega')/dT = {b:.4g}")
+        kp, ki = pi_gains(b, a, lag, crossover)
+        p = control.tf([b], [1.0, -a]) * control.tf([1.0], [lag, 1.0])
+        c = control.tf([kp, ki], [1.0, 0.0])
+        gm, pm, _, wcp = control.margin(c * p)[:4]
+        out.append(DesignPoint(float(t), x0[0], x0[2], a, b, kp, ki,
+                               20 * math.log10(gm) if np.isfinite(gm) else math.inf,
+                               float(pm), float(wcp)))
+    return out
