@@ -26,8 +26,8 @@ class HubMotor(Actuator):
         Payload moment of inertia about the spin axis (kg m^2), > 0.  Default
         450 kg m^2: our choice, an 880-kg payload as a uniform 1-m-radius cylinder.
     max_payload_spin : float
-        Limit on the payload's counter-spin |omega_p| (rad/s), > 0; default 3 rad/s
-        (about 29 rpm, our choice).
+        Limit on the payload's counter-spin |omega_p| (rad/s), > 0; default 30 rad/s
+        (about 290 rpm, our choice: spin-stabilised payloads run at 100-300 rpm).
     torque_rate : float
         Torque-rate limit (N m/s), > 0; default ``max_torque`` per 0.5 s.
     lag : float
@@ -39,7 +39,7 @@ class HubMotor(Actuator):
     authority_name = "max_torque"
     authority_unit = "N m"
 
-    def __init__(self, rotor_radius, max_torque, payload_inertia=450.0, max_payload_spin=3.0,
+    def __init__(self, rotor_radius, max_torque, payload_inertia=450.0, max_payload_spin=30.0,
                  torque_rate=None, lag=0.1):
         super().__init__(rotor_radius, lag)
         self.max_torque = self._finite_nonneg("max_torque", max_torque, "N m")

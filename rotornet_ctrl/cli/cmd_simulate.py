@@ -23,6 +23,9 @@ def add_arguments(p):
     p.add_argument("--plot", action="store_true",
                    help="write the Fig 17a/b-style figures (PNG) into --out (default .)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    from rotornet_ctrl.cli import _spin  # --spin-control and the actuator limits (issue 10)
+
+    _spin.add_arguments(p)
 
 
 def summary_json(res):
@@ -79,12 +82,21 @@ def run(args):
     case = load_case(args.case)
     progress, bar = _progress(args.quiet)
     opts = {} if args.hold is None else {"hold_trajectory": args.hold}
+    from rotornet_ctrl.cli import _spin
+
+    spin = _spin.spin_options(case, args)
     try:
-        res = simulate(case, args.program, progress=progress, **opts)
+        if spin[0] is not None:
+            cl = _spin.run_spin_control(case, *spin, progress=progress)
+            res = cl.entry
+        else:
+            res = simulate(case, args.program, progress=progress, **opts)
     finally:
         if bar is not None:
             bar.close()
     summary = summary_json(res)
+    if spin[0] is not None:
+        summary.update(_spin.spin_summary(cl))
     if args.out or args.plot:
         out = Path(args.out or ".")
         out.mkdir(parents=True, exist_ok=True)

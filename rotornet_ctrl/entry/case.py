@@ -148,6 +148,7 @@ class EntryCase:
     max_coning: float
     rtol: float
     max_steps: int
+    spin_control: dict = dataclasses.field(default_factory=dict)
 
     @property
     def mass(self):
@@ -178,6 +179,13 @@ _SCHEMA = {
                 "hub_stress": ("ksi", "Pa"), "initial_spin_rate": ("rpm", "rad/s"),
                 "friction": bool, "trajectory": None, "max_coning": ("deg", "rad")},
     "numerics": {"rtol": float, "max_steps": int},
+    # issue 10: spin control (rotornet_ctrl.guidance.spin checks the values)
+    "spin_control": {"actuator": None, "mode": None, "max_torque": ("N*m", "N*m"),
+                     "max_payload_spin": ("rad/s", "rad/s"), "max_thrust": ("N", "N"),
+                     "isp": ("s", "s"), "propellant_load": ("kg", "kg"),
+                     "vane_area": ("m^2", "m^2"), "max_deflection": ("deg", "rad"),
+                     "lag": ("s", "s"), "min_margin": float, "coning_backoff": ("deg", "rad"),
+                     "payload_spins_with_rotor": bool},
 }
 _REQUIRED = {"": ["description"], "atmosphere": ["kind"], "vehicle": ["weight", "area"],
              "rotor": ["weight", "material"], "entry": ["velocity", "angle", "altitude"],
@@ -356,7 +364,7 @@ def _parse(path, data, name):
                      planet, atm, weight, area, r.get("dynamics", "gravity", True),
                      r.get("dynamics", "curvature", True), rotor,
                      EntryState(velocity, angle, altitude), end, prog, max_coning, rtol,
-                     max_steps)
+                     max_steps, {k: r.get("spin_control", k) for k in data.get("spin_control", {})})
 
 
 def _builtin_dir():

@@ -43,7 +43,7 @@ from rotornet_ctrl.entry import programs as pg
 from rotornet_ctrl.entry.rotor import LeftModelRange, RotorModel
 from rotornet_ctrl.errors import ComputationError
 
-__all__ = ["SpinController", "ClosedLoopResult", "run_closed_loop", "least_authority",
+__all__ = ["SpinController", "ClosedLoopResult", "check_actuator_allowed", "run_closed_loop", "least_authority",
            "design_points", "spin_plant_nlsys", "pi_gains", "MODES", "FAILED_KINDS"]
 
 MODES = ("constraint", "program")
@@ -351,6 +351,23 @@ class ClosedLoopResult:
                 "time_saturated_s": self.time_saturated_s,
                 "actuator_mass_kg": act.system_mass(self.propellant_kg),
                 "actuator_mass_rule": act.mass_rule(), "limits_kept": self.holds}
+
+
+def check_actuator_allowed(case, kind):
+    """Refuse a hub motor where the payload spins with the rotor (ValueError).
+
+    A hub motor reacts on the payload; with ``[spin_control] payload_spins_with_rotor
+    = true`` (the Mars probe, CR-247 Section XI) there is nothing to react on.
+    """
+    from rotornet_ctrl.actuators import ACTUATOR_KINDS
+
+    if kind not in ACTUATOR_KINDS + ("none",):
+        raise ValueError(f"spin_control = {kind!r} is not one of none, "
+                         + ", ".join(ACTUATOR_KINDS))
+    if kind == "hub-motor" and (case.spin_control or {}).get("payload_spins_with_rotor"):
+        raise ValueError(f"spin_control = 'hub-motor' is not available for case {case.name!r}: "
+                         "its payload spins with the rotor (CR-247 Section XI), so a hub motor "
+                         "has nothing to react on; use rim-rockets or vanes")
 
 
 def initial_spin_rate(case, rotor=None):

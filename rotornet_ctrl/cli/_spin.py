@@ -1,0 +1,85 @@
+"""``--spin-control`` options of ``rotornet simulate`` (issue 10): arguments and the run.
+
+Kept apart from ``cmd_simulate.py`` so that the simulate command's own hunk stays two
+lines.  Options override the case's ``[spin_control]`` table; bare numbers are SI.
+"""
+
+import math
+
+from rotornet_ctrl.cli._common import quantity
+
+__all__ = ["add_arguments", "spin_options", "run_spin_control", "spin_summary"]
+
+SPIN_CHOICES = ("none", "hub-motor", "rim-rockets", "vanes")
+
+
+def add_arguments(p):
+    """Register the spin-control arguments on the simulate parser."""
+    g = p.add_argument_group("spin control (issue 10; defaults: the case's [spin_control])")
+    g.add_argument("--spin-control", choices=SPIN_CHOICES,
+                   help="fly the closed spin-rate loop with this actuator (none: no torque)")
+    g.add_argument("--spin-mode", choices=("constraint", "program"),
+                   help="constraint: hold the coning and margin limits with least impulse "
+                        "(default); program: track the constant-margin omega")
+    g.add_argument("--max-torque", type=quantity("N*m", "N*m", "max_torque"),
+                   help="hub motor torque limit (N m)")
+    g.add_argument("--max-payload-spin", type=quantity("rad/s", "rad/s", "max_payload_spin"),
+                   help="hub motor: payload counter-spin limit (rad/s)")
+    g.add_argument("--max-thrust", type=quantity("N", "N", "max_thrust"),
+                   help="rim rockets thrust limit (N)")
+    g.add_argument("--isp", type=quantity("s", "s", "isp"), help="rim rockets Isp (s)")
+    g.add_argument("--propellant-load", type=quantity("kg", "kg", "propellant_load"),
+                   help="rim rockets propellant loaded (kg)")
+    g.add_argument("--vane-area", type=quantity("m^2", "m^2", "vane_area"),
+                   help="tip vanes total area (m^2)")
+    g.add_argument("--max-deflection", type=quantity("deg", "rad", "max_deflection"),
+                   help="tip vanes deflection limit (deg)")
+    g.add_argument("--actuator-lag", type=quantity("s", "s", "lag"), help="actuator lag (s)")
+    g.add_argument("--min-margin", type=float, help="minimum hub-stress margin of safety (-)")
+
+
+_OPTION_KEYS = ("max_torque", "max_payload_spin", "max_thrust", "isp", "propellant_load",
+                "vane_area", "max_deflection", "lag")
+
+
+def spin_options(case, args):
+    """(kind, mode, actuator options, controller options) from the case table and ``args``."""
+    table = dict(getattr(case, "spin_control", None) or {})
+    kind = args.spin_control or table.pop("actuator", None)
+    table.pop("actuator", None)
+    mode = args.spin_mode or table.pop("mode", "constraint")
+    table.pop("mode", None)
+    table.pop("payload_spins_with_rotor", None)
+    ctl = {}
+    for k in ("min_margin", "coning_backoff"):
+        if k in table:
+            ctl[k] = table.pop(k)
+    if args.min_margin is not None:
+        ctl["min_margin"] = args.min_margin
+    act = {k: table.pop(k) for k in list(table) if k in _OPTION_KEYS}
+    for k in _OPTION_KEYS:
+        val = getattr(args, "actuator_lag" if k == "lag" else k, None)
+        if val is not None:
+            act[k] = val
+    return kind, mode, act, ctl
+
+
+def run_spin_control(case, kind, mode, act_opts, ctl_opts, progress=None):
+    """Fly the case with spin control; return a ClosedLoopResult."""
+    from rotornet_ctrl.actuators import make_actuator
+    from rotornet_ctrl.guidance.spin import check_actuator_allowed, run_closed_loop
+
+    check_actuator_allowed(case, kind)
+    if kind == "none":
+        from rotornet_ctrl.actuators import HubMotor
+
+        act = HubMotor(case.radius, 0.0)
+    else:
+        act = make_actuator(kind, case.radius, **act_opts)
+    return run_closed_loop(case, act, mode=mode, progress=progress, **ctl_opts)
+
+
+def spin_summary(cl):
+    """The issue's JSON keys for a closed-loop run (and the actuator's parameters)."""
+    out = cl.summary()
+    return out
