@@ -21,10 +21,20 @@ from rotornet_ctrl.actuators.hub_motor import HubMotor
 from rotornet_ctrl.actuators.rim_rockets import RimRockets
 from rotornet_ctrl.actuators.tip_vanes import TipVanes
 
-__all__ = ["Actuator", "HubMotor", "RimRockets", "TipVanes", "ACTUATOR_KINDS", "make_actuator"]
+__all__ = ["Actuator", "HubMotor", "RimRockets", "TipVanes", "ACTUATOR_KINDS", "DEFAULT_AUTHORITY",
+           "make_actuator"]
 
 #: Actuator kinds accepted by cases and the CLI (``none`` is no actuator).
 ACTUATOR_KINDS = ("hub-motor", "rim-rockets", "vanes")
+
+#: Default authority of each actuator: the least found for the cr247-fig19 rotor (60 lb,
+#: coupled trajectory, constraint mode, ``guidance.spin.least_authority`` at rel_tol 0.02
+#: with the other defaults) plus a 25 % margin, rounded: hub motor 859 N m -> 1100 N m,
+#: rim rockets 119.5 N -> 150 N, vanes 0.984 m^2 -> 1.25 m^2.  Measured with the net's
+#: hub radius b/R = 0.075; ``tests/test_spin.py`` recomputes the least authority rather
+#: than trusting these numbers.
+DEFAULT_AUTHORITY = {"hub-motor": ("max_torque", 1100.0), "rim-rockets": ("max_thrust", 150.0),
+                     "vanes": ("vane_area", 1.25)}
 
 _CLASSES = {"hub-motor": HubMotor, "rim-rockets": RimRockets, "vanes": TipVanes}
 
@@ -39,7 +49,8 @@ def make_actuator(kind, rotor_radius, **options):
     rotor_radius : float
         Rotor radius R (m): the lever arm of rim rockets and vanes.
     **options
-        The class's keyword parameters (SI); ``None`` values take the defaults.
+        The class's keyword parameters (SI); ``None`` values take the defaults, the
+        authority :data:`DEFAULT_AUTHORITY`.
 
     Returns
     -------
@@ -48,4 +59,6 @@ def make_actuator(kind, rotor_radius, **options):
     if kind not in _CLASSES:
         raise ValueError(f"actuator = {kind!r} is not one of {', '.join(ACTUATOR_KINDS)}")
     opts = {k: val for k, val in options.items() if val is not None}
+    key, default = DEFAULT_AUTHORITY[kind]
+    opts.setdefault(key, default)
     return _CLASSES[kind](rotor_radius=rotor_radius, **opts)

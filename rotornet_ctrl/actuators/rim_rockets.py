@@ -32,7 +32,7 @@ class RimRockets(Actuator):
     isp : float
         Specific impulse (s), > 0; default 220 s (monopropellant hydrazine).
     propellant_load : float
-        Propellant loaded at the rim (kg), >= 0; default 5 kg.  When it is spent the
+        Propellant loaded at the rim (kg), >= 0; default 1 kg (the 0.73 kg the least-thrust Fig 19 run burns, plus 35 %).  When it is spent the
         thrust falls to zero.
     thrust_rate : float
         Thrust-rate limit (N/s), > 0; default ``max_thrust`` per 0.05 s.
@@ -45,7 +45,7 @@ class RimRockets(Actuator):
     authority_name = "max_thrust"
     authority_unit = "N"
 
-    def __init__(self, rotor_radius, max_thrust, isp=220.0, propellant_load=5.0,
+    def __init__(self, rotor_radius, max_thrust, isp=220.0, propellant_load=1.0,
                  thrust_rate=None, lag=0.05):
         super().__init__(rotor_radius, lag)
         self.max_thrust = self._finite_nonneg("max_thrust", max_thrust, "N")

@@ -44,7 +44,7 @@ from rotornet_ctrl.entry.rotor import LeftModelRange, RotorModel
 from rotornet_ctrl.errors import ComputationError
 
 __all__ = ["SpinController", "ClosedLoopResult", "check_actuator_allowed", "run_closed_loop", "least_authority",
-           "design_points", "spin_plant_nlsys", "pi_gains", "MODES", "FAILED_KINDS"]
+           "design_points", "spin_plant_nlsys", "linearize_spin_plant", "PLANT_SCALE", "pi_gains", "MODES", "FAILED_KINDS"]
 
 MODES = ("constraint", "program")
 #: Termination kinds that mean the rotor's limits were not kept.
@@ -185,12 +185,15 @@ class SpinController(pg.SpinDecay):
         s = flight.ultimate_strength / (1.0 + r.margin_of_safety)
         return r.omega_for_stress(r.balance_beta(flight.rho, flight.u, s), s)
 
-    def gains(self, flight, beta, omega, rim_mass):
-        """Scheduled (Kp, Ki) at this flight condition (:func:`pi_gains` on the local plant)."""
-        i_eff, _ = self.effective_inertia(beta, rim_mass)
+    def gains(self, flight, i_eff, friction_torque, omega):
+        """Scheduled (Kp, Ki) at this flight condition (:func:`pi_gains` on the local plant).
+
+        ``i_eff`` (kg m^2) from :meth:`effective_inertia`, ``friction_torque`` (N m) at
+        ``omega`` (rad/s).
+        """
         # a: d(omega')/d(omega) of the friction term, T_F proportional to omega (eq 26);
         # the coning term's dependence on omega is second order and left out of the rule
-        a = (self.torque(flight, 1.0) / i_eff) if self.friction else 0.0
+        a = friction_torque / (omega * i_eff) if omega > 0 else 0.0
         return pi_gains(1.0 / i_eff, a, self.actuator.lag, self.crossover)
 
     def _pi(self, e, z, kp, ki, lo, hi):
@@ -227,29 +230,28 @@ class SpinController(pg.SpinDecay):
             dw = 0.0
         return w, dw if math.isfinite(dw) else 0.0
 
-    def demand(self, flight, z, beta, vehicle_rates):
+    def demand(self, flight, z, i_eff, k, friction_torque, vehicle_rates):
         """(demanded torque N m, d z_drive/dt, d z_brake/dt) of the PI loops.
 
         Each loop adds the feedforward torque that makes omega' equal to its
         reference's rate (eq 20 solved for T), less the friction torque.
+        ``i_eff``, ``k`` from :meth:`effective_inertia`; ``friction_torque`` (N m).
         """
         omega = z[0]
         xa = z[self._ia]
         act = self.actuator
-        m_rim = act.rim_mass(xa)
-        kp, ki = self.gains(flight, beta, omega, m_rim)
+        kp, ki = self.gains(flight, i_eff, friction_torque, omega)
         lo, hi = act.torque_limits(flight, omega, xa)
         zd, zb = z[self._iz], z[self._iz + 1]
         du, _, dh, _ = vehicle_rates
-        i_eff, k = self.effective_inertia(beta, m_rim)
         ell = flight.dlogrho_dh * dh + 2.0 * du / flight.u
-        base = self.rotor.inertia_flat * k * omega * ell - self.torque(flight, omega)
+        base = self.rotor.inertia_flat * k * omega * ell - friction_torque
 
         def loop(fn, z_, lo_, hi_):
-            if fn is self.omega_low:  # omega_lo ~ sqrt(rho) u (eq 5 at fixed B): exact rate
+            if fn == self.omega_low:  # omega_lo ~ sqrt(rho) u (eq 5 at fixed B): exact rate
                 w_ref = fn(flight)
                 dw_ref = 0.5 * w_ref * ell
-            elif fn is self.omega_high:
+            elif fn == self.omega_high:
                 w_ref = fn(flight)
                 # the brake loop is idle (clamped at zero torque, integrator at rest) far
                 # below the stress limit: skip its reference rate there
@@ -272,11 +274,14 @@ class SpinController(pg.SpinDecay):
         du, _, dh, _ = vehicle_rates
         xa = z[self._ia]
         act = self.actuator
-        w_dot = self.omega_rate_rim(command.beta, z[0], command.torque,
-                                    flight.dlogrho_dh * dh, du / flight.u, act.rim_mass(xa))
-        dem, dzd, dzb = self.demand(flight, z, command.beta, vehicle_rates)
-        ra, sat = act.rates(flight, z[0], xa, dem)
-        t_act = act.torque(flight, z[0], xa)
+        omega = z[0]
+        i_eff, k = self.effective_inertia(command.beta, act.rim_mass(xa))
+        # eq (20) with the rim mass (omega_rate_rim, inlined to share i_eff and k)
+        w_dot = (command.torque - self.rotor.inertia_flat * k * omega
+                 * (flight.dlogrho_dh * dh + 2.0 * du / flight.u)) / i_eff
+        t_act = act.torque(flight, omega, xa)
+        dem, dzd, dzb = self.demand(flight, z, i_eff, k, command.torque - t_act, vehicle_rates)
+        ra, sat = act.rates(flight, omega, xa, dem)
         return [w_dot] + list(ra) + [dzd, dzb, abs(t_act),
                                      1.0 if sat and dem != 0.0 else 0.0]
 
@@ -309,6 +314,8 @@ class ClosedLoopResult:
         Actuator torque on the rotor at ``entry.t`` (N m).
     angular_momentum : numpy.ndarray
         Rotor angular momentum at ``entry.t`` (kg m^2/s).
+    states : numpy.ndarray
+        The controller's states at ``entry.t`` (rows; columns ``controller.state_names``).
     max_coning_deg : float
         Peak hub coning (deg).
     min_margin : float
@@ -329,6 +336,7 @@ class ClosedLoopResult:
     controller: SpinController
     drive_torque: np.ndarray
     angular_momentum: np.ndarray
+    states: np.ndarray
     max_coning_deg: float
     min_margin: float
     peak_drive_torque_N_m: float
@@ -350,7 +358,7 @@ class ClosedLoopResult:
                 "propellant_kg": self.propellant_kg,
                 "time_saturated_s": self.time_saturated_s,
                 "actuator_mass_kg": act.system_mass(self.propellant_kg),
-                "actuator_mass_rule": act.mass_rule(), "limits_kept": self.holds}
+                "actuator_mass_rule": act.mass_rule(), "limits_kept": bool(self.holds)}
 
 
 def check_actuator_allowed(case, kind):
@@ -452,9 +460,10 @@ def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=Non
         hh[i] = ctl.angular_momentum(res.beta_b[i], zs[i, 0], zs[i, xa_idx])
     z_end = zs[-1]
     max_c = math.degrees(res.max_coning.value)
-    holds = kind not in FAILED_KINDS and res.max_coning.value <= case.max_coning * (1 + 1e-9)
+    holds = bool(kind not in FAILED_KINDS)
+    holds = holds and res.max_coning.value <= case.max_coning * (1 + 1e-9)
     return ClosedLoopResult(
-        res, ctl, tq, hh, max_c, float(np.min(res.margin)),
+        res, ctl, tq, hh, zs, max_c, float(np.min(res.margin)),
         float(max(tq.max(), 0.0)), float(max(-tq.min(), 0.0)) + 0.0, float(z_end[ctl._iz + 2]),
         float(actuator.propellant_used(z_end[xa_idx])), float(z_end[ctl._iz + 3]), holds)
 
@@ -535,12 +544,20 @@ class _TorqueInput(pg.SpinDecay):
         return self.drive
 
 
+#: State scales of the plant's nlsys form (m/s, rad, m, m, rad/s): python-control's
+#: linearize steps every state by one absolute eps (1e-6); on h ~ 1e5 m that is a
+#: relative step of 1e-11 and the difference is lost in round-off, so the nlsys works
+#: in x / scale and :func:`linearize_spin_plant` scales back.
+PLANT_SCALE = (1e3, 0.1, 1e4, 1e5, 10.0)
+
+
 def spin_plant_nlsys(case, rotor=None, friction=None):
     """The simulator's right-hand side as a python-control ``nlsys``: drive torque -> omega.
 
-    States u, theta, h, s, omega (the entry simulator's, spin decay); input the
-    drive torque (N m); outputs omega (rad/s) and beta_b (rad).  The update function
-    is ``EntrySystem.rhs`` itself, so ``control.linearize`` linearises the simulator.
+    States u, theta, h, s, omega of the entry simulator (spin decay), each divided by
+    :data:`PLANT_SCALE`; input the drive torque (N m); outputs omega (rad/s) and
+    beta_b (rad).  The update function is ``EntrySystem.rhs`` itself, so
+    ``control.linearize`` linearises the simulator.
 
     Returns
     -------
@@ -553,19 +570,50 @@ def spin_plant_nlsys(case, rotor=None, friction=None):
     rotor = rotor or RotorModel(case.rotor)
     prog = _TorqueInput(rotor, case.program.friction if friction is None else friction)
     system = runner.build_system(case, prog, rotor)
+    scale = np.array(PLANT_SCALE)
 
-    def upd(t, x, u, params):
+    def upd(t, xs, u, params):
         prog.drive = float(u[0])
-        return system.rhs(t, np.asarray(x, dtype=float))
+        return system.rhs(t, np.asarray(xs, dtype=float) * scale) / scale
 
-    def out(t, x, u, params):
+    def out(t, xs, u, params):
         prog.drive = float(u[0])
+        x = np.asarray(xs, dtype=float) * scale
         fp = system.flight_point(t, x)
         return np.array([x[4], prog.command(fp, x[4:]).beta])
 
     sys_ = control.nlsys(upd, out, states=["u", "theta", "h", "s", "omega"],
                          inputs=["drive_torque"], outputs=["omega", "beta_b"], name="spin-plant")
     return sys_, system
+
+
+def linearize_spin_plant(case, x0, plant=None):
+    """``control.linearize`` of the spin plant at state ``x0`` (SI), returned in SI.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    x0 : array_like
+        [u (m/s), theta (rad), h (m), s (m), omega (rad/s)].
+    plant : tuple, optional
+        A :func:`spin_plant_nlsys` result to reuse.
+
+    Returns
+    -------
+    control.StateSpace
+        A (1/s), B (per N m), C, D with the SI states, input drive torque, outputs
+        omega and beta_b.
+    """
+    import control
+
+    nl, _ = plant or spin_plant_nlsys(case)
+    scale = np.array(PLANT_SCALE)
+    lin = control.linearize(nl, np.asarray(x0, dtype=float) / scale, [0.0])
+    s_, si = np.diag(scale), np.diag(1.0 / scale)
+    return control.ss(s_ @ lin.A @ si, s_ @ lin.B, lin.C @ si, lin.D,
+                      states=["u", "theta", "h", "s", "omega"], inputs=["drive_torque"],
+                      outputs=["omega", "beta_b"], name="spin-plant-lin")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -618,12 +666,12 @@ def design_points(case, trajectory, lag, crossover=1.0, n=8, rotor=None):
     """
     import control
 
-    sys_, system = spin_plant_nlsys(case, rotor)
+    plant = spin_plant_nlsys(case, rotor)
     out = []
     tr = trajectory
     for t in np.linspace(tr.t[0], tr.t[-1], n + 2)[1:-1]:
         x0 = [float(np.interp(t, tr.t, a)) for a in (tr.u, tr.theta, tr.h, tr.range, tr.omega)]
-        lin = control.linearize(sys_, x0, [0.0])
+        lin = linearize_spin_plant(case, x0, plant)
         a, b = float(lin.A[4, 4]), float(lin.B[4, 0])
         if not b > 0:
             raise ComputationError(f"spin plant at t = {t:.2f} s has d(omega')/dT = {b:.4g}")

@@ -1,0 +1,231 @@
+"""Closed-loop spin-rate control (issue 10): conservation laws, limiting cases, errors.
+
+Nothing here hard-codes a trajectory number: the net's hub radius (and with it the
+trajectories and the glass calibration) is expected to change; the tests compare
+the closed loop with the package's own open-loop runs and with conservation laws.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from rotornet_ctrl import constants as c
+from rotornet_ctrl.actuators import HubMotor, RimRockets, TipVanes, make_actuator
+from rotornet_ctrl.entry import load_case, simulate
+from rotornet_ctrl.guidance import spin as sp
+
+
+@pytest.fixture(scope="module")
+def case():
+    return load_case("cr247-fig19")
+
+
+@pytest.fixture(scope="module")
+def omega0(case):
+    return sp.initial_spin_rate(case)
+
+
+def _trapz(y, x):
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
+
+
+def test_zero_authority_reproduces_spin_decay(case, omega0):
+    # the coupled spin-decay run (simulate's own path) against the controller with a
+    # zero-torque motor: the same ODE plus states whose rates are exactly zero.  The
+    # step sequence differs (the error norm counts the extra states), so agreement is
+    # to the integration tolerance: 1e-5 relative on omega (rtol 1e-8 per step, the
+    # drag feedback amplifying differences toward the coning limit: 3e-6 seen, plus the
+    # spline interpolation of the recorded history), 1e-4 s on the end time
+    sd = simulate(case, "spin-decay", hold_trajectory=False)
+    cl = sp.run_closed_loop(case, HubMotor(case.radius, 0.0), omega0=omega0)
+    assert cl.entry.termination_kind == sd.termination_kind
+    assert cl.entry.t[-1] == pytest.approx(sd.t[-1], abs=1e-4)
+    from scipy.interpolate import CubicSpline
+
+    t, keep = cl.entry.t, np.concatenate([[True], np.diff(cl.entry.t) > 1e-9])
+    w = CubicSpline(t[keep], cl.entry.omega[keep])(sd.t)  # not np.interp: its error is 1e-5
+    inner = sd.t < sd.t[-1] - 1.0
+    assert np.max(np.abs(w[inner] / sd.omega[inner] - 1.0)) < 1e-5
+    assert cl.max_coning_deg == pytest.approx(math.degrees(sd.max_coning.value), abs=1e-6)
+    assert cl.spin_impulse_N_m_s == 0.0 and not cl.holds
+
+
+def test_program_tracking_reproduces_constant_margin(case):
+    # unlimited authority (torque and payload spin far beyond what is used) tracking
+    # the constant-margin omega: the coning history follows the constant-margin run;
+    # the issue's tolerance on the peak is 0.1 deg
+    cm = simulate(case, "constant-margin")
+    act = HubMotor(case.radius, 1e7, max_payload_spin=1e6)
+    cl = sp.run_closed_loop(case, act, mode="program")
+    assert cl.holds
+    assert cl.max_coning_deg == pytest.approx(math.degrees(cm.max_coning.value), abs=0.1)
+    beta = np.interp(cm.t, cl.entry.t, cl.entry.beta_b)
+    assert np.max(np.abs(np.degrees(beta - cm.beta_b))) < 0.1
+    # and the margin is held (the constant-margin run holds M.S. exactly)
+    assert cl.min_margin == pytest.approx(case.rotor.margin_of_safety, abs=0.02)
+
+
+def test_angular_momentum_conserved_without_torque_or_friction(case, omega0):
+    # as the open-loop test (test_entry_physics): rtol 1e-11, conserved to 1e-7 (the
+    # 1962 atmosphere's layer kinks make the global error ~1000 x rtol)
+    fine = dataclasses.replace(case, rtol=1e-11)
+    cl = sp.run_closed_loop(fine, HubMotor(case.radius, 0.0), omega0=omega0, friction=False)
+    h = cl.angular_momentum
+    assert np.ptp(cl.entry.beta_b) > math.radians(10)  # the coning really changes
+    assert np.ptp(h) / h[0] < 1e-7
+
+
+def test_hub_motor_conserves_rotor_plus_payload_momentum(case, omega0):
+    # no friction: the motor torque is internal, rotor H + payload I_p omega_p is constant
+    act = HubMotor(case.radius, 900.0)
+    fine = dataclasses.replace(case, rtol=1e-11)
+    cl = sp.run_closed_loop(fine, act, omega0=omega0, friction=False)
+    assert cl.spin_impulse_N_m_s > 0.02 * cl.angular_momentum[0]  # the motor did work
+    wp = cl.states[:, cl.controller.state_names.index("payload_spin")]
+    total = cl.angular_momentum + act.payload_inertia * wp
+    # tolerance as for the zero-torque case (1e-7 of H)
+    assert np.ptp(total) < 1e-7 * cl.angular_momentum[0]
+
+
+def test_torque_integral_equals_momentum_change(case, omega0):
+    # with friction: H(t) - H(0) = int (T_motor + T_friction) dt along the run.  The
+    # integral is taken by the trapezoid rule on the recorded history (<= 0.5 s
+    # apart), so the tolerance is 0.5 % of the motor's impulse
+    act = HubMotor(case.radius, 900.0)
+    cl = sp.run_closed_loop(case, act, omega0=omega0)
+    e = cl.entry
+    dh = cl.angular_momentum - cl.angular_momentum[0]
+    integral = np.concatenate([[0.0], np.cumsum(0.5 * (e.torque[1:] + e.torque[:-1])
+                                                * np.diff(e.t))])
+    assert np.max(np.abs(dh - integral)) < 5e-3 * cl.spin_impulse_N_m_s
+    # the motor part alone is the payload's counter-spin (an integral of the ODE)
+    wp = cl.states[-1, cl.controller.state_names.index("payload_spin")]
+    motor = _trapz(cl.drive_torque, e.t)
+    assert -act.payload_inertia * wp == pytest.approx(motor, rel=5e-3)
+
+
+def test_propellant_is_impulse_over_isp_g0_at_the_rim(case, omega0):
+    act = RimRockets(case.radius, 200.0, isp=250.0, propellant_load=3.0)
+    cl = sp.run_closed_loop(case, act, omega0=omega0)
+    assert cl.spin_impulse_N_m_s > 0
+    # torque impulse / R is the thrust impulse; / (Isp g0) the propellant (rocket eq)
+    expected = cl.spin_impulse_N_m_s / (case.radius * 250.0 * c.G0)
+    assert cl.propellant_kg == pytest.approx(expected, rel=1e-9)
+    # the same from the recorded torque history (trapezoid, 0.5 %)
+    assert cl.propellant_kg == pytest.approx(
+        _trapz(np.abs(cl.drive_torque), cl.entry.t) / (case.radius * 250.0 * c.G0), rel=5e-3)
+
+
+def test_rim_propellant_leaving_keeps_momentum_accounting(case, omega0):
+    # no friction: d/dt[(I_c + m_rim R^2) omega] = T - m_dot R^2 omega (the exhaust
+    # carries its own angular momentum), integrated by the trapezoid rule (0.5 %)
+    act = RimRockets(case.radius, 200.0, propellant_load=3.0)
+    cl = sp.run_closed_loop(case, act, omega0=omega0, friction=False)
+    e = cl.entry
+    used = cl.states[:, cl.controller.state_names.index("propellant_used")]
+    mdot_h = np.gradient(used, e.t) * case.radius**2 * e.omega
+    rhs = cl.drive_torque - mdot_h
+    dh = cl.angular_momentum[-1] - cl.angular_momentum[0]
+    assert dh == pytest.approx(_trapz(rhs, e.t), rel=5e-3)
+
+
+def test_vane_torque_relaxes_toward_windmill_equilibrium():
+    from rotornet_ctrl.entry.programs import FlightPoint
+
+    fp = FlightPoint(0.0, 6000.0, 0.1, 70e3, 0.0, 1e-4, -1.5e-4, 1000.0, 1e9, 9.7)
+    v = TipVanes(7.7, 1.0)
+    delta = 0.2
+    w_eq = fp.u * math.tan(delta) / 7.7
+    assert v.torque_at(fp, w_eq, delta) == pytest.approx(0.0, abs=1e-9)
+    assert v.torque_at(fp, 0.9 * w_eq, delta) > 0 > v.torque_at(fp, 1.1 * w_eq, delta)
+    # Newtonian: quadratic in incidence at small incidence
+    t1 = v.torque_at(fp, 0.0, 0.01)
+    t2 = v.torque_at(fp, 0.0, 0.02)
+    assert t2 / t1 == pytest.approx(4.0, rel=1e-3)
+
+
+def test_linearisation_matches_finite_differences(case):
+    cm = simulate(case, "constant-margin")
+    plant = sp.spin_plant_nlsys(case)
+    system = plant[1]
+    i = int(np.argmax(cm.temperature))
+    x0 = np.array([cm.u[i], cm.theta[i], cm.h[i], cm.range[i], cm.omega[i]])
+    lin = sp.linearize_spin_plant(case, x0, plant)
+    prog = system.program
+    # our own central differences of the simulator's rhs (EntrySystem.rhs), relative
+    # steps 1e-7 (converged: steps 1e-4 to 1 m on h agree to 1e-7)
+    a_fd = np.empty((5, 5))
+    prog.drive = 0.0
+    for j in range(5):
+        dx = np.zeros(5)
+        dx[j] = 1e-7 * max(abs(x0[j]), 1.0)
+        a_fd[:, j] = (system.rhs(0.0, x0 + dx) - system.rhs(0.0, x0 - dx)) / (2 * dx[j])
+    f0 = system.rhs(0.0, x0)
+    prog.drive = 1.0
+    b_fd = system.rhs(0.0, x0) - f0
+    prog.drive = 0.0
+    # python-control's one-sided step (1e-6 in the scaled states) against central
+    # differences: agreement to 1e-4 relative on every entry above round-off
+    big = np.abs(a_fd) > 1e-9 * np.max(np.abs(a_fd), axis=1, keepdims=True)
+    assert np.all(np.abs(lin.A - a_fd)[big] <= 1e-4 * np.abs(a_fd)[big])
+    assert np.all(np.abs(lin.A[~big]) < 1e-8 * np.max(np.abs(a_fd)))
+    assert lin.B[4, 0] == pytest.approx(b_fd[4], rel=1e-6)
+    # and d(omega')/dT is 1/(I (J - 2k)) of eq (20) (the controller's scheduling rule)
+    ctl = sp.SpinController(system.rotor, 1.0, HubMotor(case.radius, 0.0), case.max_coning)
+    assert lin.B[4, 0] == pytest.approx(1.0 / ctl.effective_inertia(float(cm.beta_b[i]))[0],
+                                        rel=1e-6)
+
+
+def test_design_points_state_margins(case):
+    cm = simulate(case, "constant-margin")
+    pts = sp.design_points(case, cm, lag=0.1, crossover=1.0, n=5)
+    assert len(pts) == 5
+    for p in pts:
+        # the loop-shaping rule puts the crossover where it was asked; phase margin
+        # of integrator plant + PI zero at wc/4 + lag 0.1 s is 180-90-14-6 = 70 deg
+        assert p.crossover == pytest.approx(1.0, rel=0.05)
+        assert p.phase_margin_deg > 60.0
+        assert p.gain_margin_db > 10.0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kind,key,guess", [("hub-motor", "max_torque", 500.0),
+                                            ("vanes", "vane_area", 0.5)])
+def test_least_authority_holds_and_fails_with_20_percent_less(case, omega0, kind, key, guess):
+    act = make_actuator(kind, case.radius, **{key: guess})
+    a, res = sp.least_authority(case, act, rel_tol=0.05, omega0=omega0)
+    assert a > 0 and res.holds and res.max_coning_deg <= math.degrees(case.max_coning) + 1e-9
+    less = sp.run_closed_loop(case, act.with_authority(0.8 * a), omega0=omega0)
+    assert not less.holds
+
+
+@pytest.mark.parametrize("kind,opts,word", [
+    ("rim-rockets", {"max_thrust": -1.0}, "max_thrust"),
+    ("rim-rockets", {"max_thrust": 10.0, "isp": 0.0}, "isp"),
+    ("hub-motor", {"max_torque": float("nan")}, "max_torque"),
+    ("hub-motor", {"max_torque": 1.0, "payload_inertia": -5.0}, "payload_inertia"),
+    ("vanes", {"vane_area": 1.0, "max_deflection": 2.0}, "max_deflection"),
+    ("vanes", {"vane_area": 1.0, "lag": 0.0}, "lag"),
+    ("jets", {}, "jets"),
+])
+def test_bad_actuator_parameters_raise(kind, opts, word):
+    with pytest.raises(ValueError, match=word):
+        make_actuator(kind, 7.7, **opts)
+
+
+@pytest.mark.parametrize("argv,word", [
+    (["simulate", "cr247-fig19", "--spin-control", "rim-rockets", "--max-thrust", "-3"],
+     "max_thrust"),
+    (["simulate", "cr247-fig19", "--spin-control", "vanes", "--vane-area", "2 kg"], "vane_area"),
+    (["simulate", "cr247-fig19", "--spin-control", "hub-motor", "--min-margin", "-1"],
+     "min_margin"),
+    (["simulate", "cr247-mars", "--spin-control", "hub-motor"], "payload spins with the rotor"),
+])
+def test_cli_bad_spin_options_one_line_exit_2(argv, word, capsys):
+    from rotornet_ctrl.cli import main
+
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert word in err and "\n" not in err and "Traceback" not in err
