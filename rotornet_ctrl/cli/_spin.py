@@ -64,8 +64,12 @@ def spin_options(case, args):
     return kind, mode, act, ctl
 
 
-def run_spin_control(case, kind, mode, act_opts, ctl_opts, progress=None):
-    """Fly the case with spin control; return a ClosedLoopResult."""
+def run_spin_control(case, kind, mode, act_opts, ctl_opts, progress=None, hold=None):
+    """Fly the case with spin control; return a ClosedLoopResult.
+
+    The trajectory is coupled unless ``hold`` is True (``--hold-trajectory``): the
+    case's ``program.trajectory`` speaks of its open-loop program, not of spin control.
+    """
     from rotornet_ctrl.actuators import make_actuator
     from rotornet_ctrl.guidance.spin import check_actuator_allowed, run_closed_loop
 
@@ -76,7 +80,8 @@ def run_spin_control(case, kind, mode, act_opts, ctl_opts, progress=None):
         act = HubMotor(case.radius, 0.0)
     else:
         act = make_actuator(kind, case.radius, **act_opts)
-    return run_closed_loop(case, act, mode=mode, progress=progress, **ctl_opts)
+    return run_closed_loop(case, act, mode=mode, progress=progress, hold_trajectory=bool(hold),
+                           **ctl_opts)
 
 
 def spin_summary(cl):

@@ -87,7 +87,7 @@ def run(args):
     spin = _spin.spin_options(case, args)
     try:
         if spin[0] is not None:
-            cl = _spin.run_spin_control(case, *spin, progress=progress)
+            cl = _spin.run_spin_control(case, *spin, progress=progress, hold=args.hold)
             res = cl.entry
         else:
             res = simulate(case, args.program, progress=progress, **opts)

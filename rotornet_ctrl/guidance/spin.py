@@ -404,8 +404,43 @@ def _program_start(case, rotor):
     return system.program.command(fp, []).omega
 
 
+def held_system(case, trajectory, program, rotor):
+    """An ``EntrySystem`` whose flight follows a stored trajectory (held, as in Fig 19).
+
+    The vehicle states are still integrated, but their rates are the stored
+    trajectory's (a cubic spline of its u, theta, h and range): the coning changes
+    C_D without changing the flight, as in the report's Section VI.  The recorded
+    deceleration is the drag the closed-loop rotor would give on that flight.
+    """
+    from scipy.interpolate import CubicSpline
+
+    from rotornet_ctrl.entry import runner
+
+    base = runner.build_system(case, program, rotor)
+    tr = trajectory
+    keep = np.concatenate([[True], np.diff(tr.t) > 1e-9])
+    spline = CubicSpline(tr.t[keep], np.vstack([tr.u[keep], tr.theta[keep], tr.h[keep],
+                                                tr.range[keep]]), axis=1)
+    dspline = spline.derivative()
+    t_last = float(tr.t[-1])
+
+    class _Held(runner.EntrySystem):
+        def evaluate(self, t, x):
+            fp = self.flight_point(t, x)
+            z = x[4:]
+            cmd = self.program.command(fp, z)
+            a_drag = 0.5 * fp.rho * fp.u * fp.u * self.vehicle.area * cmd.drag_coefficient \
+                / self.vehicle.mass
+            vr = tuple(float(a) for a in dspline(min(t, t_last)))
+            zr = self.program.state_rates(fp, z, cmd, vr)
+            return fp, cmd, a_drag, list(vr) + list(zr)
+
+    return _Held(base.vehicle, base.rotor, base.program, base.max_coning)
+
+
 def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=None,
-                    friction=None, progress=None, **controller_options):
+                    friction=None, progress=None, hold_trajectory=False,
+                    **controller_options):
     """Fly ``case`` with spin control by ``actuator`` (coupled trajectory).
 
     Parameters
@@ -424,6 +459,9 @@ def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=Non
         Friction torque on (default the case's).
     progress : callable, optional
         As for ``entry.simulate``.
+    hold_trajectory : bool
+        Fly along the stored constant-margin trajectory (the report's held mode,
+        :func:`held_system`) instead of the coupled one (default).
     **controller_options
         ``coning_backoff`` (rad), ``min_margin`` (-), ``crossover`` (rad/s).
 
@@ -443,7 +481,10 @@ def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=Non
     fr = case.program.friction if friction is None else bool(friction)
     ctl = SpinController(rotor, w0, actuator, case.max_coning, mode=mode, friction=fr,
                          **controller_options)
-    system = runner.build_system(case, ctl, rotor)
+    if hold_trajectory:
+        system = held_system(case, runner.simulate(case, "constant-margin"), ctl, rotor)
+    else:
+        system = runner.build_system(case, ctl, rotor)
     rows, sol, kind, reason = runner._integrate(case, system, progress)
     res = runner._result(case, system, rows, sol, kind, reason)
     n = len(res.t)
@@ -469,7 +510,7 @@ def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=Non
 
 
 def least_authority(case, actuator, *, rel_tol=0.02, mode="constraint", omega0=None,
-                    max_doublings=12, **controller_options):
+                    max_doublings=12, hold_trajectory=False, **controller_options):
     """Least actuator authority (bisection with the simulator) that keeps the limits.
 
     Parameters
@@ -481,7 +522,7 @@ def least_authority(case, actuator, *, rel_tol=0.02, mode="constraint", omega0=N
         parameters are kept.
     rel_tol : float
         Relative width of the final bracket (-), in (0, 0.5).
-    mode, omega0, **controller_options
+    mode, omega0, hold_trajectory, **controller_options
         As for :func:`run_closed_loop`.
 
     Returns
@@ -504,7 +545,8 @@ def least_authority(case, actuator, *, rel_tol=0.02, mode="constraint", omega0=N
 
     def run(a):
         return run_closed_loop(case, actuator.with_authority(a), mode=mode, omega0=w0,
-                               rotor=rotor, **controller_options)
+                               rotor=rotor, hold_trajectory=hold_trajectory,
+                               **controller_options)
     r0 = run(0.0)
     if r0.holds:
         return 0.0, r0
