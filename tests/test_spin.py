@@ -87,6 +87,17 @@ def test_program_tracking_reproduces_constant_margin(case):
     assert np.max(np.abs(np.degrees(beta - cm.beta_b))) < 0.1
     # and the margin is held (the constant-margin run holds M.S. exactly)
     assert cl.min_margin == pytest.approx(case.rotor.margin_of_safety, abs=0.02)
+    # second path: the exact program's torque is dH/dt - T_F along the constant-margin
+    # run (spline derivative).  The loop's tracking error and the spline's derivative
+    # error: 1 % on the impulse, 2 % on the peaks
+    ex = sp.constant_margin_torque(case, cm)
+    assert cl.spin_impulse_N_m_s == pytest.approx(ex.spin_impulse_N_m_s, rel=0.01)
+    assert cl.peak_drive_torque_N_m == pytest.approx(ex.peak_drive_torque_N_m, rel=0.02)
+    assert cl.peak_braking_torque_N_m == pytest.approx(ex.peak_braking_torque_N_m, rel=0.02)
+    # Section VI's point, in numbers: the exact program costs far more impulse than
+    # holding the limits does (here > 5x at unlimited authority)
+    lim = sp.run_closed_loop(case, act)
+    assert lim.holds and ex.spin_impulse_N_m_s > 5.0 * lim.spin_impulse_N_m_s
 
 
 def test_angular_momentum_conserved_without_torque_or_friction(case, omega0):
@@ -252,3 +263,20 @@ def test_cli_bad_spin_options_one_line_exit_2(argv, word, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err.strip()
     assert word in err and "\n" not in err and "Traceback" not in err
+
+
+@pytest.mark.slow
+def test_spin_trade_finds_the_no_torque_boundary(case):
+    from rotornet_ctrl.guidance.trade import no_torque_holds, spin_trade, with_rotor_mass
+
+    # the case's 60-lb rotor needs torque (Fig 19); twice as heavy holds without
+    tr = spin_trade(case, "hub-motor", [case.rotor.mass, 2.0 * case.rotor.mass])
+    assert list(tr.no_torque_holds) == [False, True]
+    assert tr.authority[0] > 0 and tr.authority[1] == 0.0
+    light = tr.lightest_no_torque
+    assert case.rotor.mass < light < 2.0 * case.rotor.mass
+    # bisection result: holds at the reported mass, fails 2 % lighter
+    assert no_torque_holds(with_rotor_mass(case, light))
+    assert not no_torque_holds(with_rotor_mass(case, 0.98 * light))
+    # actuator mass by the motor's rule
+    assert tr.actuator_mass[0] == pytest.approx(tr.authority[0] / 10.0)

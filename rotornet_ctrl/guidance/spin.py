@@ -44,7 +44,7 @@ from rotornet_ctrl.entry.rotor import LeftModelRange, RotorModel
 from rotornet_ctrl.errors import ComputationError
 
 __all__ = ["SpinController", "ClosedLoopResult", "check_actuator_allowed", "run_closed_loop", "least_authority",
-           "design_points", "spin_plant_nlsys", "linearize_spin_plant", "PLANT_SCALE", "pi_gains", "MODES", "FAILED_KINDS"]
+           "design_points", "constant_margin_torque", "ProgramTorque", "spin_plant_nlsys", "linearize_spin_plant", "PLANT_SCALE", "pi_gains", "MODES", "FAILED_KINDS"]
 
 MODES = ("constraint", "program")
 #: Termination kinds that mean the rotor's limits were not kept.
@@ -725,3 +725,82 @@ def design_points(case, trajectory, lag, crossover=1.0, n=8, rotor=None):
                                20 * math.log10(gm) if np.isfinite(gm) else math.inf,
                                float(pm), float(wcp)))
     return out
+
+
+@dataclasses.dataclass(frozen=True)
+class ProgramTorque:
+    """The torque that flies the exact constant-margin omega program (SI).
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Time (s), the constant-margin run's.
+    torque : numpy.ndarray
+        Drive torque T = dH/dt - T_F (N m): what an actuator must add to friction.
+    angular_momentum : numpy.ndarray
+        H = I_c(beta_b) omega along the program (kg m^2/s).
+    friction_torque : numpy.ndarray
+        T_F of eq (26) along the program (N m).
+    peak_drive_torque_N_m, peak_braking_torque_N_m, spin_impulse_N_m_s : float
+        Largest spin-up and spin-down torques (>= 0) and the integral of |T| dt.
+    """
+
+    t: np.ndarray
+    torque: np.ndarray
+    angular_momentum: np.ndarray
+    friction_torque: np.ndarray
+    peak_drive_torque_N_m: float
+    peak_braking_torque_N_m: float
+    spin_impulse_N_m_s: float
+
+    def propellant(self, radius, isp):
+        """Propellant (kg) for rim rockets at ``radius`` (m) with ``isp`` (s): impulse/(R Isp g0)."""
+        from rotornet_ctrl.actuators import RimRockets
+
+        return RimRockets.impulse_to_propellant(self.spin_impulse_N_m_s, radius, isp)
+
+
+def constant_margin_torque(case, trajectory=None, rotor=None, friction=None):
+    """The exact constant-margin program's torque history and cost (Section VI).
+
+    Along the constant-margin run, H = I J(beta_b) omega (eqs 20-22) is a known
+    function of time; the torque that flies it is dH/dt minus the friction torque
+    of eq (26).  dH/dt is the derivative of a cubic spline through H at the run's
+    recorded points (<= 0.5 s apart) - a second path to what the closed loop in
+    ``mode = "program"`` spends.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    trajectory : EntryResult, optional
+        The constant-margin run (default: flown here).
+    rotor : RotorModel, optional
+    friction : bool, optional
+        Default the case's.
+
+    Returns
+    -------
+    ProgramTorque
+    """
+    from scipy.interpolate import CubicSpline
+
+    from rotornet_ctrl.entry import runner
+
+    rotor = rotor or RotorModel(case.rotor)
+    tr = trajectory if trajectory is not None else runner.simulate(case, "constant-margin")
+    fr = case.program.friction if friction is None else bool(friction)
+    keep = np.concatenate([[True], np.diff(tr.t) > 1e-9])
+    t = tr.t[keep]
+    j = np.array([rotor.inertia_ratio.value(float(b)) for b in tr.beta_b[keep]])
+    h = rotor.inertia_flat * j * tr.omega[keep]
+    dh = CubicSpline(t, h).derivative()(t)
+    prog = pg.SpinDecay(rotor, 1.0, friction=fr)
+    tf = np.array([prog.torque(pg.FlightPoint(t[i], tr.u[keep][i], 0.0, tr.h[keep][i], 0.0,
+                                              tr.rho[keep][i], 0.0, tr.temperature[keep][i],
+                                              0.0, 0.0), tr.omega[keep][i])
+                   for i in range(t.size)])
+    tq = dh - tf
+    imp = float(np.sum(0.5 * (np.abs(tq[1:]) + np.abs(tq[:-1])) * np.diff(t)))
+    return ProgramTorque(t, tq, h, tf, float(max(tq.max(), 0.0)), float(max(-tq.min(), 0.0)),
+                         imp)
