@@ -88,3 +88,17 @@ def spin_summary(cl):
     """The issue's JSON keys for a closed-loop run (and the actuator's parameters)."""
     out = cl.summary()
     return out
+
+
+def figures(case, cl):
+    """[(tag, figure)]: Fig 19 with the closed loop beside spin decay and constant margin."""
+    from rotornet_ctrl.entry import simulate
+    from rotornet_ctrl.guidance.spin import constant_margin_torque
+    from rotornet_ctrl.plots.spin import plot_spin_control_fig19
+
+    cm = simulate(case, "constant-margin")
+    held = simulate(case, "spin-decay", hold_trajectory=True)
+    label = f"{cl.controller.actuator.name}, {cl.controller.mode}"
+    fig = plot_spin_control_fig19(cm, held, [(label, cl)], case.max_coning,
+                                  program_torque=constant_margin_torque(case, cm))
+    return [("spin_control", fig)]

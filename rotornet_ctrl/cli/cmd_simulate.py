@@ -101,6 +101,8 @@ def run(args):
         out = Path(args.out or ".")
         out.mkdir(parents=True, exist_ok=True)
         stem = f"{case.name}_{(args.program or case.program.kind)}"
+        if spin[0] is not None:
+            stem = f"{case.name}_spin-control-{spin[0]}"
         if args.out:
             res.to_csv(out / f"{stem}.csv")
             import json
@@ -117,12 +119,14 @@ def run(args):
             from rotornet_ctrl.plots.entry import plot_rotor_response, plot_vehicle_motion
 
             figs = [("motion", plot_vehicle_motion(res)), ("rotor", plot_rotor_response(res))]
-            if (args.program or case.program.kind) == "spin-decay":
+            if (args.program or case.program.kind) == "spin-decay" and spin[0] is None:
                 # Fig 19: the spin-decay program beside the constant-margin one it starts from
                 from rotornet_ctrl.plots.entry import plot_spin_decay_comparison
 
                 cm = simulate(case, "constant-margin")
                 figs.append(("fig19", plot_spin_decay_comparison(cm, res)))
+            if spin[0] is not None:  # Fig 19 with the closed loop and its torque (issue 10)
+                figs += _spin.figures(case, cl)
             for tag, fig in figs:
                 fig.savefig(out / f"{stem}_{tag}.png", dpi=110, bbox_inches="tight")
                 plt.close(fig)

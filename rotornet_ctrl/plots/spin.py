@@ -13,7 +13,8 @@ from rotornet_ctrl import units as un
 __all__ = ["plot_spin_control_fig19", "plot_spin_trade"]
 
 
-def plot_spin_control_fig19(constant_margin, spin_decay, closed_loops, max_coning, ax=None):
+def plot_spin_control_fig19(constant_margin, spin_decay, closed_loops, max_coning, ax=None,
+                            program_torque=None):
     """Fig 19 with closed loops: spin rate, coning and actuator torque against time.
 
     Parameters
@@ -28,6 +29,8 @@ def plot_spin_control_fig19(constant_margin, spin_decay, closed_loops, max_conin
         Coning limit (rad), drawn as a line.
     ax : sequence of 3 matplotlib axes, optional
         Axes to draw into.
+    program_torque : ProgramTorque, optional
+        The exact constant-margin program's torque, drawn on the torque axes.
 
     Returns
     -------
@@ -45,10 +48,13 @@ def plot_spin_control_fig19(constant_margin, spin_decay, closed_loops, max_conin
             (spin_decay, "spin decay (no torque)", None)]
     runs += [(cl.entry, label, cl) for label, cl in closed_loops]
     for r, label, cl in runs:
-        axes[0].plot(r.t, r.omega / un.RPM, label=label)
-        axes[1].plot(r.t, np.degrees(r.beta_b), label=label)
+        (line,) = axes[0].plot(r.t, r.omega / un.RPM, label=label)
+        axes[1].plot(r.t, np.degrees(r.beta_b), label=label, color=line.get_color())
         if cl is not None:
-            axes[2].plot(r.t, cl.drive_torque, label=label)
+            axes[2].plot(r.t, cl.drive_torque, label=label, color=line.get_color())
+    if program_torque is not None:
+        axes[2].plot(program_torque.t, program_torque.torque, color="C0", ls=":",
+                     label="constant margin, exact program")
     axes[1].axhline(math.degrees(max_coning), color="r", lw=0.8, ls="--")
     axes[0].set_ylabel("spin (rpm)")
     axes[1].set_ylabel("hub coning (deg)")
