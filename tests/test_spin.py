@@ -280,3 +280,19 @@ def test_spin_trade_finds_the_no_torque_boundary(case):
     assert not no_torque_holds(with_rotor_mass(case, 0.98 * light))
     # actuator mass by the motor's rule
     assert tr.actuator_mass[0] == pytest.approx(tr.authority[0] / 10.0)
+
+
+@pytest.mark.slow
+def test_report_section_quick(tmp_path):
+    import json
+
+    from rotornet_ctrl.report import sec_spin, sections
+
+    assert "spin" in {s.name for s in sections()}
+    arts = sec_spin.build(tmp_path, quick=True)
+    assert arts and all(a.path.exists() and a.path.stat().st_size > 0 for a in arts)
+    s = json.loads((tmp_path / "spin_control_summary.json").read_text())
+    for kind in ("hub-motor", "rim-rockets", "vanes"):
+        assert s[kind]["limits_kept"]  # the default authorities hold the Fig 19 rotor
+    assert s["constant_margin_program"]["spin_impulse_N_m_s"] > s["hub-motor"][
+        "spin_impulse_N_m_s"]
