@@ -296,3 +296,47 @@ def test_report_section_quick(tmp_path):
         assert s[kind]["limits_kept"]  # the default authorities hold the Fig 19 rotor
     assert s["constant_margin_program"]["spin_impulse_N_m_s"] > s["hub-motor"][
         "spin_impulse_N_m_s"]
+
+
+def _case_file(tmp_path, table):
+    from rotornet_ctrl.entry.case import case_path
+
+    text = case_path("cr247-fig19").read_text() + "\n[spin_control]\n" + table + "\n"
+    p = tmp_path / "spin.toml"
+    p.write_text(text)
+    return str(p)
+
+
+_KEYS = ("max_coning_deg", "min_margin", "peak_drive_torque_N_m", "peak_braking_torque_N_m",
+         "spin_impulse_N_m_s", "propellant_kg", "time_saturated_s")
+
+
+def test_case_table_sets_the_actuator_and_json_keys(tmp_path, capsys):
+    import json
+
+    from rotornet_ctrl.cli import main
+
+    path = _case_file(tmp_path, 'actuator = "rim-rockets"\nmax_thrust = "200 N"\nisp = "250 s"')
+    assert main(["simulate", path, "--json", "--quiet"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["spin_control"] == "rim-rockets" and out["max_thrust"] == 200.0
+    for k in _KEYS:
+        assert k in out and math.isfinite(out[k])
+    assert out["propellant_kg"] == pytest.approx(
+        out["spin_impulse_N_m_s"] / (load_case(path).radius * 250.0 * c.G0), rel=1e-9)
+    # the command line overrides the table; none flies no torque (the spin-decay run)
+    assert main(["simulate", path, "--json", "--quiet", "--spin-control", "none"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["spin_control"] == "none" and out["spin_impulse_N_m_s"] == 0.0
+
+
+@pytest.mark.parametrize("table,word", [('actuator = "jets"', "jets"),
+                                        ('actuator = "vanes"\nvane_area = "-1 m^2"', "vane_area"),
+                                        ('actuator = "vanes"\nmode = "fast"', "mode"),
+                                        ("max_torqe = 5", "max_torqe")])
+def test_case_table_bad_values_one_line_exit_2(tmp_path, capsys, table, word):
+    from rotornet_ctrl.cli import main
+
+    assert main(["simulate", _case_file(tmp_path, table), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert word in err and "\n" not in err

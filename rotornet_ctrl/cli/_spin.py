@@ -84,9 +84,13 @@ def run_spin_control(case, kind, mode, act_opts, ctl_opts, progress=None, hold=N
                            **ctl_opts)
 
 
-def spin_summary(cl):
+def spin_summary(cl, kind=None):
     """The issue's JSON keys for a closed-loop run (and the actuator's parameters)."""
     out = cl.summary()
+    if kind == "none":  # flown as a zero-torque motor: say what was asked
+        out = {k: val for k, val in out.items() if k not in ("actuator", "max_torque",
+                                                              "actuator_mass_rule")}
+        out["spin_control"] = "none"
     return out
 
 

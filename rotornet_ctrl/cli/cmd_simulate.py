@@ -96,7 +96,7 @@ def run(args):
             bar.close()
     summary = summary_json(res)
     if spin[0] is not None:
-        summary.update(_spin.spin_summary(cl))
+        summary.update(_spin.spin_summary(cl, spin[0]))
     if args.out or args.plot:
         out = Path(args.out or ".")
         out.mkdir(parents=True, exist_ok=True)
