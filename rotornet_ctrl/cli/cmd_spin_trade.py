@@ -23,16 +23,26 @@ def add_arguments(p):
     p.add_argument("--plot", action="store_true", help="write the trade figure (PNG)")
 
 
+def _finite(a):
+    """List of floats with None where not finite (a rotor that no authority holds)."""
+    import math
+
+    return [float(x) if math.isfinite(x) else None for x in a]
+
+
 def trade_json(tr):
-    """The ``--json`` object (SI and lb)."""
+    """The ``--json`` object (SI and lb); null where even unlimited authority fails."""
     from rotornet_ctrl import units as un
 
     return {"actuator": tr.kind, "authority_name": tr.authority_name,
             "authority_unit": tr.authority_unit, "actuator_mass_rule": tr.mass_rule,
             "rotor_mass_kg": tr.rotor_mass, "rotor_mass_lb": tr.rotor_mass / un.LBM,
-            "no_torque_holds": tr.no_torque_holds, "authority": tr.authority,
-            "peak_drive_torque_N_m": tr.peak_torque, "spin_impulse_N_m_s": tr.spin_impulse,
-            "actuator_mass_kg": tr.actuator_mass, "total_mass_kg": tr.total_mass,
+            "no_torque_holds": tr.no_torque_holds, "authority": _finite(tr.authority),
+            "peak_drive_torque_N_m": _finite(tr.peak_torque),
+            "spin_impulse_N_m_s": _finite(tr.spin_impulse),
+            "propellant_kg": _finite(tr.propellant),
+            "actuator_mass_kg": _finite(tr.actuator_mass),
+            "total_mass_kg": _finite(tr.total_mass),
             "lightest_no_torque_rotor_kg": tr.lightest_no_torque,
             "lightest_no_torque_rotor_lb": (None if tr.lightest_no_torque is None
                                             else tr.lightest_no_torque / un.LBM),

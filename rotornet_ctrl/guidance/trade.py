@@ -77,10 +77,16 @@ _BACKOFF = math.radians(0.5)
 
 
 def _ideal(kind, radius):
-    big = {"hub-motor": dict(max_torque=1e7, max_payload_spin=1e6),
-           "rim-rockets": dict(max_thrust=1e6, propellant_load=1e3),
-           "vanes": dict(vane_area=1e4)}[kind]
-    return make_actuator(kind, radius, **big)
+    """An ideal torque source with ``kind``'s default lag (unlimited torque and travel).
+
+    The requirement of every actuator is found with the same pure torque on the rotor
+    (a hub motor whose payload may spin freely); rockets and vanes convert it to
+    thrust and area after the run.  For rim rockets this leaves the propellant's own
+    rim inertia out of the requirement run: second order while the propellant is a
+    small part of the rotor mass (``SpinTrade.propellant`` shows how small).
+    """
+    lag = make_actuator(kind, radius).lag
+    return make_actuator("hub-motor", radius, max_torque=1e7, max_payload_spin=1e12, lag=lag)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -103,6 +109,8 @@ class SpinTrade:
         Peak drive torque of the boundary-riding run (N m).
     spin_impulse : numpy.ndarray
         Its integral of |T| dt (N m s).
+    propellant : numpy.ndarray
+        Rim rockets: impulse / (R Isp g0) at the default Isp (kg); 0 otherwise.
     actuator_mass, total_mass : numpy.ndarray
         Actuator mass by its rule and rotor + actuator (kg).
     lightest_no_torque : float or None
@@ -119,6 +127,7 @@ class SpinTrade:
     authority: np.ndarray
     peak_torque: np.ndarray
     spin_impulse: np.ndarray
+    propellant: np.ndarray
     actuator_mass: np.ndarray
     total_mass: np.ndarray
     lightest_no_torque: float | None
@@ -153,8 +162,9 @@ def _authority(kind, act, cl):
 
     e = cl.entry
     need = 0.0
+    floor = 1e-3 * float(np.max(np.abs(tq)))  # the ideal loop's lag residue is not a demand
     for i in range(len(e.t)):
-        if tq[i] == 0.0:
+        if abs(tq[i]) <= floor:
             continue
         fp = FlightPoint(e.t[i], e.u[i], e.theta[i], e.h[i], e.range[i], e.rho[i], 0.0,
                          e.temperature[i], e.ultimate_strength[i], 0.0)
@@ -203,6 +213,7 @@ def spin_trade(case, kind="hub-motor", rotor_masses=None, n=20, progress=None):
     peak = np.zeros(m.size)
     imp = np.zeros(m.size)
     act_mass = np.zeros(m.size)
+    prop = np.zeros(m.size)
     tmpl = None
     # the trade's runs at rtol 1e-7 (the case's if looser): the peak torque changes by
     # < 1e-4 relative from 1e-8, and it halves the cost
@@ -211,18 +222,20 @@ def spin_trade(case, kind="hub-motor", rotor_masses=None, n=20, progress=None):
         ci = with_rotor_mass(base, float(mi))
         holds[i] = no_torque_holds(ci)
         act = _ideal(kind, ci.radius)
-        tmpl = act
+        tmpl = make_actuator(kind, ci.radius)
         if not holds[i]:
             cl = sp.run_closed_loop(ci, act, coning_backoff=_BACKOFF)
             if not cl.holds:  # infeasible: the limits conflict for this rotor
-                auth[i] = peak[i] = imp[i] = act_mass[i] = math.inf
+                auth[i] = peak[i] = imp[i] = act_mass[i] = prop[i] = math.inf
                 if progress is not None:
                     progress((i + 1) / m.size)
                 continue
-            auth[i] = _authority(kind, act, cl)
+            auth[i] = _authority(kind, tmpl, cl)
             peak[i] = cl.peak_drive_torque_N_m
             imp[i] = cl.spin_impulse_N_m_s
-            act_mass[i] = act.with_authority(auth[i]).system_mass(cl.propellant_kg)
+            if kind == "rim-rockets":
+                prop[i] = tmpl.impulse_to_propellant(imp[i], ci.radius, tmpl.isp)
+            act_mass[i] = tmpl.with_authority(auth[i]).system_mass(prop[i])
         if progress is not None:
             progress((i + 1) / m.size)
     total = m + act_mass
@@ -232,6 +245,6 @@ def spin_trade(case, kind="hub-motor", rotor_masses=None, n=20, progress=None):
         light = float(m[j]) if j == 0 else lightest_no_torque_rotor(case, float(m[j - 1]),
                                                                     float(m[j]))
     # the totals: controlled rotors, and the lightest no-torque rotor itself
-    return SpinTrade(kind, m, holds, auth, peak, imp, act_mass, total, light,
+    return SpinTrade(kind, m, holds, auth, peak, imp, prop, act_mass, total, light,
                      int(np.argmin(total)), tmpl.authority_name, tmpl.authority_unit,
                      tmpl.mass_rule())
