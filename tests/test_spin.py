@@ -340,3 +340,20 @@ def test_case_table_bad_values_one_line_exit_2(tmp_path, capsys, table, word):
     assert main(["simulate", _case_file(tmp_path, table), "--quiet"]) == 2
     err = capsys.readouterr().err.strip()
     assert word in err and "\n" not in err
+
+
+def test_relay_modulator_limit_cycle_describing_function_vs_simulation(case):
+    # on/off rim rockets: relay with hysteresis on the spin-rate error, against the spin
+    # plant linearised at the temperature peak of the entry (control.linearize).  The
+    # describing function keeps only the first harmonic; the plant's integrator and
+    # thrust lag filter the third by ~1/9 or more, so amplitude within 5 %, period 10 %
+    from rotornet_ctrl.guidance.modulator import limit_cycle, simulate_relay_loop
+
+    cm = simulate(case, "constant-margin")
+    pt = sp.design_points(case, cm, lag=0.05, n=1)[0]
+    for torque, h in ((900.0, 0.05), (900.0, 0.2), (200.0, 0.05)):
+        pred = limit_cycle(pt.a, pt.b, 0.05, torque, h)
+        amp, period = simulate_relay_loop(pt.a, pt.b, 0.05, torque, h)
+        assert amp == pytest.approx(pred.amplitude, rel=0.05)
+        assert period == pytest.approx(pred.period, rel=0.10)
+        assert pred.amplitude > h  # the cycle overshoots the thresholds
