@@ -217,10 +217,15 @@ def test_design_points_state_margins(case):
     pts = sp.design_points(case, cm, lag=0.1, crossover=1.0, n=5)
     assert len(pts) == 5
     for p in pts:
-        # the loop-shaping rule puts the crossover where it was asked; phase margin
-        # of integrator plant + PI zero at wc/4 + lag 0.1 s is 180-90-14-6 = 70 deg
-        assert p.crossover == pytest.approx(1.0, rel=0.05)
-        assert p.phase_margin_deg > 60.0
+        # the loop-shaping rule puts the crossover where it was scheduled (5 %: the rule
+        # neglects nothing but python-control's root finding); phase margin of the
+        # near-integrator plant + PI zero at wc/4 + lag: 180 - 90 - 14 - atan(wc lag),
+        # >= 45 deg as the schedule caps wc at 0.5/lag
+        assert 1.0 <= p.design_crossover <= 0.5 / 0.1
+        assert p.crossover == pytest.approx(p.design_crossover, rel=0.05)
+        expected = 180 - 90 - math.degrees(math.atan(0.25)) - math.degrees(
+            math.atan(p.design_crossover * 0.1))
+        assert p.phase_margin_deg == pytest.approx(expected, abs=3.0)
         assert p.gain_margin_db > 10.0
 
 

@@ -44,11 +44,24 @@ from rotornet_ctrl.entry.rotor import LeftModelRange, RotorModel
 from rotornet_ctrl.errors import ComputationError
 
 __all__ = ["SpinController", "ClosedLoopResult", "check_actuator_allowed", "run_closed_loop", "least_authority",
-           "design_points", "constant_margin_torque", "ProgramTorque", "spin_plant_nlsys", "linearize_spin_plant", "PLANT_SCALE", "pi_gains", "MODES", "FAILED_KINDS"]
+           "design_points", "scheduled_crossover", "constant_margin_torque", "ProgramTorque", "spin_plant_nlsys", "linearize_spin_plant", "PLANT_SCALE", "pi_gains", "MODES", "FAILED_KINDS"]
 
 MODES = ("constraint", "program")
 #: Termination kinds that mean the rotor's limits were not kept.
 FAILED_KINDS = ("shock-detachment", "hub-stress-ultimate", "left-model", "temperature-limit")
+
+
+def scheduled_crossover(base, ell, lag):
+    """Loop crossover (rad/s) scheduled on the flight condition.
+
+    The coning follows rho u^2 (eq 5), whose log-rate ell = rho'/rho + 2 u'/u (1/s) is
+    the speed at which the reference spin rate moves; the loop is kept a decade
+    faster than that, never below ``base`` and never above half the actuator's
+    bandwidth 1/lag (phase margin >= 45 deg with the PI zero at a quarter).
+    A shallow Earth entry (Fig 19: |ell| < 0.1 1/s) stays at ``base``; a vertical Mars
+    entry (|ell| ~ 0.5 1/s) runs several times faster.
+    """
+    return min(max(base, 10.0 * abs(ell)), 0.5 / lag)
 
 
 def pi_gains(b, a, lag, crossover):
@@ -98,7 +111,8 @@ class SpinController(pg.SpinDecay):
         M.S. (the constant-margin program meets the design M.S. exactly at the coning
         limit, so a coning back-off cannot also hold the full design margin there).
     crossover : float
-        Loop crossover (rad/s), > 0; default 1 rad/s (constraint), 3 rad/s (program).
+        Base loop crossover (rad/s), > 0; default 1 rad/s (constraint), 3 rad/s
+        (program); raised with the flight condition by :func:`scheduled_crossover`.
     friction : bool
         Include the friction torque of eq (26).
     """
@@ -185,16 +199,18 @@ class SpinController(pg.SpinDecay):
         s = flight.ultimate_strength / (1.0 + r.margin_of_safety)
         return r.omega_for_stress(r.balance_beta(flight.rho, flight.u, s), s)
 
-    def gains(self, flight, i_eff, friction_torque, omega):
+    def gains(self, flight, i_eff, friction_torque, omega, ell=0.0):
         """Scheduled (Kp, Ki) at this flight condition (:func:`pi_gains` on the local plant).
 
         ``i_eff`` (kg m^2) from :meth:`effective_inertia`, ``friction_torque`` (N m) at
-        ``omega`` (rad/s).
+        ``omega`` (rad/s), ``ell`` = rho'/rho + 2 u'/u (1/s) for
+        :func:`scheduled_crossover`.
         """
         # a: d(omega')/d(omega) of the friction term, T_F proportional to omega (eq 26);
         # the coning term's dependence on omega is second order and left out of the rule
         a = friction_torque / (omega * i_eff) if omega > 0 else 0.0
-        return pi_gains(1.0 / i_eff, a, self.actuator.lag, self.crossover)
+        lag = self.actuator.lag
+        return pi_gains(1.0 / i_eff, a, lag, scheduled_crossover(self.crossover, ell, lag))
 
     def _pi(self, e, z, kp, ki, lo, hi):
         vv = kp * e + z
@@ -240,11 +256,11 @@ class SpinController(pg.SpinDecay):
         omega = z[0]
         xa = z[self._ia]
         act = self.actuator
-        kp, ki = self.gains(flight, i_eff, friction_torque, omega)
-        lo, hi = act.torque_limits(flight, omega, xa)
-        zd, zb = z[self._iz], z[self._iz + 1]
         du, _, dh, _ = vehicle_rates
         ell = flight.dlogrho_dh * dh + 2.0 * du / flight.u
+        kp, ki = self.gains(flight, i_eff, friction_torque, omega, ell)
+        lo, hi = act.torque_limits(flight, omega, xa)
+        zd, zb = z[self._iz], z[self._iz + 1]
         base = self.rotor.inertia_flat * k * omega * ell - friction_torque
 
         def loop(fn, z_, lo_, hi_):
@@ -672,6 +688,8 @@ class DesignPoint:
         PI gains (N m s/rad, N m/rad).
     gain_margin_db, phase_margin_deg, crossover : float
         Margins of the loop with the actuator lag and the crossover found (rad/s).
+    design_crossover : float
+        The scheduled crossover the gains were designed for (rad/s).
     """
 
     t: float
@@ -684,6 +702,7 @@ class DesignPoint:
     gain_margin_db: float
     phase_margin_deg: float
     crossover: float
+    design_crossover: float
 
 
 def design_points(case, trajectory, lag, crossover=1.0, n=8, rotor=None):
@@ -698,7 +717,7 @@ def design_points(case, trajectory, lag, crossover=1.0, n=8, rotor=None):
     lag : float
         Actuator lag (s).
     crossover : float
-        Design crossover (rad/s).
+        Base crossover (rad/s), scheduled as in the controller (:func:`scheduled_crossover`).
     n : int
         Number of points (evenly spaced in time over the run).
 
@@ -711,19 +730,25 @@ def design_points(case, trajectory, lag, crossover=1.0, n=8, rotor=None):
     plant = spin_plant_nlsys(case, rotor)
     out = []
     tr = trajectory
+    # ell = d ln(rho u^2)/dt along the run, for the crossover schedule
+    keep = np.concatenate([[True], np.diff(tr.t) > 1e-9])
+    ell_hist = np.interp(tr.t, tr.t[keep], np.gradient(np.log(tr.rho[keep] * tr.u[keep] ** 2),
+                                                       tr.t[keep]))
     for t in np.linspace(tr.t[0], tr.t[-1], n + 2)[1:-1]:
         x0 = [float(np.interp(t, tr.t, a)) for a in (tr.u, tr.theta, tr.h, tr.range, tr.omega)]
         lin = linearize_spin_plant(case, x0, plant)
         a, b = float(lin.A[4, 4]), float(lin.B[4, 0])
         if not b > 0:
             raise ComputationError(f"spin plant at t = {t:.2f} s has d(omega')/dT = {b:.4g}")
-        kp, ki = pi_gains(b, a, lag, crossover)
+        ell = float(np.interp(t, tr.t, ell_hist))
+        wc = scheduled_crossover(crossover, ell, lag)
+        kp, ki = pi_gains(b, a, lag, wc)
         p = control.tf([b], [1.0, -a]) * control.tf([1.0], [lag, 1.0])
         c = control.tf([kp, ki], [1.0, 0.0])
         gm, pm, _, wcp = control.margin(c * p)[:4]
         out.append(DesignPoint(float(t), x0[0], x0[2], a, b, kp, ki,
                                20 * math.log10(gm) if np.isfinite(gm) else math.inf,
-                               float(pm), float(wcp)))
+                               float(pm), float(wcp), wc))
     return out
 
 

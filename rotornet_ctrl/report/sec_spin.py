@@ -124,6 +124,47 @@ def build(outdir, quick):
     summary["trade"] = {"lightest_no_torque_rotor_kg": tr.lightest_no_torque,
                         "lightest_total_kg": m, "lightest_total_rotor_kg": mr,
                         "lightest_uses_spin_control": ctl, "mass_rule": tr.mass_rule}
+    # Section XI: the Mars probe (payload spins with the rotor: no hub motor).  The text
+    # gives no Fig 46 numbers beyond vertical entry at 25,000 ft/s; the case's vehicle is
+    # illustrative and the atmosphere the present-day mean Mars model, not TN D-2525
+    # Model 3 (see cr247-mars.toml)
+    from rotornet_ctrl.guidance.trade import with_rotor_mass
+
+    mars = load_case("cr247-mars")
+    mars_sum = {"atmosphere": "present-day mean Mars model (NASA Mars Fact Sheet), not the "
+                              "report's TN D-2525 Model 3 (not available)",
+                "vehicle": "illustrative (cr247-mars.toml): the report's Fig 46 numbers are "
+                           "not in its text"}
+    for kind in ("rim-rockets", "vanes"):
+        a0, r0 = sp.least_authority(mars, make_actuator(kind, mars.radius), rel_tol=0.05)
+        mars_sum[f"{kind}_case_rotor"] = dict(r0.summary(), least_authority_value=a0)
+    light = with_rotor_mass(mars, 0.3 * mars.rotor.mass)
+    mars_sum["light_rotor_kg"] = light.rotor.mass
+    for kind in ("rim-rockets", "vanes"):
+        act = make_actuator(kind, light.radius)
+        if quick:
+            r1 = sp.run_closed_loop(light, act)
+            a1 = act.authority
+        else:
+            a1, r1 = sp.least_authority(light, act, rel_tol=0.05)
+        mars_sum[f"{kind}_light_rotor"] = dict(r1.summary(), least_authority=not quick,
+                                               authority_value=a1)
+    trm = spin_trade(mars, "rim-rockets",
+                     np.linspace(0.2, 1.0, 3 if quick else 9) * mars.rotor.mass)
+    p = write_csv(outdir / "spin_control_mars_trade.csv",
+                  ["rotor_mass_kg", "rotor_mass_lb", "no_torque_holds", "max_thrust_N",
+                   "propellant_kg", "actuator_mass_kg", "total_mass_kg"],
+                  [[float(trm.rotor_mass[i]), float(trm.rotor_mass[i] / un.LBM),
+                    bool(trm.no_torque_holds[i]), float(trm.authority[i]),
+                    float(trm.propellant[i]), float(trm.actuator_mass[i]),
+                    float(trm.total_mass[i])] for i in range(trm.rotor_mass.size)])
+    arts.append(Artifact(p, "Fig 46", "Mars probe (vertical, 25,000 ft/s; mean Mars "
+                         "atmosphere, not Model 3): rotor + rim rockets against the lightest "
+                         "no-torque rotor"))
+    mars_sum["trade_lightest_no_torque_rotor_kg"] = trm.lightest_no_torque
+    mars_sum["trade_lightest_total"] = trm.lightest_total
+    summary["mars_probe"] = mars_sum
+
     p = outdir / "spin_control_summary.json"
     p.write_text(json.dumps(summary, indent=2, default=float) + "\n")
     arts.append(Artifact(p, "", "the answers in one file (SI)"))
