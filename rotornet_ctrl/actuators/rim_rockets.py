@@ -7,9 +7,12 @@ and leaves the rotor as it burns.  The exhaust leaves with the rim's tangential
 speed, so the mass leaving carries its own angular momentum m_dot R^2 omega and,
 by itself, does not change omega.
 
-The thrust is continuously throttleable between the saturation levels; on/off
-pulsing with a minimum impulse bit is not modelled (the throttled model is the
-describing-function average of a pulse modulator fast compared with the spin).
+The thrust here is continuously throttleable between the saturation levels (thrust
+levels), the average of a pulse modulator fast compared with the spin.  On/off
+thrusters with a relay-with-hysteresis modulator are analysed in
+``rotornet_ctrl.guidance.modulator`` (describing-function limit cycle, checked by an
+exact switching simulation of the linearised loop); their pulses are not flown in
+the entry ODE (switching states would need event-driven restarts of the integrator).
 """
 
 
@@ -32,7 +35,8 @@ class RimRockets(Actuator):
     isp : float
         Specific impulse (s), > 0; default 220 s (monopropellant hydrazine).
     propellant_load : float
-        Propellant loaded at the rim (kg), >= 0; default 1 kg (the 0.73 kg the least-thrust Fig 19 run burns, plus 35 %).  When it is spent the
+        Propellant loaded at the rim (kg), >= 0; default 1 kg (the least-thrust Fig 19
+        run burns 0.56 kg; rounded up).  When it is spent the
         thrust falls to zero.
     thrust_rate : float
         Thrust-rate limit (N/s), > 0; default ``max_thrust`` per 0.05 s.

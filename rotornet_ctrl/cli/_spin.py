@@ -4,7 +4,6 @@ Kept apart from ``cmd_simulate.py`` so that the simulate command's own hunk stay
 lines.  Options override the case's ``[spin_control]`` table; bare numbers are SI.
 """
 
-import math
 
 from rotornet_ctrl.cli._common import quantity
 

@@ -105,7 +105,8 @@ def run(args):
     print(f"  {'rotor lb':>9} {'no torque':>9} {tr.authority_name + ' ' + tr.authority_unit:>16} "
           f"{'actuator lb':>11} {'total lb':>9}")
     for i in range(tr.rotor_mass.size):
-        print(f"  {tr.rotor_mass[i] / un.LBM:9.1f} {('holds' if tr.no_torque_holds[i] else 'fails'):>9} "
+        verdict = "holds" if tr.no_torque_holds[i] else "fails"
+        print(f"  {tr.rotor_mass[i] / un.LBM:9.1f} {verdict:>9} "
               f"{tr.authority[i]:16.4g} {tr.actuator_mass[i] / un.LBM:11.1f} "
               f"{tr.total_mass[i] / un.LBM:9.1f}")
     if tr.lightest_no_torque is not None:

@@ -43,8 +43,11 @@ from rotornet_ctrl.entry import programs as pg
 from rotornet_ctrl.entry.rotor import LeftModelRange, RotorModel
 from rotornet_ctrl.errors import ComputationError
 
-__all__ = ["SpinController", "ClosedLoopResult", "check_actuator_allowed", "run_closed_loop", "least_authority",
-           "design_points", "scheduled_crossover", "constant_margin_torque", "ProgramTorque", "spin_plant_nlsys", "linearize_spin_plant", "PLANT_SCALE", "pi_gains", "MODES", "FAILED_KINDS"]
+__all__ = ["SpinController", "ClosedLoopResult", "check_actuator_allowed", "run_closed_loop",
+           "least_authority", "initial_spin_rate", "held_system", "design_points",
+           "DesignPoint", "scheduled_crossover", "constant_margin_torque", "ProgramTorque",
+           "spin_plant_nlsys", "linearize_spin_plant", "PLANT_SCALE", "pi_gains", "MODES",
+           "FAILED_KINDS"]
 
 MODES = ("constraint", "program")
 #: Termination kinds that mean the rotor's limits were not kept.
@@ -779,7 +782,7 @@ class ProgramTorque:
     spin_impulse_N_m_s: float
 
     def propellant(self, radius, isp):
-        """Propellant (kg) for rim rockets at ``radius`` (m) with ``isp`` (s): impulse/(R Isp g0)."""
+        """Propellant (kg) for rim rockets at ``radius`` (m), ``isp`` (s): impulse/(R Isp g0)."""
         from rotornet_ctrl.actuators import RimRockets
 
         return RimRockets.impulse_to_propellant(self.spin_impulse_N_m_s, radius, isp)
