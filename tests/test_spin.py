@@ -362,3 +362,15 @@ def test_relay_modulator_limit_cycle_describing_function_vs_simulation(case):
         assert amp == pytest.approx(pred.amplitude, rel=0.05)
         assert period == pytest.approx(pred.period, rel=0.10)
         assert pred.amplitude > h  # the cycle overshoots the thresholds
+
+
+def test_time_saturated_counts_only_binding_limits(case, omega0):
+    big = sp.run_closed_loop(case, HubMotor(case.radius, 1e6, max_payload_spin=1e6),
+                             omega0=omega0)
+    assert big.time_saturated_s == 0.0 and big.peak_drive_torque_N_m > 0
+    half = sp.run_closed_loop(case, HubMotor(case.radius, 0.5 * big.peak_drive_torque_N_m),
+                              omega0=omega0)
+    assert half.time_saturated_s > 0.0
+    # at saturation the delivered torque sits at the limit (lag settles within 1e-4)
+    assert half.peak_drive_torque_N_m == pytest.approx(0.5 * big.peak_drive_torque_N_m,
+                                                       rel=1e-4)

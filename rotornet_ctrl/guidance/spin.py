@@ -216,12 +216,13 @@ class SpinController(pg.SpinDecay):
         return pi_gains(1.0 / i_eff, a, lag, scheduled_crossover(self.crossover, ell, lag))
 
     def _pi(self, e, z, kp, ki, lo, hi):
+        """PI with conditional integration: (output, integrator rate, clamped: -1/0/+1)."""
         vv = kp * e + z
         if vv > hi:
-            return hi, (0.0 if e > 0 else ki * e)
+            return hi, (0.0 if e > 0 else ki * e), 1
         if vv < lo:
-            return lo, (0.0 if e < 0 else ki * e)
-        return vv, ki * e
+            return lo, (0.0 if e < 0 else ki * e), -1
+        return vv, ki * e, 0
 
     def _advanced(self, flight, vehicle_rates, dt):
         """The flight point ``dt`` (s) ahead along the vehicle rates (first order)."""
@@ -250,7 +251,10 @@ class SpinController(pg.SpinDecay):
         return w, dw if math.isfinite(dw) else 0.0
 
     def demand(self, flight, z, i_eff, k, friction_torque, vehicle_rates):
-        """(demanded torque N m, d z_drive/dt, d z_brake/dt) of the PI loops.
+        """(demanded torque N m, d z_drive/dt, d z_brake/dt, saturated) of the PI loops.
+
+        ``saturated`` is True when a loop asks for more than the actuator can give now
+        (not when the drive or brake loop rests at its one-sided zero clamp).
 
         Each loop adds the feedforward torque that makes omega' equal to its
         reference's rate (eq 20 solved for T), less the friction torque.
@@ -275,18 +279,18 @@ class SpinController(pg.SpinDecay):
                 # the brake loop is idle (clamped at zero torque, integrator at rest) far
                 # below the stress limit: skip its reference rate there
                 if not math.isfinite(w_ref) or (z_ == 0.0 and w_ref - omega > 0.05 * w_ref):
-                    return 0.0, 0.0
+                    return 0.0, 0.0, 0
                 w_ref, dw_ref = self._reference(fn, flight, vehicle_rates)
             else:
                 w_ref, dw_ref = self._reference(fn, flight, vehicle_rates)
             return self._pi(w_ref - omega, z_ + i_eff * dw_ref + base, kp, ki, lo_, hi_)
 
         if self.mode == "program":
-            t, dzd = loop(self.omega_program, zd, lo, hi)
-            return t, dzd, 0.0
-        td, dzd = loop(self.omega_low, zd, 0.0, max(hi, 0.0))
-        tb, dzb = loop(self.omega_high, zb, min(lo, 0.0), 0.0)
-        return td + tb, dzd, dzb
+            t, dzd, c = loop(self.omega_program, zd, lo, hi)
+            return t, dzd, 0.0, c != 0
+        td, dzd, cd = loop(self.omega_low, zd, 0.0, max(hi, 0.0))
+        tb, dzb, cb = loop(self.omega_high, zb, min(lo, 0.0), 0.0)
+        return td + tb, dzd, dzb, cd > 0 or cb < 0
 
     def state_rates(self, flight, z, command, vehicle_rates):
         """Rates of omega, the actuator states, the integrators, impulse and saturation time."""
@@ -299,10 +303,13 @@ class SpinController(pg.SpinDecay):
         w_dot = (command.torque - self.rotor.inertia_flat * k * omega
                  * (flight.dlogrho_dh * dh + 2.0 * du / flight.u)) / i_eff
         t_act = act.torque(flight, omega, xa)
-        dem, dzd, dzb = self.demand(flight, z, i_eff, k, command.torque - t_act, vehicle_rates)
-        ra, sat = act.rates(flight, omega, xa, dem)
-        return [w_dot] + list(ra) + [dzd, dzb, abs(t_act),
-                                     1.0 if sat and dem != 0.0 else 0.0]
+        dem, dzd, dzb, sat_pi = self.demand(flight, z, i_eff, k, command.torque - t_act,
+                                            vehicle_rates)
+        ra, sat_act = act.rates(flight, omega, xa, dem)
+        # time at a limit: a loop asking beyond the actuator's saturation, or the
+        # actuator's own rate limit (or the vanes' stream limit) binding a demand
+        sat = sat_pi or (sat_act and dem != 0.0)
+        return [w_dot] + list(ra) + [dzd, dzb, abs(t_act), 1.0 if sat else 0.0]
 
     def angular_momentum(self, beta, omega, xa):
         """Rotor angular momentum H = (I J(beta) + m_rim R^2) omega (kg m^2/s)."""
