@@ -43,7 +43,7 @@ _OPTION_KEYS = ("max_torque", "max_payload_spin", "max_thrust", "isp", "propella
 
 def spin_options(case, args):
     """(kind, mode, actuator options, controller options) from the case table and ``args``."""
-    table = dict(getattr(case, "spin_control", None) or {})
+    table = dict(case.spin_control)
     kind = args.spin_control or table.pop("actuator", None)
     table.pop("actuator", None)
     mode = args.spin_mode or table.pop("mode", "constraint")

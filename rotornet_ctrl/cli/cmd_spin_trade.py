@@ -60,7 +60,7 @@ def run(args):
     from rotornet_ctrl.guidance.trade import spin_trade
 
     case = load_case(args.case)
-    kind = args.spin_control or ("rim-rockets" if (case.spin_control or {}).get(
+    kind = args.spin_control or ("rim-rockets" if dict(case.spin_control).get(
         "payload_spins_with_rotor") else "hub-motor")
     if args.masses < 2:
         raise ValueError(f"--masses = {args.masses}: must be >= 2")

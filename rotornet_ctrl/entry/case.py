@@ -148,7 +148,7 @@ class EntryCase:
     max_coning: float
     rtol: float
     max_steps: int
-    spin_control: dict = dataclasses.field(default_factory=dict)
+    spin_control: tuple = ()  # [spin_control] as (key, SI value) pairs (issue 10)
 
     @property
     def mass(self):
@@ -364,7 +364,8 @@ def _parse(path, data, name):
                      planet, atm, weight, area, r.get("dynamics", "gravity", True),
                      r.get("dynamics", "curvature", True), rotor,
                      EntryState(velocity, angle, altitude), end, prog, max_coning, rtol,
-                     max_steps, {k: r.get("spin_control", k) for k in data.get("spin_control", {})})
+                     max_steps,
+                     tuple((k, r.get("spin_control", k)) for k in data.get("spin_control", {})))
 
 
 def _builtin_dir():

@@ -398,7 +398,7 @@ def check_actuator_allowed(case, kind):
     if kind not in ACTUATOR_KINDS + ("none",):
         raise ValueError(f"spin_control = {kind!r} is not one of none, "
                          + ", ".join(ACTUATOR_KINDS))
-    if kind == "hub-motor" and (case.spin_control or {}).get("payload_spins_with_rotor"):
+    if kind == "hub-motor" and dict(case.spin_control).get("payload_spins_with_rotor"):
         raise ValueError(f"spin_control = 'hub-motor' is not available for case {case.name!r}: "
                          "its payload spins with the rotor (CR-247 Section XI), so a hub motor "
                          "has nothing to react on; use rim-rockets or vanes")
