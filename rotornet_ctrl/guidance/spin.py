@@ -54,17 +54,20 @@ MODES = ("constraint", "program")
 FAILED_KINDS = ("shock-detachment", "hub-stress-ultimate", "left-model", "temperature-limit")
 
 
-def scheduled_crossover(base, ell, lag):
+def scheduled_crossover(base, rho_rate, lag):
     """Loop crossover (rad/s) scheduled on the flight condition.
 
-    The coning follows rho u^2 (eq 5), whose log-rate ell = rho'/rho + 2 u'/u (1/s) is
-    the speed at which the reference spin rate moves; the loop is kept a decade
-    faster than that, never below ``base`` and never above half the actuator's
-    bandwidth 1/lag (phase margin >= 45 deg with the PI zero at a quarter).
-    A shallow Earth entry (Fig 19: |ell| < 0.1 1/s) stays at ``base``; a vertical Mars
-    entry (|ell| ~ 0.5 1/s) runs several times faster.
+    The reference spin rates move with the density the vehicle dives through:
+    rho_rate = d ln(rho)/dt = -(u sin theta) d ln(rho)/dh (1/s) is the flight's own
+    time scale (the coning follows rho u^2, eq 5; u changes more slowly until the
+    deceleration peak, and d ln(rho u^2)/dt passes through zero there, which makes it
+    a bad schedule variable).  The loop is kept a decade faster than |rho_rate|, never
+    below ``base`` and never above half the actuator's bandwidth 1/lag (phase margin
+    >= 45 deg with the PI zero at a quarter).  A shallow Earth entry (Fig 19:
+    |rho_rate| < 0.1 1/s near the coning peak) stays at ``base``; the vertical Mars
+    entry (|rho_rate| ~ 0.5 1/s) runs five times faster.
     """
-    return min(max(base, 10.0 * abs(ell)), 0.5 / lag)
+    return min(max(base, 10.0 * abs(rho_rate)), 0.5 / lag)
 
 
 def pi_gains(b, a, lag, crossover):
@@ -202,18 +205,17 @@ class SpinController(pg.SpinDecay):
         s = flight.ultimate_strength / (1.0 + r.margin_of_safety)
         return r.omega_for_stress(r.balance_beta(flight.rho, flight.u, s), s)
 
-    def gains(self, flight, i_eff, friction_torque, omega, ell=0.0):
+    def gains(self, flight, i_eff, friction_torque, omega, rho_rate=0.0):
         """Scheduled (Kp, Ki) at this flight condition (:func:`pi_gains` on the local plant).
 
         ``i_eff`` (kg m^2) from :meth:`effective_inertia`, ``friction_torque`` (N m) at
-        ``omega`` (rad/s), ``ell`` = rho'/rho + 2 u'/u (1/s) for
-        :func:`scheduled_crossover`.
+        ``omega`` (rad/s), ``rho_rate`` = rho'/rho (1/s) for :func:`scheduled_crossover`.
         """
         # a: d(omega')/d(omega) of the friction term, T_F proportional to omega (eq 26);
         # the coning term's dependence on omega is second order and left out of the rule
         a = friction_torque / (omega * i_eff) if omega > 0 else 0.0
         lag = self.actuator.lag
-        return pi_gains(1.0 / i_eff, a, lag, scheduled_crossover(self.crossover, ell, lag))
+        return pi_gains(1.0 / i_eff, a, lag, scheduled_crossover(self.crossover, rho_rate, lag))
 
     def _pi(self, e, z, kp, ki, lo, hi):
         """PI with conditional integration: (output, integrator rate, clamped: -1/0/+1)."""
@@ -253,44 +255,71 @@ class SpinController(pg.SpinDecay):
     def demand(self, flight, z, i_eff, k, friction_torque, vehicle_rates):
         """(demanded torque N m, d z_drive/dt, d z_brake/dt, saturated) of the PI loops.
 
-        ``saturated`` is True when a loop asks for more than the actuator can give now
-        (not when the drive or brake loop rests at its one-sided zero clamp).
-
-        Each loop adds the feedforward torque that makes omega' equal to its
-        reference's rate (eq 20 solved for T), less the friction torque.
-        ``i_eff``, ``k`` from :meth:`effective_inertia`; ``friction_torque`` (N m).
+        Each loop's output v is its PI term plus the feedforward torque that makes
+        omega' equal to its reference's rate (eq 20 solved for T, less friction).  The
+        drive loop asks T >= v_d (stay above omega_lo, the coning limit), the brake
+        loop T <= v_b (stay below omega_hi, the margin); the command is the torque in
+        [v_d, v_b] nearest zero (least impulse), and the coning wins a conflict
+        (v_d > v_b): the shock-detachment limit is the hard one, the margin minimum
+        sits above the ultimate-stress event.  Each integrator runs only while its
+        loop binds and is not pushed further into a clamp (conditional-integration
+        anti-windup).  ``saturated`` is True when the command exceeds what the
+        actuator can give now.  ``i_eff``, ``k`` from :meth:`effective_inertia`;
+        ``friction_torque`` (N m).
         """
         omega = z[0]
         xa = z[self._ia]
         act = self.actuator
         du, _, dh, _ = vehicle_rates
-        ell = flight.dlogrho_dh * dh + 2.0 * du / flight.u
-        kp, ki = self.gains(flight, i_eff, friction_torque, omega, ell)
+        rho_rate = flight.dlogrho_dh * dh
+        ell = rho_rate + 2.0 * du / flight.u
+        kp, ki = self.gains(flight, i_eff, friction_torque, omega, rho_rate)
         lo, hi = act.torque_limits(flight, omega, xa)
         zd, zb = z[self._iz], z[self._iz + 1]
         base = self.rotor.inertia_flat * k * omega * ell - friction_torque
 
-        def loop(fn, z_, lo_, hi_):
-            if fn == self.omega_low:  # omega_lo ~ sqrt(rho) u (eq 5 at fixed B): exact rate
-                w_ref = fn(flight)
-                dw_ref = 0.5 * w_ref * ell
-            elif fn == self.omega_high:
-                w_ref = fn(flight)
-                # the brake loop is idle (clamped at zero torque, integrator at rest) far
-                # below the stress limit: skip its reference rate there
-                if not math.isfinite(w_ref) or (z_ == 0.0 and w_ref - omega > 0.05 * w_ref):
-                    return 0.0, 0.0, 0
-                w_ref, dw_ref = self._reference(fn, flight, vehicle_rates)
-            else:
-                w_ref, dw_ref = self._reference(fn, flight, vehicle_rates)
-            return self._pi(w_ref - omega, z_ + i_eff * dw_ref + base, kp, ki, lo_, hi_)
-
         if self.mode == "program":
-            t, dzd, c = loop(self.omega_program, zd, lo, hi)
+            w_ref, dw_ref = self._reference(self.omega_program, flight, vehicle_rates)
+            e = w_ref - omega
+            t, dzd, c = self._pi(e, zd + i_eff * dw_ref + base, kp, ki, lo, hi)
             return t, dzd, 0.0, c != 0
-        td, dzd, cd = loop(self.omega_low, zd, 0.0, max(hi, 0.0))
-        tb, dzb, cb = loop(self.omega_high, zb, min(lo, 0.0), 0.0)
-        return td + tb, dzd, dzb, cd > 0 or cb < 0
+
+        # drive loop (coning): omega_lo ~ sqrt(rho) u (eq 5 at fixed B), exact rate
+        w_lo = self.omega_low(flight)
+        e_d = w_lo - omega
+        v_d = kp * e_d + zd + i_eff * 0.5 * w_lo * ell + base
+        # brake loop (margin): idle far below the stress limit with its integrator at
+        # rest (its reference rate is skipped there)
+        w_hi = self.omega_high(flight)
+        if not math.isfinite(w_hi) or (zb == 0.0 and w_hi - omega > 0.05 * w_hi):
+            e_b, v_b = 0.0, math.inf
+        else:
+            w_hi, dw_hi = self._reference(self.omega_high, flight, vehicle_rates)
+            e_b = w_hi - omega
+            v_b = kp * e_b + zb + i_eff * dw_hi + base
+        conflict = v_d > v_b
+        if conflict or v_d > 0.0:  # the coning limit wins a conflict
+            raw, binding = v_d, "drive"
+        elif v_b < 0.0:
+            raw, binding = v_b, "brake"
+        else:
+            raw, binding = 0.0, None
+        t = min(max(raw, lo), hi)
+        sat = raw > hi or raw < lo
+        # integrators: a binding loop integrates unless pushed past the actuator in its
+        # error's direction; a loop at rest (at its zero clamp) integrates only toward
+        # becoming active (drive: e > 0, brake: e < 0); an overridden brake is frozen
+        if binding == "drive":
+            dzd = 0.0 if (raw > hi and e_d > 0) else ki * e_d
+        else:
+            dzd = ki * e_d if e_d > 0 else 0.0
+        if binding == "brake":
+            dzb = 0.0 if (raw < lo and e_b < 0) else ki * e_b
+        elif conflict or not math.isfinite(v_b):
+            dzb = 0.0
+        else:
+            dzb = ki * e_b if e_b < 0 else 0.0
+        return t, dzd, dzb, sat
 
     def state_rates(self, flight, z, command, vehicle_rates):
         """Rates of omega, the actuator states, the integrators, impulse and saturation time."""
@@ -740,10 +769,9 @@ def design_points(case, trajectory, lag, crossover=1.0, n=8, rotor=None):
     plant = spin_plant_nlsys(case, rotor)
     out = []
     tr = trajectory
-    # ell = d ln(rho u^2)/dt along the run, for the crossover schedule
+    # d ln(rho)/dt along the run, for the crossover schedule
     keep = np.concatenate([[True], np.diff(tr.t) > 1e-9])
-    ell_hist = np.interp(tr.t, tr.t[keep], np.gradient(np.log(tr.rho[keep] * tr.u[keep] ** 2),
-                                                       tr.t[keep]))
+    ell_hist = np.interp(tr.t, tr.t[keep], np.gradient(np.log(tr.rho[keep]), tr.t[keep]))
     for t in np.linspace(tr.t[0], tr.t[-1], n + 2)[1:-1]:
         x0 = [float(np.interp(t, tr.t, a)) for a in (tr.u, tr.theta, tr.h, tr.range, tr.omega)]
         lin = linearize_spin_plant(case, x0, plant)

@@ -135,13 +135,17 @@ def build(outdir, quick):
                               "report's TN D-2525 Model 3 (not available)",
                 "vehicle": "illustrative (cr247-mars.toml): the report's Fig 46 numbers are "
                            "not in its text"}
+    # rim tanks sized to the small probe: 0.2 kg (the light rotor burns ~0.06 kg); the
+    # 1-kg default is the Fig 19 rotor's
+    mars_opts = {"rim-rockets": {"propellant_load": 0.2}, "vanes": {}}
     for kind in ("rim-rockets", "vanes"):
-        a0, r0 = sp.least_authority(mars, make_actuator(kind, mars.radius), rel_tol=0.05)
+        a0, r0 = sp.least_authority(mars, make_actuator(kind, mars.radius, **mars_opts[kind]),
+                                    rel_tol=0.05)
         mars_sum[f"{kind}_case_rotor"] = dict(r0.summary(), least_authority_value=a0)
     light = with_rotor_mass(mars, 0.3 * mars.rotor.mass)
     mars_sum["light_rotor_kg"] = light.rotor.mass
     for kind in ("rim-rockets", "vanes"):
-        act = make_actuator(kind, light.radius)
+        act = make_actuator(kind, light.radius, **mars_opts[kind])
         if quick:
             r1 = sp.run_closed_loop(light, act)
             a1 = act.authority
