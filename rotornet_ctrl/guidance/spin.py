@@ -560,7 +560,8 @@ def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=Non
     holds = holds and res.max_coning.value <= case.max_coning * (1 + 1e-9)
     return ClosedLoopResult(
         res, ctl, tq, hh, zs, max_c, float(np.min(res.margin)),
-        float(max(tq.max(), 0.0)) + 0.0, float(max(-tq.min(), 0.0)) + 0.0, float(z_end[ctl._iz + 2]),
+        float(max(tq.max(), 0.0)) + 0.0, float(max(-tq.min(), 0.0)) + 0.0,
+        float(z_end[ctl._iz + 2]),
         float(actuator.propellant_used(z_end[xa_idx])), float(z_end[ctl._iz + 3]), holds)
 
 
