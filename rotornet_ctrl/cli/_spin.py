@@ -87,9 +87,12 @@ def spin_summary(cl, kind=None):
     """The issue's JSON keys for a closed-loop run (and the actuator's parameters)."""
     out = cl.summary()
     if kind == "none":  # flown as a zero-torque motor: say what was asked
-        out = {k: val for k, val in out.items() if k not in ("actuator", "max_torque",
-                                                              "actuator_mass_rule")}
+        out = {k: val for k, val in out.items() if k not in (
+            "actuator", "max_torque", "actuator_mass_rule", "spin_control_mode")}
         out["spin_control"] = "none"
+        # with no actuator there is nothing to saturate (the loop's unmet demand is not
+        # an actuator limit)
+        out["time_saturated_s"] = 0.0
     return out
 
 
