@@ -91,7 +91,9 @@ def plot_spin_trade(trade, ax=None):
     lb = un.LBM
     ok = np.isfinite(trade.total_mass)
     ctl = ok & ~trade.no_torque_holds
-    axes[0].plot(trade.authority[ctl], trade.total_mass[ctl] / lb, "o-", label="rotor + control")
+    order = np.argsort(trade.authority[ctl])
+    axes[0].plot(trade.authority[ctl][order], trade.total_mass[ctl][order] / lb, "o-",
+                 label="rotor + control")
     if trade.lightest_no_torque is not None:
         axes[0].axhline(trade.lightest_no_torque / lb, color="k", ls="--",
                         label="lightest no-torque rotor")
