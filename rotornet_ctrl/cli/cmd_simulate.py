@@ -34,6 +34,10 @@ def add_arguments(p):
                         "(shock detachment, hub stress at ultimate, temperature limit, leaving "
                         "the model) or a held run cones past the limit; the reason on stderr")
 
+    from rotornet_ctrl.cli import _spin  # --spin-control and the actuator limits (issue 10)
+
+    _spin.add_arguments(p)
+
 
 def summary_json(res):
     """Return the ``--json`` object: :meth:`rotornet_ctrl.entry.EntryResult.summary`."""
@@ -62,22 +66,36 @@ def run(args):
 
     case = load_case(args.case)
     kind = args.program or case.program.kind
-    if args.hold is not None and kind != "spin-decay":
+    from rotornet_ctrl.cli import _spin
+
+    spin = _spin.spin_options(case, args)
+    if args.hold is not None and kind != "spin-decay" and spin[0] is None:
         raise ValueError(f"{'--hold-trajectory' if args.hold else '--coupled'}: only the "
-                         f"spin-decay program has a trajectory choice (program is {kind})")
-    if args.hold and case.program.initial_spin_rate is not None:
+                         f"spin-decay program and spin control have a trajectory choice "
+                         f"(program is {kind})")
+    if args.hold and case.program.initial_spin_rate is not None and spin[0] is None:
         raise ValueError("--hold-trajectory: the case's program.initial_spin_rate would be "
                          "ignored (the held run starts from the constant-margin spin rate at "
                          "the temperature peak, Fig 19)")
-    paths = _check_outputs(args, case, kind)  # before any computation
+    fig19 = kind == "spin-decay" and spin[0] is None
+    tags = ("motion", "rotor") + (("fig19",) if fig19 else ()) + \
+        (("spin_control",) if spin[0] is not None else ())
+    stem_kind = kind if spin[0] is None else f"spin-control-{spin[0]}"
+    paths = _check_outputs(args, case, stem_kind, tags)  # before any computation
     progress, bar = _progress(args.quiet)
     opts = {} if args.hold is None else {"hold_trajectory": args.hold}
     try:
-        res = simulate(case, args.program, progress=progress, **opts)
+        if spin[0] is not None:
+            cl = _spin.run_spin_control(case, *spin, progress=progress, hold=args.hold)
+            res = cl.entry
+        else:
+            res = simulate(case, args.program, progress=progress, **opts)
     finally:
         if bar is not None:
             bar.close()
     summary = summary_json(res)
+    if spin[0] is not None:
+        summary.update(_spin.spin_summary(cl, spin[0]))
     if paths:
         from rotornet_ctrl._io import atomic_write, ensure_dir
 
@@ -95,12 +113,14 @@ def run(args):
             from rotornet_ctrl.plots.entry import plot_rotor_response, plot_vehicle_motion
 
             figs = [("motion", plot_vehicle_motion(res)), ("rotor", plot_rotor_response(res))]
-            if kind == "spin-decay":
+            if fig19:
                 # Fig 19: the spin-decay program beside the constant-margin one it starts from
                 from rotornet_ctrl.plots.entry import plot_spin_decay_comparison
 
                 cm = simulate(case, "constant-margin")
                 figs.append(("fig19", plot_spin_decay_comparison(cm, res)))
+            if spin[0] is not None:  # Fig 19 with the closed loop and its torque (issue 10)
+                figs += _spin.figures(case, cl)
             for tag, fig in figs:
                 try:
                     with atomic_write(paths[tag], binary=True) as fh:
@@ -123,6 +143,11 @@ def run(args):
     print(f"  max coning        {s['max_coning_deg']:8.1f} deg  at "
           f"{s['altitude_at_max_coning_ft']:9.0f} ft")
     print(f"  end: {res.termination}")
+    if spin[0] is not None:
+        print(f"  spin control      {spin[0]}: min margin {s['min_margin']:.3f}, peak drive "
+              f"{s['peak_drive_torque_N_m']:.0f} N m, braking {s['peak_braking_torque_N_m']:.0f} "
+              f"N m, impulse {s['spin_impulse_N_m_s']:.0f} N m s, propellant "
+              f"{s['propellant_kg']:.3f} kg, saturated {s['time_saturated_s']:.1f} s")
     return _status(args, case, res)
 
 
@@ -134,13 +159,18 @@ def _status(args, case, res):
 
     why = limit_violation(case, res)
     if why:
+        from rotornet_ctrl.cli._common import EXIT_VERDICT
+
         print(f"rotornet: result violates a limit: {why}", file=sys.stderr)
-        return 3
+        return EXIT_VERDICT
     return 0
 
 
-def _check_outputs(args, case, kind):
-    """Check --out (and the files it will receive) before computing; return {tag: path}."""
+def _check_outputs(args, case, kind, tags):
+    """Check --out (and the files it will receive) before computing; return {tag: path}.
+
+    ``kind`` names the run in the file stem; ``tags`` are the figures ``--plot`` writes.
+    """
     from rotornet_ctrl._io import check_output_dir, check_output_file, inside, safe_name
 
     if args.out is None and not args.plot:
@@ -151,7 +181,7 @@ def _check_outputs(args, case, kind):
     if args.out is not None:
         files["csv"], files["json"] = (f"{stem}.csv", "csv"), (f"{stem}.json", "json")
     if args.plot:
-        for tag in ("motion", "rotor") + (("fig19",) if kind == "spin-decay" else ()):
+        for tag in tags:
             files[tag] = (f"{stem}_{tag}.png", "png")
     paths = {}
     for tag, (name, what) in files.items():
