@@ -37,11 +37,14 @@ def test_zero_authority_reproduces_spin_decay(case, omega0):
     # step sequence differs (the error norm counts the extra states), so agreement is
     # to the integration tolerance: 1e-5 relative on omega (rtol 1e-8 per step, the
     # drag feedback amplifying differences toward the coning limit: 3e-6 seen, plus the
-    # spline interpolation of the recorded history), 1e-4 s on the end time
+    # spline interpolation of the recorded history), 1e-3 s on the end time: the run
+    # ends where the coning reaches the shock-detachment limit (rising ~1 deg/s there),
+    # and the event time inherits the two step sequences' coning difference (4e-4 s
+    # seen at b/R = 0.15, i.e. ~4e-4 deg)
     sd = simulate(case, "spin-decay", hold_trajectory=False)
     cl = sp.run_closed_loop(case, HubMotor(case.radius, 0.0), omega0=omega0)
     assert cl.entry.termination_kind == sd.termination_kind
-    assert cl.entry.t[-1] == pytest.approx(sd.t[-1], abs=1e-4)
+    assert cl.entry.t[-1] == pytest.approx(sd.t[-1], abs=1e-3)
     from scipy.interpolate import CubicSpline
 
     t, keep = cl.entry.t, np.concatenate([[True], np.diff(cl.entry.t) > 1e-9])
