@@ -71,6 +71,9 @@ _IOM = 20         # index of Omega in the state
 _H1 = 1e-5
 _H2 = 1e-4
 _N_RING = 6
+# coordinates whose Jacobian is taken by differences; translations (index, axis)
+_FD_COORDS = (1, 2, 3, 5, 6, 7, 8)
+_TRANSLATIONS = ((0, 0), (4, 1), (9, 2))
 
 
 def _as_float(name, value, unit, check):
@@ -101,6 +104,10 @@ class Vehicle:
         kg m, kg m^2), as :attr:`rotornet_ctrl.dynamics.FlightCondition.net_moments`.
     net_tilt : {"rigid", "flap"}
         Kinematics of the net tilt mode (``derivations/README.md``).
+    payload_cg_offset : float
+        Lateral offset of the payload's mass centre from the spin axis, along the
+        payload's x axis (m); 0 in the linear model.  The coordinates x_p, y_p, z_p
+        are then those of the payload axis point at the cg's axial station.
     """
 
     payload_mass: float
@@ -115,6 +122,7 @@ class Vehicle:
     generator_length: float
     net_moments: tuple
     net_tilt: str = "rigid"
+    payload_cg_offset: float = 0.0
 
     def __post_init__(self):
         pos, nn, fin = v.check_positive, v.check_nonnegative, v.check_finite
@@ -123,7 +131,8 @@ class Vehicle:
                                ("hub_transverse_inertia", "kg m^2", nn),
                                ("hub_polar_inertia", "kg m^2", nn),
                                ("hub_stiffness", "N m/rad", nn), ("hub_damping", "N m s/rad", nn),
-                               ("hub_radius", "m", nn), ("generator_length", "m", pos)):
+                               ("hub_radius", "m", nn), ("generator_length", "m", pos),
+                               ("payload_cg_offset", "m", fin)):
             object.__setattr__(self, name, _as_float(name, getattr(self, name), unit, fn))
         v.check_choice("net_tilt", self.net_tilt, ("rigid", "flap"))
         mn = tuple(float(x) for x in self.net_moments)
@@ -159,6 +168,13 @@ class Vehicle:
     def total_mass(self):
         """Payload + hub + net outboard of the hub ring (kg)."""
         return self.payload_mass + self.hub_mass + self.net_moments[0]
+
+
+def _cross(a, b, axis):
+    """Cross product along ``axis`` (0 or 1) by components (complex-safe, no moveaxis)."""
+    a0, a1, a2 = np.take(a, 0, axis), np.take(a, 1, axis), np.take(a, 2, axis)
+    b0, b1, b2 = np.take(b, 0, axis), np.take(b, 1, axis), np.take(b, 2, axis)
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis)
 
 
 def _rot_y(a):
@@ -253,8 +269,9 @@ class NonlinearModel:
         a = dpsi[:, None] + 2 * np.pi * np.arange(_N_RING)[None, :] / _N_RING   # (nb, 6)
         ring = hub[:, :, None] + self._rho_ring * (
             np.cos(a)[:, None, :] * RH[:, :, 0, None] + np.sin(a)[:, None, :] * RH[:, :, 1, None])
+        pc = cg + vh.payload_cg_offset * RP[:, :, 0]
         rigid = np.concatenate([
-            (cg + self._d_pay * pz)[:, :, None], (cg - self._d_pay * pz)[:, :, None],
+            (pc + self._d_pay * pz)[:, :, None], (pc - self._d_pay * pz)[:, :, None],
             (hub + self._d_ax * hz)[:, :, None], (hub - self._d_ax * hz)[:, :, None], ring], -1)
         # net generators in H: flap, then the lead-lag turn about the cone normal
         psi = self._psi[None, :] + dpsi[:, None]                    # (nb, npsi)
@@ -268,11 +285,12 @@ class NonlinearModel:
         lag = self.kappa * sb * (Q[:, 3][:, None] * sp - Q[:, 7][:, None] * cp)
         ng = np.sum(n0 * g, 1, keepdims=True)
         cl, sl = np.cos(lag)[:, None, :], np.sin(lag)[:, None, :]
-        g = g * cl + np.cross(n0, g, axis=1) * sl + n0 * ng * (1 - cl)
+        g = g * cl + _cross(n0, g, 1) * sl + n0 * ng * (1 - cl)
         er = np.stack([cp, sp, np.zeros_like(cp)], 1)
-        loc = vh.hub_radius * er[:, :, None, :] + self._s[None, None, :, None] * g[:, :, None, :]
-        net = hub[:, :, None, None] + np.einsum("bij,bjsp->bisp", RH, loc)
-        gH = np.einsum("bij,bjp->bip", RH, g)
+        RHg = RH @ g                                                # (nb, 3, npsi)
+        ring_pt = hub[:, :, None] + vh.hub_radius * (RH @ er)
+        net = ring_pt[:, :, None, :] + self._s[None, None, :, None] * RHg[:, :, None, :]
+        gH = RHg
         nb = Q.shape[0]
         pts = np.concatenate([rigid, net[:, :, :self._nsm, :].reshape(nb, 3, -1)], -1)
         return pts, net[:, :, self._nsm:, :], gH
@@ -291,7 +309,9 @@ class NonlinearModel:
             Inputs (3,), ``INPUTS`` (N m).
         params : dict
             ``dynamic_pressure`` (Pa), ``speed`` (m/s), optional ``deceleration``
-            (m/s^2) of the frame N (default: the model's drag / total mass).
+            (m/s^2) of the frame N (default: the model's drag / total mass) and
+            ``payload_moment`` (N m, two generalised moments on alpha_x, alpha_y:
+            a moment tipping the payload toward +x, +y).
 
         Returns
         -------
@@ -309,22 +329,30 @@ class NonlinearModel:
         speed = params["speed"]
         q, qd, om = x[:_NQ], x[_NQ:2 * _NQ], x[_IOM]
         h1, h2 = _H1, _H2
-        nb = 1 + 2 * _NV + 4
+        # stencils: +/- h1 on each rotation/coning coordinate and on the spin angle
+        # (the translations x_p, y_p, z_p move every point alike: unit Jacobians), then
+        # the 4 off-centre points of the convective acceleration along (qd, Omega)
+        nfd = len(_FD_COORDS) + 1
+        nb = 1 + 2 * nfd + 4
         Q = np.broadcast_to(q, (nb, _NQ)).astype(dt, copy=True)
         dpsi = np.zeros(nb, dtype=dt)
-        for i in range(_NQ):
-            Q[1 + 2 * i, i] += h1
-            Q[2 + 2 * i, i] -= h1
-        dpsi[1 + 2 * _NQ] = h1
-        dpsi[2 + 2 * _NQ] = -h1
-        k0 = 1 + 2 * _NV
+        for j, i in enumerate(_FD_COORDS):
+            Q[1 + 2 * j, i] += h1
+            Q[2 + 2 * j, i] -= h1
+        dpsi[2 * nfd - 1] = h1
+        dpsi[2 * nfd] = -h1
+        k0 = 1 + 2 * nfd
         for j, tau in enumerate((h2, -h2, 2 * h2, -2 * h2)):
             Q[k0 + j] = q + tau * qd
             dpsi[k0 + j] = tau * om
         pts, aero, gH = self._positions(Q, dpsi)
         # Jacobians over the 11 generalised speeds (the last: the spin angle)
         P = np.concatenate([pts, aero.reshape(nb, 3, -1)], -1)
-        J = (P[1:2 * _NV + 1:2] - P[2:2 * _NV + 2:2]) / (2 * h1)          # (11, 3, n)
+        Jfd = (P[1:2 * nfd + 1:2] - P[2:2 * nfd + 2:2]) / (2 * h1)
+        J = np.zeros((_NV,) + P.shape[1:], dtype=Jfd.dtype)
+        J[list(_FD_COORDS) + [_NV - 1]] = Jfd
+        for i, axis in _TRANSLATIONS:
+            J[i, axis] = 1.0
         acc = (16 * (P[k0] + P[k0 + 1]) - (P[k0 + 2] + P[k0 + 3]) - 30 * P[0]) / (12 * h2 * h2)
         npt = pts.shape[-1]
         Jm, accm = J[:, :, :npt], acc[:, :npt]
@@ -336,7 +364,7 @@ class NonlinearModel:
         r_s = gH[0][:, None, :] * np.ones((1, aero.shape[2], 1))
         r_s = r_s.reshape(3, -1)
         r_p = Ja[_NV - 1]                                                  # d r / d psi
-        Nv = np.cross(r_s, r_p, axis=0)
+        Nv = _cross(r_s, r_p, 0)
         vel = np.einsum("aik,a->ik", Ja[:_NQ], qd) + om * r_p
         V = -speed * self._ez[:, None] - vel
         Vn = np.sum(V * Nv, 0)
@@ -353,6 +381,10 @@ class NonlinearModel:
         F[2] += -vh.hub_stiffness * q[2] - vh.hub_damping * qd[2] + u[0]
         F[6] += -vh.hub_stiffness * q[6] - vh.hub_damping * qd[6] + u[1]
         F[_NV - 1] += u[2]
+        pm = params.get("payload_moment")
+        if pm is not None:
+            F[1] += pm[0]
+            F[5] += pm[1]
         try:
             acc_gen = np.linalg.solve(M, F)
         except np.linalg.LinAlgError as exc:
@@ -385,7 +417,7 @@ class NonlinearModel:
         """Polar inertia of hub and net about the spin axis at a coning angle (kg m^2)."""
         vh = self.vehicle
         mn0, mn1, mn2 = vh.net_moments
-        b, c = vh.hub_radius, math.cos(coning)
+        b, c = vh.hub_radius, np.cos(coning)
         return vh.hub_polar_inertia + b * b * mn0 + 2 * b * c * mn1 + c * c * mn2
 
     def linearize(self, x0, u0, params, states=None):

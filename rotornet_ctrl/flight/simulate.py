@@ -1,0 +1,473 @@
+"""Flying the nonlinear model along a trajectory with the augmentation loop closed (SI).
+
+The loop as it would be built (CR-247 Section IX, Figs 38-39):
+
+* **gyro**: reads the payload attitude (tilt vector alpha, rad) with optional
+  seeded noise (white samples at ``noise_rate``, linearly interpolated) through a
+  first-order lag ``gyro_lag`` (from the gains);
+* **controller**: the complex gain A = |A| e^{i phi} as the two-axis rotation matrix
+  |A| [[cos phi, -sin phi], [sin phi, cos phi]] (``augmentation.loop.rotation_gain``)
+  from the gyro reading to the actuator command; gains fixed or scheduled
+  (``augmentation.gains_file``);
+* **actuator**: a first-order position servo (time constant ``time_constant``)
+  whose command is limited to the stroke (|delta_c| <= stroke, on the tilt
+  vector's magnitude) and whose rate is limited (|d delta/dt| <= rate); the hub
+  moment it exerts: ``stiff`` -- it drives the base of the hub's own mount,
+  k_h (delta - gamma) + c_h (d delta - d gamma) (the linear loop's "stiff" actuator
+  is the k_h -> infinity limit, gamma = A e); ``series`` -- the spring k_s and damper
+  c_s of the gains in place of the mount, k_s (delta - gamma) + c_s (d delta -
+  d gamma), as the linear loop's series actuator.  With zero gain and the stiff
+  actuator the loop exerts nothing: the open-loop nonlinear model.
+* **spin**: a spin-rate tracker follows the schedule's spin rate with the torque
+  J_pol(beta) (d omega_ref/dt + k_spin (omega_ref - Omega)) (feed-forward plus
+  proportional; J_pol the polar inertia of hub and coned net).
+
+Integration: ``scipy.integrate.solve_ivp`` with an implicit method (default
+``Radau``, order 5, error-controlled steps, finite-difference Jacobian), because
+the hub-on-mount modes (|lambda| ~ 600 rad/s, damped) are stiff against the
+slow attitude modes; states scaled by absolute tolerances (angles 1e-9 rad).
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl.augmentation.loop import AugmentationGains, rotation_gain
+from rotornet_ctrl.augmentation.tuning import GainSchedule
+from rotornet_ctrl.errors import ComputationError
+from rotornet_ctrl.flight.model import STATE_NAMES, NonlinearModel, Vehicle
+from rotornet_ctrl.flight.trajectory import FlightSchedule
+
+__all__ = ["ActuatorLimits", "GyroModel", "Disturbance", "FlightResult", "fly",
+           "SCHEDULE_VARIABLES", "LOOP_STATE_NAMES", "METHODS"]
+
+#: Integration methods offered (scipy ``solve_ivp``): implicit, for the stiff hub modes.
+METHODS = ("BDF", "Radau", "LSODA")
+#: Scheduling variables a gains file's ``[schedule]`` may use, and how they are read.
+SCHEDULE_VARIABLES = ("time_s", "dynamic_pressure_Pa", "coning_deg", "spin_rate_rad_s")
+#: Closed-loop states: the model's, the gyro filter (2) and the actuator position (2).
+LOOP_STATE_NAMES = STATE_NAMES + ("gyro_x", "gyro_y", "delta_x", "delta_y")
+_NP = len(STATE_NAMES)
+
+
+@dataclasses.dataclass(frozen=True)
+class ActuatorLimits:
+    """The hub-tilt actuator: stroke, rate and servo time constant.
+
+    Attributes
+    ----------
+    stroke : float
+        Largest hub tilt command relative to the payload, magnitude of the tilt
+        vector (rad), > 0.
+    rate : float
+        Largest tilt rate, magnitude (rad/s), > 0.
+    time_constant : float
+        First-order servo time constant (s), > 0.
+    """
+
+    stroke: float = math.radians(5.0)
+    rate: float = math.radians(20.0)
+    time_constant: float = 0.02
+
+    def __post_init__(self):
+        v.check_positive("stroke", self.stroke, "rad")
+        v.check_positive("rate", self.rate, "rad/s")
+        v.check_positive("time_constant", self.time_constant, "s")
+
+
+@dataclasses.dataclass(frozen=True)
+class GyroModel:
+    """Gyro noise (the lag comes with the gains).
+
+    Attributes
+    ----------
+    noise : float
+        Standard deviation of the attitude noise per axis (rad), >= 0.
+    noise_rate : float
+        Rate of the independent noise samples (Hz), > 0; linearly interpolated.
+    seed : int
+        Seed of ``numpy.random.default_rng``.
+    """
+
+    noise: float = 0.0
+    noise_rate: float = 50.0
+    seed: int = 0
+
+    def __post_init__(self):
+        v.check_nonnegative("noise", self.noise, "rad")
+        v.check_positive("noise_rate", self.noise_rate, "Hz")
+
+
+@dataclasses.dataclass(frozen=True)
+class Disturbance:
+    """Initial attitude error and steady disturbances.
+
+    Attributes
+    ----------
+    tilt : float
+        Initial tilt of the whole vehicle (payload, hub and net together) toward +x (rad).
+    tilt_rate : float
+        Initial tilt rate toward +y (rad/s): with ``tilt`` a whirl-like start.
+    moment : float
+        Steady moment on the payload tipping it toward +x (N m; generalised force
+        on alpha_x).
+    cg_offset : float
+        Lateral offset of the payload cg from the spin axis, along the payload's x (m).
+    """
+
+    tilt: float = math.radians(2.0)
+    tilt_rate: float = math.radians(0.5)
+    moment: float = 0.0
+    cg_offset: float = 0.0
+
+    def __post_init__(self):
+        v.check_finite("tilt", self.tilt, "rad")
+        v.check_finite("tilt_rate", self.tilt_rate, "rad/s")
+        v.check_finite("moment", self.moment, "N m")
+        v.check_finite("cg_offset", self.cg_offset, "m")
+        if abs(self.tilt) >= math.radians(30):
+            raise ValueError(f"tilt = {math.degrees(self.tilt):.6g} deg must be within +/-30 deg")
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class FlightResult:
+    """Time histories of a flight (SI) and their summary.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Output times (s), uniform.
+    states : numpy.ndarray
+        (n_t, 25) closed-loop states ``LOOP_STATE_NAMES``.
+    payload_tilt, hub_tilt, net_tilt : numpy.ndarray
+        Tilt from the flight direction (rad): payload axis and hub axis (exact
+        angles), net: magnitude of alpha + gamma + eta (small-angle sum).
+    hub_relative_tilt : numpy.ndarray
+        |gamma|, the hub's tilt relative to the payload (rad).
+    command, stroke : numpy.ndarray
+        (n_t, 2): actuator command A e before the stroke limit, and the actuator
+        position delta (rad).
+    stroke_rate : numpy.ndarray
+        |d delta/dt| (rad/s).
+    stroke_saturated, rate_saturated : numpy.ndarray
+        bool (n_t,): command beyond the stroke; servo rate at its limit.
+    spin_rate, spin_reference, coning, dynamic_pressure, speed, deceleration : numpy.ndarray
+        Omega (rad/s) and its reference, collective coning (rad), the schedule's
+        dynamic pressure (Pa) and speed (m/s), the model's deceleration (m/s^2).
+    limits : ActuatorLimits
+    gains : object
+        AugmentationGains, GainSchedule or None (open loop).
+    method : str
+        Integrator; ``n_rhs`` right-hand-side evaluations, ``n_jac`` Jacobians.
+    source, termination : str
+        Where the schedule came from; why the flight ended (end of the schedule, or
+        diverged: a tilt past ``max_tilt``).
+    notes : tuple of str
+        What the run assumed or held (e.g. schedule held beyond its nodes).
+    """
+
+    t: np.ndarray
+    states: np.ndarray
+    payload_tilt: np.ndarray
+    hub_tilt: np.ndarray
+    net_tilt: np.ndarray
+    hub_relative_tilt: np.ndarray
+    command: np.ndarray
+    stroke: np.ndarray
+    stroke_rate: np.ndarray
+    stroke_saturated: np.ndarray
+    rate_saturated: np.ndarray
+    spin_rate: np.ndarray
+    spin_reference: np.ndarray
+    coning: np.ndarray
+    dynamic_pressure: np.ndarray
+    speed: np.ndarray
+    deceleration: np.ndarray
+    limits: ActuatorLimits
+    gains: object
+    method: str
+    n_rhs: int
+    n_jac: int
+    source: str
+    termination: str
+    notes: tuple = ()
+
+    @property
+    def dt(self):
+        """Output interval (s)."""
+        return float(self.t[1] - self.t[0]) if self.t.size > 1 else 0.0
+
+    def summary(self):
+        """Return the headline numbers (the ``rotornet fly --json`` keys).
+
+        ``actuator_saturated_s``: time with the stroke or the rate limit active,
+        counted on the output grid (resolution ``dt``).
+        """
+        sat = self.stroke_saturated | self.rate_saturated
+        return {
+            "max_payload_tilt_deg": math.degrees(float(np.max(self.payload_tilt))),
+            "max_hub_tilt_deg": math.degrees(float(np.max(self.hub_tilt))),
+            "actuator_saturated_s": float(np.count_nonzero(sat)) * self.dt,
+            "final_payload_tilt_deg": math.degrees(float(self.payload_tilt[-1])),
+        }
+
+
+def _schedule_value(variable, t, qbar, omega, beta):
+    if variable == "time_s":
+        return t
+    if variable == "dynamic_pressure_Pa":
+        return qbar
+    if variable == "coning_deg":
+        return math.degrees(beta)
+    return omega
+
+
+class _Loop:
+    """The closed-loop right-hand side (plant, gyro, controller, actuator, spin tracker)."""
+
+    def __init__(self, model, schedule, gains, limits, gyro, dist, k_spin, t0, t1):
+        self.model, self.schedule, self.limits, self.dist = model, schedule, limits, dist
+        self.k_spin = k_spin
+        self.fixed = gains if isinstance(gains, AugmentationGains) or gains is None else None
+        self.sched = gains if isinstance(gains, GainSchedule) else None
+        if self.sched is not None:
+            if self.sched.variable not in SCHEDULE_VARIABLES:
+                raise ValueError(f"schedule variable = {self.sched.variable!r} is not one of "
+                                 + ", ".join(SCHEDULE_VARIABLES))
+            self.lag = self.sched.gains[0].gyro_lag
+        else:
+            self.lag = 0.0 if gains is None else gains.gyro_lag
+        self.held = False
+        if gyro.noise > 0:
+            n = int(math.ceil((t1 - t0) * gyro.noise_rate)) + 2
+            rng = np.random.default_rng(gyro.seed)
+            self.noise_t = t0 + np.arange(n) / gyro.noise_rate
+            self.noise = gyro.noise * rng.standard_normal((n, 2))
+        else:
+            self.noise = None
+        self.vh = model.vehicle
+        self.n_rhs = 0
+        self.n_jac = 0
+        self.n_jac_rhs = 0
+
+    def gains_at(self, t, qbar, omega, beta):
+        if self.sched is None:
+            return self.fixed
+        x = _schedule_value(self.sched.variable, t, qbar, omega, beta)
+        lo, hi = float(self.sched.points[0]), float(self.sched.points[-1])
+        if not lo <= x <= hi:
+            self.held = True
+            x = min(max(x, lo), hi)
+        return self.sched.at(x)
+
+    def signals(self, t, y):
+        """Everything the loop computes at (t, y): a dict."""
+        qbar, speed, om_ref, om_ref_dot, beta_ref = self.schedule.at(t)
+        xp = y[:_NP]
+        e_f, delta = y[_NP:_NP + 2], y[_NP + 2:_NP + 4]
+        alpha = np.array([xp[1], xp[5]])
+        meas = alpha
+        if self.noise is not None:
+            meas = meas + np.array([np.interp(t, self.noise_t, self.noise[:, k]) for k in (0, 1)])
+        g = self.gains_at(t, qbar, om_ref, beta_ref)
+        if self.lag > 0:
+            e_f_dot = (meas - e_f) / self.lag
+            e = e_f
+        else:
+            e_f_dot = np.zeros(2, dtype=y.dtype)
+            e = meas
+        lim = self.limits
+        if g is None:
+            cmd = np.zeros(2, dtype=y.dtype)
+        else:
+            cmd = rotation_gain(g.gain, g.phase) @ e
+        # magnitudes by sqrt(x.x), analytic for the complex-step Jacobian; the
+        # limits switch on the real part
+        ncmd = np.sqrt(cmd[0] ** 2 + cmd[1] ** 2)
+        stroke_sat = bool(np.real(ncmd) > lim.stroke)
+        target = cmd * (lim.stroke / ncmd) if stroke_sat else cmd
+        rate_raw = (target - delta) / lim.time_constant
+        nrate = np.sqrt(rate_raw[0] ** 2 + rate_raw[1] ** 2)
+        rate_sat = bool(np.real(nrate) > lim.rate)
+        delta_dot = rate_raw * (lim.rate / nrate) if rate_sat else rate_raw
+        gam = np.array([xp[2], xp[6]])
+        gam_dot = np.array([xp[12], xp[16]])
+        vh = self.vh
+        if g is not None and g.actuator == "series":
+            hub = (g.ks * (delta - gam) + g.cs * (delta_dot - gam_dot)
+                   + vh.hub_stiffness * gam + vh.hub_damping * gam_dot)
+        else:
+            hub = vh.hub_stiffness * delta + vh.hub_damping * delta_dot
+        jpol = self.model.polar_inertia(xp[8])
+        torque = jpol * (om_ref_dot + self.k_spin * (om_ref - xp[20]))
+        return dict(qbar=qbar, speed=speed, om_ref=om_ref, cmd=cmd, delta=delta,
+                    delta_dot=delta_dot, e_f_dot=e_f_dot, stroke_sat=stroke_sat,
+                    rate_sat=rate_sat, u=np.array([hub[0], hub[1], torque]))
+
+    def rhs(self, t, y):
+        self.n_rhs += 1
+        s = self.signals(t, y)
+        params = dict(dynamic_pressure=s["qbar"], speed=s["speed"],
+                      payload_moment=(self.dist.moment, 0.0))
+        f = self.model.rhs(t, y[:_NP], s["u"], params)
+        return np.concatenate([f, s["e_f_dot"], s["delta_dot"]])
+
+    def jac(self, t, y):
+        """Closed-loop Jacobian by the complex step (the model's inner differences carry
+        rounding noise ~1e-10 that a finite-difference Jacobian would amplify)."""
+        self.n_jac += 1
+        n = y.size
+        J = np.empty((n, n))
+        for j in range(n):
+            yy = y.astype(complex)
+            yy[j] += 1e-30j
+            J[:, j] = np.imag(self.rhs(t, yy)) / 1e-30
+        self.n_rhs -= n
+        self.n_jac_rhs += n
+        return J
+
+
+def fly(cond, schedule, gains=None, *, limits=None, gyro=None, disturbance=None,
+        t_end=None, method="BDF", rtol=1e-5, output_rate=20.0, k_spin=2.0,
+        max_tilt=math.radians(30.0), n_azimuth=16, n_generator=4):
+    """Fly the nonlinear model along a schedule with the augmentation loop.
+
+    Parameters
+    ----------
+    cond : rotornet_ctrl.dynamics.FlightCondition
+        A scalar condition giving the vehicle (its flight state is not used: the
+        schedule gives it).
+    schedule : FlightSchedule
+        Dynamic pressure, speed and spin rate against time (``from_entry`` or
+        ``frozen_at``).
+    gains : AugmentationGains or GainSchedule or None
+        The augmentation (None: open loop, the actuator held at zero).
+    limits : ActuatorLimits, optional
+        Stroke, rate and servo time constant (default ``ActuatorLimits()``).
+    gyro : GyroModel, optional
+        Gyro noise (default none).
+    disturbance : Disturbance, optional
+        Initial attitude error, steady moment, cg offset (default 2 deg, 0.5 deg/s).
+    t_end : float, optional
+        End time (s); default the schedule's end (required for a frozen schedule).
+    method : {"BDF", "Radau", "LSODA"}
+        solve_ivp method (implicit; the hub modes are stiff).  BDF (variable order
+        1-5) took the fewest right-hand sides on the default vehicle.
+    rtol : float
+        Relative tolerance of the step control.
+    output_rate : float
+        Rate of the output samples (Hz).
+    k_spin : float
+        Spin-tracker proportional gain (1/s).
+    max_tilt : float
+        The flight stops (``termination`` says so) when the payload tilt or the hub
+        tilt relative to the payload reaches this (rad): the attitude has diverged.
+    n_azimuth, n_generator : int
+        Quadrature of the net (:class:`NonlinearModel`).
+
+    Returns
+    -------
+    FlightResult
+    """
+    limits = ActuatorLimits() if limits is None else limits
+    gyro = GyroModel() if gyro is None else gyro
+    dist = Disturbance() if disturbance is None else disturbance
+    v.check_choice("method", method, METHODS)
+    v.check_range("rtol", rtol, 1e-12, 1e-2)
+    v.check_positive("output_rate", output_rate, "Hz")
+    v.check_nonnegative("k_spin", k_spin, "1/s")
+    v.check_range("max_tilt", max_tilt, 0.0, math.radians(60.0), "rad", lo_open=True)
+    if gains is not None and not isinstance(gains, (AugmentationGains, GainSchedule)):
+        raise ValueError(f"gains = {gains!r} must be AugmentationGains, GainSchedule or None")
+    if not isinstance(schedule, FlightSchedule):
+        raise ValueError(f"schedule = {schedule!r} must be a FlightSchedule")
+    t0 = schedule.t_start
+    if t_end is None:
+        if schedule.frozen:
+            raise ValueError("t_end is required with a frozen schedule (s)")
+        t_end = schedule.t_end
+    t_end = float(v.check_range("t_end", t_end, t0, schedule.t_end, "s", lo_open=True))
+    vehicle = Vehicle.from_condition(cond)
+    if dist.cg_offset != 0.0:
+        vehicle = dataclasses.replace(vehicle, payload_cg_offset=dist.cg_offset)
+    model = NonlinearModel(vehicle, n_azimuth=n_azimuth, n_generator=n_generator)
+    loop = _Loop(model, schedule, gains, limits, gyro, dist, k_spin, t0, t_end)
+    qbar0, _, om0, _, beta0 = schedule.at(t0)
+    y0 = np.zeros(len(LOOP_STATE_NAMES))
+    y0[:_NP] = model.steady_state(beta0, om0)
+    # the whole vehicle tilted: payload attitude; hub and net follow (gamma = eta = 0)
+    y0[1] = dist.tilt
+    y0[15] = dist.tilt_rate
+    y0[_NP:_NP + 2] = [y0[1], y0[5]]
+    # absolute tolerances: 1e-7 rad (6e-6 deg) on angles, 1e-5 rad/s on rates (the
+    # hub-on-mount rates are ~600 x its tilts), 1e-6 m and m/s, 1e-5 rad/s on the spin
+    atol = np.full(y0.size, 1e-7)
+    atol[10:20] = 1e-5
+    atol[[0, 4, 9, 10, 14, 19]] = 1e-6
+    atol[20] = 1e-5
+    def tumbled(t, y):
+        # payload or hub-relative tilt past max_tilt: the attitude has diverged
+        return max_tilt - max(math.hypot(y[1].real, y[5].real), math.hypot(y[2].real, y[6].real))
+
+    tumbled.terminal = True
+    tumbled.direction = -1
+    sol = solve_ivp(loop.rhs, (t0, t_end), y0, method=method, rtol=rtol, atol=atol,
+                    dense_output=True, jac=loop.jac, events=tumbled)
+    if sol.status == 1:
+        t_stop = float(sol.t_events[0][0])
+        termination = (f"diverged: payload or hub tilt reached {math.degrees(max_tilt):g} deg "
+                       f"at t = {t_stop:.2f} s")
+    elif sol.success:
+        t_stop = t_end
+        termination = "end of the schedule" if t_end == schedule.t_end else "end time"
+    else:
+        raise ComputationError(f"the flight integration failed at t = {sol.t[-1]:.6g} s: "
+                               f"{sol.message}")
+    n_out = max(int(math.floor((t_stop - t0) * output_rate)) + 1, 2)
+    t = np.linspace(t0, t_stop, n_out)
+    Y = sol.sol(t).T
+    Y[-1] = sol.y[:, -1]
+    return _histories(loop, model, t, Y, sol, method, schedule, gains, limits, dist,
+                      termination)
+
+
+def _histories(loop, model, t, Y, sol, method, schedule, gains, limits, dist, termination):
+    n = t.size
+    cmd = np.zeros((n, 2))
+    rate = np.zeros(n)
+    ssat = np.zeros(n, bool)
+    rsat = np.zeros(n, bool)
+    om_ref = np.zeros(n)
+    qbar = np.zeros(n)
+    speed = np.zeros(n)
+    dec = np.zeros(n)
+    for k in range(n):
+        s = loop.signals(t[k], Y[k])
+        cmd[k] = s["cmd"]
+        rate[k] = float(np.hypot(*np.real(s["delta_dot"])))
+        ssat[k], rsat[k] = s["stroke_sat"], s["rate_sat"]
+        om_ref[k], qbar[k], speed[k] = s["om_ref"], s["qbar"], s["speed"]
+        dec[k] = model.evaluate(Y[k, :_NP], s["u"], dict(dynamic_pressure=s["qbar"],
+                                                         speed=s["speed"]))[2]
+    ax, ay, gx, gy, ex, ey = (Y[:, i] for i in (1, 5, 2, 6, 3, 7))
+    # exact axis angles: P = R_y(ax) R_x(-ay); the axis is P e_z, cos(tilt) = its z
+    pay = np.arccos(np.clip(np.cos(ax) * np.cos(ay), -1.0, 1.0))
+    from rotornet_ctrl.flight.model import _rot_x, _rot_y
+
+    RH = _rot_y(ax) @ _rot_x(-ay) @ _rot_y(gx) @ _rot_x(-gy)
+    hub = np.arccos(np.clip(RH[:, 2, 2], -1.0, 1.0))
+    net = np.hypot(ax + gx + ex, ay + gy + ey)
+    notes = []
+    if loop.held:
+        notes.append("the gain schedule was held at its end nodes outside their span")
+    return FlightResult(t=t, states=Y, payload_tilt=pay, hub_tilt=hub, net_tilt=net,
+                        hub_relative_tilt=np.hypot(gx, gy), command=cmd,
+                        stroke=Y[:, _NP + 2:_NP + 4].copy(), stroke_rate=rate,
+                        stroke_saturated=ssat, rate_saturated=rsat, spin_rate=Y[:, 20].copy(),
+                        spin_reference=om_ref, coning=Y[:, 8].copy(), dynamic_pressure=qbar,
+                        speed=speed, deceleration=dec, limits=limits, gains=gains,
+                        method=method, n_rhs=loop.n_rhs, n_jac=loop.n_jac,
+                        source=schedule.source, termination=termination, notes=tuple(notes))
