@@ -311,7 +311,10 @@ class NonlinearModel:
             ``dynamic_pressure`` (Pa), ``speed`` (m/s), optional ``deceleration``
             (m/s^2) of the frame N (default: the model's drag / total mass) and
             ``payload_moment`` (N m, two generalised moments on alpha_x, alpha_y:
-            a moment tipping the payload toward +x, +y).
+            a moment tipping the payload toward +x, +y) and ``hold_axial`` (bool,
+            default False: hold z_p at 0 by a constraint, as the linear model's axial
+            reference does; with z_p free the frame's deceleration is a choice of
+            reference only and drops out of the motion).
 
         Returns
         -------
@@ -385,6 +388,13 @@ class NonlinearModel:
         if pm is not None:
             F[1] += pm[0]
             F[5] += pm[1]
+        if params.get("hold_axial", False):
+            # the payload cg held on the frame's origin axially (the linear model's
+            # axial reference): a constraint force takes up the axial balance
+            M[9, :] = 0.0
+            M[:, 9] = 0.0
+            M[9, 9] = 1.0
+            F[9] = 0.0
         try:
             acc_gen = np.linalg.solve(M, F)
         except np.linalg.LinAlgError as exc:
