@@ -48,8 +48,9 @@ def _jacobian(cond, deceleration=None):
     if deceleration is not None:
         # the column load on its own needs the axial reference held (as the linear
         # model's): with z_p free the drag itself decelerates the vehicle whatever the
-        # frame, so the frame's deceleration would drop out
-        params.update(deceleration=deceleration, hold_axial=True)
+        # frame's deceleration would drop out; and the cone held as in the linear model
+        # (at a_d = 0 it is not balanced)
+        params.update(deceleration=deceleration, hold_axial=True, hold_coning=True)
     A, B = model.linearize(x0, np.zeros(3), params, states=CYCLIC_STATES)
     f0 = model.rhs(0.0, x0, np.zeros(3), params)
     return A, B[:, :2], f0

@@ -314,7 +314,9 @@ class NonlinearModel:
             a moment tipping the payload toward +x, +y) and ``hold_axial`` (bool,
             default False: hold z_p at 0 by a constraint, as the linear model's axial
             reference does; with z_p free the frame's deceleration is a choice of
-            reference only and drops out of the motion).
+            reference only and drops out of the motion) and ``hold_coning`` (bool,
+            default False: hold the collective coning by a constraint, the linear
+            model's "held cone" for a state that is not balanced).
 
         Returns
         -------
@@ -388,13 +390,15 @@ class NonlinearModel:
         if pm is not None:
             F[1] += pm[0]
             F[5] += pm[1]
-        if params.get("hold_axial", False):
-            # the payload cg held on the frame's origin axially (the linear model's
-            # axial reference): a constraint force takes up the axial balance
-            M[9, :] = 0.0
-            M[:, 9] = 0.0
-            M[9, 9] = 1.0
-            F[9] = 0.0
+        # constraints (the linear model's): the payload cg held on the frame's origin
+        # axially, the cone held at its coning angle; the constraint force takes up
+        # the axial or collective balance
+        for key, i in (("hold_axial", 9), ("hold_coning", 8)):
+            if params.get(key, False):
+                M[i, :] = 0.0
+                M[:, i] = 0.0
+                M[i, i] = 1.0
+                F[i] = 0.0
         try:
             acc_gen = np.linalg.solve(M, F)
         except np.linalg.LinAlgError as exc:
