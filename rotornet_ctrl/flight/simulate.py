@@ -332,7 +332,7 @@ class _Loop:
 
 def fly(cond, schedule, gains=None, *, limits=None, gyro=None, disturbance=None,
         t_end=None, method="BDF", rtol=1e-5, output_rate=20.0, k_spin=2.0,
-        max_tilt=math.radians(30.0), n_azimuth=16, n_generator=4):
+        max_tilt=math.radians(30.0), initial_state=None, n_azimuth=16, n_generator=4):
     """Fly the nonlinear model along a schedule with the augmentation loop.
 
     Parameters
@@ -365,6 +365,9 @@ def fly(cond, schedule, gains=None, *, limits=None, gyro=None, disturbance=None,
     max_tilt : float
         The flight stops (``termination`` says so) when the payload tilt or the hub
         tilt relative to the payload reaches this (rad): the attitude has diverged.
+    initial_state : array_like, optional
+        The model's initial state (21,) instead of the steady state tilted by the
+        disturbance (e.g. a mode shape); the gyro filter starts at its attitude.
     n_azimuth, n_generator : int
         Quadrature of the net (:class:`NonlinearModel`).
 
@@ -401,6 +404,11 @@ def fly(cond, schedule, gains=None, *, limits=None, gyro=None, disturbance=None,
     # the whole vehicle tilted: payload attitude; hub and net follow (gamma = eta = 0)
     y0[1] = dist.tilt
     y0[15] = dist.tilt_rate
+    if initial_state is not None:
+        x0 = np.asarray(initial_state, dtype=float)
+        if x0.shape != (_NP,) or not np.all(np.isfinite(x0)):
+            raise ValueError(f"initial_state must be {_NP} finite numbers (STATE_NAMES)")
+        y0[:_NP] = x0
     y0[_NP:_NP + 2] = [y0[1], y0[5]]
     # absolute tolerances: 1e-7 rad (6e-6 deg) on angles, 1e-5 rad/s on rates (the
     # hub-on-mount rates are ~600 x its tilts), 1e-6 m and m/s, 1e-5 rad/s on the spin
