@@ -62,6 +62,7 @@ def _least_stable_whirl(cond):
     return ev[k], vec[:, k]
 
 
+@pytest.mark.slow
 def test_spiral_grows_at_the_linear_rate_in_a_frozen_window(cond):
     """Without augmentation, started on the least stable whirl's eigenvector (0.5 deg of
     payload tilt), the nonlinear model's payload tilt grows (or decays) at the linear
