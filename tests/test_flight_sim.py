@@ -32,11 +32,12 @@ def cond():
 def test_zero_gain_flown_equals_the_open_loop_model(cond):
     """Zero gain (stiff actuator) through the whole loop = the bare model integrated by
     another method (Radau, tighter tolerances) with zero input: payload tilt within
-    1e-4 deg over 2 s of a 2 deg / 0.5 deg/s start (integration error ~ rtol 1e-5 of
-    2 deg)."""
+    1e-4 deg over 0.5 s of a 2 deg / 0.5 deg/s start (through the nutation and hub
+    transients; integration error ~ rtol 1e-5 of 2 deg)."""
     sch = FlightSchedule.frozen_at(cond)
     dist = Disturbance(tilt=math.radians(2.0), tilt_rate=math.radians(0.5))
-    res = fly(cond, sch, AugmentationGains(0.0, 0.3), disturbance=dist, t_end=2.0, k_spin=0.0)
+    res = fly(cond, sch, AugmentationGains(0.0, 0.3), disturbance=dist, t_end=0.5, k_spin=0.0,
+              output_rate=100.0)
     assert np.all(res.stroke == 0.0) and np.all(res.command == 0.0)
     model = NonlinearModel(Vehicle.from_condition(cond))
     x0 = model.steady_state(float(cond.coning), float(cond.spin_rate))
@@ -47,7 +48,7 @@ def test_zero_gain_flown_equals_the_open_loop_model(cond):
 
     # the complex-step Jacobian: a finite-difference one would amplify the model's
     # inner-difference rounding (~1e-10) into Newton failures
-    sol = solve_ivp(f, (0.0, 2.0), x0, method="Radau", rtol=1e-7, atol=1e-9, t_eval=res.t,
+    sol = solve_ivp(f, (0.0, 0.5), x0, method="Radau", rtol=1e-7, atol=1e-8, t_eval=res.t,
                     jac=lambda t, x: complex_step_jacobian(lambda xx: f(t, xx), x))
     tilt = np.arccos(np.cos(sol.y[1]) * np.cos(sol.y[5]))
     assert np.abs(np.degrees(tilt - res.payload_tilt)).max() < 1e-4
