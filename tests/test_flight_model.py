@@ -119,3 +119,25 @@ def test_bad_input():
         dataclasses.replace(vh, net_moments=(1.0, 2.0, 1.0))
     with pytest.raises(ValueError, match="coning"):
         NonlinearModel(vh).steady_state(0.0, 40.0)
+
+
+def test_cg_offset_loads_the_payload_as_the_column_load_predicts():
+    """A lateral payload cg offset e: at the steady state the deceleration field's force
+    m_P a_d on the offset mass is a generalised moment -m_P a_d e on alpha_x (dz/dalpha_x
+    = -e); the model's initial accelerations equal M^-1 Q of the linear mass matrix
+    (1e-5: the neglected terms are O(e^2) and the rounding of the inner differences)."""
+    import dataclasses
+
+    from rotornet_ctrl.dynamics import matrices
+
+    cond = FlightCondition.report_default()
+    e = 0.01
+    vh = dataclasses.replace(Vehicle.from_condition(cond), payload_cg_offset=e)
+    model = NonlinearModel(vh)
+    x0 = model.steady_state(float(cond.coning), float(cond.spin_rate))
+    f = model.rhs(0.0, x0, np.zeros(3), dict(dynamic_pressure=float(cond.dynamic_pressure),
+                                             speed=float(cond.speed)))
+    Q = np.zeros(8)
+    Q[1] = -float(cond.payload_mass) * float(cond.deceleration) * e
+    expect = np.linalg.solve(matrices(cond).M, Q)
+    assert np.abs(f[10:18] - expect).max() < 1e-5 * np.abs(expect).max()
