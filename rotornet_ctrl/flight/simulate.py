@@ -22,10 +22,13 @@ The loop as it would be built (CR-247 Section IX, Figs 38-39):
   J_pol(beta) (d omega_ref/dt + k_spin (omega_ref - Omega)) (feed-forward plus
   proportional; J_pol the polar inertia of hub and coned net).
 
-Integration: ``scipy.integrate.solve_ivp`` with an implicit method (default
-``Radau``, order 5, error-controlled steps, finite-difference Jacobian), because
-the hub-on-mount modes (|lambda| ~ 600 rad/s, damped) are stiff against the
-slow attitude modes; states scaled by absolute tolerances (angles 1e-9 rad).
+Integration: ``scipy.integrate.solve_ivp`` with an implicit method (default ``BDF``,
+variable order 1-5, error-controlled steps, rtol 1e-5) and the closed-loop Jacobian by
+the complex step (``_Loop.jac``), because the hub-on-mount modes (|lambda| ~ 600
+rad/s, damped) are stiff against the slow attitude modes.  A finite-difference
+Jacobian does not work here: the model's inner differences carry ~1e-10 rounding
+noise, which it amplifies into failed Newton iterations.  Absolute tolerances per
+state (angles 1e-7 rad, rates 1e-5 rad/s, lengths 1e-6 m).
 """
 
 import dataclasses
