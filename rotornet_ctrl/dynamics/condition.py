@@ -357,6 +357,20 @@ class FlightCondition:
         return np.asarray(self.hub_mass, float) + self.net_inboard[0]
 
     @property
+    def hub_body(self):
+        """(mass, transverse inertia, polar inertia) of all that moves with the hub.
+
+        The hub's own plus the net inside the ring (:func:`net_inboard`: a flat disk,
+        its polar moment J_in and half of it about a diameter).  Units kg, kg m^2,
+        kg m^2.  The one place the linear model (:meth:`generated_arguments`) and the
+        nonlinear flight model take the hub from.
+        """
+        m_in, J_in = self.net_inboard
+        return (np.asarray(self.hub_mass, float) + m_in,
+                np.asarray(self.hub_transverse_inertia, float) + 0.5 * J_in,
+                np.asarray(self.hub_polar_inertia, float) + J_in)
+
+    @property
     def hub_polar_inertia_total(self):
         """Polar inertia spinning with the hub (kg m^2): the hub's own plus the inboard net's."""
         return np.asarray(self.hub_polar_inertia, float) + self.net_inboard[1]
@@ -391,10 +405,9 @@ class FlightCondition:
         """Return the arguments of the generated functions, in ``_generated.ARGUMENTS`` order."""
         mn = self.net_moments
         am = self.area_moments
-        m_in, J_in = self.net_inboard  # the net inside the ring moves with the hub
+        m_h, I_h, J_h = self.hub_body  # the net inside the ring moves with the hub
         vals = dict(m_P=self.payload_mass, I_P=self.payload_inertia, h=self.cg_height,
-                    m_h=self.hub_mass + m_in, I_h=self.hub_transverse_inertia + 0.5 * J_in,
-                    J_h=self.hub_polar_inertia + J_in, k_h=self.hub_stiffness,
+                    m_h=m_h, I_h=I_h, J_h=J_h, k_h=self.hub_stiffness,
                     c_h=self.hub_damping,
                     b=self.hub_radius, beta=self.coning, Omega=self.spin_rate,
                     qbar=self.dynamic_pressure, u=self.speed, a_d=self.deceleration,
