@@ -1,0 +1,842 @@
+"""The flight-stability model with a flexible membrane net (issue 13, beyond CR-247).
+
+CR-247 Section IX ends: "Coupling effects between in-plane and out-of-plane
+motions of the rotor disk must be included in order to obtain reliable results".
+This model replaces the 8-DOF model's rigid-generator cone by the coned membrane
+net of ``rotornet_ctrl.net.coned`` and a few of its own n = 1 vibration modes.
+
+Model
+-----
+*Steady state*: the coned membrane equilibrium (``net.solve_coned_at_beta``) at
+the hub coning angle, so the loading parameter ``B`` of eq (5), the drag
+coefficient (net, tabs and the flat hub cap) and therefore the dynamic pressure
+``qbar = B Omega^2 m_R / (2 pi R)`` (eq 5 with the Newtonian ``p = 2 qbar
+cos^2(beta)`` of eq 4) and the deceleration ``a_d = qbar C_D pi R^2 / m`` are the
+trajectory's own (the entry runner flies the same coned solution).
+
+*Coordinates* (real, plane x then plane y, as ``dynamics.COORDINATES``):
+``x_p, alpha_x, gamma_x, a_1..a_N, y_p, alpha_y, gamma_y, b_1..b_N``: payload cg
+lateral displacement (m), payload tilt and hub tilt relative to the payload
+(rad, the 8-DOF model's conventions, ``derivations/README.md``), and the
+amplitudes of N retained n = 1 net shapes relative to the hub (dimensionless).
+Shape k displaces the net material at non-rotating azimuth psi by
+``a_k (U_k cos psi e_r - V_k sin psi e_psi - W_k cos psi e_Z) + b_k (U_k sin psi
+e_r + V_k cos psi e_psi - W_k sin psi e_Z)`` (over R): the vibration model's
+harmonic field (``vibration.fem``: ``u_r = U cos, u_theta = -V sin, u_z = W cos``)
+turned by pi about x into this model's frame (Z upstream; the FE's z points
+downstream).  Material moves through the fixed shapes at the spin rate (its
+azimuth advances at Omega), so the shapes are multiblade coordinates and the model
+is time invariant; ``a + i b`` is the complex coordinate of the two-plane form.
+
+*Retained shapes*: the clamped-hub n = 1 modes of the prestressed spinning coned
+net (``vibration.modes``: quadratic elements, rotating frame, Coriolis, fibre
+extension and prestress stiffness), the ``n_shapes`` eigenvectors nearest zero,
+mass-orthonormalised (a Ritz basis: every retained eigenvector is reproduced
+exactly when hub and payload are held).
+
+*Energies and forces* (d'Alembert over the FE's own Gauss points times a uniform
+azimuth rule, the net's material positions written out exactly in the payload and
+hub rotations, linearised numerically):
+
+* kinetic energy of the net (mass per unit fibre length, tabs included) with the
+  spin as the azimuth rate of the material: mass, gyroscopic (Coriolis) and
+  centrifugal terms;
+* strain energy of the shapes relative to the hub: the FE's fibre-extension plus
+  prestress (geometric) stiffness, with the coned equilibrium's tension
+  (proportional to Omega^2);
+* the deceleration field ``a_d`` on the net mass;
+* Newtonian pressure on the perturbed membrane (``pressure_model="newtonian"``,
+  the default): ``p = rho (V_rel . n)^2`` on the exact perturbed normal with the
+  perturbed normal velocity, i.e. the pressure stiffness of the tilted normal
+  (follower part and the cos^2 magnitude change) and the aerodynamic damping.
+  ``"follower"`` keeps the static magnitude per unit current area (the vibration
+  model's default, the report's Section IX preload idealisation: no damping, no
+  magnitude change), for comparison and for the held-hub check;
+* the flat hub cap (r < b, C_p = 2, in C_D) as a Newtonian force along the hub
+  axis at the hub centre (so the drag the deceleration balances is the force the
+  model carries);
+* payload and hub (rigid bodies, hub spring and damper, the deceleration field on
+  their masses): the 8-DOF model's own generated terms with the net removed
+  (``_generated`` with zero net mass and area moments).
+
+Why Newtonian: the vibration work found the coned net's first flapping mode below
+1/rev with a follower pressure and above it with the Newtonian magnitude change
+(``tests/test_vibration.py::test_newtonian_pressure_stiffness_raises_flapping``).
+In flight the pressure *is* Newtonian (eq 4 is the report's own aerodynamic law,
+and Section VII's steady cone is computed with it), so the stability model takes
+the magnitude change and the rate terms that follow from it; the follower model
+is the report's vibration idealisation (no aerodynamic influence coefficients).
+
+What is left out (as in the 8-DOF model): collective (n = 0) and n >= 2 net motion
+(they do not couple to the payload's lateral motion in an axisymmetric vehicle;
+see :mod:`rotornet_ctrl.dynamics.flutter` for their own stability), axial and
+speed dynamics, skin friction, pressure on the payload, the deceleration field in
+the membrane's own equilibrium (``net.coned`` balances centrifugal force and
+pressure only: the field is m_R/m ~ 3 % of the pressure load), payload spin.
+
+Matrices depend on the cg height h as a quadratic polynomial (positions are linear
+in h): a build evaluates them at h/R = -1, 0, 1 and the condition assembles them
+for any h, spin rate, speed and vehicle, vectorised.  One build per coning angle
+and hub radius (:func:`membrane_build`, cached).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+
+import numpy as np
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl.errors import ComputationError
+
+from . import _generated as gen
+from .model import LinearMatrices
+
+__all__ = ["MembraneBuild", "membrane_build", "membrane_matrices", "membrane_condition_matrices",
+           "complex_matrices", "complex_eigenvalues", "membrane_coordinates",
+           "PRESSURE_MODELS", "DEFAULT_N_SHAPES", "DEFAULT_N_AZIMUTH", "steady_state"]
+
+#: Pressure models of the perturbed membrane (see the module docstring).
+PRESSURE_MODELS = ("newtonian", "follower")
+#: Retained n = 1 shapes by default (eigenvectors nearest zero, orthonormalised).
+DEFAULT_N_SHAPES = 4
+#: Azimuth points of the quadrature (exact for the trigonometric degree <= 7 of
+#: products of n = 1 fields with the frame rotations' first and second orders).
+DEFAULT_N_AZIMUTH = 12
+#: Elements along the net for the build (the vibration model's default is 48;
+#: 24 keeps a build near a second, and the convergence table shows < 1e-4 change).
+DEFAULT_N_ELEMENTS = 24
+
+# finite-difference steps of the inner derivatives (as tests/test_dynamics_nonlinear.py):
+# truncation ~h^4, rounding ~eps/h (Jacobians) and eps/h2^2 (accelerations).
+_H1, _H2 = 1e-4, 2e-4
+
+
+def membrane_coordinates(n_shapes):
+    """Return the coordinate names of the membrane model with ``n_shapes`` shapes."""
+    px = ("x_p", "alpha_x", "gamma_x") + tuple(f"a_{k + 1}" for k in range(n_shapes))
+    py = ("y_p", "alpha_y", "gamma_y") + tuple(f"b_{k + 1}" for k in range(n_shapes))
+    return px + py
+
+
+# ---------------------------------------------------------------------------
+# Kinematics (the 8-DOF model's frames: payload R_y(alpha_x) R_x(-alpha_y), hub
+# tilt relative to it likewise, hub centre h ahead of the payload cg)
+# ---------------------------------------------------------------------------
+
+
+def _Rx(a):
+    c, s = np.cos(a), np.sin(a)
+    o, z = np.ones_like(c), np.zeros_like(c)
+    return np.array([[o, z, z], [z, c, -s], [z, s, c]])
+
+
+def _Ry(a):
+    c, s = np.cos(a), np.sin(a)
+    o, z = np.ones_like(c), np.zeros_like(c)
+    return np.array([[c, z, s], [z, o, z], [-s, z, c]])
+
+
+def _frames(q, nb, h):
+    """Hub rotation, hub centre and payload cg for coordinates q (nb per plane)."""
+    RP = _Ry(q[1]) @ _Rx(-q[nb + 1])
+    RH = RP @ _Ry(q[2]) @ _Rx(-q[nb + 2])
+    cg = np.array([q[0], q[nb], 0.0 * q[0]])
+    hub = cg + h * RP[:, 2]
+    return RH, hub
+
+
+class _MembraneKinematics:
+    """Net material points: the reference membrane plus retained shapes, in the hub frame."""
+
+    def __init__(self, pts, n_shapes):
+        self.p = pts
+        self.ns = n_shapes
+        self.nb = 3 + n_shapes
+
+    def _local(self, q, psi, deriv):
+        p, ns, nb = self.p, self.ns, self.nb
+        a = q[3:3 + ns]
+        b = q[nb + 3:nb + 3 + ns]
+        cp, sp = np.cos(psi), np.sin(psi)        # psi: (P,) broadcast against (G,)
+        key = "d" if deriv else ""
+        U, V, W = p[key + "U"], p[key + "V"], p[key + "W"]      # (ns, G)
+        ca = np.einsum("k,kg->g", a, U)[:, None]
+        cb = np.einsum("k,kg->g", b, U)[:, None]
+        va = np.einsum("k,kg->g", a, V)[:, None]
+        vb = np.einsum("k,kg->g", b, V)[:, None]
+        wa = np.einsum("k,kg->g", a, W)[:, None]
+        wb = np.einsum("k,kg->g", b, W)[:, None]
+        ur = p[key + "r"][:, None] + ca * cp + cb * sp
+        up = -va * sp + vb * cp
+        uz = -p[key + "z"][:, None] - wa * cp - wb * sp
+        return np.array([ur * cp - up * sp, ur * sp + up * cp, uz + 0.0 * cp])
+
+    def pos(self, q, psi, h):
+        RH, hub = _frames(q, self.nb, h)
+        loc = self._local(q, psi, False)
+        return hub[:, None, None] + np.einsum("ij,j...->i...", RH, loc)
+
+    def pos_xi(self, q, psi, h):
+        RH, _ = _frames(q, self.nb, h)
+        return np.einsum("ij,j...->i...", RH, self._local(q, psi, True))
+
+
+class _RigidGeneratorKinematics:
+    """The 8-DOF model's net: rigid generators, exact rotations (the reduction check).
+
+    Mass points: two per generator at s = s_bar +- sigma with half the mass each,
+    which reproduce the moments Mn0..Mn2 exactly (the only ones the rigid
+    generators' kinetic energy and deceleration work contain); the pressure acts
+    on the Gauss-Legendre points of [0, L] (exact for the area moments A0..A3).
+    ``kappa`` 1: the rigid tilt (lead-lag turn sin(beta)(eta_x sin psi - eta_y cos psi)
+    about the steady cone normal); 0: flap only.
+    """
+
+    def __init__(self, b, beta, L, Mn, kappa):
+        self.b, self.beta, self.kappa = b, beta, kappa
+        self.nb = 4
+        self.ns = 1
+        m0, m1, m2 = Mn
+        sbar = m1 / m0
+        sig = math.sqrt(max(m2 / m0 - sbar * sbar, 0.0))
+        self.s_mass = np.array([sbar - sig, sbar + sig])
+        xg, wg = np.polynomial.legendre.leggauss(4)
+        self.s_area = 0.5 * L * (xg + 1)
+        self.w_area = 0.5 * L * wg
+        self.m_mass = np.array([m0 / 2, m0 / 2])
+
+    def _gen(self, q, psi, s):
+        beta, nb = self.beta, self.nb
+        psi = psi[None, :]
+        s = s[:, None]
+        th = beta + q[3] * np.cos(psi) + q[nb + 3] * np.sin(psi)
+        cp, sp_ = np.cos(psi), np.sin(psi)
+        zero = 0.0 * (th + psi + s)
+        g = np.array([np.cos(th) * cp + zero, np.cos(th) * sp_ + zero, -np.sin(th) + zero])
+        n0 = np.array([np.sin(beta) * cp + zero, np.sin(beta) * sp_ + zero,
+                       np.cos(beta) + zero])
+        lag = self.kappa * np.sin(beta) * (q[3] * sp_ - q[nb + 3] * cp)
+        ng = np.einsum("i...,i...->...", n0, g)
+        g = (g * np.cos(lag) + np.cross(n0, g, axis=0) * np.sin(lag)
+             + n0 * ng * (1 - np.cos(lag)))
+        er = np.array([cp + zero, sp_ + zero, zero])
+        return er, g
+
+    def pos_at(self, q, psi, h, s):
+        RH, hub = _frames(q, self.nb, h)
+        er, g = self._gen(q, psi, s)
+        loc = self.b * er + s[:, None] * g
+        return hub[:, None, None] + np.einsum("ij,j...->i...", RH, loc)
+
+    def pos_xi_at(self, q, psi, h, s):
+        RH, _ = _frames(q, self.nb, h)
+        _, g = self._gen(q, psi, s)
+        return np.einsum("ij,j...->i...", RH, g)
+
+
+# ---------------------------------------------------------------------------
+# Generalised forces by origin and their linearisation
+# ---------------------------------------------------------------------------
+
+
+def _fd1(fun, x, dx, h):
+    return (-fun(x + 2 * h * dx) + 8 * fun(x + h * dx) - 8 * fun(x - h * dx)
+            + fun(x - 2 * h * dx)) / (12 * h)
+
+
+def _fd2(fun, h):
+    return (-fun(2 * h) + 16 * fun(h) - 30 * fun(0.0) + 16 * fun(-h) - fun(-2 * h)) / (12 * h * h)
+
+
+def _net_forces(kin, x, h, psi, mass, area, pressure_model, p_ref, cap):
+    """Generalised forces of the net (and hub cap) by origin at unit parameters.
+
+    Omega = 1 (inertial part: Omega^0 terms vanish at q'' = 0, so the q' part is
+    the gyroscopic matrix and the q part the centrifugal one), qbar = 1 and u = 1
+    (aero: the qbar and qbar/u parts separate, the (velocity)^2 part is second
+    order), a_d = 1 (deceleration field).  ``mass``/``area``: (pos, pos_xi, weight)
+    callables for the mass and pressure point sets (weights (G, P)).
+    """
+    n = len(x) // 2
+    q, qd = x[:n], x[n:]
+    E = np.eye(n)
+    ez = np.array([0.0, 0.0, 1.0])
+    out = {}
+    pos_m, _, wm = mass
+    J = np.stack([_fd1(lambda qq: pos_m(qq, psi), q, E[i], _H1) for i in range(n)], -1)
+    acc = _fd2(lambda tau: pos_m(q + tau * qd, psi + tau), _H2)
+    out["inertia"] = -np.einsum("gp,igpa,igp->a", wm, J, acc)
+    out["decel"] = np.einsum("gp,igpa,i->a", wm, J, ez)
+    pos_a, pos_axi, wa = area
+    Ja = J if pos_a is pos_m else np.stack(
+        [_fd1(lambda qq: pos_a(qq, psi), q, E[i], _H1) for i in range(n)], -1)
+    r_x = pos_axi(q, psi)
+    r_p = _fd1(lambda pv: pos_a(q, pv), psi, 1.0, _H1)
+    Nv = np.cross(r_x, r_p, axis=0)
+    if pressure_model == "newtonian":
+        vel = np.einsum("igpa,a->igp", Ja, qd) + r_p
+        Vr = -ez[:, None, None] - vel
+        Vn = np.einsum("igp,igp->gp", Vr, Nv)
+        NN = np.einsum("igp,igp->gp", Nv, Nv)
+        f = -2.0 * Vn**2 / NN * Nv          # rho u^2 = 2 qbar
+    else:
+        f = -p_ref[:, None] * Nv            # fixed magnitude per unit current area
+    out["aero"] = np.einsum("gp,igpa,igp->a", wa, Ja, f)
+    if cap:
+        RH, hub = _frames(q, kin.nb, h)
+        Jh = np.stack([_fd1(lambda qq: _frames(qq, kin.nb, h)[1], q, E[i], _H1)
+                       for i in range(n)], -1)
+        out["cap"] = Jh.T @ (-cap * RH[:, 2])
+    return out
+
+
+def _complex_step(fun, n2):
+    tau = 1e-30
+    x0 = np.zeros(n2, dtype=complex)
+    cols = {}
+    for j in range(n2):
+        dx = x0.copy()
+        dx[j] = 1j * tau
+        for k, val in fun(dx).items():
+            cols.setdefault(k, []).append(np.imag(val) / tau)
+    return {k: np.stack(c, -1) for k, c in cols.items()}
+
+
+def _linearise(kin, h, psi, mass, area, pressure_model, p_ref, cap):
+    """Unit matrices {M, G, K_cf, K_decel, K_aero, D_aero, K_cap} at cg height h."""
+    n = 2 * kin.nb
+    pos_m, _, wm = mass
+    E = np.eye(n)
+    J = np.stack([_fd1(lambda qq: pos_m(qq, psi), np.zeros(n), E[i], _H1) for i in range(n)],
+                 -1)
+    M = np.einsum("gp,igpa,igpb->ab", wm, J, J)
+    jac = _complex_step(lambda x: _net_forces(kin, x, h, psi, mass, area, pressure_model,
+                                              p_ref, cap), 2 * n)
+    out = {"M": 0.5 * (M + M.T)}
+    out["G"] = -jac["inertia"][:, n:]
+    out["K_cf"] = -jac["inertia"][:, :n]
+    out["K_decel"] = -jac["decel"][:, :n]
+    out["K_aero"] = -jac["aero"][:, :n]
+    out["D_aero"] = -jac["aero"][:, n:]
+    out["K_cap"] = -jac["cap"][:, :n] if "cap" in jac else np.zeros((n, n))
+    return out
+
+
+# ---------------------------------------------------------------------------
+# The membrane build (one per coning angle, hub radius and options)
+# ---------------------------------------------------------------------------
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class MembraneBuild:
+    """Unit matrices of the membrane net at one coning angle (nondimensional).
+
+    Lengths over the effective radius R, masses over the net mass m_R (net plus
+    tabs), Omega = 1, qbar = 1 (in m_R Omega^2 / R units... see ``scale``), u = 1.
+
+    Attributes
+    ----------
+    design : NetDesign
+        The net (hub ring included).
+    coning_deg : float
+        Hub coning angle (deg).
+    loading : float
+        Loading parameter B of eq (5) of the coned equilibrium.
+    drag_coefficient : float
+        C_D of net, tabs and hub cap on q pi R^2 (the coned solution's).
+    drag_coefficient_net : float
+        The net's and tabs' share.
+    n_shapes : int
+        Retained shapes N (complex coordinates 3 + N).
+    pressure_model : str
+        "newtonian" or "follower".
+    coordinates : tuple of str
+        Coordinate names (:func:`membrane_coordinates`).
+    poly : dict
+        ``{part: array (3, n, n)}``: coefficients c0, c1, c2 of the part as
+        ``c0 + c1 (h/R) + c2 (h/R)^2`` (M, G, K_cf, K_decel, K_aero, D_aero, K_cap);
+        ``K_strain`` (n, n), independent of h.
+    shape_frequencies_per_rev : numpy.ndarray
+        Rotating-frame frequencies (cycles/rev) of the FE eigenvectors retained.
+    n_elements : int
+        FE elements along the net.
+    n_azimuth : int
+        Azimuth quadrature points.
+    net_axial_force : float
+        Axial Newtonian force of net and tabs at qbar = 1, R = 1 (its ratio to pi
+        is the net's C_D: a check against the coned solution's).
+    """
+
+    design: object
+    coning_deg: float
+    loading: float
+    drag_coefficient: float
+    drag_coefficient_net: float
+    n_shapes: int
+    pressure_model: str
+    coordinates: tuple
+    poly: dict
+    shape_frequencies_per_rev: np.ndarray
+    n_elements: int
+    n_azimuth: int
+    net_axial_force: float
+
+    def part(self, name, h_over_R):
+        """Return a part at cg height h/R (broadcast: (..., n, n))."""
+        c = self.poly[name]
+        if name == "K_strain":
+            return c
+        x = np.asarray(h_over_R, dtype=float)[..., None, None]
+        return c[0] + c[1] * x + c[2] * x * x
+
+
+def _gauss_points(regions, mesh, vecs, nn, free, rr, mtot):
+    """Per Gauss point: r, z, derivatives, mass per unit xi, shape fields (over R, m_R)."""
+    from rotornet_ctrl.vibration import fem
+
+    gx, gw = np.polynomial.legendre.leggauss(5)
+    N, dN = fem._shape(gx)
+    full = np.zeros((3 * nn, vecs.shape[1]))
+    full[free, :] = vecs
+    cols = {k: [] for k in ("r", "z", "dr", "dz", "m", "w", "U", "V", "W", "dU", "dV", "dW",
+                            "beta")}
+    for k, nodes, a, b in mesh.elements:
+        jac = 0.5 * (b - a)
+        xg = 0.5 * (a + b) + jac * gx
+        c = regions[k].coeffs(xg)
+        cols["r"].append(c["r"] / rr)
+        cols["z"].append(c["z"] / rr)
+        cols["dr"].append(c["g_r"] / rr)
+        cols["dz"].append(c["g_z"] / rr)
+        cols["m"].append(c["m"] / mtot)
+        cols["w"].append(gw * jac)
+        cols["beta"].append(np.arctan2(c["g_z"], c["g_r"]))
+        for f, name in enumerate("UVW"):
+            nodal = full[3 * nodes + f, :] / rr          # (3, ns)
+            cols[name].append((N @ nodal).T)
+            cols["d" + name].append(((dN / jac) @ nodal).T)
+    out = {k: np.concatenate(val, axis=-1) for k, val in cols.items()}
+    return out
+
+
+def _ritz_basis(M, q, n_shapes):
+    """Mass-orthonormal basis of the first eigenvectors (near-dependent ones dropped)."""
+    basis = []
+    for j in range(q.shape[1]):
+        x = np.real_if_close(q[:, j])
+        x = np.real(x)
+        for y in basis:
+            x = x - (y @ M @ x) * y
+        nrm = math.sqrt(max(float(x @ M @ x), 0.0))
+        if nrm > 1e-6 * math.sqrt(float(np.real(q[:, j]) @ M @ np.real(q[:, j])) + 1e-300):
+            basis.append(x / nrm)
+        if len(basis) == n_shapes:
+            break
+    if len(basis) < n_shapes:
+        raise ComputationError(f"only {len(basis)} independent n = 1 shapes found "
+                               f"(n_shapes = {n_shapes})")
+    return np.array(basis).T
+
+
+@functools.lru_cache(maxsize=64)
+def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_azimuth,
+                  modulus_over_stress, shape_source):
+    from rotornet_ctrl.vibration import fem
+    from rotornet_ctrl.vibration import modes as vm
+
+    rr = design.effective_radius_over_Rref()
+    mtot = design.total_mass()
+    if coning_deg > 0:
+        sol = vm._coned_solution(design, beta=math.radians(coning_deg))
+        regions = vm._coned_regions(sol, n_elements, modulus_over_stress,
+                                    shape_source == "newtonian")
+        B, cd, cd_net = sol.loading, sol.drag_coefficient, sol.drag_coefficient_net
+        cap_cd = sol.hub_cap_drag_coefficient
+    else:
+        regions = vm._flat_regions(design, n_elements, modulus_over_stress)
+        B, cd, cd_net, cap_cd = 0.0, 2.0, 2.0 * (1 - design.hub_radius_over_R**2), \
+            2.0 * design.hub_radius_over_R**2
+    if vm._lumped(design, fem.build_mesh(regions)):
+        raise ValueError("design: point tip masses (tab_radius_increase = 0 with tip mass) are "
+                         "not in the membrane model; allowed: a net with tabs or without tips")
+    mesh = fem.build_mesh(regions)
+    mats = fem.assemble(regions, mesh, 1, 1.0)
+    lam, q = fem.solve_quadratic(mats.M, mats.H, mats.K, n_wanted=2 * n_shapes + 4)
+    keep = np.abs(lam.imag) < 1e-6 * np.maximum(np.abs(lam.real), 1.0)
+    lam, q = lam[keep], q[:, keep]
+    basis = _ritz_basis(mats.M, q, n_shapes)
+    # strain energy only: no spin, no pressure (the model writes those itself)
+    unloaded = [dataclasses.replace(r, coeffs=_strain_only(r.coeffs)) for r in regions]
+    Ks = fem.assemble(unloaded, mesh, 1, 0.0).K
+    # FE energies are theta averages over the whole ring: (1/2) of a field's amplitude^2.
+    # Units: FE energy rho_e a_f R_ref^3 omega^2 (fields in R_ref); here m_R R^2 Omega^2
+    # with fields over R: a factor 1 / (mtot rr^2).
+    Kmodal = 0.5 * basis.T @ Ks @ basis / (mtot * rr * rr)
+    pts = _gauss_points(regions, mesh, basis, mats.n_nodes, mats.free, rr, mtot)
+    kin = _MembraneKinematics(pts, n_shapes)
+    psi = 2 * np.pi * np.arange(n_azimuth) / n_azimuth
+    wm = (pts["m"] * pts["w"])[:, None] * np.full(n_azimuth, 1.0 / n_azimuth)[None, :]
+    wa = pts["w"][:, None] * np.full(n_azimuth, 2 * np.pi / n_azimuth)[None, :]
+    p_ref = 2.0 * np.cos(pts["beta"]) ** 2
+    # static axial force of the net at qbar = 1 (a check of the quadrature against C_D)
+    f0 = _net_forces(kin, np.zeros(4 * kin.nb), 0.0, psi,
+                     (lambda qq, ps: kin.pos(qq, ps, 0.0), None, wm),
+                     (lambda qq, ps: kin.pos(qq, ps, 0.0), lambda qq, ps: kin.pos_xi(qq, ps, 0.0),
+                      wa), "newtonian", p_ref, 0.0)
+    r_x = kin.pos_xi(np.zeros(2 * kin.nb), psi, 0.0)
+    r_p = _fd1(lambda pv: kin.pos(np.zeros(2 * kin.nb), pv, 0.0), psi, 1.0, _H1)
+    Nv = np.cross(r_x, r_p, axis=0)
+    axial = float(np.sum(wa * 2.0 * Nv[2] ** 2 / np.sum(Nv * Nv, axis=0) * Nv[2]))
+    del f0
+    polys = {}
+    vals = []
+    for hh in (-1.0, 0.0, 1.0):
+        mass = (lambda qq, ps, hh=hh: kin.pos(qq, ps, hh), None, wm)
+        area = (mass[0], lambda qq, ps, hh=hh: kin.pos_xi(qq, ps, hh), wa)
+        vals.append(_linearise(kin, hh, psi, mass, area, pressure_model, p_ref,
+                               math.pi * cap_cd))
+    for k in vals[0]:
+        fm, f0_, fp = (vv[k] for vv in vals)
+        polys[k] = np.array([f0_, 0.5 * (fp - fm), 0.5 * (fp + fm) - f0_])
+    nb = kin.nb
+    Kst = np.zeros((2 * nb, 2 * nb))
+    Kst[3:nb, 3:nb] = Kmodal
+    Kst[nb + 3:, nb + 3:] = Kmodal
+    polys["K_strain"] = Kst
+    fr = np.abs(lam.real[:n_shapes])   # lambda is over omega: cycles per revolution
+    return MembraneBuild(design=design, coning_deg=float(coning_deg), loading=float(B),
+                         drag_coefficient=float(cd), drag_coefficient_net=float(cd_net),
+                         n_shapes=n_shapes, pressure_model=pressure_model,
+                         coordinates=membrane_coordinates(n_shapes), poly=polys,
+                         shape_frequencies_per_rev=fr, n_elements=n_elements,
+                         n_azimuth=n_azimuth, net_axial_force=axial)
+
+
+def _strain_only(coeffs):
+    def f(x):
+        c = dict(coeffs(x))
+        c["pressure"] = np.zeros_like(np.asarray(x, dtype=float))
+        c["dpressure"] = np.zeros_like(np.asarray(x, dtype=float))
+        return c
+    return f
+
+
+def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
+                   pressure_model="newtonian", n_elements=DEFAULT_N_ELEMENTS,
+                   n_azimuth=DEFAULT_N_AZIMUTH, modulus_over_stress=None,
+                   shape_source="follower"):
+    """Build the membrane net's unit matrices at one hub coning angle (cached).
+
+    Parameters
+    ----------
+    coning_deg : float
+        Hub coning angle beta_b (deg), in [0, 45].
+    design : NetDesign, optional
+        The net; ``net.STANDARD_NET`` (b/R = 0.15) by default.
+    n_shapes : int, optional
+        Retained n = 1 shapes (>= 1).
+    pressure_model : {"newtonian", "follower"}, optional
+        Pressure on the perturbed membrane (module docstring).
+    n_elements : int, optional
+        Quadratic elements along the net (>= 4).
+    n_azimuth : int, optional
+        Azimuth quadrature points (>= 8).
+    modulus_over_stress : float, optional
+        Fibre modulus over s_ref (> 1); the vibration model's default.
+    shape_source : {"follower", "newtonian"}, optional
+        Pressure model of the FE problem whose eigenvectors are the Ritz shapes.
+
+    Returns
+    -------
+    MembraneBuild
+
+    Raises
+    ------
+    ValueError
+        For a bad parameter (named).
+    ComputationError
+        If the coned equilibrium or the eigen solution fails.
+    """
+    from rotornet_ctrl.net import STANDARD_NET, NetDesign
+    from rotornet_ctrl.vibration.modes import DEFAULT_MODULUS_OVER_STRESS
+
+    design = STANDARD_NET if design is None else design
+    if not isinstance(design, NetDesign):
+        raise ValueError(f"design = {design!r} must be a NetDesign")
+    cd = v.check_range("coning_deg", coning_deg, 0.0, 45.0, "deg")
+    v.check_choice("pressure_model", pressure_model, PRESSURE_MODELS)
+    v.check_choice("shape_source", shape_source, PRESSURE_MODELS)
+    ns = _int_at_least("n_shapes", n_shapes, 1)
+    ne = _int_at_least("n_elements", n_elements, 4)
+    na = _int_at_least("n_azimuth", n_azimuth, 8)
+    ratio = DEFAULT_MODULUS_OVER_STRESS if modulus_over_stress is None else \
+        v.check_range("modulus_over_stress", modulus_over_stress, 1.0, math.inf, lo_open=True)
+    return _build_cached(design, float(cd), ns, pressure_model, ne, na, float(ratio),
+                         shape_source)
+
+
+def _int_at_least(name, value, lo):
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < lo:
+        raise ValueError(f"{name} = {value!r} must be an integer >= {lo}")
+    return int(value)
+
+
+# ---------------------------------------------------------------------------
+# Conditions
+# ---------------------------------------------------------------------------
+
+
+def steady_state(build, spin_rate, net_mass, net_radius, total_mass):
+    """Return the membrane equilibrium's (qbar, a_d) at a spin rate (Pa, m/s^2).
+
+    ``qbar = B Omega^2 m_R / (2 pi R)`` (eq 5 with eq 4's ``p = 2 qbar cos^2``) and
+    ``a_d = qbar C_D pi R^2 / m`` (C_D of net, tabs and hub cap); arrays broadcast.
+    """
+    Om = np.asarray(spin_rate, dtype=float)
+    R = np.asarray(net_radius, dtype=float)
+    q = build.loading * Om**2 * np.asarray(net_mass, float) / (2 * np.pi * R)
+    a = q * build.drag_coefficient * np.pi * R**2 / np.asarray(total_mass, float)
+    return q, a
+
+
+def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia, cg_height,
+                      hub_mass, hub_transverse_inertia, hub_polar_inertia, hub_stiffness,
+                      hub_damping, net_mass, net_radius, dynamic_pressure=None,
+                      deceleration=None):
+    """Return the second-order matrices of the membrane model (SI; arrays broadcast).
+
+    Parameters
+    ----------
+    build : MembraneBuild
+        From :func:`membrane_build` (coning angle, hub radius b/R of its design).
+    spin_rate : float or array_like
+        Spin rate Omega (rad/s).
+    speed : float or array_like
+        Flight speed u (m/s).
+    payload_mass, payload_inertia : float or array_like
+        Payload mass (kg) and pitch inertia about its cg (kg m^2).
+    cg_height : float or array_like
+        Payload cg aft of the hub plane h (m).
+    hub_mass, hub_transverse_inertia, hub_polar_inertia : float or array_like
+        Hub mass (kg), transverse and polar inertias (kg m^2).
+    hub_stiffness, hub_damping : float or array_like
+        Hub tilt spring (N m/rad) and damper (N m s/rad).
+    net_mass, net_radius : float or array_like
+        Net mass m_R (net and tabs, kg) and effective radius R (m).
+    dynamic_pressure, deceleration : float or array_like, optional
+        Steady qbar (Pa) and a_d (m/s^2); the membrane equilibrium's
+        (:func:`steady_state`) by default.
+
+    Returns
+    -------
+    LinearMatrices
+        M, D, G, K, Kc, B (hub moments), C (gyros) over ``build.coordinates``;
+        ``parts`` by origin.
+    """
+    Om = np.asarray(spin_rate, float)
+    R = np.asarray(net_radius, float)
+    mR = np.asarray(net_mass, float)
+    mP, IP = np.asarray(payload_mass, float), np.asarray(payload_inertia, float)
+    h = np.asarray(cg_height, float)
+    mh = np.asarray(hub_mass, float)
+    total = mP + mh + mR
+    q0, a0 = steady_state(build, Om, mR, R, total)
+    qbar = q0 if dynamic_pressure is None else np.asarray(dynamic_pressure, float)
+    a_d = a0 if deceleration is None else np.asarray(deceleration, float)
+    u = np.asarray(speed, float)
+    b = build.design.hub_radius_over_R * R
+    shape = np.broadcast_shapes(Om.shape, R.shape, mR.shape, mP.shape, IP.shape, h.shape,
+                                mh.shape, qbar.shape, a_d.shape, u.shape,
+                                np.shape(hub_stiffness), np.shape(hub_damping),
+                                np.shape(hub_transverse_inertia), np.shape(hub_polar_inertia))
+    nb = 3 + build.n_shapes
+    n = 2 * nb
+    S = np.ones(shape + (n,))
+    S[..., 0] = 1.0 / np.broadcast_to(R, shape)
+    S[..., nb] = S[..., 0]
+    SS = S[..., :, None] * S[..., None, :]
+    hR = h / R
+    e = lambda x: np.broadcast_to(np.asarray(x, float), shape)[..., None, None]  # noqa: E731
+    parts = {
+        "M_net": e(mR * R**2) * build.part("M", hR) * SS,
+        "G_net": e(mR * R**2 * Om) * build.part("G", hR) * SS,
+        "K_inertia_net": e(mR * R**2 * Om**2) * build.part("K_cf", hR) * SS,
+        "K_strain": e(mR * R**2 * Om**2) * build.part("K_strain", hR) * SS,
+        "K_decel_net": e(a_d * mR * R) * build.part("K_decel", hR) * SS,
+        "K_aero": e(qbar * R**3) * build.part("K_aero", hR) * SS,
+        "D_aero": e(qbar / u * R**4) * build.part("D_aero", hR) * SS,
+        "K_cap": e(qbar * R**3) * build.part("K_cap", hR) * SS,
+    }
+    # payload and hub: the generated 8-DOF terms with no net (zero moments)
+    zero = np.zeros(shape)
+    args = dict(m_P=mP, I_P=IP, h=h, m_h=mh, I_h=hub_transverse_inertia, J_h=hub_polar_inertia,
+                k_h=hub_stiffness, c_h=hub_damping, b=b, beta=math.radians(build.coning_deg),
+                Omega=Om, qbar=qbar, u=u, a_d=a_d, Mn0=zero, Mn1=zero, Mn2=zero, A0=zero,
+                A1=zero, A2=zero, A3=zero)
+    g = dict(zip(gen.MATRICES, gen.linear_matrices(
+        *[np.broadcast_to(np.asarray(args[k], float), shape) for k in gen.ARGUMENTS]),
+        strict=True))
+    idx = [0, 1, 2, nb, nb + 1, nb + 2]
+    src = [0, 1, 2, 4, 5, 6]
+
+    def embed(A):
+        out = np.zeros(shape + (n, n))
+        out[..., np.ix_(idx, idx)[0], np.ix_(idx, idx)[1]] = A[..., np.ix_(src, src)[0],
+                                                              np.ix_(src, src)[1]]
+        return out
+
+    for k in ("M", "G", "D_hub", "K_inertia", "K_decel", "K_spring"):
+        parts[k + "_body"] = embed(g[k])
+    M = parts["M_net"] + parts["M_body"]
+    G = parts["G_net"] + parts["G_body"]
+    D = parts["D_aero"] + parts["D_hub_body"]
+    Ktot = sum(parts[k] for k in ("K_inertia_net", "K_strain", "K_decel_net", "K_aero", "K_cap",
+                                  "K_inertia_body", "K_decel_body", "K_spring_body"))
+    Kt = np.swapaxes(Ktot, -1, -2)
+    Bm = np.zeros(shape + (n, 2))
+    Bm[..., 2, 0] = 1.0
+    Bm[..., nb + 2, 1] = 1.0
+    C = np.zeros(shape + (2, n))
+    C[..., 0, 1] = 1.0
+    C[..., 1, nb + 1] = 1.0
+    return LinearMatrices(M=0.5 * (M + np.swapaxes(M, -1, -2)), D=D, G=G, K=0.5 * (Ktot + Kt),
+                          Kc=0.5 * (Ktot - Kt), B=Bm, C=C, parts=parts,
+                          coordinates=build.coordinates)
+
+
+def membrane_condition_matrices(cond, build=None, **build_options):
+    """Return the membrane model at a FlightCondition's vehicle, coning, spin and speed.
+
+    The condition's own dynamic pressure and deceleration (its rigid-cone
+    equilibrium) are *not* used: the membrane equilibrium's are
+    (:func:`steady_state`), the trajectory's own.
+
+    Parameters
+    ----------
+    cond : FlightCondition
+        Scalar or batched condition with one coning angle (rad) and hub radius
+        ratio b/R (SI fields).
+    build : MembraneBuild, optional
+        A build at the condition's coning angle and hub ratio; made if absent.
+    **build_options
+        Passed to :func:`membrane_build`.
+
+    Returns
+    -------
+    LinearMatrices
+    """
+    beta = np.unique(np.round(np.degrees(np.asarray(cond.coning, float)).ravel(), 9))
+    bR = np.unique(np.round((np.asarray(cond.hub_radius, float)
+                             / np.asarray(cond.net_radius, float)).ravel(), 9))
+    if len(beta) != 1 or len(bR) != 1:
+        raise ValueError("cond: the membrane model needs one coning angle and one hub ratio b/R "
+                         f"per call, got {len(beta)} and {len(bR)}")
+    if build is None:
+        design = dataclasses.replace(cond.design, hub_radius_over_R=float(bR[0]))
+        build = membrane_build(float(beta[0]), design, **build_options)
+    elif abs(build.design.hub_radius_over_R - bR[0]) > 1e-9 or \
+            abs(build.coning_deg - beta[0]) > 1e-9:
+        raise ValueError(f"build is for {build.coning_deg} deg, b/R = "
+                         f"{build.design.hub_radius_over_R}; cond is {beta[0]} deg, b/R = {bR[0]}")
+    return membrane_matrices(
+        build, spin_rate=cond.spin_rate, speed=cond.speed, payload_mass=cond.payload_mass,
+        payload_inertia=cond.payload_inertia, cg_height=cond.cg_height, hub_mass=cond.hub_mass,
+        hub_transverse_inertia=cond.hub_transverse_inertia,
+        hub_polar_inertia=cond.hub_polar_inertia, hub_stiffness=cond.hub_stiffness,
+        hub_damping=cond.hub_damping, net_mass=cond.net_mass, net_radius=cond.net_radius)
+
+
+def complex_matrices(lm):
+    """Return the complex second-order form (M, C, K, B, C_out) of a two-plane model.
+
+    Every real matrix is ``[[P, -Q], [Q, P]]`` over (plane x, plane y); the complex
+    form is ``P + i Q`` on ``X = x + i y``.
+    """
+    n = lm.M.shape[-1] // 2
+
+    def cx(A):
+        return A[..., :n, :n] + 1j * A[..., n:, :n]
+
+    return (cx(lm.M), cx(lm.velocity), cx(lm.stiffness),
+            lm.B[..., :n, 0:1] + 1j * lm.B[..., n:, 0:1],
+            lm.C[..., 0:1, :n] + 1j * lm.C[..., 1:2, :n])
+
+
+def complex_eigenvalues(lm):
+    """Return the complex-form eigenvalues (1/s), shape (..., 2 (3 + N)).
+
+    Positive imaginary part: whirl with the spin (progressive).  The real model's
+    eigenvalues are these and their conjugates.
+    """
+    Mc, Cc, Kc, _, _ = complex_matrices(lm)
+    n = Mc.shape[-1]
+    shape = Mc.shape[:-2]
+    try:
+        MiK = np.linalg.solve(Mc, Kc)
+        MiC = np.linalg.solve(Mc, Cc)
+    except np.linalg.LinAlgError as exc:
+        raise ComputationError(f"singular mass matrix: {exc}") from None
+    A = np.zeros(shape + (2 * n, 2 * n), dtype=complex)
+    A[..., :n, n:] = np.eye(n)
+    A[..., n:, :n] = -MiK
+    A[..., n:, n:] = -MiC
+    ev = np.linalg.eigvals(A)
+    if not np.all(np.isfinite(ev)):
+        raise ComputationError("non-finite eigenvalue of the membrane model")
+    return ev
+
+
+# ---------------------------------------------------------------------------
+# The rigid-generator reduction (the 8-DOF model through this machinery)
+# ---------------------------------------------------------------------------
+
+
+def rigid_generator_matrices(cond, n_azimuth=DEFAULT_N_AZIMUTH):
+    """Return the 8-DOF model rebuilt with this module's machinery (rigid generators).
+
+    The net's shapes replaced by the 8-DOF model's rigid generators (exact
+    rotations, ``cond.net_tilt``), its mass and area moments
+    (``cond.generated_arguments``), the payload and hub terms as in
+    :func:`membrane_matrices`, no hub cap and no strain energy: the reduction
+    check against :func:`rotornet_ctrl.dynamics.matrices` (scalar ``cond``).
+
+    Returns
+    -------
+    LinearMatrices
+        Over ``dynamics.COORDINATES``.
+    """
+    if cond.shape != ():
+        raise ValueError(f"cond must be a single condition, got shape {cond.shape}")
+    a = dict(zip(gen.ARGUMENTS, (float(x) for x in cond.generated_arguments()), strict=True))
+    kin = _RigidGeneratorKinematics(a["b"], a["beta"], float(cond.net_radius - cond.hub_radius),
+                                    (a["Mn0"], a["Mn1"], a["Mn2"]),
+                                    1.0 if cond.net_tilt == "rigid" else 0.0)
+    psi = 2 * np.pi * np.arange(n_azimuth) / n_azimuth
+    h = a["h"]
+    wm = kin.m_mass[:, None] * np.full(n_azimuth, 1.0 / n_azimuth)[None, :]
+    wa = kin.w_area[:, None] * np.full(n_azimuth, 2 * np.pi / n_azimuth)[None, :]
+    mass = (lambda qq, ps: kin.pos_at(qq, ps, h, kin.s_mass), None, wm)
+    area = (lambda qq, ps: kin.pos_at(qq, ps, h, kin.s_area),
+            lambda qq, ps: kin.pos_xi_at(qq, ps, h, kin.s_area), wa)
+    un = _linearise(kin, h, psi, mass, area, "newtonian", None, 0.0)
+    Om, qbar, u, a_d = a["Omega"], a["qbar"], a["u"], a["a_d"]
+    zero = {k: 0.0 for k in ("Mn0", "Mn1", "Mn2", "A0", "A1", "A2", "A3")}
+    g = dict(zip(gen.MATRICES, gen.linear_matrices(*[np.asarray({**a, **zero}[k], float)
+                                                     for k in gen.ARGUMENTS]), strict=True))
+    M = un["M"] + g["M"]
+    G = Om * un["G"] + g["G"]
+    D = qbar / u * un["D_aero"] + g["D_hub"]
+    Ktot = (Om**2 * un["K_cf"] + a_d * un["K_decel"] + qbar * un["K_aero"] + g["K_inertia"]
+            + g["K_decel"] + g["K_spring"])
+    from .model import COORDINATES, _assemble
+
+    ref = _assemble(cond.generated_arguments(), cond.net_tilt)
+    parts = {"net_M": un["M"], "net_G": Om * un["G"], "net_D_aero": qbar / u * un["D_aero"],
+             "net_K_inertia": Om**2 * un["K_cf"], "net_K_decel": a_d * un["K_decel"],
+             "net_K_aero": qbar * un["K_aero"]}
+    return LinearMatrices(M=0.5 * (M + M.T), D=D, G=G, K=0.5 * (Ktot + Ktot.T),
+                          Kc=0.5 * (Ktot - Ktot.T), B=ref.B, C=ref.C, parts=parts,
+                          coordinates=COORDINATES)
