@@ -151,16 +151,18 @@ def _frames(q, nb, h):
 class _MembraneKinematics:
     """Net material points: the reference membrane plus retained shapes, in the hub frame."""
 
-    def __init__(self, pts, n_shapes):
+    def __init__(self, pts, n_shapes, harmonic=1):
         self.p = pts
         self.ns = n_shapes
         self.nb = 3 + n_shapes
+        self.n = harmonic
 
     def _local(self, q, psi, deriv):
         p, ns, nb = self.p, self.ns, self.nb
         a = q[3:3 + ns]
         b = q[nb + 3:nb + 3 + ns]
         cp, sp = np.cos(psi), np.sin(psi)        # psi: (P,) broadcast against (G,)
+        cn, sn = np.cos(self.n * psi), np.sin(self.n * psi)   # the field's harmonic
         key = "d" if deriv else ""
         U, V, W = p[key + "U"], p[key + "V"], p[key + "W"]      # (ns, G)
         ca = np.einsum("k,kg->g", a, U)[:, None]
@@ -169,9 +171,9 @@ class _MembraneKinematics:
         vb = np.einsum("k,kg->g", b, V)[:, None]
         wa = np.einsum("k,kg->g", a, W)[:, None]
         wb = np.einsum("k,kg->g", b, W)[:, None]
-        ur = p[key + "r"][:, None] + ca * cp + cb * sp
-        up = -va * sp + vb * cp
-        uz = -p[key + "z"][:, None] - wa * cp - wb * sp
+        ur = p[key + "r"][:, None] + ca * cn + cb * sn
+        up = -va * sn + vb * cn
+        uz = -p[key + "z"][:, None] - wa * cn - wb * sn
         return np.array([ur * cp - up * sp, ur * sp + up * cp, uz + 0.0 * cp])
 
     def pos(self, q, psi, h):
@@ -368,6 +370,12 @@ class MembraneBuild:
     net_axial_force : float
         Axial Newtonian force of net and tabs at qbar = 1, R = 1 (its ratio to pi
         is the net's C_D: a check against the coned solution's).
+    harmonic : int
+        Circumferential harmonic n of the shapes (1 couples to payload and hub).
+    held_only : bool
+        Built for the held hub only (h-dependence not evaluated; flutter analysis).
+    modulus_over_stress : float
+        Fibre modulus over s_ref.
     """
 
     design: object
@@ -383,6 +391,9 @@ class MembraneBuild:
     n_elements: int
     n_azimuth: int
     net_axial_force: float
+    harmonic: int = 1
+    held_only: bool = False
+    modulus_over_stress: float = 250.0
 
     def part(self, name, h_over_R):
         """Return a part at cg height h/R (broadcast: (..., n, n))."""
@@ -425,13 +436,21 @@ def _gauss_points(regions, mesh, vecs, nn, free, rr, mtot):
 def _ritz_basis(M, q, n_shapes):
     """Mass-orthonormal basis of the first eigenvectors (near-dependent ones dropped)."""
     basis = []
+    cands = []
     for j in range(q.shape[1]):
-        x = np.real_if_close(q[:, j])
-        x = np.real(x)
-        for y in basis:
-            x = x - (y @ M @ x) * y
+        z = q[:, j]
+        # real up to a phase at a real eigenvalue; otherwise both parts span the pair
+        z = z / (z[np.argmax(np.abs(z))] / abs(z[np.argmax(np.abs(z))]))
+        cands += [z.real, z.imag]
+    for x in cands:
+        x0 = math.sqrt(max(float(x @ M @ x), 0.0))
+        if x0 == 0.0:
+            continue
+        for _ in range(2):                      # Gram-Schmidt, twice for round-off
+            for y in basis:
+                x = x - (y @ M @ x) * y
         nrm = math.sqrt(max(float(x @ M @ x), 0.0))
-        if nrm > 1e-6 * math.sqrt(float(np.real(q[:, j]) @ M @ np.real(q[:, j])) + 1e-300):
+        if nrm > 1e-6 * x0:
             basis.append(x / nrm)
         if len(basis) == n_shapes:
             break
@@ -441,9 +460,9 @@ def _ritz_basis(M, q, n_shapes):
     return np.array(basis).T
 
 
-@functools.lru_cache(maxsize=64)
+@functools.lru_cache(maxsize=256)
 def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_azimuth,
-                  modulus_over_stress, shape_source):
+                  modulus_over_stress, shape_source, harmonic, held_only):
     from rotornet_ctrl.vibration import fem
     from rotornet_ctrl.vibration import modes as vm
 
@@ -456,63 +475,66 @@ def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_az
         B, cd, cd_net = sol.loading, sol.drag_coefficient, sol.drag_coefficient_net
         cap_cd = sol.hub_cap_drag_coefficient
     else:
+        # flat net, no pressure: the flat-disk limits (coned.py) are only bookkeeping
         regions = vm._flat_regions(design, n_elements, modulus_over_stress)
-        B, cd, cd_net, cap_cd = 0.0, 2.0, 2.0 * (1 - design.hub_radius_over_R**2), \
-            2.0 * design.hub_radius_over_R**2
-    if vm._lumped(design, fem.build_mesh(regions)):
+        cap_cd = 2.0 * design.hub_radius_over_R**2
+        B, cd, cd_net = 0.0, 2.0, 2.0 - cap_cd
+    mesh = fem.build_mesh(regions)
+    if vm._lumped(design, mesh):
         raise ValueError("design: point tip masses (tab_radius_increase = 0 with tip mass) are "
                          "not in the membrane model; allowed: a net with tabs or without tips")
-    mesh = fem.build_mesh(regions)
-    mats = fem.assemble(regions, mesh, 1, 1.0)
+    mats = fem.assemble(regions, mesh, harmonic, 1.0)
     lam, q = fem.solve_quadratic(mats.M, mats.H, mats.K, n_wanted=2 * n_shapes + 4)
-    keep = np.abs(lam.imag) < 1e-6 * np.maximum(np.abs(lam.real), 1.0)
-    lam, q = lam[keep], q[:, keep]
     basis = _ritz_basis(mats.M, q, n_shapes)
     # strain energy only: no spin, no pressure (the model writes those itself)
     unloaded = [dataclasses.replace(r, coeffs=_strain_only(r.coeffs)) for r in regions]
-    Ks = fem.assemble(unloaded, mesh, 1, 0.0).K
-    # FE energies are theta averages over the whole ring: (1/2) of a field's amplitude^2.
-    # Units: FE energy rho_e a_f R_ref^3 omega^2 (fields in R_ref); here m_R R^2 Omega^2
-    # with fields over R: a factor 1 / (mtot rr^2).
-    Kmodal = 0.5 * basis.T @ Ks @ basis / (mtot * rr * rr)
+    Ks = fem.assemble(unloaded, mesh, harmonic, 0.0).K
+    # FE energies are theta averages over the whole ring: (1/2) of a field's amplitude^2
+    # (n >= 1; n = 0 fields are uniform: the whole square).  Units: FE energy
+    # rho_e a_f R_ref^3 omega^2 (fields in R_ref); here m_R R^2 Omega^2 with fields over
+    # R: a factor 1 / (mtot rr^2).
+    avg = 1.0 if harmonic == 0 else 0.5
+    Kmodal = avg * basis.T @ Ks @ basis / (mtot * rr * rr)
     pts = _gauss_points(regions, mesh, basis, mats.n_nodes, mats.free, rr, mtot)
-    kin = _MembraneKinematics(pts, n_shapes)
+    kin = _MembraneKinematics(pts, n_shapes, harmonic)
     psi = 2 * np.pi * np.arange(n_azimuth) / n_azimuth
     wm = (pts["m"] * pts["w"])[:, None] * np.full(n_azimuth, 1.0 / n_azimuth)[None, :]
     wa = pts["w"][:, None] * np.full(n_azimuth, 2 * np.pi / n_azimuth)[None, :]
     p_ref = 2.0 * np.cos(pts["beta"]) ** 2
-    # static axial force of the net at qbar = 1 (a check of the quadrature against C_D)
-    f0 = _net_forces(kin, np.zeros(4 * kin.nb), 0.0, psi,
-                     (lambda qq, ps: kin.pos(qq, ps, 0.0), None, wm),
-                     (lambda qq, ps: kin.pos(qq, ps, 0.0), lambda qq, ps: kin.pos_xi(qq, ps, 0.0),
-                      wa), "newtonian", p_ref, 0.0)
-    r_x = kin.pos_xi(np.zeros(2 * kin.nb), psi, 0.0)
-    r_p = _fd1(lambda pv: kin.pos(np.zeros(2 * kin.nb), pv, 0.0), psi, 1.0, _H1)
+    # static axial Newtonian force of net and tabs at qbar = 1, R = 1 (check against C_D)
+    q0 = np.zeros(2 * kin.nb)
+    r_x = kin.pos_xi(q0, psi, 0.0)
+    r_p = _fd1(lambda pv: kin.pos(q0, pv, 0.0), psi, 1.0, _H1)
     Nv = np.cross(r_x, r_p, axis=0)
     axial = float(np.sum(wa * 2.0 * Nv[2] ** 2 / np.sum(Nv * Nv, axis=0) * Nv[2]))
-    del f0
-    polys = {}
     vals = []
-    for hh in (-1.0, 0.0, 1.0):
+    for hh in ((0.0,) if held_only else (-1.0, 0.0, 1.0)):
         mass = (lambda qq, ps, hh=hh: kin.pos(qq, ps, hh), None, wm)
         area = (mass[0], lambda qq, ps, hh=hh: kin.pos_xi(qq, ps, hh), wa)
         vals.append(_linearise(kin, hh, psi, mass, area, pressure_model, p_ref,
                                math.pi * cap_cd))
+    polys = {}
     for k in vals[0]:
-        fm, f0_, fp = (vv[k] for vv in vals)
-        polys[k] = np.array([f0_, 0.5 * (fp - fm), 0.5 * (fp + fm) - f0_])
+        if held_only:
+            f0_ = vals[0][k]
+            polys[k] = np.array([f0_, 0 * f0_, 0 * f0_])
+        else:
+            fm, f0_, fp = (vv[k] for vv in vals)
+            polys[k] = np.array([f0_, 0.5 * (fp - fm), 0.5 * (fp + fm) - f0_])
     nb = kin.nb
     Kst = np.zeros((2 * nb, 2 * nb))
     Kst[3:nb, 3:nb] = Kmodal
     Kst[nb + 3:, nb + 3:] = Kmodal
     polys["K_strain"] = Kst
-    fr = np.abs(lam.real[:n_shapes])   # lambda is over omega: cycles per revolution
+    # lambda is over omega: cycles per revolution in the rotating frame
+    fr = np.sort(np.abs(lam.real[np.abs(lam.imag) < 1e-6 * np.maximum(np.abs(lam.real), 1.0)]))
     return MembraneBuild(design=design, coning_deg=float(coning_deg), loading=float(B),
                          drag_coefficient=float(cd), drag_coefficient_net=float(cd_net),
                          n_shapes=n_shapes, pressure_model=pressure_model,
                          coordinates=membrane_coordinates(n_shapes), poly=polys,
-                         shape_frequencies_per_rev=fr, n_elements=n_elements,
-                         n_azimuth=n_azimuth, net_axial_force=axial)
+                         shape_frequencies_per_rev=fr[:2 * n_shapes], n_elements=n_elements,
+                         n_azimuth=n_azimuth, net_axial_force=axial, harmonic=harmonic,
+                         held_only=held_only, modulus_over_stress=modulus_over_stress)
 
 
 def _strain_only(coeffs):
@@ -527,7 +549,7 @@ def _strain_only(coeffs):
 def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
                    pressure_model="newtonian", n_elements=DEFAULT_N_ELEMENTS,
                    n_azimuth=DEFAULT_N_AZIMUTH, modulus_over_stress=None,
-                   shape_source="follower"):
+                   shape_source="follower", harmonic=1, held_only=False):
     """Build the membrane net's unit matrices at one hub coning angle (cached).
 
     Parameters
@@ -548,6 +570,11 @@ def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
         Fibre modulus over s_ref (> 1); the vibration model's default.
     shape_source : {"follower", "newtonian"}, optional
         Pressure model of the FE problem whose eigenvectors are the Ritz shapes.
+    harmonic : int, optional
+        Circumferential harmonic n >= 0 of the shapes; only n = 1 couples to the
+        payload and hub (the others are for :mod:`rotornet_ctrl.dynamics.flutter`).
+    held_only : bool, optional
+        Build the held-hub matrices only (faster; no cg-height dependence).
 
     Returns
     -------
@@ -574,8 +601,11 @@ def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
     na = _int_at_least("n_azimuth", n_azimuth, 8)
     ratio = DEFAULT_MODULUS_OVER_STRESS if modulus_over_stress is None else \
         v.check_range("modulus_over_stress", modulus_over_stress, 1.0, math.inf, lo_open=True)
+    n = _int_at_least("harmonic", harmonic, 0)
+    # quadrature exact for the products of two harmonic-n fields with the frame terms
+    na = max(na, 4 * n + 4)
     return _build_cached(design, float(cd), ns, pressure_model, ne, na, float(ratio),
-                         shape_source)
+                         shape_source, n, bool(held_only or n != 1))
 
 
 def _int_at_least(name, value, lo):
@@ -636,6 +666,9 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
         M, D, G, K, Kc, B (hub moments), C (gyros) over ``build.coordinates``;
         ``parts`` by origin.
     """
+    if build.held_only:
+        raise ValueError(f"build: harmonic {build.harmonic}, held_only = {build.held_only}; "
+                         "the flight model needs an n = 1 build with held_only = False")
     Om = np.asarray(spin_rate, float)
     R = np.asarray(net_radius, float)
     mR = np.asarray(net_mass, float)
@@ -840,3 +873,37 @@ def rigid_generator_matrices(cond, n_azimuth=DEFAULT_N_AZIMUTH):
     return LinearMatrices(M=0.5 * (M + M.T), D=D, G=G, K=0.5 * (Ktot + Ktot.T),
                           Kc=0.5 * (Ktot - Ktot.T), B=ref.B, C=ref.C, parts=parts,
                           coordinates=COORDINATES)
+
+
+def trajectory_point_steady_state(result, index, vehicle, **build_options):
+    """Return the membrane model's (qbar, a_d) at one point of an entry trajectory.
+
+    The coning angle ``result.beta_b``, spin rate ``result.omega`` of the point and
+    the vehicle's masses and radius: the membrane equilibrium (:func:`steady_state`)
+    the trajectory itself flew, so qbar and a_d are the trajectory's (Pa, m/s^2).
+
+    Parameters
+    ----------
+    result : EntryResult
+        With arrays ``beta_b`` (rad), ``omega`` (rad/s).
+    index : int
+        Sample index.
+    vehicle : FlightCondition
+        The vehicle (its net design and hub ratio b/R are the trajectory net's).
+    **build_options
+        Passed to :func:`membrane_build`.
+
+    Returns
+    -------
+    tuple of float
+    """
+    n = len(np.asarray(result.beta_b))
+    if not isinstance(index, (int, np.integer)) or not -n <= index < n:
+        raise ValueError(f"index = {index!r} must be an integer in [{-n}, {n})")
+    beta = float(np.degrees(np.asarray(result.beta_b)[index]))
+    bR = float(vehicle.hub_radius / vehicle.net_radius)
+    build = membrane_build(beta, dataclasses.replace(vehicle.design, hub_radius_over_R=bR),
+                           held_only=True, **build_options)
+    q, a = steady_state(build, float(np.asarray(result.omega)[index]), vehicle.net_mass,
+                        vehicle.net_radius, vehicle.total_mass)
+    return float(q), float(a)

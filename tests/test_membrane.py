@@ -1,0 +1,210 @@
+"""The membrane-net flight model (issue 13): reductions, invariants, held-hub checks.
+
+Independent references: the generated 8-DOF model (``dynamics.matrices``, derived
+symbolically and checked against a separate nonlinear model), the vibration FE
+model's own eigenvalues (``vibration.net_modes``), the closed form of the flat
+isotensoid's first out-of-plane mode, and the coned solution's drag.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from rotornet_ctrl.dynamics import FlightCondition, matrices
+from rotornet_ctrl.dynamics.membrane import (complex_eigenvalues, complex_matrices,
+                                             membrane_build, membrane_condition_matrices,
+                                             membrane_matrices, rigid_generator_matrices,
+                                             steady_state)
+from rotornet_ctrl.dynamics.model import _first_order_from
+from rotornet_ctrl.net import STANDARD_NET
+from rotornet_ctrl.vibration import isotensoid_out_of_plane_exact, net_modes
+from rotornet_ctrl.vibration.modes import ISOTENSOID_NET
+
+
+def _vehicle(cond, **over):
+    kw = dict(spin_rate=cond.spin_rate, speed=cond.speed, payload_mass=cond.payload_mass,
+              payload_inertia=cond.payload_inertia, cg_height=cond.cg_height,
+              hub_mass=cond.hub_mass, hub_transverse_inertia=cond.hub_transverse_inertia,
+              hub_polar_inertia=cond.hub_polar_inertia, hub_stiffness=cond.hub_stiffness,
+              hub_damping=cond.hub_damping, net_mass=cond.net_mass, net_radius=cond.net_radius)
+    kw.update(over)
+    return kw
+
+
+# -- the reduction: rigid generators through the membrane machinery = the 8-DOF model --
+
+@pytest.mark.parametrize("tilt", ["rigid", "flap"])
+@pytest.mark.parametrize("coning_deg,b_over_R", [(25.0, 0.075), (12.0, 0.15), (38.0, 0.3)])
+def test_rigid_generators_reduce_to_the_8dof_model(tilt, coning_deg, b_over_R):
+    base = FlightCondition.report_default(net_tilt=tilt)
+    cond = base.rebalanced(coning=math.radians(coning_deg),
+                           hub_radius=b_over_R * float(base.net_radius), cg_height=0.3)
+    lm = rigid_generator_matrices(cond)
+    ref = matrices(cond)
+    # Each matrix to 1e-7 of its largest entry: the inner finite differences round at
+    # ~eps/h^2 ~ 1e-9 of the accelerations (observed 2e-9); an error in any term
+    # (a factor, a sign, a second-order kinematic term) is O(1) of its entry.
+    for name in ("M", "G", "D", "K", "Kc"):
+        A, B = getattr(lm, name), getattr(ref, name)
+        assert np.abs(A - B).max() <= 1e-7 * np.abs(B).max(), name
+
+
+def test_reduction_discriminates_the_net_kinematics():
+    # the same check is sharp: the flap-only machinery is far from the rigid-tilt model
+    cond = FlightCondition.report_default(net_tilt="flap")
+    lm = rigid_generator_matrices(cond)
+    ref = matrices(FlightCondition.report_default(net_tilt="rigid"))
+    assert np.abs(lm.K - ref.K).max() > 1e-2 * np.abs(ref.K).max()
+
+
+# -- invariants of the membrane model --------------------------------------------
+
+@pytest.fixture(scope="module")
+def report_membrane():
+    cond = FlightCondition.report_default()
+    return cond, membrane_condition_matrices(cond)
+
+
+def test_invariants(report_membrane):
+    cond, lm = report_membrane
+    assert np.allclose(lm.M, lm.M.T, rtol=0, atol=1e-14 * np.abs(lm.M).max())
+    assert np.linalg.eigvalsh(lm.M).min() > 0
+    # G skew to round-off of the complex-step/FD linearisation (observed 7e-13)
+    assert np.abs(lm.G + lm.G.T).max() < 1e-9 * np.abs(lm.G).max()
+    n = lm.M.shape[-1] // 2
+    for name in ("M", "G", "D", "K", "Kc"):
+        A = getattr(lm, name)
+        s = np.abs(A).max()
+        # [[P, -Q], [Q, P]]: FD noise bound 1e-8 (observed <= 3e-9 in Kc)
+        assert np.abs(A[:n, :n] - A[n:, n:]).max() <= 1e-8 * s, name
+        assert np.abs(A[:n, n:] + A[n:, :n]).max() <= 1e-8 * s, name
+    # total translational mass: payload + hub + the net outboard of the hub ring
+    m_out = cond.net_mass * (1 - cond.design.radial_moment(0, 0.0)
+                             + cond.design.radial_moment(0, float(cond.hub_radius
+                                                                  / cond.net_radius)))
+    assert lm.M[0, 0] == pytest.approx(cond.payload_mass + cond.hub_mass + m_out, rel=1e-3)
+
+
+def test_gyroscopic_matrix_proportional_to_spin(report_membrane):
+    cond, _ = report_membrane
+    build = membrane_build(25.0, dataclasses.replace(cond.design, hub_radius_over_R=0.075))
+    g1 = membrane_matrices(build, **_vehicle(cond, spin_rate=10.0)).G
+    g2 = membrane_matrices(build, **_vehicle(cond, spin_rate=30.0)).G
+    assert np.allclose(g2, 3.0 * g1, rtol=1e-12, atol=1e-12 * np.abs(g2).max())
+
+
+def test_complex_form_matches_real_eigenvalues(report_membrane):
+    _, lm = report_membrane
+    A, _, _ = _first_order_from(lm)
+    ev_r = np.sort_complex(np.linalg.eigvals(A))
+    ev_c = complex_eigenvalues(lm)
+    ev_c = np.sort_complex(np.concatenate([ev_c, np.conj(ev_c)]))
+    assert np.abs(ev_r - ev_c).max() < 1e-8 * np.abs(ev_r).max()
+
+
+# -- steady state: the membrane equilibrium ----------------------------------------
+
+def test_numeric_drag_matches_the_coned_solution():
+    build = membrane_build(25.0)
+    # The FE's straight tip tabs (rim tangent) against coned.py's flat tab area:
+    # 0.27 % observed; 0.5 % bounds it (a quadrature error would be O(1e-8)).
+    assert build.net_axial_force / math.pi == pytest.approx(build.drag_coefficient_net,
+                                                             rel=5e-3)
+
+
+def test_steady_state_is_eq5_and_drag_balance():
+    build = membrane_build(25.0)
+    q, a = steady_state(build, 40.0, 27.0, 7.7, 900.0)
+    assert q == pytest.approx(build.loading * 40.0**2 * 27.0 / (2 * math.pi * 7.7), rel=1e-14)
+    assert a * 900.0 == pytest.approx(q * build.drag_coefficient * math.pi * 7.7**2, rel=1e-14)
+
+
+# -- hub and payload held: the vibration model's frequencies ------------------------
+
+def _held_rotating_frequencies(build, qbar_over_B=1.0):
+    n = build.poly["M"].shape[-1] // 2
+    P = lambda k: build.part(k, 0.0)  # noqa: E731
+    qbar = qbar_over_B * build.loading / (2 * math.pi)   # Omega = m_R = R = 1
+    K = P("K_cf") + P("K_strain") + qbar * P("K_aero")
+    keep = list(range(3, n)) + list(range(n + 3, 2 * n))
+    ns = build.n_shapes
+
+    def cx(A):
+        A = A[np.ix_(keep, keep)]
+        return A[:ns, :ns] + 1j * A[ns:, :ns]
+
+    Mc, Gc, Kc = cx(P("M")), cx(P("G")), cx(K)
+    A = np.block([[np.zeros((ns, ns)), np.eye(ns)],
+                  [-np.linalg.solve(Mc, Kc), -np.linalg.solve(Mc, Gc)]])
+    s = np.linalg.eigvals(A)
+    # a pattern whirling at Im(s) in the fixed frame whirls at Im(s) -+ Omega in the
+    # rotating one (n = 1): compare both candidates with the FE list
+    return s, np.concatenate([np.abs(s.imag - 1.0), np.abs(s.imag + 1.0)])
+
+
+@pytest.mark.parametrize("coning_deg", [0.0, 10.0, 25.0, 40.0])
+def test_held_hub_reproduces_vibration_model(coning_deg):
+    build = membrane_build(coning_deg, pressure_model="follower", n_shapes=4)
+    s, cand = _held_rotating_frequencies(build)
+    # follower pressure, no damping: neutral (the quadratic problem of a conservative
+    # gyroscopic system with the follower's small nonsymmetry; 1e-8 Omega)
+    assert np.abs(s.real).max() < 1e-8
+    m = net_modes("standard", coning_deg=coning_deg, n_modes=4, n_elements=build.n_elements)
+    for f in m.frequencies_per_rev[:2]:
+        # the retained eigenvectors are reproduced exactly (Ritz): to the FD rounding
+        assert np.min(np.abs(cand - f)) < 1e-7, (f, np.sort(cand))
+
+
+def test_held_hub_newtonian_matches_vibration_newtonian_without_damping():
+    build = membrane_build(25.0, pressure_model="newtonian", shape_source="newtonian")
+    s, cand = _held_rotating_frequencies(build)
+    m = net_modes("standard", coning_deg=25.0, n_modes=4, n_elements=build.n_elements,
+                  pressure_model="newtonian")
+    for f in m.frequencies_per_rev[:2]:
+        assert np.min(np.abs(cand - f)) < 1e-7
+
+
+def test_flat_isotensoid_exact_first_out_of_plane_mode():
+    # closed form (vibration.isotensoid_out_of_plane_exact): omega^2 = (k^2 + 1)/2,
+    # k = pi / (pi - 2 asin(b/R)); at 24 quadratic elements the FE error is ~1e-7
+    for b in (0.05, 0.15):
+        design = dataclasses.replace(ISOTENSOID_NET, hub_radius_over_R=b)
+        build = membrane_build(0.0, design, pressure_model="follower", n_shapes=2)
+        _, cand = _held_rotating_frequencies(build)
+        exact = isotensoid_out_of_plane_exact(b)
+        assert np.min(np.abs(cand - exact)) < 1e-6 * exact
+
+
+# -- the analysed condition at a trajectory point -----------------------------------
+
+def test_condition_has_the_trajectory_deceleration_and_dynamic_pressure():
+    from rotornet_ctrl.dynamics.membrane import trajectory_point_steady_state
+    from rotornet_ctrl.flight_cases import case_trajectory, case_vehicle
+
+    from rotornet_ctrl import entry
+
+    res = case_trajectory("cr247-fig17")
+    i = int(np.argmax(np.asarray(res.deceleration)))
+    rotor = entry.load_case("cr247-fig17").rotor
+    bR = rotor.hub_radius_over_R if rotor.hub_radius_over_R is not None else 0.15
+    veh, _ = case_vehicle("cr247-fig17", hub_radius=bR * float(rotor.radius))
+    qbar, a_d = trajectory_point_steady_state(res, i, veh)
+    assert qbar == pytest.approx(float(np.asarray(res.q)[i]), rel=1e-2)
+    assert a_d == pytest.approx(float(np.asarray(res.deceleration)[i]), rel=1e-2)
+
+
+# -- bad input ----------------------------------------------------------------------
+
+@pytest.mark.parametrize("kw,word", [(dict(coning_deg=50.0), "coning_deg"),
+                                     (dict(coning_deg=20.0, n_shapes=0), "n_shapes"),
+                                     (dict(coning_deg=20.0, pressure_model="x"),
+                                      "pressure_model")])
+def test_bad_input_names_parameter(kw, word):
+    with pytest.raises(ValueError, match=word):
+        membrane_build(**kw)
+
+
+def test_build_standard_net_default_is_the_reports_hub():
+    assert membrane_build(20.0).design.hub_radius_over_R == STANDARD_NET.hub_radius_over_R
