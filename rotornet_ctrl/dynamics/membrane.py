@@ -253,7 +253,7 @@ def _fd2(fun, h):
     return (-fun(2 * h) + 16 * fun(h) - 30 * fun(0.0) + 16 * fun(-h) - fun(-2 * h)) / (12 * h * h)
 
 
-def _net_forces(kin, x, h, psi, mass, area, pressure_model, p_ref, cap):
+def _net_forces(kin, x, h, psi, mass, area, pressure_model, p_ref, cap, active=None):
     """Generalised forces of the net (and hub cap) by origin at unit parameters.
 
     Omega = 1 (inertial part: Omega^0 terms vanish at q'' = 0, so the q' part is
@@ -265,21 +265,24 @@ def _net_forces(kin, x, h, psi, mass, area, pressure_model, p_ref, cap):
     n = len(x) // 2
     q, qd = x[:n], x[n:]
     E = np.eye(n)
+    act = range(n) if active is None else active
     ez = np.array([0.0, 0.0, 1.0])
     out = {}
     pos_m, _, wm = mass
-    J = np.stack([_fd1(lambda qq: pos_m(qq, psi), q, E[i], _H1) for i in range(n)], -1)
+    # Jacobian columns of the active coordinates (the generalised forces on them)
+    J = np.stack([_fd1(lambda qq: pos_m(qq, psi), q, E[i], _H1) for i in act], -1)
     acc = _fd2(lambda tau: pos_m(q + tau * qd, psi + tau), _H2)
     out["inertia"] = -np.einsum("gp,igpa,igp->a", wm, J, acc)
     out["decel"] = np.einsum("gp,igpa,i->a", wm, J, ez)
     pos_a, pos_axi, wa = area
     Ja = J if pos_a is pos_m else np.stack(
-        [_fd1(lambda qq: pos_a(qq, psi), q, E[i], _H1) for i in range(n)], -1)
+        [_fd1(lambda qq: pos_a(qq, psi), q, E[i], _H1) for i in act], -1)
     r_x = pos_axi(q, psi)
     r_p = _fd1(lambda pv: pos_a(q, pv), psi, 1.0, _H1)
     Nv = np.cross(r_x, r_p, axis=0)
     if pressure_model == "newtonian":
-        vel = np.einsum("igpa,a->igp", Ja, qd) + r_p
+        # held coordinates have zero rates (the complex step moves only active ones)
+        vel = np.einsum("igpa,a->igp", Ja, qd[list(act)]) + r_p
         Vr = -ez[:, None, None] - vel
         Vn = np.einsum("igp,igp->gp", Vr, Nv)
         NN = np.einsum("igp,igp->gp", Nv, Nv)
@@ -290,16 +293,16 @@ def _net_forces(kin, x, h, psi, mass, area, pressure_model, p_ref, cap):
     if cap:
         RH, hub = _frames(q, kin.nb, h)
         Jh = np.stack([_fd1(lambda qq: _frames(qq, kin.nb, h)[1], q, E[i], _H1)
-                       for i in range(n)], -1)
+                       for i in act], -1)
         out["cap"] = Jh.T @ (-cap * RH[:, 2])
     return out
 
 
-def _complex_step(fun, n2):
+def _complex_step(fun, n2, cols_wanted=None):
     tau = 1e-30
     x0 = np.zeros(n2, dtype=complex)
     cols = {}
-    for j in range(n2):
+    for j in (range(n2) if cols_wanted is None else cols_wanted):
         dx = x0.copy()
         dx[j] = 1j * tau
         for k, val in fun(dx).items():
@@ -307,23 +310,36 @@ def _complex_step(fun, n2):
     return {k: np.stack(c, -1) for k, c in cols.items()}
 
 
-def _linearise(kin, h, psi, mass, area, pressure_model, p_ref, cap):
-    """Unit matrices {M, G, K_cf, K_decel, K_aero, D_aero, K_cap} at cg height h."""
+def _linearise(kin, h, psi, mass, area, pressure_model, p_ref, cap, active=None):
+    """Unit matrices {M, G, K_cf, K_decel, K_aero, D_aero, K_cap} at cg height h.
+
+    ``active``: the coordinates linearised (the rest held, rows and columns zero);
+    all by default.
+    """
     n = 2 * kin.nb
+    act = list(range(n)) if active is None else list(active)
     pos_m, _, wm = mass
     E = np.eye(n)
-    J = np.stack([_fd1(lambda qq: pos_m(qq, psi), np.zeros(n), E[i], _H1) for i in range(n)],
-                 -1)
-    M = np.einsum("gp,igpa,igpb->ab", wm, J, J)
+    J = np.stack([_fd1(lambda qq: pos_m(qq, psi), np.zeros(n), E[i], _H1) for i in act], -1)
+    Ma = np.einsum("gp,igpa,igpb->ab", wm, J, J)
     jac = _complex_step(lambda x: _net_forces(kin, x, h, psi, mass, area, pressure_model,
-                                              p_ref, cap), 2 * n)
-    out = {"M": 0.5 * (M + M.T)}
-    out["G"] = -jac["inertia"][:, n:]
-    out["K_cf"] = -jac["inertia"][:, :n]
-    out["K_decel"] = -jac["decel"][:, :n]
-    out["K_aero"] = -jac["aero"][:, :n]
-    out["D_aero"] = -jac["aero"][:, n:]
-    out["K_cap"] = -jac["cap"][:, :n] if "cap" in jac else np.zeros((n, n))
+                                              p_ref, cap, act), 2 * n,
+                        act + [n + i for i in act])
+    na = len(act)
+    ix = np.ix_(act, act)
+
+    def full(A):
+        out = np.zeros((n, n))
+        out[ix] = A
+        return out
+
+    out = {"M": full(0.5 * (Ma + Ma.T))}
+    out["G"] = full(-jac["inertia"][:, na:])
+    out["K_cf"] = full(-jac["inertia"][:, :na])
+    out["K_decel"] = full(-jac["decel"][:, :na])
+    out["K_aero"] = full(-jac["aero"][:, :na])
+    out["D_aero"] = full(-jac["aero"][:, na:])
+    out["K_cap"] = full(-jac["cap"][:, :na]) if "cap" in jac else np.zeros((n, n))
     return out
 
 
@@ -490,11 +506,10 @@ def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_az
     unloaded = [dataclasses.replace(r, coeffs=_strain_only(r.coeffs)) for r in regions]
     Ks = fem.assemble(unloaded, mesh, harmonic, 0.0).K
     # FE energies are theta averages over the whole ring: (1/2) of a field's amplitude^2
-    # (n >= 1; n = 0 fields are uniform: the whole square).  Units: FE energy
+    # (n >= 1).  Units: FE energy
     # rho_e a_f R_ref^3 omega^2 (fields in R_ref); here m_R R^2 Omega^2 with fields over
     # R: a factor 1 / (mtot rr^2).
-    avg = 1.0 if harmonic == 0 else 0.5
-    Kmodal = avg * basis.T @ Ks @ basis / (mtot * rr * rr)
+    Kmodal = 0.5 * basis.T @ Ks @ basis / (mtot * rr * rr)
     pts = _gauss_points(regions, mesh, basis, mats.n_nodes, mats.free, rr, mtot)
     kin = _MembraneKinematics(pts, n_shapes, harmonic)
     psi = 2 * np.pi * np.arange(n_azimuth) / n_azimuth
@@ -511,8 +526,9 @@ def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_az
     for hh in ((0.0,) if held_only else (-1.0, 0.0, 1.0)):
         mass = (lambda qq, ps, hh=hh: kin.pos(qq, ps, hh), None, wm)
         area = (mass[0], lambda qq, ps, hh=hh: kin.pos_xi(qq, ps, hh), wa)
+        active = ([i for i in range(2 * kin.nb) if i % kin.nb >= 3] if held_only else None)
         vals.append(_linearise(kin, hh, psi, mass, area, pressure_model, p_ref,
-                               math.pi * cap_cd))
+                               math.pi * cap_cd, active))
     polys = {}
     for k in vals[0]:
         if held_only:
@@ -571,7 +587,7 @@ def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
     shape_source : {"follower", "newtonian"}, optional
         Pressure model of the FE problem whose eigenvectors are the Ritz shapes.
     harmonic : int, optional
-        Circumferential harmonic n >= 0 of the shapes; only n = 1 couples to the
+        Circumferential harmonic n >= 1 of the shapes; only n = 1 couples to the
         payload and hub (the others are for :mod:`rotornet_ctrl.dynamics.flutter`).
     held_only : bool, optional
         Build the held-hub matrices only (faster; no cg-height dependence).
@@ -601,7 +617,10 @@ def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
     na = _int_at_least("n_azimuth", n_azimuth, 8)
     ratio = DEFAULT_MODULUS_OVER_STRESS if modulus_over_stress is None else \
         v.check_range("modulus_over_stress", modulus_over_stress, 1.0, math.inf, lo_open=True)
-    n = _int_at_least("harmonic", harmonic, 0)
+    # n = 0 is left out: its radial/axial and tangential fields are not rotations of
+    # one another (no two-plane form), and the collective mode couples with the spin and
+    # axial motion, which this model holds.
+    n = _int_at_least("harmonic", harmonic, 1)
     # quadrature exact for the products of two harmonic-n fields with the frame terms
     na = max(na, 4 * n + 4)
     return _build_cached(design, float(cd), ns, pressure_model, ne, na, float(ratio),

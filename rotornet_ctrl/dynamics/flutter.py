@@ -1,0 +1,282 @@
+"""Net flutter: the coned spinning net's harmonics under Newtonian aerodynamics (issue 13).
+
+CR-247 Section IX: "No analyses have been made of higher mode instabilities
+(panel flutter) of the Rotornet."  Here every circumferential harmonic n of the
+coned, prestressed, spinning membrane (n = 0 and n >= 2 do not couple to the
+payload's lateral motion in the axisymmetric vehicle; n = 1 beyond the shapes the
+flight model retains) n >= 1 is analysed with the hub held, in the non-rotating frame,
+with the Newtonian pressure on the perturbed membrane: the pressure stiffness of
+the tilted normal (follower part and the cos^2 magnitude change, eq 4, a
+nonsymmetric stiffness: the circulatory term that can feed a flutter) and the
+aerodynamic damping of the normal velocity (``4 qbar cos(beta) / u`` per unit area
+and normal velocity).  Model and shapes: :mod:`rotornet_ctrl.dynamics.membrane`
+(the vibration FE model's harmonic-n eigenvectors as a Ritz basis, the same
+d'Alembert linearisation as the flight model).
+
+Nondimensional parameters (Omega = m_R = R = 1): the coning angle beta_b (it fixes
+the loading parameter B of eq 5 through the coned equilibrium, so qbar = B / 2 pi),
+the advance ratio ``mu = u / (Omega R)`` (the damping is qbar/mu), the hub ratio
+b/R and the fibre modulus over stress.  The growth rate over Omega of the least
+stable root, over the harmonics, is the flutter margin (negative: stable).
+The spin is held, the hub rigid.  n = 0 (collective) is not analysed: it couples
+with the spin and axial motion of the vehicle, which this model holds, and its
+radial/axial and tangential fields have no two-plane (rotation) form.
+
+Finding (``rotornet flutter``, notes): for n >= 2 every backward wave of the
+centrifugally stiffened net is *supercritical* (its rotating-frame frequency is below
+n Omega, e.g. the flat isotensoid's sqrt((k^2 + n^2)/2) < n for n >= 2), so it is
+seen travelling forward in the fixed frame, and the Newtonian damping -- a
+dissipation fixed in the air, not in the net -- destabilises it: the classic result
+for spinning disks under stationary damping (Iwan & Moeller 1976, J. Appl. Mech.
+43, "The stability of a spinning elastic disk with a transverse load system").  The
+growth rate is proportional to the damping, qbar/u.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl.errors import ComputationError
+
+from .membrane import membrane_build
+
+__all__ = ["FlutterResult", "held_net_roots", "flutter_map", "flutter_along",
+           "DEFAULT_HARMONICS"]
+
+#: Harmonics analysed by default (n = 1 with the shapes beyond those the flight model
+#: keeps when ``n_shapes`` is larger; n = 0 is not analysed, see the module docstring).
+DEFAULT_HARMONICS = (1, 2, 3, 4, 5)
+
+
+def _modal(build):
+    n = build.poly["M"].shape[-1] // 2
+    keep = [i for i in range(2 * n) if i % n >= 3]
+
+    def sub(A):
+        return A[np.ix_(keep, keep)]
+
+    P = {k: sub(build.part(k, 0.0)) for k in ("M", "G", "K_cf", "K_strain", "K_aero", "D_aero")}
+    return P
+
+
+def held_net_roots(build, advance_ratio=math.inf, load_factor=1.0):
+    """Return the held-hub roots of one build over the spin rate (non-rotating frame).
+
+    Parameters
+    ----------
+    build : MembraneBuild
+        A build (:func:`~rotornet_ctrl.dynamics.membrane.membrane_build`) of one harmonic.
+    advance_ratio : float or array_like, optional
+        u / (Omega R) (dimensionless, > 0); ``inf``: no aerodynamic damping.
+    load_factor : float, optional
+        Multiplies the dynamic pressure of the aerodynamic perturbation terms
+        (1: the equilibrium's; 0: none, the vibration model's held net with the
+        static pressure only in the prestress).
+
+    Returns
+    -------
+    numpy.ndarray
+        Roots s / Omega (..., 4 N) of the real first-order system: Re = growth
+        rate over Omega, Im = whirl frequency over Omega in the fixed frame.
+    """
+    P = _modal(build)
+    mu = np.asarray(advance_ratio, dtype=float)
+    if np.any(~(mu > 0)):
+        raise ValueError(f"advance_ratio = {advance_ratio!r} must be > 0 (u / (Omega R))")
+    qbar = load_factor * build.loading / (2 * math.pi)
+    K = P["K_cf"] + P["K_strain"] + qbar * P["K_aero"]
+    C = P["G"] + (qbar / mu)[..., None, None] * P["D_aero"]
+    n = K.shape[-1]
+    shape = C.shape[:-2]
+    A = np.zeros(shape + (2 * n, 2 * n))
+    A[..., :n, n:] = np.eye(n)
+    A[..., n:, :n] = -np.linalg.solve(P["M"], K)
+    A[..., n:, n:] = -np.linalg.solve(P["M"], C)
+    ev = np.linalg.eigvals(A)
+    if not np.all(np.isfinite(ev)):
+        raise ComputationError("non-finite root of the held net")
+    return ev
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class FlutterResult:
+    """Flutter margins of the held net over coning angle, advance ratio and harmonic.
+
+    Attributes
+    ----------
+    coning_deg : numpy.ndarray
+        Hub coning angles (deg), (nc,).
+    loading : numpy.ndarray
+        Loading parameter B of eq 5 at each coning angle, (nc,).
+    advance_ratio : numpy.ndarray
+        u / (Omega R), (nm,).
+    harmonics : tuple of int
+        Harmonics n analysed.
+    hub_radius_over_R : float
+        b/R of the net.
+    growth_over_spin : numpy.ndarray
+        Largest growth rate over Omega per (coning, advance ratio, harmonic),
+        (nc, nm, nh); > 0 unstable (a verdict from the roots).
+    frequency_over_spin : numpy.ndarray
+        Fixed-frame whirl frequency over Omega of that root, same shape.
+    n_shapes : int
+        Shapes per harmonic.
+    pressure_model : str
+        "newtonian" (the flutter analysis) or "follower" (no aerodynamic terms).
+    """
+
+    coning_deg: np.ndarray
+    loading: np.ndarray
+    advance_ratio: np.ndarray
+    harmonics: tuple
+    hub_radius_over_R: float
+    growth_over_spin: np.ndarray
+    frequency_over_spin: np.ndarray
+    n_shapes: int
+    pressure_model: str
+
+    @property
+    def margin(self):
+        """Largest growth rate over Omega over the harmonics, (nc, nm) (< 0: stable)."""
+        return self.growth_over_spin.max(axis=-1)
+
+    @property
+    def critical_harmonic(self):
+        """Harmonic of the least stable root, (nc, nm)."""
+        return np.asarray(self.harmonics)[np.argmax(self.growth_over_spin, axis=-1)]
+
+    def as_dict(self):
+        """Return a JSON-ready dict (lists)."""
+        return {"coning_deg": self.coning_deg.tolist(), "loading_B": self.loading.tolist(),
+                "advance_ratio": self.advance_ratio.tolist(), "harmonics": list(self.harmonics),
+                "hub_radius_over_R": self.hub_radius_over_R,
+                "growth_over_spin": self.growth_over_spin.tolist(),
+                "frequency_over_spin": self.frequency_over_spin.tolist(),
+                "margin": self.margin.tolist(), "n_shapes": self.n_shapes,
+                "pressure_model": self.pressure_model}
+
+
+def flutter_map(coning_deg, advance_ratio, harmonics=DEFAULT_HARMONICS, design=None, *,
+                n_shapes=4, pressure_model="newtonian", n_elements=None):
+    """Return the held net's flutter margins over coning angle and advance ratio.
+
+    Parameters
+    ----------
+    coning_deg : array_like
+        Hub coning angles (deg), each in (0, 45].
+    advance_ratio : array_like
+        u / (Omega R) values (dimensionless, > 0; ``inf`` allowed: no damping).
+    harmonics : sequence of int, optional
+        Circumferential harmonics (>= 1).
+    design : NetDesign, optional
+        The net (its hub ratio); the standard net by default.
+    n_shapes : int, optional
+        Shapes per harmonic (the FE eigenvectors nearest zero).
+    pressure_model : {"newtonian", "follower"}, optional
+        Newtonian (the flutter analysis) or follower (the vibration model's preload).
+    n_elements : int, optional
+        FE elements (the membrane model's default).
+
+    Returns
+    -------
+    FlutterResult
+    """
+    from .membrane import DEFAULT_N_ELEMENTS
+
+    cd = np.atleast_1d(np.asarray(coning_deg, dtype=float))
+    if cd.ndim != 1 or np.any(~(cd > 0)) or np.any(cd > 45):
+        raise ValueError(f"coning_deg = {coning_deg!r}: values in (0, 45] deg required")
+    mu = np.atleast_1d(np.asarray(advance_ratio, dtype=float))
+    if mu.ndim != 1 or np.any(~(mu > 0)):
+        raise ValueError(f"advance_ratio = {advance_ratio!r}: values > 0 required")
+    hs = tuple(int(h) for h in harmonics)
+    if not hs or any(h < 1 for h in hs):
+        raise ValueError(f"harmonics = {harmonics!r}: integers >= 1 required")
+    v.check_choice("pressure_model", pressure_model, ("newtonian", "follower"))
+    ne = DEFAULT_N_ELEMENTS if n_elements is None else n_elements
+    growth = np.empty((len(cd), len(mu), len(hs)))
+    freq = np.empty_like(growth)
+    loads = np.empty(len(cd))
+    b_over_R = None
+    for i, c in enumerate(cd):
+        for k, n in enumerate(hs):
+            b = membrane_build(float(c), design, n_shapes=n_shapes, harmonic=n, held_only=True,
+                               pressure_model=pressure_model, shape_source=pressure_model,
+                               n_elements=ne)
+            loads[i] = b.loading
+            b_over_R = b.design.hub_radius_over_R
+            # follower builds have no damping part (D_aero = 0): mu then does nothing
+            ev = held_net_roots(b, mu)
+            j = np.argmax(ev.real, axis=-1)
+            pick = np.take_along_axis(ev, j[..., None], -1)[..., 0]
+            growth[i, :, k] = pick.real
+            freq[i, :, k] = np.abs(pick.imag)
+    return FlutterResult(coning_deg=cd, loading=loads, advance_ratio=mu, harmonics=hs,
+                         hub_radius_over_R=float(b_over_R), growth_over_spin=growth,
+                         frequency_over_spin=freq, n_shapes=n_shapes,
+                         pressure_model=pressure_model)
+
+
+def flutter_along(result, radius, harmonics=DEFAULT_HARMONICS, design=None, *,
+                  n_points=12, coning_step_deg=2.5, n_shapes=4):
+    """Return the flutter margin along an entry trajectory (held hub, Newtonian).
+
+    At ``n_points`` samples of the coned part of the trajectory (beta_b > 1 deg), the
+    margin at the sample's coning angle and advance ratio u / (Omega R): the held
+    net built on a coning grid of ``coning_step_deg`` and the margin interpolated
+    linearly in coning between the two neighbouring grid angles (the advance ratio
+    exactly).
+
+    Parameters
+    ----------
+    result : EntryResult
+        Arrays ``t`` (s), ``beta_b`` (rad), ``omega`` (rad/s), ``u`` (m/s).
+    radius : float
+        Net effective radius R (m).
+    harmonics, design, n_shapes
+        As :func:`flutter_map`.
+    n_points : int, optional
+        Samples (>= 2).
+    coning_step_deg : float, optional
+        Coning grid step (deg, > 0).
+
+    Returns
+    -------
+    dict
+        ``t_s``, ``coning_deg``, ``advance_ratio``, ``margin`` (growth over Omega,
+        < 0 stable), ``critical_harmonic`` (lists), ``stable_throughout`` (bool).
+    """
+    from rotornet_ctrl.stability.verdict import verdict
+
+    beta = np.degrees(np.asarray(result.beta_b, float))
+    idx = np.flatnonzero(beta > 1.0)
+    if len(idx) < 2:
+        raise ComputationError("the trajectory does not cone (beta_b <= 1 deg throughout)")
+    if not isinstance(n_points, int) or n_points < 2:
+        raise ValueError(f"n_points = {n_points!r} must be an integer >= 2")
+    step = v.check_positive("coning_step_deg", coning_step_deg)
+    pick = idx[np.unique(np.linspace(0, len(idx) - 1, n_points).round().astype(int))]
+    bt = beta[pick]
+    mu = np.asarray(result.u, float)[pick] / (np.asarray(result.omega, float)[pick] * radius)
+    grid = np.arange(math.floor(bt.min() / step) * step, bt.max() + step, step)
+    grid = grid[(grid > 0) & (grid <= 45.0)]
+    # the samples' end angles on the grid too, so no sample is extrapolated
+    grid = np.unique(np.concatenate([grid, [bt.min(), min(bt.max(), 45.0)]]))
+    fm = flutter_map(grid, mu, harmonics, design, n_shapes=n_shapes)
+    margin = np.empty(len(pick))
+    crit = np.empty(len(pick), dtype=int)
+    for j in range(len(pick)):
+        g = fm.growth_over_spin[:, j, :].max(axis=-1)
+        margin[j] = np.interp(bt[j], grid, g)
+        k = int(np.clip(np.searchsorted(grid, bt[j]), 0, len(grid) - 1))
+        crit[j] = fm.critical_harmonic[k, j]
+    # the verdict from the roots: the least stable root of each sample (no neutral roots:
+    # the hub is held and every harmonic is restrained by prestress and spin)
+    stable = verdict(margin + 0j).stable
+    return {"t_s": np.asarray(result.t, float)[pick].tolist(), "coning_deg": bt.tolist(),
+            "advance_ratio": mu.tolist(), "margin": margin.tolist(),
+            "critical_harmonic": crit.tolist(), "stable_throughout": stable}
