@@ -100,8 +100,10 @@ __all__ = ["MembraneBuild", "membrane_build", "membrane_matrices", "membrane_con
 
 #: Pressure models of the perturbed membrane (see the module docstring).
 PRESSURE_MODELS = ("newtonian", "follower")
-#: Retained n = 1 shapes by default (eigenvectors nearest zero, orthonormalised).
-DEFAULT_N_SHAPES = 4
+#: Retained n = 1 shapes by default (eigenvectors nearest zero, orthonormalised): the
+#: slow whirl roots change by 2 % from 4 to 6 shapes and by 1e-4 from 6 to 8
+#: (convergence table in the notes, ``tests/benchmarks/bench_membrane.py``).
+DEFAULT_N_SHAPES = 6
 #: Azimuth points of the quadrature (exact for the trigonometric degree <= 7 of
 #: products of n = 1 fields with the frame rotations' first and second orders).
 DEFAULT_N_AZIMUTH = 12
