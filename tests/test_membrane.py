@@ -63,8 +63,17 @@ def test_reduction_discriminates_the_net_kinematics():
 
 @pytest.fixture(scope="module")
 def report_membrane():
+    # every column linearised (no two-plane fill), so the structure is a check
     cond = FlightCondition.report_default()
-    return cond, membrane_condition_matrices(cond)
+    return cond, membrane_condition_matrices(cond, verify_two_plane=True, n_shapes=4)
+
+
+def test_two_plane_fill_equals_full_linearisation(report_membrane):
+    cond, full = report_membrane
+    fast = membrane_condition_matrices(cond, n_shapes=4)
+    for name in ("M", "G", "D", "K", "Kc"):
+        A, B = getattr(fast, name), getattr(full, name)
+        assert np.abs(A - B).max() <= 1e-8 * np.abs(B).max(), name
 
 
 def test_invariants(report_membrane):
@@ -89,7 +98,8 @@ def test_invariants(report_membrane):
 
 def test_gyroscopic_matrix_proportional_to_spin(report_membrane):
     cond, _ = report_membrane
-    build = membrane_build(25.0, dataclasses.replace(cond.design, hub_radius_over_R=0.075))
+    build = membrane_build(25.0, dataclasses.replace(cond.design, hub_radius_over_R=0.075),
+                           n_shapes=4)
     g1 = membrane_matrices(build, **_vehicle(cond, spin_rate=10.0)).G
     g2 = membrane_matrices(build, **_vehicle(cond, spin_rate=30.0)).G
     assert np.allclose(g2, 3.0 * g1, rtol=1e-12, atol=1e-12 * np.abs(g2).max())
@@ -107,7 +117,7 @@ def test_complex_form_matches_real_eigenvalues(report_membrane):
 # -- steady state: the membrane equilibrium ----------------------------------------
 
 def test_numeric_drag_matches_the_coned_solution():
-    build = membrane_build(25.0)
+    build = membrane_build(25.0, held_only=True)
     # The FE's straight tip tabs (rim tangent) against coned.py's flat tab area:
     # 0.27 % observed; 0.5 % bounds it (a quadrature error would be O(1e-8)).
     assert build.net_axial_force / math.pi == pytest.approx(build.drag_coefficient_net,
@@ -115,7 +125,7 @@ def test_numeric_drag_matches_the_coned_solution():
 
 
 def test_steady_state_is_eq5_and_drag_balance():
-    build = membrane_build(25.0)
+    build = membrane_build(25.0, held_only=True)
     q, a = steady_state(build, 40.0, 27.0, 7.7, 900.0)
     assert q == pytest.approx(build.loading * 40.0**2 * 27.0 / (2 * math.pi * 7.7), rel=1e-14)
     assert a * 900.0 == pytest.approx(q * build.drag_coefficient * math.pi * 7.7**2, rel=1e-14)
@@ -146,7 +156,7 @@ def _held_rotating_frequencies(build, qbar_over_B=1.0):
 
 @pytest.mark.parametrize("coning_deg", [0.0, 10.0, 25.0, 40.0])
 def test_held_hub_reproduces_vibration_model(coning_deg):
-    build = membrane_build(coning_deg, pressure_model="follower", n_shapes=4)
+    build = membrane_build(coning_deg, pressure_model="follower", n_shapes=4, held_only=True)
     s, cand = _held_rotating_frequencies(build)
     # follower pressure, no damping: neutral (the quadratic problem of a conservative
     # gyroscopic system with the follower's small nonsymmetry; 1e-8 Omega)
@@ -158,7 +168,8 @@ def test_held_hub_reproduces_vibration_model(coning_deg):
 
 
 def test_held_hub_newtonian_matches_vibration_newtonian_without_damping():
-    build = membrane_build(25.0, pressure_model="newtonian", shape_source="newtonian")
+    build = membrane_build(25.0, pressure_model="newtonian", shape_source="newtonian",
+                           n_shapes=4, held_only=True)
     s, cand = _held_rotating_frequencies(build)
     m = net_modes("standard", coning_deg=25.0, n_modes=4, n_elements=build.n_elements,
                   pressure_model="newtonian")
@@ -171,7 +182,8 @@ def test_flat_isotensoid_exact_first_out_of_plane_mode():
     # k = pi / (pi - 2 asin(b/R)); at 24 quadratic elements the FE error is ~1e-7
     for b in (0.05, 0.15):
         design = dataclasses.replace(ISOTENSOID_NET, hub_radius_over_R=b)
-        build = membrane_build(0.0, design, pressure_model="follower", n_shapes=2)
+        build = membrane_build(0.0, design, pressure_model="follower", n_shapes=2,
+                               held_only=True)
         _, cand = _held_rotating_frequencies(build)
         exact = isotensoid_out_of_plane_exact(b)
         assert np.min(np.abs(cand - exact)) < 1e-6 * exact
@@ -207,4 +219,5 @@ def test_bad_input_names_parameter(kw, word):
 
 
 def test_build_standard_net_default_is_the_reports_hub():
-    assert membrane_build(20.0).design.hub_radius_over_R == STANDARD_NET.hub_radius_over_R
+    b = membrane_build(20.0, held_only=True)
+    assert b.design.hub_radius_over_R == STANDARD_NET.hub_radius_over_R

@@ -312,36 +312,48 @@ def _complex_step(fun, n2, cols_wanted=None):
     return {k: np.stack(c, -1) for k, c in cols.items()}
 
 
-def _linearise(kin, h, psi, mass, area, pressure_model, p_ref, cap, active=None):
+def _linearise(kin, h, psi, mass, area, pressure_model, p_ref, cap, active=None,
+               two_plane=True):
     """Unit matrices {M, G, K_cf, K_decel, K_aero, D_aero, K_cap} at cg height h.
 
     ``active``: the coordinates linearised (the rest held, rows and columns zero);
-    all by default.
+    all by default.  ``two_plane``: linearise along the plane-x coordinates only and
+    fill the plane-y columns from the two-plane form ``[[P, -Q], [Q, P]]`` (the
+    axisymmetric vehicle: a turn of the whole state by 90 deg about the axis maps
+    x to y and y to -x); ``False`` linearises every column (to verify the form).
     """
     n = 2 * kin.nb
+    nb = kin.nb
     act = list(range(n)) if active is None else list(active)
     pos_m, _, wm = mass
     E = np.eye(n)
     J = np.stack([_fd1(lambda qq: pos_m(qq, psi), np.zeros(n), E[i], _H1) for i in act], -1)
     Ma = np.einsum("gp,igpa,igpb->ab", wm, J, J)
+    cols = [i for i in act if i < nb] if two_plane else act
     jac = _complex_step(lambda x: _net_forces(kin, x, h, psi, mass, area, pressure_model,
                                               p_ref, cap, act), 2 * n,
-                        act + [n + i for i in act])
-    na = len(act)
-    ix = np.ix_(act, act)
+                        cols + [n + i for i in cols])
+    nc = len(cols)
 
     def full(A):
+        # A: rows over act, columns over cols
         out = np.zeros((n, n))
-        out[ix] = A
+        out[np.ix_(act, cols)] = A
+        if two_plane:
+            P, Q = out[:nb, :nb], out[nb:, :nb]
+            out[:nb, nb:] = -Q
+            out[nb:, nb:] = P
         return out
 
-    out = {"M": full(0.5 * (Ma + Ma.T))}
-    out["G"] = full(-jac["inertia"][:, na:])
-    out["K_cf"] = full(-jac["inertia"][:, :na])
-    out["K_decel"] = full(-jac["decel"][:, :na])
-    out["K_aero"] = full(-jac["aero"][:, :na])
-    out["D_aero"] = full(-jac["aero"][:, na:])
-    out["K_cap"] = full(-jac["cap"][:, :na]) if "cap" in jac else np.zeros((n, n))
+    Mf = np.zeros((n, n))
+    Mf[np.ix_(act, act)] = 0.5 * (Ma + Ma.T)
+    out = {"M": Mf}
+    out["G"] = full(-jac["inertia"][:, nc:])
+    out["K_cf"] = full(-jac["inertia"][:, :nc])
+    out["K_decel"] = full(-jac["decel"][:, :nc])
+    out["K_aero"] = full(-jac["aero"][:, :nc])
+    out["D_aero"] = full(-jac["aero"][:, nc:])
+    out["K_cap"] = full(-jac["cap"][:, :nc]) if "cap" in jac else np.zeros((n, n))
     return out
 
 
@@ -480,7 +492,7 @@ def _ritz_basis(M, q, n_shapes):
 
 @functools.lru_cache(maxsize=256)
 def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_azimuth,
-                  modulus_over_stress, shape_source, harmonic, held_only):
+                  modulus_over_stress, shape_source, harmonic, held_only, two_plane=True):
     from rotornet_ctrl.vibration import fem
     from rotornet_ctrl.vibration import modes as vm
 
@@ -530,7 +542,7 @@ def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_az
         area = (mass[0], lambda qq, ps, hh=hh: kin.pos_xi(qq, ps, hh), wa)
         active = ([i for i in range(2 * kin.nb) if i % kin.nb >= 3] if held_only else None)
         vals.append(_linearise(kin, hh, psi, mass, area, pressure_model, p_ref,
-                               math.pi * cap_cd, active))
+                               math.pi * cap_cd, active, two_plane))
     polys = {}
     for k in vals[0]:
         if held_only:
@@ -567,7 +579,8 @@ def _strain_only(coeffs):
 def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
                    pressure_model="newtonian", n_elements=DEFAULT_N_ELEMENTS,
                    n_azimuth=DEFAULT_N_AZIMUTH, modulus_over_stress=None,
-                   shape_source="follower", harmonic=1, held_only=False):
+                   shape_source="follower", harmonic=1, held_only=False,
+                   verify_two_plane=False):
     """Build the membrane net's unit matrices at one hub coning angle (cached).
 
     Parameters
@@ -593,6 +606,9 @@ def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
         payload and hub (the others are for :mod:`rotornet_ctrl.dynamics.flutter`).
     held_only : bool, optional
         Build the held-hub matrices only (faster; no cg-height dependence).
+    verify_two_plane : bool, optional
+        Linearise every column instead of filling plane y from plane x by the
+        two-plane form (twice the cost; the invariant tests use it).
 
     Returns
     -------
@@ -626,7 +642,7 @@ def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
     # quadrature exact for the products of two harmonic-n fields with the frame terms
     na = max(na, 4 * n + 4)
     return _build_cached(design, float(cd), ns, pressure_model, ne, na, float(ratio),
-                         shape_source, n, bool(held_only or n != 1))
+                         shape_source, n, bool(held_only or n != 1), not verify_two_plane)
 
 
 def _int_at_least(name, value, lo):
@@ -875,7 +891,7 @@ def rigid_generator_matrices(cond, n_azimuth=DEFAULT_N_AZIMUTH):
     mass = (lambda qq, ps: kin.pos_at(qq, ps, h, kin.s_mass), None, wm)
     area = (lambda qq, ps: kin.pos_at(qq, ps, h, kin.s_area),
             lambda qq, ps: kin.pos_xi_at(qq, ps, h, kin.s_area), wa)
-    un = _linearise(kin, h, psi, mass, area, "newtonian", None, 0.0)
+    un = _linearise(kin, h, psi, mass, area, "newtonian", None, 0.0, two_plane=False)
     Om, qbar, u, a_d = a["Omega"], a["qbar"], a["u"], a["a_d"]
     zero = {k: 0.0 for k in ("Mn0", "Mn1", "Mn2", "A0", "A1", "A2", "A3")}
     g = dict(zip(gen.MATRICES, gen.linear_matrices(*[np.asarray({**a, **zero}[k], float)

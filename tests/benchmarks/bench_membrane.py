@@ -1,0 +1,107 @@
+"""Benchmark of the membrane-net model and net flutter (plain script: ``python tests/benchmarks/bench_membrane.py``).
+
+Measures (medians of repeated runs; the machine is shared, the load average is printed):
+
+* membrane-model eigenvalues at 10,000 conditions: 10 coning angles (one build each,
+  cached after the first call, timed separately) x 1000 (cg height, spin rate,
+  speed) conditions, assembled vectorised from the builds; target < 10 s;
+* the same 10,000 conditions with the rigid 8-DOF model, for the ratio;
+* a flutter map: 4 coning angles x 3 advance ratios x harmonics 1-5; target < 60 s
+  (first call, builds included);
+* ``--convergence``: the slow whirl roots against retained shapes and FE mesh
+  (the table in the notes).
+"""
+
+import argparse
+import dataclasses
+import math
+import os
+import statistics
+import time
+
+import numpy as np
+
+
+def _median_time(fn, repeat):
+    ts = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return statistics.median(ts)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--convergence", action="store_true")
+    args = ap.parse_args(argv)
+
+    from rotornet_ctrl.dynamics import FlightCondition, complex_form
+    from rotornet_ctrl.dynamics.flutter import flutter_map
+    from rotornet_ctrl.dynamics.membrane import (complex_eigenvalues, membrane_build,
+                                                 membrane_matrices)
+
+    print(f"load average {os.getloadavg()}")
+    base = FlightCondition.report_default()
+    bR = 0.15
+    R = float(base.net_radius)
+    design = dataclasses.replace(base.design, hub_radius_over_R=bR)
+    cones = np.linspace(8.0, 35.0, 10)
+    t0 = time.perf_counter()
+    builds = [membrane_build(float(c), design) for c in cones]
+    t_build = time.perf_counter() - t0
+    rng = np.random.default_rng(1)
+    n = 1000
+    h = rng.uniform(0.0, 0.3 * R, n)
+    om = rng.uniform(20.0, 60.0, n)
+    u = rng.uniform(2000.0, 7000.0, n)
+    veh = dict(payload_mass=base.payload_mass, payload_inertia=base.payload_inertia,
+               hub_mass=base.hub_mass, hub_transverse_inertia=base.hub_transverse_inertia,
+               hub_polar_inertia=base.hub_polar_inertia, hub_stiffness=base.hub_stiffness,
+               hub_damping=base.hub_damping, net_mass=base.net_mass, net_radius=R)
+
+    def membrane_all():
+        out = []
+        for b in builds:
+            lm = membrane_matrices(b, spin_rate=om, speed=u, cg_height=h, **veh)
+            out.append(complex_eigenvalues(lm))
+        return out
+
+    rigid_conds = [base.rebalanced(coning=math.radians(float(c)), hub_radius=bR * R)
+                   for c in cones]
+
+    def rigid_all():
+        out = []
+        for c in rigid_conds:
+            cc = c.rebalanced(spin_rate=om, speed=u, cg_height=h)
+            out.append(complex_form(cc).eigenvalues())
+        return out
+
+    t_mem = _median_time(membrane_all, args.repeat)
+    t_rig = _median_time(rigid_all, args.repeat)
+    nc = builds[0].n_shapes + 3
+    print(f"builds (10 coning angles, first call): {t_build:.2f} s")
+    print(f"membrane eigenvalues, 10,000 conditions ({nc} complex coordinates): "
+          f"{t_mem:.2f} s (target < 10 s)")
+    print(f"rigid 8-DOF eigenvalues, same conditions: {t_rig:.2f} s; ratio {t_mem / t_rig:.2f}")
+
+    t0 = time.perf_counter()
+    fm = flutter_map([5.0, 15.0, 25.0, 35.0], [10.0, 20.0, 40.0], harmonics=(1, 2, 3, 4, 5))
+    t_fl = time.perf_counter() - t0
+    print(f"flutter map 4 x 3 x 5 harmonics (builds included): {t_fl:.1f} s (target < 60 s)")
+    print("margin (growth/Omega):", np.array2string(fm.margin, precision=3))
+
+    if args.convergence:
+        c = base.rebalanced(coning=math.radians(25.0), hub_radius=bR * R)
+        kw = dict(spin_rate=c.spin_rate, speed=c.speed, cg_height=0.0, **veh)
+        print("convergence, 25 deg, b/R 0.15, h = 0: slowest non-zero complex roots (1/s)")
+        for ns, ne in ((2, 24), (4, 24), (6, 24), (8, 24), (6, 12), (6, 48)):
+            b = membrane_build(25.0, design, n_shapes=ns, n_elements=ne)
+            ev = complex_eigenvalues(membrane_matrices(b, **kw))
+            slow = ev[np.argsort(np.abs(ev))][1:5]
+            print(f"  shapes {ns}, elements {ne}: " + ", ".join(f"{z:.4f}" for z in slow))
+
+
+if __name__ == "__main__":
+    main()
