@@ -56,7 +56,7 @@ from rotornet_ctrl.errors import ComputationError
 
 __all__ = ["DEFAULT_CASE", "POINTS", "CaseSource", "CaseConditionSet", "check_case",
            "case_vehicle", "case_trajectory", "trajectory_window", "case_condition",
-           "case_condition_set"]
+           "case_condition_set", "MembranePoint", "membrane_point"]
 
 #: The case name of ``FlightCondition.report_default``.
 DEFAULT_CASE = "default"
@@ -412,3 +412,87 @@ def case_condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, program
     src = CaseSource(case, vwhat, prog, what)
     return CaseConditionSet(batched, tuple(idx), res.t[idx].astype(float), "time_s",
                             src.describe(), details, src)
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class MembranePoint:
+    """A case condition analysed with the membrane net (``--net-model membrane``).
+
+    Attributes
+    ----------
+    cond : FlightCondition
+        The rigid-cone condition it came from (vehicle, coning, spin, speed, SI).
+    matrices : LinearMatrices
+        The membrane model (``dynamics.membrane``) over its coordinates.
+    eigenvalues_complex_form : numpy.ndarray
+        Roots of the complex form (1/s); the real roots are these and their conjugates.
+    verdict : Verdict
+        From the roots (``stability.verdict``; the lateral position's exact zero left out).
+    dynamic_pressure, deceleration : float
+        The membrane equilibrium's (Pa, m/s^2): the trajectory's own.
+    n_shapes : int
+        Retained n = 1 net shapes.
+    """
+
+    cond: object
+    matrices: object
+    eigenvalues_complex_form: np.ndarray
+    verdict: object
+    dynamic_pressure: float
+    deceleration: float
+    n_shapes: int
+
+    def as_dict(self):
+        """JSON-ready dict (SI and g; roots as [re, im] pairs)."""
+        return {"net_model": "membrane", "n_shapes": self.n_shapes,
+                "coordinates": list(self.matrices.coordinates),
+                "membrane_dynamic_pressure_Pa": self.dynamic_pressure,
+                "membrane_deceleration_m_s2": self.deceleration,
+                "membrane_deceleration_g": self.deceleration / G0,
+                "eigenvalues_complex_form": [[float(z.real), float(z.imag)]
+                                             for z in self.eigenvalues_complex_form],
+                "stable": self.verdict.stable,
+                "max_growth_rate_per_s": self.verdict.max_growth_rate_per_s}
+
+
+def membrane_point(cond, **build_options):
+    """Return the membrane-net model at a case condition (:class:`MembranePoint`).
+
+    The condition's vehicle, coning angle, spin rate and speed; the dynamic pressure
+    and deceleration of the coned membrane equilibrium (the trajectory's own), the
+    net's hub ratio b/R that of the condition's hub radius.
+
+    Parameters
+    ----------
+    cond : FlightCondition
+        A single condition (e.g. from :func:`case_condition`).
+    **build_options
+        Passed to :func:`rotornet_ctrl.dynamics.membrane.membrane_build`.
+
+    Returns
+    -------
+    MembranePoint
+    """
+    from rotornet_ctrl.dynamics import membrane as mb
+    from rotornet_ctrl.stability.verdict import ignorable_states, verdict
+
+    if cond.shape != ():
+        raise ValueError(f"cond has batch shape {cond.shape}; a single condition is required")
+    lm = mb.membrane_condition_matrices(cond, **build_options)
+    Mc, Cc, Kc, _, _ = mb.complex_matrices(lm)
+    n = Mc.shape[-1]
+    A = np.zeros((2 * n, 2 * n), dtype=complex)
+    A[:n, n:] = np.eye(n)
+    A[n:, :n] = -np.linalg.solve(Mc, Kc)
+    A[n:, n:] = -np.linalg.solve(Mc, Cc)
+    ev = np.linalg.eigvals(A)
+    bR = float(cond.hub_radius / cond.net_radius)
+    import math
+
+    build = mb.membrane_build(math.degrees(float(cond.coning)),
+                              dataclasses.replace(cond.design, hub_radius_over_R=bR),
+                              **build_options)
+    q, a = mb.steady_state(build, float(cond.spin_rate), float(cond.net_mass),
+                           float(cond.net_radius), float(cond.total_mass))
+    return MembranePoint(cond, lm, np.sort_complex(ev), verdict(ev, ignorable_states(A)),
+                         float(q), float(a), build.n_shapes)

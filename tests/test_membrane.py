@@ -221,3 +221,32 @@ def test_bad_input_names_parameter(kw, word):
 def test_build_standard_net_default_is_the_reports_hub():
     b = membrane_build(20.0, held_only=True)
     assert b.design.hub_radius_over_R == STANDARD_NET.hub_radius_over_R
+
+
+# -- --net-model on the commands -----------------------------------------------------
+
+def test_cli_stability_membrane_has_the_trajectory_state(capsys):
+    import json
+
+    from rotornet_ctrl.cli import main
+
+    code = main(["stability", "cr247-fig17", "--net-model", "membrane", "--hub-radius", "0.15",
+                 "--json"])
+    assert code == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["net_model"] == "membrane"
+    # the analysed q and deceleration are the trajectory's (1 %: the bound)
+    assert out["membrane_dynamic_pressure_Pa"] == pytest.approx(
+        out["trajectory_dynamic_pressure_Pa"], rel=1e-2)
+    assert out["membrane_deceleration_m_s2"] == pytest.approx(
+        out["trajectory_deceleration_m_s2"], rel=1e-2)
+    assert isinstance(out["stable"], bool)
+
+
+@pytest.mark.parametrize("cmd", [["boundary"], ["augment", "--gain", "0.1", "--phase", "0"],
+                                 ["tune"]])
+def test_cli_membrane_refused_where_not_supported(cmd, capsys):
+    from rotornet_ctrl.cli import main
+
+    assert main([*cmd, "default", "--net-model", "membrane"]) == 2
+    assert "--net-model" in capsys.readouterr().err

@@ -32,7 +32,14 @@ Meanings (the same in every command's ``--help``)
 __all__ = ["EXIT_UNSTABLE", "add_case_argument", "add_point_argument", "add_program_argument",
            "add_vehicle_arguments", "add_loop_arguments", "add_fail_unstable_argument",
            "vehicle_changes", "gains_from_args", "condition_json", "condition_lines",
-           "verdict_exit"]
+           "verdict_exit", "net_model", "NET_MODELS", "MEMBRANE_COMMANDS"]
+
+#: Net models of ``--net-model`` (``dynamics.membrane`` for "membrane").
+NET_MODELS = ("rigid", "membrane")
+#: Commands whose analysis runs on the membrane model so far; the others (boundary,
+#: augment, augment-map, tune) analyse the 8-DOF model's fixed 4 complex coordinates
+#: and refuse ``--net-model membrane`` with a usage error until they take any plant.
+MEMBRANE_COMMANDS = ("stability",)
 
 #: Exit status of a command whose computation succeeded but whose result is unstable
 #: (or violates a limit), with ``--fail-unstable``.  0 ok, 1 failed computation, 2 bad
@@ -84,6 +91,11 @@ def add_vehicle_arguments(p, cg_height=True, hub_radius=True):
                    help="kinematics of the net tilt mode: 'rigid' (default; the cone tilts "
                         "(nearly) rigidly relative to the hub, CR-247 Section IX) or 'flap' "
                         "(generators flap about their hinge tangents only)")
+    p.add_argument("--net-model", choices=NET_MODELS, default="rigid",
+                   help="'rigid' (default): the 8-DOF model's rigid-generator cone at its own "
+                        "equilibrium; 'membrane': the coned membrane net with its n = 1 "
+                        "vibration shapes at the trajectory's own q and deceleration "
+                        "(dynamics.membrane; so far in: stability)")
 
 
 def add_loop_arguments(p):
@@ -126,6 +138,17 @@ def _fraction_or_length(text, R, name):
         return u.parse_quantity(s, "m", "m", name)
 
 
+def net_model(args):
+    """Return ``--net-model`` ("rigid" if absent); ValueError where it is not supported yet."""
+    m = getattr(args, "net_model", "rigid")
+    cmd = getattr(args, "command", None)
+    if m != "rigid" and cmd not in MEMBRANE_COMMANDS:
+        raise ValueError(f"--net-model = {m!r} is not supported by '{cmd}' yet (it analyses the "
+                         f"8-DOF model's four complex coordinates); allowed: rigid "
+                         f"(membrane: rotornet {', '.join(MEMBRANE_COMMANDS)}, rotornet flutter)")
+    return m
+
+
 def vehicle_changes(args):
     """The vehicle changes the options ask for, in SI (cg height, hub radius, m).
 
@@ -134,6 +157,7 @@ def vehicle_changes(args):
     from rotornet_ctrl import _validate as v
     from rotornet_ctrl import flight_cases
 
+    net_model(args)
     cg = getattr(args, "cg_height", None)
     b = getattr(args, "hub_radius", None)
     out = {}

@@ -128,6 +128,10 @@ def run(args):
         # read first: a bad file is bad input (ValueError, exit 2) before any work
         gains = read_gains(args.gains)
     cond, src, note = condition_for(args)
+    if co.net_model(args) == "membrane":
+        from rotornet_ctrl.cli._membrane_stability import run_membrane
+
+        return run_membrane(args, cond, src, note, gains)
     res = rn.analyse(cond)
     out = {"case": args.case}
     co.condition_json(out, cond, src)
