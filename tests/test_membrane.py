@@ -250,3 +250,27 @@ def test_cli_membrane_refused_where_not_supported(cmd, capsys):
 
     assert main([*cmd, "default", "--net-model", "membrane"]) == 2
     assert "--net-model" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_convergence_with_retained_shapes_and_mesh():
+    # The slow whirl roots at 25 deg, b/R 0.15, h = 0 (report_default vehicle): the
+    # change from 6 to 8 shapes is below 0.2 % and smaller than from 4 to 6 (observed
+    # 2 % and 1e-4); the mesh (12 vs 24 elements) changes them by < 1e-4 (observed 1e-5).
+    base = FlightCondition.report_default()
+    cond = base.rebalanced(coning=math.radians(25.0), hub_radius=0.15 * float(base.net_radius),
+                           cg_height=0.0)
+    design = dataclasses.replace(cond.design, hub_radius_over_R=0.15)
+
+    def slow(ns, ne):
+        b = membrane_build(25.0, design, n_shapes=ns, n_elements=ne)
+        ev = complex_eigenvalues(membrane_matrices(b, **_vehicle(cond)))
+        ev = ev[np.argsort(np.abs(ev))][1:4]           # the exact zero left out
+        return ev[np.argsort(ev.imag)]
+
+    s4, s6, s8, s6c = slow(4, 24), slow(6, 24), slow(8, 24), slow(6, 12)
+    e86 = np.abs(s8 - s6) / np.abs(s6)
+    e64 = np.abs(s6 - s4) / np.abs(s6)
+    assert e86.max() < 2e-3
+    assert e86.max() < e64.max()
+    assert (np.abs(s6c - s6) / np.abs(s6)).max() < 1e-4
