@@ -274,3 +274,24 @@ def test_convergence_with_retained_shapes_and_mesh():
     assert e86.max() < 2e-3
     assert e86.max() < e64.max()
     assert (np.abs(s6c - s6) / np.abs(s6)).max() < 1e-4
+
+
+def test_spinning_payload_nutation_closed_form():
+    # A spinning payload (Section XI's Mars probe) alone: no net, no hub, free tilt.
+    # The free symmetric top's nutation in the complex form: I s^2 -+ i J Omega s = 0,
+    # s = +- i (J / I) Omega (to 1e-9: a closed form against the assembled matrices).
+    build = membrane_build(20.0, held_only=False, n_shapes=1, n_elements=8)
+    kw = dict(spin_rate=40.0, speed=5000.0, payload_mass=900.0, payload_inertia=800.0,
+              cg_height=0.0, hub_mass=0.0, hub_transverse_inertia=0.0, hub_polar_inertia=0.0,
+              hub_stiffness=0.0, hub_damping=0.0, net_mass=1e-12, net_radius=7.0,
+              dynamic_pressure=0.0, deceleration=0.0)
+    lm = membrane_matrices(build, payload_spin_inertia=500.0, **kw)
+    Mc, Cc, _, _, _ = complex_matrices(lm)
+    s_nut = -Cc[1, 1] / Mc[1, 1]          # the alpha row: I s + (i-part) = 0
+    assert abs(abs(s_nut) - 500.0 / 800.0 * 40.0) < 1e-9 * 25.0
+    assert abs(s_nut.real) < 1e-12
+    # skew and proportional to spin with the payload's term in
+    assert np.abs(lm.G + lm.G.T).max() < 1e-9 * np.abs(lm.G).max()
+    lm0 = membrane_matrices(build, payload_spin_inertia=0.0, **kw)
+    assert np.abs((lm.G - lm0.G)[1, 1 + lm.M.shape[0] // 2]) == pytest.approx(500.0 * 40.0,
+                                                                              rel=1e-12)

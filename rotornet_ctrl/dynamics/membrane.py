@@ -672,7 +672,7 @@ def steady_state(build, spin_rate, net_mass, net_radius, total_mass):
 def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia, cg_height,
                       hub_mass, hub_transverse_inertia, hub_polar_inertia, hub_stiffness,
                       hub_damping, net_mass, net_radius, dynamic_pressure=None,
-                      deceleration=None):
+                      deceleration=None, payload_spin_inertia=0.0):
     """Return the second-order matrices of the membrane model (SI; arrays broadcast).
 
     Parameters
@@ -696,6 +696,12 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
     dynamic_pressure, deceleration : float or array_like, optional
         Steady qbar (Pa) and a_d (m/s^2); the membrane equilibrium's
         (:func:`steady_state`) by default.
+    payload_spin_inertia : float or array_like, optional
+        Polar inertia J_P (kg m^2) of a payload that spins with the rotor (the Mars
+        probe of CR-247 Section XI, no bearing); 0 (default): the payload does not
+        spin (the Fig 17 manned vehicle's bearing).  Its gyroscopic moment is the
+        generated model's term of a spinning body (the hub's J_h term) on the
+        payload's own tilt.
 
     Returns
     -------
@@ -760,6 +766,24 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
 
     for k in ("M", "G", "D_hub", "K_inertia", "K_decel", "K_spring"):
         parts[k + "_body"] = embed(g[k])
+    JP = np.asarray(payload_spin_inertia, float)
+    if np.any(JP < 0) or not np.all(np.isfinite(JP)):
+        raise ValueError(f"payload_spin_inertia = {payload_spin_inertia!r} must be >= 0 (kg m^2)")
+    if np.any(JP > 0):
+        # A body of polar inertia J spinning at Omega and tilted by alpha: the generated
+        # hub's J_h gyroscopic term restricted to a tilt of alpha alone (the hub tilts by
+        # alpha + gamma, so the alpha-alpha block of its G is exactly that body's).
+        only = dict(args, m_P=zero, I_P=zero, m_h=zero, I_h=zero, k_h=zero, c_h=zero,
+                    J_h=np.broadcast_to(JP, shape))
+        gs = dict(zip(gen.MATRICES, gen.linear_matrices(
+            *[np.broadcast_to(np.asarray(only[k], float), shape) for k in gen.ARGUMENTS]),
+            strict=True))["G"]
+        Gp = np.zeros(shape + (n, n))
+        a_idx = [1, nb + 1]
+        Gp[..., np.ix_(a_idx, a_idx)[0], np.ix_(a_idx, a_idx)[1]] = \
+            gs[..., np.ix_([1, 5], [1, 5])[0], np.ix_([1, 5], [1, 5])[1]]
+        parts["G_body"] = parts["G_body"] + Gp
+        parts["G_payload_spin"] = Gp
     M = parts["M_net"] + parts["M_body"]
     G = parts["G_net"] + parts["G_body"]
     D = parts["D_aero"] + parts["D_hub_body"]
