@@ -367,7 +367,9 @@ class MembraneBuild:
     """Unit matrices of the membrane net at one coning angle (nondimensional).
 
     Lengths over the effective radius R, masses over the net mass m_R (net plus
-    tabs), Omega = 1, qbar = 1 (in m_R Omega^2 / R units... see ``scale``), u = 1.
+    tabs), and unit Omega, qbar, u and a_d in those units: :func:`membrane_matrices`
+    scales each part by its own parameter group (m_R R^2 Omega for G, qbar R^3 for
+    the pressure stiffness, (qbar/u) R^4 for the damping, a_d m_R R, ...).
 
     Attributes
     ----------
