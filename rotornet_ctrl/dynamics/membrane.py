@@ -72,14 +72,14 @@ What is left out (as in the 8-DOF model): collective (n = 0) and n >= 2 net moti
 see :mod:`rotornet_ctrl.dynamics.flutter` for their own stability), axial and
 speed dynamics, skin friction, pressure on the payload, the deceleration field in
 the membrane's own equilibrium (``net.coned`` balances centrifugal force and
-pressure only: the field is m_R/m ~ 3 % of the pressure load).  A payload that spins with
-the rotor (Section XI's Mars probe) is the option ``payload_spin_inertia``.
+pressure only: the field is m_R/m ~ 3 % of the pressure load).  A payload that
+spins with the rotor (Section XI's Mars probe) is the option ``payload_spin_inertia``.
 
 Matrices depend on the cg height h as a quadratic polynomial (positions are linear
 in h): a build evaluates them at h/R = -1, 0, 1 and the condition assembles them
 for any h, spin rate, speed and vehicle, vectorised.  The plane-y columns are filled
-from plane x by the two-plane form (``verify_two_plane=True`` linearises them too).  One build per coning angle
-and hub radius (:func:`membrane_build`, cached).
+from plane x by the two-plane form (``verify_two_plane=True`` linearises them too).
+One build per coning angle and hub radius (:func:`membrane_build`, cached).
 """
 
 from __future__ import annotations
