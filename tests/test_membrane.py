@@ -295,3 +295,31 @@ def test_spinning_payload_nutation_closed_form():
     lm0 = membrane_matrices(build, payload_spin_inertia=0.0, **kw)
     assert np.abs((lm.G - lm0.G)[1, 1 + lm.M.shape[0] // 2]) == pytest.approx(500.0 * 40.0,
                                                                               rel=1e-12)
+
+
+def test_column_load_about_the_hub():
+    # Payload and hub tilting together about the hub centre (x_p = -h theta, alpha =
+    # theta): the stiffness is linear in h with slope a_d (m_h + m_net) - D, D the axial
+    # force the model carries (net and tabs by its own Newtonian quadrature, plus the hub
+    # cap): -a_d m_P when D balances the deceleration (derivations/README.md, the rigid
+    # cone's test_column_load_about_the_hub).  Linear to 1e-9; the slope to 1e-3
+    # (observed 1.6e-4, not traced further); and within 0.5 % of -a_d m_P (the model's
+    # drag is 0.27 % below the coned solution's C_D, which sets a_d).
+    base = FlightCondition.report_default()
+    R = float(base.net_radius)
+    cond = base.rebalanced(coning=math.radians(25.0), hub_radius=0.15 * R)
+    b = membrane_build(25.0, dataclasses.replace(cond.design, hub_radius_over_R=0.15),
+                       n_shapes=4)
+    q, a = steady_state(b, cond.spin_rate, cond.net_mass, cond.net_radius, cond.total_mass)
+    ks = []
+    for h in (0.0, 0.5, 1.0):
+        lm = membrane_matrices(b, **_vehicle(cond, cg_height=h))
+        v = np.zeros(lm.M.shape[0])
+        v[0], v[1] = -h, 1.0
+        ks.append(v @ lm.K @ v)
+    s1, s2 = (ks[1] - ks[0]) / 0.5, (ks[2] - ks[1]) / 0.5
+    assert s2 == pytest.approx(s1, rel=1e-9)
+    m_net = lm.M[0, 0] - cond.payload_mass - cond.hub_mass
+    D = q * R**2 * (b.net_axial_force + math.pi * (b.drag_coefficient - b.drag_coefficient_net))
+    assert s1 == pytest.approx(a * (cond.hub_mass + m_net) - D, rel=1e-3)
+    assert s1 == pytest.approx(-a * cond.payload_mass, rel=5e-3)
