@@ -245,18 +245,18 @@ def _point_source(case, vehicle_what, res, i, what):
                       float(res.q[i]))
 
 
-def case_condition(case, at="peak-deceleration", program=None, net_tilt="rigid",
-                   **vehicle_changes):
+def case_condition(case, at=None, program=None, net_tilt="rigid", **vehicle_changes):
     """Return the flight condition of a case at one point, and where it came from.
 
     Parameters
     ----------
     case : str
         ``"default"``, a built-in case name or a TOML path.
-    at : str or float
-        ``"peak-deceleration"``, ``"spiral"`` or a time (s); ignored for ``"default"``.
+    at : str or float, optional
+        ``"peak-deceleration"`` (the default), ``"spiral"`` or a time (s).  Refused for
+        ``"default"`` (one fixed condition, no trajectory), never silently ignored.
     program : str, optional
-        Program kind; default the case's own.
+        Program kind; default the case's own.  Refused for ``"default"``.
     net_tilt : {"rigid", "flap"}
         Net-tilt kinematics.
     **vehicle_changes
@@ -267,10 +267,12 @@ def case_condition(case, at="peak-deceleration", program=None, net_tilt="rigid",
     (FlightCondition, CaseSource)
     """
     dyn = _dyn()
+    _refuse_trajectory_options(case, at=at, program=program)
     veh, vwhat = case_vehicle(case, net_tilt, **vehicle_changes)
     if case == DEFAULT_CASE:
         return veh, CaseSource(case, vwhat, None, "report_default flight state")
     res = case_trajectory(case, program)
+    at = "peak-deceleration" if at is None else at
     if at == "spiral":
         from rotornet_ctrl.augmentation import plant as ap
 
@@ -363,7 +365,23 @@ class CaseConditionSet:
     source: CaseSource
 
 
-def case_condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, program=None,
+def _refuse_trajectory_options(case, **options):
+    """ValueError if a trajectory option is given for ``"default"`` (it would change nothing).
+
+    ``options``: name -> value (None: not given); the message names the option as the
+    command line spells it.
+    """
+    if check_case(case) != DEFAULT_CASE:
+        return
+    given = [k for k, x in options.items() if x is not None]
+    if given:
+        flags = ", ".join("--" + k.replace("_", "-") for k in given)
+        raise ValueError(f"{flags}: CASE 'default' is one fixed flight condition "
+                         "(FlightCondition.report_default), not a trajectory; give an entry "
+                         "case to use it")
+
+
+def case_condition_set(case, n_points=None, start_g=1.0, end_fraction=0.5, program=None,
                        net_tilt="rigid", **vehicle_changes):
     """Flight conditions along a case's trajectory (or the single default).
 
@@ -371,9 +389,10 @@ def case_condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, program
     ----------
     case : str
         Entry case (name or TOML path), or ``"default"``.
-    n_points : int
+    n_points : int, optional
         Number of conditions, evenly spaced in time over :func:`trajectory_window`
-        (samples nearest those times; duplicates merged).
+        (samples nearest those times; duplicates merged); default 12.  Refused for
+        ``"default"`` (one condition), as ``program`` is.
     start_g, end_fraction : float
         Window limits (see :func:`trajectory_window`).
     program, net_tilt, **vehicle_changes
@@ -384,7 +403,8 @@ def case_condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, program
     CaseConditionSet
     """
     dyn = _dyn()
-    n_points = int(v.check_range("n_points", n_points, 1, 1000))
+    _refuse_trajectory_options(case, points=n_points, program=program)
+    n_points = int(v.check_range("n_points", 12 if n_points is None else n_points, 1, 1000))
     veh, vwhat = case_vehicle(case, net_tilt, **vehicle_changes)
     if case == DEFAULT_CASE:
         src = CaseSource(case, vwhat, None, "report_default flight state")

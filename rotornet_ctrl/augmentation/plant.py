@@ -229,7 +229,7 @@ class ConditionSet:
                                  f"{max_growth:g} 1/s (the divergence excluded)")
 
 
-def condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, program=None,
+def condition_set(case, n_points=None, start_g=1.0, end_fraction=0.5, program=None,
                   net_tilt="rigid", **vehicle_changes):
     """Flight conditions along a case's trajectory as loop plants (or the single default).
 
@@ -241,7 +241,7 @@ def condition_set(case, n_points=12, start_g=1.0, end_fraction=0.5, program=None
     ----------
     case : str
         Entry case (name or TOML path), or ``"default"``.
-    n_points : int
+    n_points : int, optional
         Number of conditions, evenly spaced in time over
         :func:`rotornet_ctrl.flight_cases.trajectory_window`.
     start_g, end_fraction : float

@@ -34,7 +34,7 @@ from rotornet_ctrl.cli._common import EXIT_VERDICT
 
 __all__ = ["EXIT_UNSTABLE", "add_case_argument", "add_point_argument", "add_program_argument",
            "add_vehicle_arguments", "add_loop_arguments", "add_fail_unstable_argument",
-           "vehicle_changes", "gains_from_args", "condition_json", "condition_lines",
+           "vehicle_changes", "point", "gains_from_args", "condition_json", "condition_lines",
            "verdict_exit", "net_model", "NET_MODELS", "MEMBRANE_COMMANDS"]
 
 #: Net models of ``--net-model`` (``dynamics.membrane`` for "membrane").
@@ -65,10 +65,21 @@ def add_case_argument(p, what):
 
 def add_point_argument(p, default):
     """Add ``--at`` (trajectory point of an entry case)."""
-    p.add_argument("--at", default=default,
+    p.add_argument("--at", default=None,
                    help="point of an entry case: 'peak-deceleration', 'spiral' (the point "
                         "unstable through the spiral alone) or a time in s "
-                        f"(default: {default})")
+                        f"(default: {default}; refused with CASE 'default')")
+    p.set_defaults(_at_default=default)
+
+
+def point(args):
+    """The trajectory point ``--at`` asks for (None with CASE 'default': the service refuses
+    a given --at there), else the command's default."""
+    from rotornet_ctrl import flight_cases
+
+    if args.at is not None or flight_cases.check_case(args.case) == flight_cases.DEFAULT_CASE:
+        return args.at
+    return args._at_default
 
 
 def add_program_argument(p):

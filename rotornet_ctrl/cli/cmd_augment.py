@@ -64,7 +64,7 @@ def run(args):
     from rotornet_ctrl.stability import rotornet as rn
 
     g = co.gains_from_args(args)
-    cond, src = flight_cases.case_condition(args.case, at=args.at, program=args.program,
+    cond, src = flight_cases.case_condition(args.case, at=co.point(args), program=args.program,
                                             net_tilt=args.net_tilt, **co.vehicle_changes(args))
     res = ap.closed_loop_modes(cond, g)
     out = {"case": args.case}

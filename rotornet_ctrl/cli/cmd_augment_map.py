@@ -37,7 +37,7 @@ def run(args):
     from rotornet_ctrl.cli._common import emit_json
     from rotornet_ctrl.report.sec_augmentation import write_maps
 
-    cond, src = flight_cases.case_condition(args.case, at=args.at, program=args.program,
+    cond, src = flight_cases.case_condition(args.case, at=co.point(args), program=args.program,
                                             net_tilt=args.net_tilt, **co.vehicle_changes(args))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -53,7 +53,7 @@ def run(args):
     radii = tuple(args.hub_radii) if args.hub_radii else DEFAULT_HUB_RADII
     for r in radii:
         v.check_range("hub_radii", r, 0.0, 0.5, lo_open=True)
-    base, src = flight_cases.case_condition(args.case, at=args.at, program=args.program,
+    base, src = flight_cases.case_condition(args.case, at=co.point(args), program=args.program,
                                             net_tilt=args.net_tilt, **co.vehicle_changes(args))
     res = fig37.divergence_boundaries(base, radii, quick=args.quick)
     out = {"case": args.case}

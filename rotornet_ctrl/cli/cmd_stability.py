@@ -88,7 +88,7 @@ def condition_for(args):
     from rotornet_ctrl import units as u
     from rotornet_ctrl.cli import _case_options as co
 
-    cond, src = flight_cases.case_condition(args.case, at=args.at, program=args.program,
+    cond, src = flight_cases.case_condition(args.case, at=co.point(args), program=args.program,
                                             net_tilt=args.net_tilt, **co.vehicle_changes(args))
     changes = {}
     if args.beta is not None:

@@ -37,7 +37,8 @@ def add_arguments(p):
     p.add_argument("--actuator", choices=("series", "stiff"), default="series")
     p.add_argument("--objective", choices=("damping", "real_part"), default="damping")
     p.add_argument("--points", type=integer("points", 1, 500),
-                   default=12, help="flight conditions along the entry")
+                   default=None, help="flight conditions along the entry, 1..500 (default 12; "
+                                      "refused with CASE 'default')")
     p.add_argument("--gain-max", type=real("gain_max", 0.0, 1e3, lo_open=True),
                    default=None, help="largest |A| (rad/rad)")
     p.add_argument("--moment-authority", type=quantity("N*m/radian", "N*m/radian",
@@ -73,7 +74,8 @@ def run(args):
 
     from rotornet_ctrl.cli import _case_options as co
 
-    v.check_range("points", args.points, 1, 500)
+    if args.points is not None:
+        v.check_range("points", args.points, 1, 500)
     cset = ap.condition_set(args.case, n_points=args.points, program=args.program,
                             net_tilt=args.net_tilt, **co.vehicle_changes(args))
     if args.mild_only:
