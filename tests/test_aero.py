@@ -1,0 +1,168 @@
+"""Newtonian aerodynamics of the coned net at incidence (CR-247 Section VII.E)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rotornet_ctrl.aero import (coned_net_coefficients, flat_disk_coefficients,
+                                surface_coefficients, upstream_rim_incidence_ratio)
+from rotornet_ctrl.aero.table import aero_table
+from rotornet_ctrl.net import BVP_TOL, coned_table, solve_coned, solve_coned_at_beta
+
+A15 = math.radians(15.0)
+
+
+def _straight_cone(beta, n=401):
+    r = np.linspace(0.0, 1.0, n)
+    ds = (r[1] - r[0]) / math.cos(beta)
+    w = np.full(n, ds)
+    w[0] = w[-1] = ds / 2
+    return r, r * math.tan(beta), np.full(n, beta), w
+
+
+def test_flat_disk_closed_form():
+    # flat coned solution (B = 0): the Newtonian flat disk, C_N = 2 cos^2 a on the face;
+    # L/D = tan a = cot(90 deg - a), centre of pressure at the centre (uniform C_p).
+    # Tolerance 1e-9: Simpson quadrature of a smooth integrand on 801 points.
+    s = solve_coned(0.0)
+    for deg in (0.0, 5.0, 15.0, 30.0, 60.0):
+        a = math.radians(deg)
+        c = coned_net_coefficients(s, a)
+        ref = flat_disk_coefficients(a)
+        assert c.drag == pytest.approx(float(ref["drag"]), rel=1e-9)
+        assert c.lift == pytest.approx(float(ref["lift"]), rel=1e-9, abs=1e-12)
+        assert c.lift_to_drag == pytest.approx(math.tan(a), rel=1e-9, abs=1e-12)
+        assert abs(c.center_of_pressure) < 1e-12
+        assert abs(c.side_force) < 1e-15
+
+
+def test_report_numbers_at_15_deg():
+    # CR-247 VII.E: "L/D of about 0.25", c.p. "about four percent of the radius".
+    # The flat disk gives tan 15 = 0.268 and 0; a slightly curved face gives both:
+    # the sphere cap of radius R/0.56^2 (the sphere whose stagnation heating the flat
+    # disk's 0.56 matches, Section IV.B) gives 0.253 and 4.4 %, a 12 deg cone 0.255 and 4.0 %.
+    assert math.tan(A15) == pytest.approx(0.25, rel=0.08)
+    rs = 1 / 0.56**2
+    n = 801
+    psi = np.linspace(0.0, math.asin(1 / rs), n)
+    w = np.full(n, rs * psi[1])
+    w[0] = w[-1] = w[0] / 2
+    cap = surface_coefficients(A15, rs * np.sin(psi), rs * (1 - np.cos(psi)), psi, w)
+    assert cap.lift_to_drag == pytest.approx(0.25, abs=0.01)
+    assert cap.center_of_pressure == pytest.approx(0.04, abs=0.005)
+    cone = surface_coefficients(A15, *_straight_cone(math.radians(12.0)))
+    assert cone.lift_to_drag == pytest.approx(0.25, abs=0.01)
+    assert cone.center_of_pressure == pytest.approx(0.04, abs=0.002)
+
+
+def test_zero_incidence_returns_axial_drag():
+    # alpha = 0: the coned table's C_D (hub force, eq 6) to solver tolerance
+    t = coned_table()
+    for deg in (5.0, 20.0, 33.0, 50.0):
+        b = math.radians(deg)
+        c = coned_net_coefficients(solve_coned_at_beta(b), 0.0)
+        assert c.drag == pytest.approx(t.drag_coefficient_at(b), rel=20 * BVP_TOL)
+        assert c.lift == 0.0 and c.moment == 0.0
+
+
+def test_lift_to_drag_falls_and_cp_grows_with_coning():
+    # the report's words (VII.E): L/D "decreases as the coning angle increases", the
+    # centre-of-pressure offset "increases with coning angle"
+    t = aero_table()
+    betas = np.radians(np.arange(0.0, 51.0, 5.0))
+    ld = t.lift_to_drag(betas, A15)
+    cp = t.value("center_of_pressure", betas, A15)
+    assert np.all(np.diff(ld) < 0)
+    assert np.all(np.diff(cp) > 0)
+
+
+def test_lift_to_drag_increases_with_alpha():
+    # alpha_for_lift_to_drag relies on it
+    t = aero_table()
+    a = np.radians(np.linspace(0, 40, 81))
+    for deg in (0.0, 20.0, 40.0, 50.0):
+        ld = t.lift_to_drag(np.full_like(a, math.radians(deg)), a)
+        assert np.all(np.diff(ld) > 0)
+
+
+def test_panel_sum_with_shadow():
+    # second method: brute-force azimuth-by-azimuth panel sum with C_p = 2 sin^2(delta)
+    # where sin(delta) > 0, against the closed-form azimuthal integrals; a steep cone
+    # at 30 deg (alpha + beta = 100 deg) so part of the face is in shadow.
+    # Tolerance 1e-5: the panel sum is second order across the shadow kink (4000 panels).
+    beta = math.radians(70.0)
+    a = math.radians(30.0)
+    r, z, b, w = _straight_cone(beta, n=201)
+    closed = surface_coefficients(a, r, z, b, w)
+    phi = (np.arange(4000) + 0.5) * 2 * math.pi / 4000
+    dphi = 2 * math.pi / 4000
+    vhat = np.array([math.sin(a), 0.0, math.cos(a)])
+    F = np.zeros(3)
+    M = np.zeros(3)
+    for ri, zi, bi, wi in zip(r, z, b, w):
+        n = np.stack([np.sin(bi) * np.cos(phi), np.sin(bi) * np.sin(phi),
+                      -np.cos(bi) * np.ones_like(phi)])
+        sd = -(vhat @ n)
+        cp = np.where(sd > 0, 2 * sd**2, 0.0)
+        dF = -n * cp * ri * wi * dphi
+        pos = np.stack([ri * np.cos(phi), ri * np.sin(phi), zi * np.ones_like(phi)])
+        F += dF.sum(axis=1)
+        M += np.cross(pos.T, dF.T).sum(axis=0)
+    F /= math.pi
+    M /= math.pi
+    assert np.any(-(vhat @ np.stack([np.sin(beta) * np.cos(phi), np.sin(beta) * np.sin(phi),
+                                     -np.cos(beta) * np.ones_like(phi)])) < 0)
+    assert F[2] == pytest.approx(closed.axial_force, rel=1e-5)
+    assert F[0] == pytest.approx(closed.normal_force, rel=1e-5)
+    assert abs(F[1]) < 1e-12
+    assert M[1] == pytest.approx(closed.moment, rel=1e-5)
+
+
+def test_table_matches_direct_integration_off_grid():
+    # bicubic interpolation between 1-deg nodes; 1e-6 is ~100x the observed error
+    t = aero_table()
+    b, a = math.radians(25.5), math.radians(12.5)
+    c = coned_net_coefficients(solve_coned_at_beta(b), a)
+    for k in ("drag", "lift", "moment", "center_of_pressure"):
+        assert t.value(k, b, a) == pytest.approx(getattr(c, k), rel=1e-6, abs=1e-9)
+
+
+def test_table_cached_on_disk(tmp_path, monkeypatch):
+    from rotornet_ctrl.aero import table as tb
+    monkeypatch.setenv("ROTORNET_CACHE", str(tmp_path))
+    tb._cached.cache_clear()
+    try:
+        t1 = tb.aero_table()
+        path = tb.aero_cache_path()
+        assert path.exists()
+        loaded = tb._load(path, tb.aero_cache_key(), t1.design)
+        assert loaded is not None and np.array_equal(loaded.lift, t1.lift)
+        path.write_bytes(b"corrupt")
+        assert tb._load(path, tb.aero_cache_key(), t1.design) is None
+    finally:
+        tb._cached.cache_clear()
+
+
+def test_upstream_rim_heating_at_15_deg():
+    # Heating model q ~ sqrt(p_Newtonian) ~ sin(delta) at the upstream rim: the flat disk
+    # gets cos 15 = 0.966 (a decrease: Newtonian misses the stagnation-point shift the
+    # report's data show); the coned net at beta_b = 50 deg (rim 27 deg) gets about the
+    # report's +10 %.  A 10 % heating increase is (1.1)^(1/4) in temperature: +50 degF
+    # at 1650 degF (report: "about 50 degF").
+    assert upstream_rim_incidence_ratio(A15, 0.0) == pytest.approx(math.cos(A15))
+    t = aero_table()
+    r = t.value("rim_incidence_ratio", math.radians(50.0), A15)
+    assert r == pytest.approx(1.10, abs=0.03)
+    tau = (1650 + 459.67)
+    assert tau * (1.1**0.25 - 1) == pytest.approx(50.0, abs=2.0)
+
+
+def test_bad_parameters():
+    t = aero_table()
+    with pytest.raises(ValueError, match="angle_of_attack"):
+        t.value("drag", 0.1, math.radians(45.0))
+    with pytest.raises(ValueError, match="beta_hub"):
+        t.value("drag", -0.1, 0.1)
+    with pytest.raises(ValueError, match="lift_to_drag"):
+        t.alpha_for_lift_to_drag(0.1, 5.0)
