@@ -180,6 +180,10 @@ _SCHEMA = {
                 "friction": bool, "trajectory": None, "max_coning": ("deg", "rad")},
     "numerics": {"rtol": float, "max_steps": int},
 }
+#: Sections parsed by other modules from the same file: [guidance] and [aerodynamics]
+#: by :func:`rotornet_ctrl.guidance.glide.load_glide_spec`.
+EXTENSION_SECTIONS = ("guidance", "aerodynamics")
+
 _REQUIRED = {"": ["description"], "atmosphere": ["kind"], "vehicle": ["weight", "area"],
              "rotor": ["weight", "material"], "entry": ["velocity", "angle", "altitude"],
              "program": ["kind"]}
@@ -195,6 +199,8 @@ class _Reader:
 
     def check_keys(self):
         for k, val in self.data.items():
+            if isinstance(val, dict) and k in EXTENSION_SECTIONS:
+                continue  # parsed (and checked) by the module that owns them
             if isinstance(val, dict):
                 if k not in _SCHEMA or k == "":
                     self.fail(k, f"unknown section [{k}]; expected one of "

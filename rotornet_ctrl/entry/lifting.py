@@ -1,0 +1,287 @@
+"""Three-degree-of-freedom lifting entry over a spherical, non-rotating planet.
+
+States (SI): speed u, flight-path angle theta below the local horizontal
+(positive descending, as in :mod:`rotornet_ctrl.entry.dynamics`), altitude h,
+downrange s = r_p lambda, heading psi (from the entry plane toward the left,
+rad), crossrange angle chi (latitude from the entry great circle, rad), the
+specific drag work w (J/kg), the signed angle of attack alpha in the vertical
+plane of the lift (rad), then the rotor program's states and the guidance's.
+Controls: lift magnitude (through alpha and the aerodynamic table, or a constant
+L/D) and its direction, the bank angle sigma (0: lift up).  Equations (Vinh,
+Busemann and Culp, *Hypersonic and Planetary Entry Flight Mechanics*, 1980,
+eqs 2.24 without rotation; lambda, chi longitude and latitude about the entry
+great circle)::
+
+    du/dt     = g sin(theta) - D/m
+    dtheta/dt = cos(theta) (g/u - u/r) - (L/m) cos(sigma) / u
+    dh/dt     = -u sin(theta)
+    ds/dt     = r_p u cos(theta) cos(psi) / (r cos(chi))
+    dpsi/dt   = (L/m) sin(sigma) / (u cos(theta)) - (u/r) cos(theta) cos(psi) tan(chi)
+    dchi/dt   = u cos(theta) sin(psi) / r
+    dw/dt     = (D/m) u
+
+With sigma = 0 and psi = chi = 0 these are the planar equations
+(:func:`rotornet_ctrl.entry.dynamics._rates`, used here for them), so the planar
+simulator is the zero-lift (and any in-plane lift) special case.  Energy: lift
+does no work, so u^2/2 - g_0 r_p^2 / r + w is constant (a test).  Downrange and
+crossrange are r_p lambda and r_p chi.
+
+Aerodynamics: with an :class:`~rotornet_ctrl.aero.table.AeroTable` the drag
+coefficient and L/D are the coned net's at (beta_b, |alpha|) and the lift's
+sign follows alpha's; without one the rotor program's C_D and L/D are used
+(alpha then plays no part).  The net's coning and spin come from the rotor
+program's axial relations (eq 5, eq 18): at incidence the axial force is
+C_A(beta_b, alpha), a few percent below the axial-flow C_D at the incidences
+flown (0.93 at 15 deg on the flat disk, cos^2); the hub-stress balance is not
+re-solved for it (stated approximation).
+
+Attitude: alpha follows its command through a first-order response with time
+constant ``attitude_time_constant`` (the precession mode's decay time from the
+8-DOF model, :func:`rotornet_ctrl.aero.trim.attitude_time_constant`) and a rate
+limit: dalpha/dt = clip((alpha_cmd - alpha)/tau, -rate, rate).  The trim is
+quasi-steady: the moment about the cg vanishes at the commanded alpha (the cg
+offset it needs is recorded), valid while tau is short against the trajectory's
+own time scales (stated by the guidance).
+
+Integration and events are the planar runner's (:mod:`rotornet_ctrl.entry.runner`):
+this module builds a system with the same interface and hands it over.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl.entry import programs as pg
+from rotornet_ctrl.entry import runner as rn
+from rotornet_ctrl.entry.dynamics import VehicleParams, _rates
+from rotornet_ctrl.entry.rotor import RotorModel
+
+__all__ = ["LiftingSystem", "LiftingResult", "simulate_lifting", "LIFT_STATES"]
+
+#: Vehicle states beyond the planar four, in order.
+LIFT_STATES = ("psi", "chi", "drag_work", "alpha")
+
+
+class _Composite(pg.Program):
+    """What the runner sees as 'the program': extra vehicle states + rotor + guidance."""
+
+    def __init__(self, system):
+        super().__init__(system.rotor_program.rotor)
+        self.system = system
+        self.name = system.rotor_program.name
+
+    def initial_state(self, flight):
+        s = self.system
+        g = s.guidance
+        a0 = s.alpha0 if g is None else g.initial_alpha(flight, s)
+        return ([s.heading0, 0.0, 0.0, a0] + list(s.rotor_program.initial_state(flight))
+                + ([] if g is None else list(g.initial_state(flight))))
+
+    def describe(self):
+        s = self.system
+        text = s.rotor_program.describe()
+        if s.guidance is not None:
+            text += "; " + s.guidance.describe()
+        elif s.aero is not None:
+            text += f"; constant incidence {math.degrees(s.alpha0):.4g} deg, bank " \
+                    f"{math.degrees(s.bank):.4g} deg"
+        elif s.bank:
+            text += f"; bank {math.degrees(s.bank):.4g} deg"
+        return text
+
+
+class LiftingSystem(rn.EntrySystem):
+    """A case's vehicle and rotor with lift: the 3-DOF system (module docstring).
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    rotor_program : Program or str, optional
+        Rotor program (default the case's).
+    aero : AeroTable, optional
+        Aerodynamic table; None: the rotor program's C_D and L/D.
+    guidance : object, optional
+        A guidance law (``rotornet_ctrl.guidance.glide.EquilibriumGlide``); None:
+        constant incidence ``alpha0`` and bank ``bank``.
+    alpha0 : float, optional
+        Constant (or initial) signed angle of attack (rad).
+    bank : float, optional
+        Constant bank angle (rad) when there is no guidance.
+    heading0 : float, optional
+        Initial heading (rad).
+    attitude_time_constant : float, optional
+        tau of the first-order attitude response (s), > 0.
+    alpha_rate_limit : float, optional
+        Largest |dalpha/dt| (rad/s), > 0.
+    """
+
+    def __init__(self, case, rotor_program=None, *, aero=None, guidance=None, alpha0=0.0,
+                 bank=0.0, heading0=0.0, attitude_time_constant=5.0,
+                 alpha_rate_limit=math.radians(2.0)):
+        rotor = RotorModel(case.rotor)
+        if not isinstance(rotor_program, pg.Program):
+            rotor_program = rn.make_program(case, rotor, rotor_program)
+        self.rotor_program = rotor_program
+        self.aero = aero
+        self.guidance = guidance
+        self.alpha0 = v.check_finite("alpha0", alpha0, "rad")
+        if aero is not None and abs(self.alpha0) > aero.alpha_max:
+            raise ValueError(f"alpha0 = {math.degrees(alpha0):.6g} deg is outside the "
+                             f"aerodynamic table's +-{math.degrees(aero.alpha_max):.4g} deg")
+        self.bank = v.check_finite("bank", bank, "rad")
+        self.heading0 = v.check_finite("heading0", heading0, "rad")
+        self.tau = v.check_positive("attitude_time_constant", attitude_time_constant, "s")
+        self.alpha_rate = v.check_positive("alpha_rate_limit", alpha_rate_limit, "rad/s")
+        self._n_rotor = len(rotor_program.state_names)
+        vehicle = VehicleParams(case.mass, case.area, case.planet, case.atmosphere,
+                                case.gravity, case.curvature)
+        super().__init__(vehicle, rotor, _Composite(self), case.max_coning)
+
+    # -- aerodynamics ----------------------------------------------------------
+    def aero_at(self, cmd, alpha):
+        """Return (C_D, signed L/D) for the rotor command and signed incidence alpha (rad)."""
+        if self.aero is None:
+            return cmd.drag_coefficient, cmd.lift_to_drag
+        a = abs(alpha)
+        if a > self.aero.alpha_max:
+            raise rn.LeftModelRange(f"angle of attack {math.degrees(a):.4g} deg left the "
+                                    "aerodynamic table")
+        b = cmd.beta
+        if not 0.0 <= b <= self.aero.beta_max:
+            raise rn.LeftModelRange(f"hub coning {math.degrees(b):.4g} deg left the "
+                                    "aerodynamic table")
+        cd = self.aero.value("drag", b, a)
+        ld = self.aero.value("lift", b, a) / cd
+        return cd, math.copysign(ld, alpha) if alpha != 0.0 else 0.0
+
+    # -- the closed system -----------------------------------------------------
+    def evaluate(self, t, x):
+        """Flight point, command, drag acceleration, state rates and extras at (t, x)."""
+        fp = self.flight_point(t, x)
+        psi, chi, _w, alpha = x[4], x[5], x[6], x[7]
+        nr = self._n_rotor
+        z_r = x[8:8 + nr]
+        z_g = x[8 + nr:]
+        cmd = self.rotor_program.command(fp, z_r)
+        cd, ld = self.aero_at(cmd, alpha)
+        m = self.vehicle.mass
+        a_drag = 0.5 * fp.rho * fp.u * fp.u * self.vehicle.area * cd / m
+        if self.guidance is None:
+            bank, alpha_cmd, g_rates, phase = self.bank, alpha, [], ""
+        else:
+            bank, alpha_cmd, g_rates, phase = self.guidance.control(fp, z_g, cmd, cd, ld,
+                                                                    a_drag, alpha, self)
+        cs = 1.0 if bank == 0.0 else math.cos(bank)
+        du, dth, dh, ds_planar = _rates(self.vehicle, fp.u, fp.theta, fp.h, a_drag, ld * cs)
+        ct = math.cos(fp.theta)
+        r = self.vehicle.planet.radius + fp.h
+        if psi == 0.0 and chi == 0.0:
+            ds, dchi, dpsi = ds_planar, 0.0, 0.0
+        else:
+            ds = ds_planar * math.cos(psi) / math.cos(chi)
+            dchi = fp.u * ct * math.sin(psi) / r
+            dpsi = -(fp.u / r) * ct * math.cos(psi) * math.tan(chi)
+        if bank != 0.0:
+            dpsi += ld * math.sin(bank) * a_drag / (fp.u * ct)
+        if alpha_cmd == alpha:
+            dalpha = 0.0
+        else:
+            dalpha = min(max((alpha_cmd - alpha) / self.tau, -self.alpha_rate), self.alpha_rate)
+        vr = (du, dth, dh, ds)
+        zr = self.rotor_program.state_rates(fp, z_r, cmd, vr)
+        rates = [du, dth, dh, ds, dpsi, dchi, a_drag * fp.u, dalpha] + list(zr) + list(g_rates)
+        extra = {"lift_to_drag": ld * cs, "lift_to_drag_total": ld, "bank": bank,
+                 "alpha_cmd": alpha_cmd, "phase": phase, "drag_coefficient": cd}
+        return fp, cmd, a_drag, rates, extra
+
+    def rhs(self, t, x):
+        """dx/dt of the closed system."""
+        return np.array(self.evaluate(t, x)[3])
+
+    def record(self, t, x):
+        """History row (SI floats) at (t, x): the planar row plus the lifting columns."""
+        fp, cmd, a_drag, _, extra = self.evaluate(t, x)
+        s_b = self.rotor.hub_stress(cmd.omega, cmd.beta) if cmd.omega > 0 else 0.0
+        margin = fp.ultimate_strength / s_b - 1.0 if s_b > 0 else math.inf
+        rp = self.vehicle.planet.radius
+        return {"t": t, "h": fp.h, "u": fp.u, "theta": fp.theta, "range": fp.s,
+                "deceleration": a_drag, "q": 0.5 * fp.rho * fp.u**2,
+                "temperature": fp.temperature, "omega": cmd.omega, "beta_b": cmd.beta,
+                "drag_coefficient": extra["drag_coefficient"], "hub_stress": s_b,
+                "margin": margin, "ultimate_strength": fp.ultimate_strength,
+                "rho": fp.rho, "torque": cmd.torque,
+                "psi": float(x[4]), "crossrange": rp * float(x[5]), "drag_work": float(x[6]),
+                "alpha": float(x[7]), "alpha_cmd": extra["alpha_cmd"],
+                "lift_to_drag": extra["lift_to_drag"], "bank": extra["bank"],
+                "phase": extra["phase"]}
+
+
+@dataclasses.dataclass(frozen=True)
+class LiftingResult:
+    """A lifting entry: the planar result plus the lifting histories (SI).
+
+    Attributes
+    ----------
+    entry : EntryResult
+        Histories and peaks of the planar quantities (the runner's result).
+    psi : numpy.ndarray
+        Heading (rad).
+    crossrange : numpy.ndarray
+        Crossrange r_p chi (m).
+    drag_work : numpy.ndarray
+        Specific drag work (J/kg).
+    alpha, alpha_cmd : numpy.ndarray
+        Signed angle of attack and its command (rad).
+    lift_to_drag : numpy.ndarray
+        Vertical L/D (L/D cos sigma) (-).
+    bank : numpy.ndarray
+        Bank angle (rad).
+    phase : tuple of str
+        Guidance phase at each sample ("" without guidance).
+    """
+
+    entry: object
+    psi: np.ndarray
+    crossrange: np.ndarray
+    drag_work: np.ndarray
+    alpha: np.ndarray
+    alpha_cmd: np.ndarray
+    lift_to_drag: np.ndarray
+    bank: np.ndarray
+    phase: tuple
+
+
+def simulate_lifting(case, rotor_program=None, *, progress=None, **system_options):
+    """Fly a case in 3-DOF with lift (module docstring).
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    rotor_program : Program or str, optional
+        Rotor program (default the case's program).
+    progress : callable, optional
+        Called with the fraction of speed lost (0-1).
+    **system_options
+        :class:`LiftingSystem` options (``aero``, ``guidance``, ``alpha0``, ``bank``,
+        ``heading0``, ``attitude_time_constant``, ``alpha_rate_limit``).
+
+    Returns
+    -------
+    LiftingResult
+    """
+    system = LiftingSystem(case, rotor_program, **system_options)
+    rows, sol, kind, reason = rn._integrate(case, system, progress)
+    res = rn._result(case, system, rows, sol, kind, reason)
+
+    def col(k):
+        return np.array([r[k] for r in rows], dtype=float)
+
+    return LiftingResult(res, col("psi"), col("crossrange"), col("drag_work"), col("alpha"),
+                         col("alpha_cmd"), col("lift_to_drag"), col("bank"),
+                         tuple(r["phase"] for r in rows))

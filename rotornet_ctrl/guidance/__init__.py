@@ -1,0 +1,1 @@
+"""Guidance laws the entry simulator calls: equilibrium glide (:mod:`.glide`)."""

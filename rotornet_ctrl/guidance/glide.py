@@ -1,0 +1,404 @@
+"""Equilibrium-glide guidance for the lifting Rotornet (CR-247 Section VII.D, eqs 54-58).
+
+Reference
+---------
+Holding the flight path (dtheta/dt = 0) needs, from the trajectory equation
+(eq 14 with lift), the vertical lift-to-drag ratio of eqs 54-55 generalised::
+
+    (L/D)_eq = cos(theta) (g - u^2/r) / (D/m)
+
+negative above orbital speed (the report's example: L/D = -0.2 at 45,000 ft/s,
+N = 10).  The drag reference D_ref is the smaller of
+
+* the rim-temperature limit: eq (12) gives tau^4 ~ sqrt(rho) u^3, so at the
+  current point the density that puts the rim at ``max_temperature`` is
+  rho (tau_max/tau)^8 and the drag there D/m (tau_max/tau)^8
+  (phase ``temperature-limit``);
+* the load limit N_max g_0 (phase ``glide``: the equilibrium glide at the design
+  load factor, eq 55).
+
+Feedback
+--------
+In the exponential-atmosphere approximation (local scale height H = -1/(dln rho/dh))
+an altitude error is e_h = -H ln((D/m)/D_ref) and h'' ~ ((L/D) - (L/D)_eq) D/m,
+so the cascade::
+
+    h'_c = h'_ref + clip(w/(2 zeta) H ln((D/m)/D_ref), +-max_rate_error)
+    L/D  = (L/D)_eq + 2 zeta w (h'_c - h') / (D/m)
+
+makes e_h a second-order system of natural frequency w and damping zeta where
+the clip is inactive (e'' + 2 zeta w e' + w^2 e = 0), and flies a capture from
+far off the reference at a bounded altitude-rate error: the drag and
+altitude-rate errors enter normalised by D/m.  h'_ref follows D_ref's
+density profile: rho ~ u^-6 at constant temperature, rho ~ u^-2 at constant
+drag, so h'_ref = k H u'/u with k = 6 or 2; k eases from 6 to 2 (smoothstep)
+over the last 0.3 in ln(D) before the corner where the two limits meet.
+
+Limits
+------
+|L/D| is limited to what the aerodynamics give at the allowed incidence and the
+current coning (:class:`~rotornet_ctrl.aero.table.AeroTable`), the command is
+turned into a signed angle of attack, and the incidence follows it through the
+attitude response (time constant, rate limit) of
+:class:`~rotornet_ctrl.entry.lifting.LiftingSystem`.  Phase ``load-limit``: the
+deceleration is above N_max g_0 (the loop is then pulling up as hard as the
+lift allows).  ``lift-limited`` is appended while the command saturates.
+
+Time scales: the loop's natural period 2 pi/w must be long against the attitude
+time constant (a first-order lag tau costs phase w tau at the crossover);
+:meth:`EquilibriumGlide.describe` states the ratio.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+
+from rotornet_ctrl import _validate as v
+from rotornet_ctrl import constants as c
+from rotornet_ctrl import units as un
+
+__all__ = ["GlideSpec", "EquilibriumGlide", "load_glide_spec", "glide_entry_state",
+           "GUIDANCE_KINDS"]
+
+#: Width (in ln D) of the blend of the reference sink rate before the temperature-limit /
+#: load-limit corner: 0.3 in ln D is 7 % in speed at constant temperature (D ~ u^-4),
+#: about 10 s at 10 g and 45,000 ft/s, twice the attitude response's lift reversal time
+#: (40 deg at the 5 deg/s rate limit plus the lag).
+_BLEND = 0.3
+
+#: Guidance choices of ``rotornet simulate --guidance``.
+GUIDANCE_KINDS = ("none", "equilibrium-glide")
+
+
+@dataclasses.dataclass(frozen=True)
+class GlideSpec:
+    """Guidance and aerodynamic parameters (SI), from a case's [guidance]/[aerodynamics].
+
+    Attributes
+    ----------
+    kind : str
+        ``"none"`` or ``"equilibrium-glide"``.
+    max_load_factor : float
+        N_max: drag deceleration limit over g_0 (-).
+    max_temperature : float
+        Rim temperature limit (K).
+    design_speed : float
+        Speed at which the glide altitude is reported (m/s).
+    natural_frequency : float
+        w of the altitude loop (rad/s).
+    damping_ratio : float
+        zeta of the altitude loop (-).
+    max_angle_of_attack : float
+        Allowed incidence (rad), within the aerodynamic table.
+    alpha_rate_limit : float
+        Largest |dalpha/dt| (rad/s).
+    attitude_time_constant : float
+        First-order attitude time constant (s).
+    max_rate_error : float
+        Largest altitude-rate correction the altitude error may command (m/s):
+        the capture from a dive is flown at a bounded sink rate.
+    lift_to_drag : float
+        Constant L/D of an unguided lifting run (``kind = "none"``) (-); its sign
+        the lift's direction (up +).
+    aerodynamics : bool
+        Use the coned net's Newtonian table for C_D and L/D (True) or the
+        program's constant values (False).
+    """
+
+    kind: str = "none"
+    max_load_factor: float = 10.0
+    max_temperature: float = 1172.0
+    design_speed: float = 0.0
+    natural_frequency: float = 0.1
+    damping_ratio: float = 0.7
+    max_angle_of_attack: float = math.radians(20.0)
+    alpha_rate_limit: float = math.radians(5.0)
+    attitude_time_constant: float = 5.25
+    lift_to_drag: float = 0.0
+    aerodynamics: bool = True
+    max_rate_error: float = 100.0
+
+    def __post_init__(self):
+        v.check_choice("guidance kind", self.kind, GUIDANCE_KINDS)
+        v.check_range("max_load_factor", self.max_load_factor, 0.0, 100.0, lo_open=True)
+        v.check_positive("max_temperature", self.max_temperature, "K")
+        v.check_nonnegative("design_speed", self.design_speed, "m/s")
+        v.check_range("natural_frequency", self.natural_frequency, 0.0, 10.0, "rad/s",
+                      lo_open=True)
+        v.check_range("damping_ratio", self.damping_ratio, 0.0, 5.0, lo_open=True)
+        v.check_range("max_angle_of_attack", self.max_angle_of_attack, 0.0,
+                      math.radians(40.0), "rad", lo_open=True)
+        v.check_positive("alpha_rate_limit", self.alpha_rate_limit, "rad/s")
+        v.check_positive("attitude_time_constant", self.attitude_time_constant, "s")
+        v.check_range("lift_to_drag", self.lift_to_drag, -1.0, 1.0)
+        v.check_positive("max_rate_error", self.max_rate_error, "m/s")
+
+
+_KEYS = {
+    "guidance": {"kind": None, "max_load_factor": float, "max_temperature": ("degF", "K"),
+                 "design_speed": ("ft/s", "m/s"), "natural_frequency": ("rad/s", "rad/s"),
+                 "damping_ratio": float, "max_angle_of_attack": ("deg", "rad"),
+                 "alpha_rate_limit": ("deg/s", "rad/s"),
+                 "attitude_time_constant": ("s", "s"), "lift_to_drag": float,
+                 "max_rate_error": ("ft/s", "m/s")},
+    "aerodynamics": {"model": None},
+}
+
+
+def load_glide_spec(case, kind=None):
+    """Read the [guidance] and [aerodynamics] tables of a case's file.
+
+    Schema (bare numbers in the report's units)::
+
+        [guidance]      kind = "none" | "equilibrium-glide", max_load_factor [g] = 10,
+                        max_temperature [degF] (default the case rotor's limit),
+                        design_speed [ft/s] (default the entry speed),
+                        natural_frequency [rad/s] = 0.1, damping_ratio = 0.7,
+                        max_angle_of_attack [deg] = 20, alpha_rate_limit [deg/s] = 5,
+                        attitude_time_constant [s] = 5.25, lift_to_drag = 0
+        [aerodynamics]  model = "newtonian" (the coned net's table) | "program"
+                        (the program's C_D and L/D)
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case (its ``source`` file is read).
+    kind : str, optional
+        Override of ``guidance.kind`` (``rotornet simulate --guidance``).
+
+    Returns
+    -------
+    GlideSpec
+
+    Raises
+    ------
+    ValueError
+        Naming the file, the key and what is allowed.
+    """
+    if kind is not None:
+        v.check_choice("guidance", kind, GUIDANCE_KINDS)
+    try:
+        with open(case.source, "rb") as fh:
+            data = tomllib.load(fh)
+    except (OSError, tomllib.TOMLDecodeError):
+        data = {}
+    path = case.source
+    vals = {}
+    for sec, keys in _KEYS.items():
+        table = data.get(sec, {})
+        if not isinstance(table, dict):
+            raise ValueError(f"{path}: [{sec}]: expected a table")
+        for k, val in table.items():
+            if k not in keys:
+                raise ValueError(f"{path}: {sec}.{k}: unknown key; expected one of "
+                                 + ", ".join(keys))
+            spec = keys[k]
+            full = f"{sec}.{k}"
+            if spec is None:
+                if not isinstance(val, str):
+                    raise ValueError(f"{path}: {full}: expected a string, got {val!r}")
+                vals[full] = val
+            elif spec is float:
+                if isinstance(val, bool) or not isinstance(val, (int, float)) or \
+                        not math.isfinite(val):
+                    raise ValueError(f"{path}: {full}: expected a finite number, got {val!r}")
+                vals[full] = float(val)
+            else:
+                try:
+                    vals[full] = un.parse_quantity(val, spec[0], spec[1], full)
+                except ValueError as exc:
+                    raise ValueError(f"{path}: {full}: {exc}") from None
+    model = vals.get("aerodynamics.model", "newtonian")
+    if model not in ("newtonian", "program"):
+        raise ValueError(f"{path}: aerodynamics.model: {model!r} is not one of newtonian, "
+                         "program")
+    from rotornet_ctrl.entry.rotor import RotorModel
+
+    t_lim = case.rotor.max_temperature or RotorModel(case.rotor).temperature_limit
+    kw = {"kind": kind or vals.get("guidance.kind", "none"),
+          "max_temperature": vals.get("guidance.max_temperature", t_lim),
+          "design_speed": vals.get("guidance.design_speed", case.entry.velocity),
+          "aerodynamics": model == "newtonian"}
+    for k in ("max_load_factor", "natural_frequency", "damping_ratio", "max_angle_of_attack",
+              "alpha_rate_limit", "attitude_time_constant", "lift_to_drag", "max_rate_error"):
+        if f"guidance.{k}" in vals:
+            kw[k] = vals[f"guidance.{k}"]
+    try:
+        return GlideSpec(**kw)
+    except ValueError as exc:
+        raise ValueError(f"{path}: [guidance]: {exc}") from None
+
+
+class EquilibriumGlide:
+    """The equilibrium-glide guidance law (module docstring).
+
+    Parameters
+    ----------
+    spec : GlideSpec
+        Limits and gains.
+    aero : AeroTable
+        The coned net's aerodynamic table (lift limit and incidence).
+    """
+
+    def __init__(self, spec, aero):
+        if spec.max_angle_of_attack > aero.alpha_max:
+            raise ValueError(f"max_angle_of_attack = {math.degrees(spec.max_angle_of_attack):.6g}"
+                             f" deg exceeds the aerodynamic table's "
+                             f"{math.degrees(aero.alpha_max):.4g} deg")
+        self.spec = spec
+        self.aero = aero
+
+    def initial_state(self, flight):
+        """No integrator states."""
+        return []
+
+    def initial_alpha(self, flight, system):
+        """Start trimmed at the first command (three fixed-point passes through C_D(alpha))."""
+        if not flight.rho > 0:
+            return 0.0
+        cmd = system.rotor_program.command(flight, [])
+        alpha = 0.0
+        for _ in range(3):
+            cd, ld = system.aero_at(cmd, alpha)
+            a = 0.5 * flight.rho * flight.u**2 * system.vehicle.area * cd / system.vehicle.mass
+            alpha = self.control(flight, [], cmd, cd, ld, a, alpha, system)[1]
+        return alpha
+
+    def reference(self, flight, a_drag):
+        """Return (D_ref (m/s^2), k for h'_ref, phase name) at a flight point."""
+        s = self.spec
+        a_n = s.max_load_factor * c.G0
+        a_t = a_drag * (s.max_temperature / flight.temperature) ** 8
+        if a_t < a_n:
+            # the sink rate of the temperature limit (k = 6) eases to the glide's (k = 2)
+            # over the last BLEND of drag before the corner, so the vehicle does not dive
+            # into the corner of min(D_T, D_N) at the temperature-limit sink rate
+            x = min(math.log(a_n / a_t) / _BLEND, 1.0)
+            return a_t, 2.0 + 4.0 * x * x * (3.0 - 2.0 * x), "temperature-limit"
+        return a_n, 2.0, "glide"
+
+    def lift_to_drag_command(self, flight, a_drag, system):
+        """Unlimited vertical L/D command and the phase (module docstring)."""
+        s = self.spec
+        g = flight.gravity
+        r = system.vehicle.planet.radius + flight.h
+        u = flight.u
+        ct = math.cos(flight.theta)
+        ld_eq = ct * (g - u * u / r) / a_drag
+        d_ref, k, phase = self.reference(flight, a_drag)
+        H = -1.0 / flight.dlogrho_dh
+        du = g * math.sin(flight.theta) - a_drag
+        hdot = -u * math.sin(flight.theta)
+        hdot_ref = k * H * du / u
+        w, z = s.natural_frequency, s.damping_ratio
+        # cascade: sink-rate command from the altitude error (limited), then h'' from the
+        # rate error; unsaturated it is e'' + 2 zeta w e' + w^2 e = 0
+        climb = w / (2 * z) * H * math.log(a_drag / d_ref)
+        climb = min(max(climb, -s.max_rate_error), s.max_rate_error)
+        ld = ld_eq + 2 * z * w * (hdot_ref + climb - hdot) / a_drag
+        if a_drag > s.max_load_factor * c.G0:
+            phase = "load-limit"
+        return ld, phase
+
+    def alpha_for(self, beta, ld):
+        """Signed incidence (rad) giving vertical L/D ``ld`` at coning beta (Newton on the table)."""
+        target = abs(ld)
+        if target == 0.0:
+            return 0.0
+        a = min(math.atan(target), self.spec.max_angle_of_attack)
+        t = self.aero
+        for _ in range(8):
+            cd = t.value("drag", beta, a)
+            cl = t.value("lift", beta, a)
+            h = 1e-6
+            d = (t.value("lift", beta, a + h) / t.value("drag", beta, a + h) - cl / cd) / h
+            step = (cl / cd - target) / d
+            a = min(max(a - step, 0.0), self.spec.max_angle_of_attack)
+            if abs(step) < 1e-10:
+                break
+        return math.copysign(a, ld)
+
+    def control(self, flight, z, cmd, cd, ld, a_drag, alpha, system):
+        """Return (bank, alpha command, state rates, phase) for the lifting system."""
+        if not a_drag > 0.0:
+            return 0.0, alpha, [], "exo-atmospheric"
+        ld_cmd, phase = self.lift_to_drag_command(flight, a_drag, system)
+        ld_max = self.aero.lift_to_drag(cmd.beta, self.spec.max_angle_of_attack)
+        if abs(ld_cmd) > ld_max:
+            ld_cmd = math.copysign(ld_max, ld_cmd)
+            phase += " (lift-limited)"
+        return 0.0, self.alpha_for(cmd.beta, ld_cmd), [], phase
+
+    def describe(self):
+        """One line: the law, its limits and the time-scale ratio."""
+        s = self.spec
+        ratio = (2 * math.pi / s.natural_frequency) / s.attitude_time_constant
+        return (f"equilibrium-glide guidance (N_max = {s.max_load_factor:g}, tau_max = "
+                f"{un.K_to_degF(s.max_temperature):.0f} degF, alpha <= "
+                f"{math.degrees(s.max_angle_of_attack):.0f} deg at "
+                f"{math.degrees(s.alpha_rate_limit):.0f} deg/s, loop period / attitude tau = "
+                f"{ratio:.1f})")
+
+
+def glide_entry_state(case, spec, aero, speed):
+    """The point of the guidance reference at a speed: altitude and flight-path angle.
+
+    At ``speed`` the reference is the temperature limit or the load limit,
+    whichever is lower in drag (:meth:`EquilibriumGlide.reference`); the
+    altitude is where the case's atmosphere puts the vehicle on it (brentq,
+    1e-3 m), with C_D at the incidence that gives (L/D)_eq there (one fixed-point
+    pass per altitude), and the flight-path angle is the reference sink rate's,
+    sin(theta) = -h'_ref/u.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    spec : GlideSpec
+        Guidance parameters.
+    aero : AeroTable
+        The aerodynamic table.
+    speed : float
+        Speed (m/s).
+
+    Returns
+    -------
+    (float, float)
+        (altitude (m), flight-path angle below horizontal (rad)).
+    """
+    from scipy.optimize import brentq
+
+    from rotornet_ctrl.entry.rotor import RotorModel
+
+    u = v.check_positive("speed", speed, "m/s")
+    rotor = RotorModel(case.rotor)
+    beta = rotor.beta_from_drag_coefficient(case.program.drag_coefficient)
+    atm = case.atmosphere
+    rp, g0 = case.planet.radius, case.planet.surface_gravity
+    law = EquilibriumGlide(spec, aero)
+
+    def drag_acc(h):
+        g = g0 * (rp / (rp + h)) ** 2
+        a = 0.5 * atm.density(h) * u * u * case.area * case.program.drag_coefficient / case.mass
+        for _ in range(3):
+            ld = min(abs(math.cos(0.0) * (g - u * u / (rp + h)) / a),
+                     aero.lift_to_drag(beta, spec.max_angle_of_attack))
+            cd = aero.value("drag", beta, abs(law.alpha_for(beta, ld)))
+            a = 0.5 * atm.density(h) * u * u * case.area * cd / case.mass
+        return a
+
+    def mismatch(h):
+        a = drag_acc(h)
+        temp = rotor.rim_temperature(atm.density(h), u)
+        a_t = a * (spec.max_temperature / temp) ** 8
+        return math.log(a / min(a_t, spec.max_load_factor * c.G0))
+
+    h = brentq(mismatch, 40e3, min(atm.h_max, 200e3) - 1.0, xtol=1e-3)
+    a = drag_acc(h)
+    temp = rotor.rim_temperature(atm.density(h), u)
+    k = 6.0 if a * (spec.max_temperature / temp) ** 8 < spec.max_load_factor * c.G0 else 2.0
+    H = -1.0 / atm.dlogrho_dh(h)
+    hdot_ref = k * H * (-a) / u
+    return h, math.asin(-hdot_ref / u)
