@@ -74,3 +74,26 @@ def run(args):
               f"{r['lift_to_drag']:8.4f} {cm:8.4f} {r['center_of_pressure_over_R']:8.4f} "
               f"{rim:8.4f}")
     return 0
+
+
+def run_guided(case, args):
+    """``rotornet simulate CASE --guidance KIND``: the 3-DOF lifting run and its summary."""
+    from rotornet_ctrl.cli._common import emit_json
+    from rotornet_ctrl.guidance.glide import fly_case, guided_summary
+
+    res, spec = fly_case(case, args.guidance)
+    s = guided_summary(res, spec)
+    if args.json:
+        emit_json(s)
+        return 0
+    print(f"{case.name}: {res.entry.program}")
+    print(f"  max deceleration {s['max_deceleration_g']:8.2f} g     max temperature "
+          f"{s['max_temperature_degF']:7.0f} degF")
+    alt = s["glide_altitude_ft"]
+    print(f"  altitude at {spec.design_speed / 0.3048:.0f} ft/s: "
+          + ("never reached" if alt is None else f"{alt:.0f} ft"))
+    print(f"  L/D {s['lift_to_drag_min']:.3f} to {s['lift_to_drag_max']:.3f}, max incidence "
+          f"{s['max_angle_of_attack_deg']:.1f} deg, downrange {s['downrange_km']:.0f} km, "
+          f"crossrange {s['crossrange_km']:.1f} km")
+    print(f"  end: {s['termination']}")
+    return 0

@@ -18,6 +18,9 @@ def add_arguments(p):
                       help="spin decay along the held constant-margin trajectory (Fig 19)")
     traj.add_argument("--coupled", dest="hold", action="store_const", const=False,
                       help="spin decay with the drag fed back into the trajectory")
+    p.add_argument("--guidance", choices=("none", "equilibrium-glide"), default=None,
+                   help="fly in 3-DOF with lift: the case's [guidance]/[aerodynamics], this "
+                        "guidance (none: constant incidence)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--out", metavar="DIR", help="write histories (CSV) and summary (JSON) here")
     p.add_argument("--plot", action="store_true",
@@ -51,6 +54,10 @@ def run(args):
     from rotornet_ctrl.entry import load_case, simulate
 
     case = load_case(args.case)
+    if args.guidance is not None:
+        from rotornet_ctrl.cli.cmd_aero import run_guided
+
+        return run_guided(case, args)
     progress, bar = _progress(args.quiet)
     opts = {} if args.hold is None else {"hold_trajectory": args.hold}
     try:

@@ -59,7 +59,8 @@ from rotornet_ctrl import _validate as v
 from rotornet_ctrl import constants as c
 from rotornet_ctrl import units as un
 
-__all__ = ["GlideSpec", "EquilibriumGlide", "load_glide_spec", "glide_entry_state",
+__all__ = ["GlideSpec", "EquilibriumGlide", "load_glide_spec", "glide_entry_state", "fly_case",
+           "guided_summary", "robustness_table", "ScaledAtmosphere",
            "GUIDANCE_KINDS"]
 
 #: Width (in ln D) of the blend of the reference sink rate before the temperature-limit /
@@ -402,3 +403,167 @@ def glide_entry_state(case, spec, aero, speed):
     H = -1.0 / atm.dlogrho_dh(h)
     hdot_ref = k * H * (-a) / u
     return h, math.asin(-hdot_ref / u)
+
+
+class ScaledAtmosphere:
+    """An atmosphere with its density multiplied by a constant (robustness runs).
+
+    Parameters
+    ----------
+    base : AtmosphereModel
+        The atmosphere.
+    scale : float
+        Density factor (-), > 0.
+    """
+
+    def __init__(self, base, scale):
+        self.base = base
+        self.scale = v.check_positive("density_scale", scale)
+        self.h_min, self.h_max = base.h_min, base.h_max
+        self.name = f"{base.name} x {self.scale:g}"
+
+    def density(self, h):
+        """Density (kg/m^3) at h (m): the base's times the scale."""
+        return self.scale * self.base.density(h)
+
+    def dlogrho_dh(self, h):
+        """d ln(rho)/dh (1/m): the base's (a constant factor drops out)."""
+        return self.base.dlogrho_dh(h)
+
+    def temperature(self, h):
+        """Temperature (K): the base's."""
+        return self.base.temperature(h)
+
+
+def fly_case(case, guidance=None, *, density_scale=1.0, entry_angle_offset=0.0, aero=None,
+             progress=None):
+    """Fly a case in 3-DOF with its [guidance] and [aerodynamics] (or the override).
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    guidance : str, optional
+        ``"none"`` (constant incidence for the spec's L/D) or
+        ``"equilibrium-glide"``; default the case's [guidance] kind.
+    density_scale : float, optional
+        Factor on the atmosphere's density (-), for robustness runs.
+    entry_angle_offset : float, optional
+        Added to the entry angle (rad).
+    aero : AeroTable, optional
+        Aerodynamic table (default: the case net's, cached).
+    progress : callable, optional
+        Progress callback (fraction of speed lost).
+
+    Returns
+    -------
+    (LiftingResult, GlideSpec)
+    """
+    import dataclasses as dc
+
+    from rotornet_ctrl.aero.table import aero_table
+    from rotornet_ctrl.entry.lifting import simulate_lifting
+    from rotornet_ctrl.entry.rotor import RotorModel
+
+    spec = load_glide_spec(case, guidance)
+    off = v.check_range("entry_angle_offset", entry_angle_offset, -math.radians(10.0),
+                        math.radians(10.0), "rad")
+    if density_scale != 1.0 or off != 0.0:
+        case = dc.replace(case, atmosphere=ScaledAtmosphere(case.atmosphere, density_scale)
+                          if density_scale != 1.0 else case.atmosphere,
+                          entry=dc.replace(case.entry, angle=case.entry.angle + off))
+    opts = {"attitude_time_constant": spec.attitude_time_constant,
+            "alpha_rate_limit": spec.alpha_rate_limit}
+    if spec.aerodynamics:
+        if aero is None:
+            aero = aero_table(RotorModel(case.rotor).table.design)
+        opts["aero"] = aero
+    if spec.kind == "equilibrium-glide":
+        if aero is None:
+            raise ValueError("guidance equilibrium-glide needs aerodynamics.model = newtonian "
+                             "(the lift limit comes from the net's table)")
+        opts["guidance"] = EquilibriumGlide(spec, aero)
+    elif spec.lift_to_drag != 0.0:
+        if aero is None:
+            raise ValueError("an unguided lifting run with aerodynamics.model = program sets "
+                             "the program's lift_to_drag instead of guidance.lift_to_drag")
+        rotor = RotorModel(case.rotor)
+        beta = rotor.beta_from_drag_coefficient(case.program.drag_coefficient)
+        law = EquilibriumGlide(dc.replace(spec, max_angle_of_attack=aero.alpha_max), aero)
+        opts["alpha0"] = law.alpha_for(beta, spec.lift_to_drag)
+    return simulate_lifting(case, progress=progress, **opts), spec
+
+
+def guided_summary(result, spec):
+    """The ``rotornet simulate --guidance`` JSON object.
+
+    Keys: ``max_deceleration_g``, ``max_temperature_degF``, ``glide_altitude_ft``
+    (altitude where the speed passes ``spec.design_speed``; None if it never
+    does), ``lift_to_drag_min``, ``lift_to_drag_max`` (vertical L/D),
+    ``max_angle_of_attack_deg``, ``downrange_km``, ``crossrange_km``, plus
+    ``guidance``, ``termination``.
+    """
+    import numpy as np
+
+    e = result.entry
+    u = e.u
+    glide_alt = None
+    below = np.flatnonzero(u <= spec.design_speed)
+    if below.size and below[0] == 0:
+        glide_alt = float(e.h[0]) / un.FT
+    elif below.size:
+        i = below[0]
+        f = (u[i - 1] - spec.design_speed) / (u[i - 1] - u[i])
+        glide_alt = float(e.h[i - 1] + f * (e.h[i] - e.h[i - 1])) / un.FT
+    return {
+        "guidance": spec.kind,
+        "max_deceleration_g": float(e.max_deceleration.value / c.G0),
+        "max_temperature_degF": float(un.K_to_degF(e.max_temperature.value)),
+        "glide_altitude_ft": glide_alt,
+        "lift_to_drag_min": float(np.min(result.lift_to_drag)),
+        "lift_to_drag_max": float(np.max(result.lift_to_drag)),
+        "max_angle_of_attack_deg": float(np.degrees(np.max(np.abs(result.alpha)))),
+        "downrange_km": float(e.range[-1] / 1e3),
+        "crossrange_km": float(result.crossrange[-1] / 1e3),
+        "termination": e.termination,
+    }
+
+
+def robustness_table(case, density_scales=(0.7, 1.0, 1.3), angle_offsets_deg=(-0.5, 0.0, 0.5),
+                     guidance=None):
+    """Fly the case over density scales and entry-angle errors with the same gains.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case.
+    density_scales : sequence of float
+        Density factors (-).
+    angle_offsets_deg : sequence of float
+        Entry-angle errors (deg).
+    guidance : str, optional
+        Guidance kind (default the case's).
+
+    Returns
+    -------
+    list of dict
+        One row per run: ``density_scale``, ``entry_angle_offset_deg``, the
+        :func:`guided_summary` keys, and ``load_excess`` /
+        ``temperature_excess_degF`` (how far past the limits, <= 0 if held).
+    """
+    from rotornet_ctrl.aero.table import aero_table
+    from rotornet_ctrl.entry.rotor import RotorModel
+
+    aero = aero_table(RotorModel(case.rotor).table.design)
+    rows = []
+    for k in density_scales:
+        for d in angle_offsets_deg:
+            res, spec = fly_case(case, guidance, density_scale=k,
+                                 entry_angle_offset=math.radians(d), aero=aero)
+            s = guided_summary(res, spec)
+            s = {"density_scale": float(k), "entry_angle_offset_deg": float(d), **s,
+                 "load_excess": s["max_deceleration_g"] / spec.max_load_factor - 1.0,
+                 "temperature_excess_degF": s["max_temperature_degF"]
+                 - un.K_to_degF(spec.max_temperature)}
+            rows.append(s)
+    return rows
