@@ -1,0 +1,80 @@
+"""3-DOF lifting entry over a spherical planet (rotornet_ctrl.entry.lifting)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rotornet_ctrl.aero.table import aero_table
+from rotornet_ctrl.entry import load_case, simulate
+from rotornet_ctrl.entry import programs as pg
+from rotornet_ctrl.entry.lifting import simulate_lifting
+from rotornet_ctrl.entry.rotor import RotorModel
+
+
+@pytest.fixture(scope="module")
+def case():
+    return load_case("cr247-table1")
+
+
+def _close(a, b, rel):
+    assert a == pytest.approx(b, rel=rel)
+
+
+def test_zero_lift_is_the_planar_simulator(case):
+    # Same equations, same integrator (DOP853, rtol 1e-8); the 3-DOF state has four more
+    # components in the error norm, so the steps differ: agreement to 1e-6 (100 x rtol).
+    p = simulate(case)
+    q = simulate_lifting(case).entry
+    assert q.termination_kind == p.termination_kind
+    for a, b in ((q.max_deceleration.value, p.max_deceleration.value),
+                 (q.max_temperature.value, p.max_temperature.value),
+                 (q.range[-1], p.range[-1]), (q.t[-1], p.t[-1])):
+        _close(a, b, 1e-6)
+    # where the peaks are (refined on the dense output, 1e-6 s)
+    _close(q.max_deceleration.h, p.max_deceleration.h, 1e-6)
+    _close(q.max_temperature.u, p.max_temperature.u, 1e-6)
+
+
+def test_in_plane_lift_is_the_planar_simulator(case):
+    # constant L/D = 0.1 from the program (no aerodynamic table): the planar eq 14 lift term
+    rotor = RotorModel(case.rotor)
+    p = simulate(case, pg.ConstantDrag(rotor, 1.75, 0.1))
+    q = simulate_lifting(case, pg.ConstantDrag(rotor, 1.75, 0.1)).entry
+    _close(q.max_deceleration.value, p.max_deceleration.value, 1e-6)
+    _close(q.range[-1], p.range[-1], 1e-6)
+
+
+def test_energy_budget_with_banked_lift(case):
+    # Non-rotating planet: lift does no work, so u^2/2 - g0 rp^2/r + drag work is constant.
+    # Tolerance 1e-7 of |E|: integration error at rtol 1e-8 over ~500 steps.
+    res = simulate_lifting(case, aero=aero_table(), alpha0=math.radians(10.0),
+                           bank=math.radians(60.0))
+    e = res.entry
+    mu = case.planet.surface_gravity * case.planet.radius**2
+    energy = e.u**2 / 2 - mu / (case.planet.radius + e.h) + res.drag_work
+    assert np.max(np.abs(energy - energy[0])) < 1e-7 * abs(energy[0])
+    assert res.crossrange[-1] > 10e3            # banked lift turns the path
+    assert abs(res.psi[-1]) > math.radians(5.0)
+
+
+def test_zero_lift_on_a_tilted_great_circle(case):
+    # Heading 30 deg off the reference circle, no lift: the path is a great circle, so
+    # its great-circle distance from the start equals the planar range (spherical
+    # kinematics of downrange/crossrange); tolerance 1e-6 as above.
+    p = simulate(case)
+    q = simulate_lifting(case, heading0=math.radians(30.0))
+    rp = case.planet.radius
+    lam = q.entry.range[-1] / rp
+    chi = q.crossrange[-1] / rp
+    dist = rp * math.acos(math.cos(chi) * math.cos(lam))
+    assert dist == pytest.approx(p.range[-1], rel=1e-6)
+    # spherical sine rule on the right triangle: sin(chi) = sin(d/rp) sin(psi0)
+    assert math.sin(chi) == pytest.approx(math.sin(dist / rp) * 0.5, rel=1e-6)
+
+
+def test_bad_lifting_parameters(case):
+    with pytest.raises(ValueError, match="alpha0"):
+        simulate_lifting(case, aero=aero_table(), alpha0=math.radians(60.0))
+    with pytest.raises(ValueError, match="attitude_time_constant"):
+        simulate_lifting(case, attitude_time_constant=0.0)
