@@ -1,0 +1,166 @@
+"""Equilibrium-glide guidance and the glide cases (CR-247 Section VII.D, eqs 54-58)."""
+
+import json
+import math
+
+import pytest
+
+from rotornet_ctrl import units as un
+from rotornet_ctrl.aero.table import aero_table
+from rotornet_ctrl.cli import main
+from rotornet_ctrl.entry import load_case
+from rotornet_ctrl.guidance.glide import (fly_case, glide_entry_state, guided_summary,
+                                          load_glide_spec, robustness_table)
+from rotornet_ctrl.sizing import size_rotor
+
+FT = un.FT
+
+
+@pytest.fixture(scope="module")
+def glide():
+    case = load_case("cr247-glide")
+    res, spec = fly_case(case)
+    return case, res, spec, guided_summary(res, spec)
+
+
+def _at_speed(res, speed):
+    import numpy as np
+
+    e = res.entry
+    i = int(np.flatnonzero(e.u <= speed)[0])
+    return e, i
+
+
+def test_glide_holds_its_limits(glide):
+    # Load: 5 % over N = 10 allowed, measured 4.1 %: at the corner where the temperature
+    # limit hands over to the load limit the lift must reverse from L/D = -0.25 to about
+    # 0 through the attitude response (40 deg at 5 deg/s plus tau = 5.25 s), and C_D rises
+    # 10 % as the incidence falls (a direct feedthrough of the command into the drag).
+    # Temperature: held on the limit by feedback; 2 degF (0.1 % of tau, 0.4 % of q).
+    _, _, spec, s = glide
+    assert s["max_deceleration_g"] <= 1.05 * spec.max_load_factor
+    assert s["max_temperature_degF"] <= un.K_to_degF(spec.max_temperature) + 2.0
+    assert s["termination"].startswith("end speed")
+    assert s["lift_to_drag_min"] < -0.2  # superorbital: lift down (report: L/D = -0.2)
+
+
+def test_glide_passes_45000_fts_where_eqs_54_58_say(glide):
+    # Section VII.D: at 45,000 ft/s, N = 10: rho = 3e-9 slug/ft^3 (eq 28) at 306,000 ft,
+    # rim at 1650 degF, R = 49 ft.  The closed forms take C_D = 1.75 and N exactly 10;
+    # the flown point has C_D(alpha) 1-2 % lower and N within 3 % of 10 (the loop still
+    # correcting), so the density is checked to 5 %, the altitude to 1000 ft (5 % of
+    # density at a 20,000 ft scale height) and the temperature to 15 degF.
+    case, res, spec, s = glide
+    e, i = _at_speed(res, 45000 * FT)
+    rho_eq28 = 2 * 10 * case.weight / (1.75 * case.area * (45000 * FT) ** 2)
+    assert rho_eq28 / un.SLUG_PER_FT3 == pytest.approx(3.0e-9, rel=0.01)
+    assert e.rho[i] == pytest.approx(rho_eq28, rel=0.05)
+    from scipy.optimize import brentq
+
+    h28 = brentq(lambda h: case.atmosphere.density(h) - rho_eq28, 80e3, 100e3) / FT
+    assert s["glide_altitude_ft"] == pytest.approx(h28, abs=1000)
+    # the report's 306,000 ft is its own atmosphere's altitude of that density
+    assert h28 == pytest.approx(306000, abs=1500)
+    assert un.K_to_degF(e.temperature[i]) == pytest.approx(1650, abs=15)
+    assert e.deceleration[i] / 9.80665 == pytest.approx(10.0, rel=0.03)
+    # eq 57 sizes R = 48 ft for these numbers (the report rounds to 49)
+    r = size_rotor(4000 * un.LBF, 45000 * FT, 10, un.degF_to_K(1650), "silica", 5,
+                   program="glide")
+    assert r.radius / FT == pytest.approx(case.radius / FT, rel=0.03)
+
+
+def test_entry_state_is_on_the_reference():
+    # the case's entry state is glide_entry_state at its entry speed (file rounded to 1 ft,
+    # 1e-4 deg)
+    case = load_case("cr247-glide")
+    spec = load_glide_spec(case)
+    h, th = glide_entry_state(case, spec, aero_table(), case.entry.velocity)
+    assert case.entry.altitude == pytest.approx(h, abs=1.0 * FT)
+    assert math.degrees(case.entry.angle) == pytest.approx(math.degrees(th), abs=1e-4)
+
+
+def test_lift_buys_load_on_table1():
+    # the Table 1 vehicle with modest lift (|L/D| <= 0.16) against its ballistic entry
+    case = load_case("cr247-table1-lift")
+    ball = guided_summary(*fly_case(case, "none"))
+    lift = guided_summary(*fly_case(case))
+    assert lift["max_deceleration_g"] < 0.8 * ball["max_deceleration_g"]
+    assert lift["max_temperature_degF"] < ball["max_temperature_degF"]
+    assert lift["max_angle_of_attack_deg"] <= 10.0 + 1e-9
+    assert ball["lift_to_drag_max"] == 0.0
+
+
+@pytest.mark.slow
+def test_robustness_table_is_computed():
+    case = load_case("cr247-glide")
+    rows = robustness_table(case, density_scales=(0.7, 1.0, 1.3), angle_offsets_deg=(-0.5, 0.5))
+    assert len(rows) == 6
+    for r in rows:
+        assert math.isfinite(r["max_deceleration_g"])
+        assert r["load_excess"] == pytest.approx(r["max_deceleration_g"] / 10.0 - 1.0)
+
+
+def test_cli_guided_json(capsys):
+    assert main(["simulate", "cr247-glide", "--guidance", "equilibrium-glide", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    for k in ("max_deceleration_g", "max_temperature_degF", "glide_altitude_ft",
+              "lift_to_drag_min", "lift_to_drag_max", "max_angle_of_attack_deg",
+              "downrange_km", "crossrange_km"):
+        assert isinstance(out[k], float)
+
+
+def test_cli_aero_json(capsys):
+    assert main(["aero", "--coning", "20", "--angle-of-attack", "15", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    (row,) = out["rows"]
+    assert set(row) == {"angle_of_attack_deg", "CD", "CL", "lift_to_drag",
+                        "center_of_pressure_over_R"}
+    assert row["lift_to_drag"] == pytest.approx(0.249, abs=0.001)
+
+
+def _bad_case(tmp_path, table, line):
+    from importlib import resources
+
+    text = (resources.files("rotornet_ctrl") / "cases" / "cr247-glide.toml").read_text()
+    key = line.split("=")[0].strip()
+    out, section = [], None
+    for ln in text.splitlines():
+        if ln.startswith("["):
+            section = ln.strip("[]")
+        if not (section == table and ln.split("=")[0].strip() == key):
+            out.append(ln)
+        if ln == f"[{table}]":
+            out.append(line)
+    p = tmp_path / "bad.toml"
+    p.write_text("\n".join(out) + "\n")
+    return p
+
+
+@pytest.mark.parametrize("table,line,match", [
+    ("guidance", 'max_angle_of_attack = "50 deg"', "max_angle_of_attack"),
+    ("guidance", "damping_ratio = -1.0", "damping_ratio"),
+    ("guidance", "gain = 3.0", "guidance.gain: unknown key"),
+    ("guidance", 'kind = "bang-bang"', "guidance kind"),
+    ("aerodynamics", 'model = "panel"', "aerodynamics.model"),
+    ("guidance", 'max_temperature = "12 ft"', "guidance.max_temperature"),
+])
+def test_bad_guidance_parameters(tmp_path, table, line, match):
+    with pytest.raises(ValueError, match=match):
+        load_glide_spec(load_case(_bad_case(tmp_path, table, line)))
+
+
+def test_bad_guidance_parameter_cli_one_line(tmp_path, capsys):
+    p = _bad_case(tmp_path, "guidance", 'max_angle_of_attack = "50 deg"')
+    assert main(["simulate", str(p), "--guidance", "equilibrium-glide", "--json"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "max_angle_of_attack" in err and str(p) in err
+    assert main(["simulate", "cr247-glide", "--guidance", "bang-bang"]) == 2
+    assert "\n" not in capsys.readouterr().err.strip()
+
+
+def test_bad_aero_parameters_one_line(capsys):
+    assert main(["aero", "--coning", "70"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "coning" in err
+    assert main(["aero", "--coning", "10", "--angle-of-attack", "-5"]) == 2
+    assert "angle_of_attack" in capsys.readouterr().err
