@@ -40,7 +40,7 @@ from rotornet_ctrl.net import STANDARD_NET, NetDesign, cache_dir, solve_coned_at
 from rotornet_ctrl.net import cache_key as net_cache_key
 from rotornet_ctrl.net.table import DEFAULT_BETA_MAX, DEFAULT_N_POINTS
 
-__all__ = ["AeroTable", "aero_table", "build_aero_table", "aero_cache_key", "aero_cache_path",
+__all__ = ["AeroTable", "AeroSlice", "aero_table", "build_aero_table", "aero_cache_key", "aero_cache_path",
            "AERO_MODULES", "DEFAULT_ALPHA_MAX", "DEFAULT_N_ALPHA"]
 
 #: Largest tabulated angle of attack (rad): 40 deg, so that alpha + beta_b <= 90 deg
@@ -57,7 +57,8 @@ _FIELDS = {  # name -> parity in alpha
     "drag": +1, "lift": -1, "axial_force": +1, "normal_force": -1, "moment": -1,
     "center_of_pressure": -1,
 }
-_EXTRA = ("rim_incidence_ratio",)
+_EXTRA = ("rim_incidence_ratio", "lift_to_drag_ratio")
+_PARITY_EXTRA = {"rim_incidence_ratio": +1, "lift_to_drag_ratio": -1}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -79,6 +80,8 @@ class AeroTable:
     rim_incidence_ratio : numpy.ndarray
         Shape (n_beta, n_alpha): sine of the upstream rim's local incidence over
         its axial-flow value.
+    lift_to_drag_ratio : numpy.ndarray
+        lift / drag on the grid (computed from them when not given).
     beta_rim : numpy.ndarray
         Rim coning angle at each hub angle (rad).
     """
@@ -94,21 +97,29 @@ class AeroTable:
     center_of_pressure: np.ndarray
     rim_incidence_ratio: np.ndarray
     beta_rim: np.ndarray
+    lift_to_drag_ratio: np.ndarray = None
     _splines: dict = dataclasses.field(init=False, repr=False, compare=False)
+    _bmax: float = dataclasses.field(init=False, repr=False, compare=False)
+    _amax: float = dataclasses.field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         b, a = np.asarray(self.beta_hub, float), np.asarray(self.alpha, float)
+        if self.lift_to_drag_ratio is None:
+            object.__setattr__(self, "lift_to_drag_ratio",
+                               np.asarray(self.lift, float) / np.asarray(self.drag, float))
         if a[0] != 0.0 or np.any(np.diff(a) <= 0) or np.any(np.diff(b) <= 0):
             raise ComputationError("aero table grid must increase, alpha from 0")
         am = np.concatenate([-a[:0:-1], a])
         spl = {}
-        for name, parity in list(_FIELDS.items()) + [(e, +1) for e in _EXTRA]:
+        for name, parity in list(_FIELDS.items()) + list(_PARITY_EXTRA.items()):
             y = np.asarray(getattr(self, name), float)
             if y.shape != (b.size, a.size) or not np.all(np.isfinite(y)):
                 raise ComputationError(f"aero table {name} has a bad shape or non-finite values")
             ym = np.concatenate([parity * y[:, :0:-1], y], axis=1)
             spl[name] = RectBivariateSpline(b, am, ym, kx=3, ky=3)
         object.__setattr__(self, "_splines", spl)
+        object.__setattr__(self, "_bmax", float(b[-1]))
+        object.__setattr__(self, "_amax", float(a[-1]))
 
     @property
     def beta_max(self):
@@ -121,9 +132,10 @@ class AeroTable:
         return float(self.alpha[-1])
 
     def _check(self, beta_hub, alpha):
-        if not (type(beta_hub) is float and 0.0 <= beta_hub <= self.beta_max):
+        # scalar fast path (numpy floats are floats; NaN fails the comparisons)
+        if not (isinstance(beta_hub, float) and 0.0 <= beta_hub <= self._bmax):
             beta_hub = v.check_range("beta_hub", beta_hub, 0.0, self.beta_max, "rad")
-        if not (type(alpha) is float and 0.0 <= alpha <= self.alpha_max):
+        if not (isinstance(alpha, float) and 0.0 <= alpha <= self._amax):
             alpha = v.check_range("angle_of_attack", alpha, 0.0, self.alpha_max, "rad")
         return beta_hub, alpha
 
@@ -134,7 +146,8 @@ class AeroTable:
         ----------
         name : str
             ``drag``, ``lift``, ``axial_force``, ``normal_force``, ``moment``,
-            ``center_of_pressure`` or ``rim_incidence_ratio``.
+            ``center_of_pressure``, ``rim_incidence_ratio`` or ``lift_to_drag_ratio``
+        (L/D tabulated and splined itself, within spline error of lift/drag).
         beta_hub : float or array_like
             Hub coning angle (rad), in [0, beta_max].
         alpha : float or array_like
@@ -149,6 +162,20 @@ class AeroTable:
         b, a = self._check(beta_hub, alpha)
         y = self._splines[name].ev(b, a)
         return float(y) if np.ndim(y) == 0 else y
+
+    def lift_to_drag_and_slope(self, beta_hub, alpha):
+        """Return (L/D, d(L/D)/d alpha (1/rad)) at (beta_b, alpha) from the L/D spline."""
+        b, a = self._check(beta_hub, alpha)
+        spl = self._splines["lift_to_drag_ratio"]
+        return float(spl.ev(b, a)), float(spl.ev(b, a, dy=1))
+
+    def at_coning(self, beta_hub):
+        """Return the :class:`AeroSlice` at a hub coning angle (rad), memoised for the last one."""
+        memo = self.__dict__.get("_slice")
+        if memo is None or memo.beta_hub != beta_hub:
+            memo = AeroSlice(self, beta_hub)
+            object.__setattr__(self, "_slice", memo)
+        return memo
 
     def lift_to_drag(self, beta_hub, alpha):
         """Return L/D at (beta_b, alpha) (rad, rad)."""
@@ -178,7 +205,7 @@ class AeroTable:
             If |L/D| exceeds what the table's largest incidence gives.
         """
         target = abs(float(lift_to_drag))
-        top = self.lift_to_drag(beta_hub, self.alpha_max)
+        top = self.lift_to_drag(beta_hub, self._amax)
         if target > top:
             raise ValueError(
                 f"lift_to_drag = {lift_to_drag:.6g} exceeds {top:.4g}, the L/D at the table's "
@@ -192,6 +219,66 @@ class AeroTable:
             else:
                 hi = mid
         return 0.5 * (lo + hi)
+
+
+class AeroSlice:
+    """The table at one hub coning angle, as fast scalar functions of alpha.
+
+    Cubic Hermite interpolation on a 0.25 deg grid of values and alpha-slopes taken
+    from the table's splines (interpolation error below 1e-9 of the values here), in
+    plain ``math``: the simulator's per-step lookups when the coning is constant.
+
+    Parameters
+    ----------
+    table : AeroTable
+        The table.
+    beta_hub : float
+        Hub coning angle (rad).
+    """
+
+    _STEP = math.radians(0.25)
+
+    def __init__(self, table, beta_hub):
+        b, _ = table._check(float(beta_hub), 0.0)
+        self.beta_hub = b
+        self.alpha_max = table.alpha_max
+        n = int(math.ceil(self.alpha_max / self._STEP))
+        self._h = self.alpha_max / n
+        grid = np.linspace(0.0, self.alpha_max, n + 1)
+        bb = np.full_like(grid, b)
+        self._data = {}
+        for name in ("drag", "lift_to_drag_ratio"):
+            spl = table._splines[name]
+            self._data[name] = (spl.ev(bb, grid).tolist(), (spl.ev(bb, grid, dy=1) * self._h).tolist())
+
+    def _eval(self, name, alpha, slope=False):
+        if not 0.0 <= alpha <= self.alpha_max:
+            raise ValueError(f"angle_of_attack = {alpha:.6g} rad is outside the allowed range "
+                             f"[0, {self.alpha_max:.6g}] rad")
+        y, m = self._data[name]
+        x = alpha / self._h
+        i = min(int(x), len(y) - 2)
+        t = x - i
+        t2, t3 = t * t, t * t * t
+        val = ((2 * t3 - 3 * t2 + 1) * y[i] + (t3 - 2 * t2 + t) * m[i]
+               + (-2 * t3 + 3 * t2) * y[i + 1] + (t3 - t2) * m[i + 1])
+        if not slope:
+            return val
+        d = ((6 * t2 - 6 * t) * y[i] + (3 * t2 - 4 * t + 1) * m[i]
+             + (-6 * t2 + 6 * t) * y[i + 1] + (3 * t2 - 2 * t) * m[i + 1]) / self._h
+        return val, d
+
+    def drag(self, alpha):
+        """C_D at alpha (rad), alpha in [0, alpha_max]."""
+        return self._eval("drag", alpha)
+
+    def lift_to_drag(self, alpha):
+        """L/D at alpha (rad)."""
+        return self._eval("lift_to_drag_ratio", alpha)
+
+    def lift_to_drag_and_slope(self, alpha):
+        """(L/D, d(L/D)/d alpha (1/rad)) at alpha (rad)."""
+        return self._eval("lift_to_drag_ratio", alpha, slope=True)
 
 
 def build_aero_table(design=STANDARD_NET, *, beta_max=DEFAULT_BETA_MAX, n_beta=DEFAULT_N_POINTS,
@@ -223,7 +310,7 @@ def build_aero_table(design=STANDARD_NET, *, beta_max=DEFAULT_BETA_MAX, n_beta=D
             raise ValueError(f"{name} = {n!r} must be an integer >= 4")
     bgrid = np.linspace(0.0, beta_max, int(n_beta))
     agrid = np.linspace(0.0, alpha_max, int(n_alpha))
-    data = {k: np.empty((bgrid.size, agrid.size)) for k in list(_FIELDS) + list(_EXTRA)}
+    data = {k: np.empty((bgrid.size, agrid.size)) for k in list(_FIELDS) + ["rim_incidence_ratio"]}
     beta_rim = np.empty(bgrid.size)
     guess = None
     for i, b in enumerate(bgrid):
@@ -262,7 +349,7 @@ def aero_cache_path(design=STANDARD_NET, **grid):
     return cache_dir() / f"aero_coned_{aero_cache_key(design, **grid)[:20]}.npz"
 
 
-_ARRAYS = ("beta_hub", "alpha", "beta_rim") + tuple(_FIELDS) + _EXTRA
+_ARRAYS = ("beta_hub", "alpha", "beta_rim") + tuple(_FIELDS) + ("rim_incidence_ratio",)
 
 
 def _load(path, key, design):

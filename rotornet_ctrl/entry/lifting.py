@@ -155,8 +155,9 @@ class LiftingSystem(rn.EntrySystem):
         if not 0.0 <= b <= self.aero.beta_max:
             raise rn.LeftModelRange(f"hub coning {math.degrees(b):.4g} deg left the "
                                     "aerodynamic table")
-        cd = self.aero.value("drag", b, a)
-        ld = self.aero.value("lift", b, a) / cd
+        sl = self.aero.at_coning(b)
+        cd = sl.drag(a)
+        ld = sl.lift_to_drag(a)
         return cd, math.copysign(ld, alpha) if alpha != 0.0 else 0.0
 
     # -- the closed system -----------------------------------------------------

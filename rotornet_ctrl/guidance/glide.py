@@ -250,6 +250,8 @@ class EquilibriumGlide:
                              f"{math.degrees(aero.alpha_max):.4g} deg")
         self.spec = spec
         self.aero = aero
+        self._last = 0.0
+        self._ld_max = (None, None)
 
     def initial_state(self, flight):
         """No integrator states."""
@@ -304,21 +306,24 @@ class EquilibriumGlide:
         return ld, phase
 
     def alpha_for(self, beta, ld):
-        """Signed incidence (rad) giving vertical L/D ``ld`` at coning beta (Newton on the table)."""
+        """Signed incidence (rad) giving vertical L/D ``ld`` at coning beta (rad).
+
+        Newton on the tabulated L/D spline (increasing in alpha), warm-started from
+        the last solution, to 1e-10 rad; clipped to [0, max_angle_of_attack].
+        """
         target = abs(ld)
         if target == 0.0:
             return 0.0
-        a = min(math.atan(target), self.spec.max_angle_of_attack)
-        t = self.aero
-        for _ in range(8):
-            cd = t.value("drag", beta, a)
-            cl = t.value("lift", beta, a)
-            h = 1e-6
-            d = (t.value("lift", beta, a + h) / t.value("drag", beta, a + h) - cl / cd) / h
-            step = (cl / cd - target) / d
-            a = min(max(a - step, 0.0), self.spec.max_angle_of_attack)
-            if abs(step) < 1e-10:
+        amax = self.spec.max_angle_of_attack
+        a = self._last if 0.0 < self._last <= amax else min(math.atan(target), amax)
+        sl = self.aero.at_coning(beta)
+        for _ in range(12):
+            f, d = sl.lift_to_drag_and_slope(a)
+            step = (f - target) / d
+            a = min(max(a - step, 0.0), amax)
+            if abs(step) < 1e-10 or (a == amax and step < 0) or (a == 0.0 and step > 0):
                 break
+        self._last = a
         return math.copysign(a, ld)
 
     def control(self, flight, z, cmd, cd, ld, a_drag, alpha, system):
@@ -326,11 +331,14 @@ class EquilibriumGlide:
         if not a_drag > 0.0:
             return 0.0, alpha, [], "exo-atmospheric"
         ld_cmd, phase = self.lift_to_drag_command(flight, a_drag, system)
-        ld_max = self.aero.lift_to_drag(cmd.beta, self.spec.max_angle_of_attack)
-        if abs(ld_cmd) > ld_max:
-            ld_cmd = math.copysign(ld_max, ld_cmd)
-            phase += " (lift-limited)"
-        return 0.0, self.alpha_for(cmd.beta, ld_cmd), [], phase
+        beta = cmd.beta
+        if beta != self._ld_max[0]:  # the lift limit at this coning (memo: often constant)
+            self._ld_max = (beta, self.aero.at_coning(beta).lift_to_drag(
+                self.spec.max_angle_of_attack))
+        if abs(ld_cmd) >= self._ld_max[1]:
+            return 0.0, math.copysign(self.spec.max_angle_of_attack, ld_cmd), [], \
+                phase + " (lift-limited)"
+        return 0.0, self.alpha_for(beta, ld_cmd), [], phase
 
     def describe(self):
         """One line: the law, its limits and the time-scale ratio."""

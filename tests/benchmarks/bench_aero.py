@@ -1,0 +1,51 @@
+"""Benchmark: guided lifting entry against the ballistic one; aero table build and cache.
+
+Plain script: ``python tests/benchmarks/bench_aero.py [repeats]``.  Targets (issue 11):
+a guided entry costs at most 3x a ballistic one; the aerodynamic table builds in under
+30 s and is cached.  Prints medians, their ratio and the machine load (the machine is
+shared, so timings are inflated by whatever else runs).
+"""
+
+import os
+import statistics
+import sys
+import tempfile
+import time
+
+
+def _median(fn, repeats):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def main(repeats=5):
+    """Time the runs and print medians (s)."""
+    os.environ["ROTORNET_CACHE"] = tempfile.mkdtemp(prefix="bench_aero_")
+    from rotornet_ctrl.aero import table as tb
+    from rotornet_ctrl.entry import load_case, simulate
+    from rotornet_ctrl.guidance.glide import fly_case
+
+    print(f"load average (1, 5, 15 min): {os.getloadavg()}, cores: {os.cpu_count()}")
+    t0 = time.perf_counter()
+    tb.aero_table()  # cold: coned net solved on the grid, integrated, written
+    build = time.perf_counter() - t0
+    tb._cached.cache_clear()
+    t0 = time.perf_counter()
+    tb.aero_table()  # from disk
+    load = time.perf_counter() - t0
+    print(f"aero table: build {build:.2f} s (target < 30 s), load from cache {load * 1e3:.1f} ms")
+    for name in ("cr247-table1-lift", "cr247-glide"):
+        case = load_case(name)
+        fly_case(case)
+        ball = _median(lambda: simulate(case), repeats)
+        guided = _median(lambda: fly_case(case), repeats)
+        print(f"{name}: ballistic planar {ball * 1e3:.0f} ms, guided 3-DOF {guided * 1e3:.0f} ms, "
+              f"ratio {guided / ball:.2f} (target <= 3)")
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 5)
