@@ -54,6 +54,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import tomllib
+import types
 
 from rotornet_ctrl import _validate as v
 from rotornet_ctrl import constants as c
@@ -357,9 +358,9 @@ def glide_entry_state(case, spec, aero, speed):
     At ``speed`` the reference is the temperature limit or the load limit,
     whichever is lower in drag (:meth:`EquilibriumGlide.reference`); the
     altitude is where the case's atmosphere puts the vehicle on it (brentq,
-    1e-3 m), with C_D at the incidence that gives (L/D)_eq there (one fixed-point
-    pass per altitude), and the flight-path angle is the reference sink rate's,
-    sin(theta) = -h'_ref/u.
+    1e-3 m), with C_D at the incidence that gives (L/D)_eq there (three
+    fixed-point passes per altitude), and the flight-path angle is the reference
+    sink rate's (with the guidance's blend), sin(theta) = -h'_ref/u.
 
     Parameters
     ----------
@@ -407,7 +408,7 @@ def glide_entry_state(case, spec, aero, speed):
     h = brentq(mismatch, 40e3, min(atm.h_max, 200e3) - 1.0, xtol=1e-3)
     a = drag_acc(h)
     temp = rotor.rim_temperature(atm.density(h), u)
-    k = 6.0 if a * (spec.max_temperature / temp) ** 8 < spec.max_load_factor * c.G0 else 2.0
+    _, k, _ = law.reference(types.SimpleNamespace(temperature=temp), a)
     H = -1.0 / atm.dlogrho_dh(h)
     hdot_ref = k * H * (-a) / u
     return h, math.asin(-hdot_ref / u)

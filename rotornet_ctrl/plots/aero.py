@@ -6,7 +6,8 @@ import numpy as np
 
 from rotornet_ctrl.plots._axes import figure_axes, style_axes
 
-__all__ = ["plot_aero_coefficients"]
+__all__ = ["plot_aero_coefficients", "plot_rim_heating", "plot_glide_conditions",
+           "plot_glide_trajectory"]
 
 
 def plot_aero_coefficients(table, coning_deg=(0.0, 10.0, 20.0, 30.0, 40.0), ax=None):
@@ -43,4 +44,114 @@ def plot_aero_coefficients(table, coning_deg=(0.0, 10.0, 20.0, 30.0, 40.0), ax=N
     style_axes(axes[2], xlabel="angle of attack (deg)", ylabel="L/D", legend=True)
     style_axes(axes[3], xlabel="angle of attack (deg)",
                ylabel="centre of pressure / R (toward upstream rim)", legend=True)
+    return fig
+
+
+def plot_rim_heating(table, coning_deg=(0.0, 20.0, 30.0, 40.0, 50.0), ax=None):
+    """Upstream-rim heating ratio against incidence (model q ~ sqrt(p_Newtonian)).
+
+    Parameters
+    ----------
+    table : AeroTable
+        The aerodynamic table (its ``rim_incidence_ratio``).
+    coning_deg : sequence of float
+        Hub coning angles (deg).
+    ax : Axes, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, (a0,) = figure_axes(ax)
+    al = np.linspace(0.0, table.alpha_max, 161)
+    for b in coning_deg:
+        a0.plot(np.degrees(al), table.value("rim_incidence_ratio", np.full_like(al, math.radians(b)),
+                                            al), label=f"beta_b = {b:g} deg")
+    a0.plot([15.0], [1.10], "k*", ms=10, label="CR-247: about +10 % at 15 deg (flat disk, data)")
+    style_axes(a0, xlabel="angle of attack (deg)", ylabel="upstream-rim heating / axial flow",
+               title="Rim heating at incidence: q ~ sin(local incidence)", legend=True)
+    return fig
+
+
+def plot_glide_conditions(result=None, orbit_velocity=None, load_factors=(2.0, 5.0, 10.0, 20.0),
+                          example=(45000.0 * 0.3048, 10.0), planet=None, ax=None):
+    """Fig 29: L/D for equilibrium glide against u/U for load factors N, flown glide marked.
+
+    Eq 55: L/D = (1 - n)/N with n = (u/U)^2.  With ``result`` (a LiftingResult) its
+    vertical L/D is drawn against u/U, U = sqrt(g r) at each point.
+
+    Parameters
+    ----------
+    result : LiftingResult, optional
+        A flown glide.
+    orbit_velocity : float, optional
+        U for the closed-form lines (m/s); default the report's 26,000 ft/s.
+    load_factors : sequence of float
+        N of the lines.
+    example : (float, float)
+        (speed (m/s), N) of the report's example, marked.
+    planet : Planet, optional
+        The flown case's planet (for U = sqrt(g r) along the flight); default Earth.
+    ax : Axes, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    big_u = orbit_velocity or 26000.0 * 0.3048
+    fig, (a0,) = figure_axes(ax)
+    x = np.linspace(0.3, 1.9, 241)
+    for n_load in load_factors:
+        a0.plot(x, (1 - x**2) / n_load, "--", lw=1, label=f"eq 55, N = {n_load:g}")
+    u_ex, n_ex = example
+    a0.plot([u_ex / big_u], [(1 - (u_ex / big_u) ** 2) / n_ex], "k*", ms=12,
+            label="CR-247 example: 45,000 ft/s, N = 10, L/D = -0.2")
+    if result is not None:
+        from rotornet_ctrl.entry.dynamics import EARTH
+
+        pl = planet or EARTH
+        e = result.entry
+        r = pl.radius + e.h
+        g = pl.surface_gravity * (pl.radius / r) ** 2
+        uu = e.u / np.sqrt(g * r)
+        a0.plot(uu, result.lift_to_drag, "C3", lw=1.8, label="flown (vertical L/D)")
+    style_axes(a0, xlabel="u / U", ylabel="L/D", zero="y",
+               title="Conditions for equilibrium glide (Fig 29)", legend=True)
+    a0.set_xlim(0.3, 1.9)
+    a0.set_ylim(-0.5, 0.5)
+    return fig
+
+
+def plot_glide_trajectory(result, spec, ax=None):
+    """A guided glide: altitude-speed, deceleration, rim temperature, incidence and L/D.
+
+    Parameters
+    ----------
+    result : LiftingResult
+        The flown entry.
+    spec : GlideSpec
+        Its guidance limits (drawn).
+    ax : sequence of 4 Axes, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    e = result.entry
+    fig, axes = figure_axes(ax, nrows=2, ncols=2, figsize=(11, 7.5),
+                            suptitle=f"{e.case_name}: {spec.kind} guidance")
+    ft = 0.3048
+    axes[0].plot(e.u / ft, e.h / ft, "C0")
+    axes[0].axvline(spec.design_speed / ft, color="k", ls=":", lw=1, label="design speed")
+    style_axes(axes[0], xlabel="speed (ft/s)", ylabel="altitude (ft)", legend=True)
+    axes[1].plot(e.t, e.deceleration / 9.80665, "C1", label="D/m")
+    axes[1].axhline(spec.max_load_factor, color="k", ls="--", lw=1, label="load limit")
+    style_axes(axes[1], xlabel="time (s)", ylabel="deceleration (g)", legend=True)
+    axes[2].plot(e.t, (e.temperature - 273.15) * 1.8 + 32, "C3", label="rim (eq 12)")
+    axes[2].axhline((spec.max_temperature - 273.15) * 1.8 + 32, color="k", ls="--", lw=1,
+                    label="temperature limit")
+    style_axes(axes[2], xlabel="time (s)", ylabel="rim temperature (degF)", legend=True)
+    axes[3].plot(e.t, np.degrees(result.alpha), "C2", label="alpha (deg)")
+    axes[3].plot(e.t, 100 * result.lift_to_drag, "C4", label="100 x vertical L/D")
+    style_axes(axes[3], xlabel="time (s)", ylabel="incidence, L/D", zero="y", legend=True)
     return fig
