@@ -43,6 +43,10 @@ name                       what it is
 ``tilt_gain_locus``        roots against |A| at one phase (``GainLocus``, Fig 38 loci)
 ``condition_set``          flight conditions along an entry, for tuning
 ``TuningBounds``, ``tune`` worst-case tuning of the gains (``TuneResult``)
+``aero_table``             Newtonian C_D, C_L, moment of the coned net vs coning, incidence
+``trim_angle_of_attack``   trim incidence from a cg offset, hub tilt or moment source
+``simulate_lifting``       a case flown in 3-DOF over a sphere with lift (``LiftingResult``)
+``fly_guided``             a case flown with its [guidance] (equilibrium glide)
 =========================  ==============================================================
 
 Result objects have a ``.plot(ax=None)`` in python-control's style (matplotlib is
@@ -83,6 +87,10 @@ _EXPORTS = {
     "tilt_gain_locus": ("rotornet_ctrl.augmentation.maps", "tilt_gain_locus"),
     "TuningBounds": ("rotornet_ctrl.augmentation.tuning", "TuningBounds"),
     "tune": ("rotornet_ctrl.augmentation.tuning", "tune"),
+    "aero_table": ("rotornet_ctrl.aero.table", "aero_table"),
+    "trim_angle_of_attack": ("rotornet_ctrl.aero.trim", "trim_angle_of_attack"),
+    "simulate_lifting": ("rotornet_ctrl.entry.lifting", "simulate_lifting"),
+    "fly_guided": ("rotornet_ctrl.guidance.glide", "fly_case"),
 }
 
 __all__ = ["__version__", *_EXPORTS]

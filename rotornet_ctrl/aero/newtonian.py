@@ -39,7 +39,8 @@ Coefficients (reference area pi R^2, length R; R the effective radius, tabs in)
 C_A (axial, +z), C_N (body x), drag C_D = F . V, lift C_L = F . e_L with
 ``e_L = (-cos a, 0, sin a)`` (lift positive toward the upstream rim's side, the
 flat disk's lift), side force C_Y (zero: the wetted arc is symmetric about
-the plane of incidence, closed form; a panel-sum test computes it), pitching moment about the hub centre C_m (about +y,
+the plane of incidence, closed form; a panel-sum test computes it), pitching
+moment about the hub centre C_m (about +y,
 over q pi R^3), and the centre of pressure: where the resultant's line of
 action pierces the hub plane z = 0 (the face of the flat disk), as a distance
 from the axis over R, positive toward the upstream rim.

@@ -40,7 +40,8 @@ from rotornet_ctrl.net import STANDARD_NET, NetDesign, cache_dir, solve_coned_at
 from rotornet_ctrl.net import cache_key as net_cache_key
 from rotornet_ctrl.net.table import DEFAULT_BETA_MAX, DEFAULT_N_POINTS
 
-__all__ = ["AeroTable", "AeroSlice", "aero_table", "build_aero_table", "aero_cache_key", "aero_cache_path",
+__all__ = ["AeroTable", "AeroSlice", "aero_table", "build_aero_table", "aero_cache_key",
+           "aero_cache_path",
            "AERO_MODULES", "DEFAULT_ALPHA_MAX", "DEFAULT_N_ALPHA"]
 
 #: Largest tabulated angle of attack (rad): 40 deg, so that alpha + beta_b <= 90 deg
@@ -249,7 +250,8 @@ class AeroSlice:
         self._data = {}
         for name in ("drag", "lift_to_drag_ratio"):
             spl = table._splines[name]
-            self._data[name] = (spl.ev(bb, grid).tolist(), (spl.ev(bb, grid, dy=1) * self._h).tolist())
+            self._data[name] = (spl.ev(bb, grid).tolist(),
+                                (spl.ev(bb, grid, dy=1) * self._h).tolist())
 
     def _eval(self, name, alpha, slope=False):
         if not 0.0 <= alpha <= self.alpha_max:

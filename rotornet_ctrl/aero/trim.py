@@ -125,7 +125,8 @@ def trim_angle_of_attack(table, beta_hub, cg_offset=0.0, cg_axial=0.0, moment_so
     lo, hi = 1e-9, table.alpha_max
     if f(lo) * f(hi) > 0:
         raise ComputationError(
-            f"no trim angle of attack in (0, {math.degrees(hi):.4g}] deg for cg_offset = {e:.4g} R, "
+            f"no trim angle of attack in (0, {math.degrees(hi):.4g}] deg for cg_offset = "
+            f"{e:.4g} R, "
             f"cg_axial = {zc:.4g} R, moment_source = {ms:.4g} at beta_hub = "
             f"{math.degrees(b):.4g} deg (C_m,cg keeps one sign)")
     a = brentq(f, lo, hi, xtol=1e-12)

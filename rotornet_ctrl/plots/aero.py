@@ -65,8 +65,9 @@ def plot_rim_heating(table, coning_deg=(0.0, 20.0, 30.0, 40.0, 50.0), ax=None):
     fig, (a0,) = figure_axes(ax)
     al = np.linspace(0.0, table.alpha_max, 161)
     for b in coning_deg:
-        a0.plot(np.degrees(al), table.value("rim_incidence_ratio", np.full_like(al, math.radians(b)),
-                                            al), label=f"beta_b = {b:g} deg")
+        bb = np.full_like(al, math.radians(b))
+        a0.plot(np.degrees(al), table.value("rim_incidence_ratio", bb, al),
+                label=f"beta_b = {b:g} deg")
     a0.plot([15.0], [1.10], "k*", ms=10, label="CR-247: about +10 % at 15 deg (flat disk, data)")
     style_axes(a0, xlabel="angle of attack (deg)", ylabel="upstream-rim heating / axial flow",
                title="Rim heating at incidence: q ~ sin(local incidence)", legend=True)

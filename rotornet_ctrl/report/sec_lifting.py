@@ -90,7 +90,7 @@ def build(outdir, quick):
 
     # robustness
     scales = (0.7, 1.3) if quick else (0.7, 0.85, 1.0, 1.15, 1.3)
-    offs = (-0.5, 0.5) if quick else (-0.5, 0.0, 0.5)
+    offs = (0.5,) if quick else (-0.5, 0.0, 0.5)
     rows = robustness_table(glide, scales, offs)
     csvp = outdir / "glide_robustness.csv"
     keys = ["density_scale", "entry_angle_offset_deg", "max_deceleration_g", "load_excess",
