@@ -61,7 +61,7 @@ from rotornet_ctrl import constants as c
 from rotornet_ctrl import units as un
 
 __all__ = ["GlideSpec", "EquilibriumGlide", "load_glide_spec", "glide_entry_state", "fly_case",
-           "guided_summary", "robustness_table", "ScaledAtmosphere",
+           "guided_summary", "robustness_table", "entry_corridor", "ScaledAtmosphere",
            "GUIDANCE_KINDS"]
 
 #: Width (in ln D) of the blend of the reference sink rate before the temperature-limit /
@@ -576,3 +576,43 @@ def robustness_table(case, density_scales=(0.7, 1.0, 1.3), angle_offsets_deg=(-0
                  - un.K_to_degF(spec.max_temperature)}
             rows.append(s)
     return rows
+
+
+def entry_corridor(case, velocity, altitude, angles_deg, guidance=None):
+    """Fly the case's guidance from an entry interface over a range of entry angles.
+
+    Parameters
+    ----------
+    case : EntryCase
+        The case (its vehicle, rotor and guidance).
+    velocity : float
+        Entry speed at the interface (m/s).
+    altitude : float
+        Interface altitude (m).
+    angles_deg : sequence of float
+        Entry angles below horizontal (deg).
+    guidance : str, optional
+        Guidance kind (default the case's).
+
+    Returns
+    -------
+    list of dict
+        Per angle: ``entry_angle_deg`` and the :func:`guided_summary` keys; a run
+        inside the corridor ends at the end speed with both limits held.
+    """
+    import dataclasses as dc
+
+    from rotornet_ctrl.aero.table import aero_table
+    from rotornet_ctrl.entry.rotor import RotorModel
+
+    u = v.check_positive("velocity", velocity, "m/s")
+    h = v.check_positive("altitude", altitude, "m")
+    aero = aero_table(RotorModel(case.rotor).table.design)
+    out = []
+    for a in angles_deg:
+        cc = dc.replace(case, entry=dc.replace(case.entry, velocity=u, altitude=h,
+                                               angle=math.radians(float(a))),
+                        end=dc.replace(case.end, exit_altitude=max(case.end.exit_altitude, h)))
+        out.append({"entry_angle_deg": float(a), **guided_summary(*fly_case(cc, guidance,
+                                                                            aero=aero))})
+    return out

@@ -19,7 +19,8 @@ def build(outdir, quick):
     from rotornet_ctrl.aero import trim
     from rotornet_ctrl.aero.table import aero_table
     from rotornet_ctrl.entry import load_case
-    from rotornet_ctrl.guidance.glide import fly_case, guided_summary, robustness_table
+    from rotornet_ctrl.guidance.glide import (entry_corridor, fly_case, guided_summary,
+                                              robustness_table)
     from rotornet_ctrl.plots import aero as pa
 
     arts = []
@@ -88,6 +89,17 @@ def build(outdir, quick):
     arts.append(Artifact(jp, "Section VII.D, Table 1", "Peaks of the guided runs and the "
                          "ballistic Table 1 entry (what lift buys)"))
 
+    # the entry corridor from a 400,000 ft interface at 46,500 ft/s
+    angles = (4.0, 5.0, 6.0) if quick else (3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0)
+    crows = entry_corridor(glide, 46500 * u.FT, 400000 * u.FT, angles)
+    ckeys = ["entry_angle_deg", "max_deceleration_g", "max_temperature_degF",
+             "glide_altitude_ft", "lift_to_drag_min", "lift_to_drag_max"]
+    csvp = outdir / "glide_corridor.csv"
+    _csv(csvp, ckeys + ["termination"],
+         [[np.nan if r[k] is None else r[k] for k in ckeys] + [r["termination"]] for r in crows])
+    arts.append(Artifact(csvp, "Section VII.D", "cr247-glide guidance from 400,000 ft at "
+                         "46,500 ft/s against entry angle: skip-out, held, or overshoot"))
+
     # robustness
     scales = (0.7, 1.3) if quick else (0.7, 0.85, 1.0, 1.15, 1.3)
     offs = (0.5,) if quick else (-0.5, 0.0, 0.5)
@@ -101,5 +113,4 @@ def build(outdir, quick):
          [[np.nan if r[k] is None else r[k] for k in keys] + [r["termination"]] for r in rows])
     arts.append(Artifact(csvp, "", "cr247-glide with the same gains: density x 0.7-1.3 and "
                          "entry angle +-0.5 deg; excess over the limits (<= 0: held)"))
-    _ = u
     return arts
