@@ -166,3 +166,26 @@ def test_bad_parameters():
         t.value("drag", -0.1, 0.1)
     with pytest.raises(ValueError, match="lift_to_drag"):
         t.alpha_for_lift_to_drag(0.1, 5.0)
+
+
+def test_local_similarity_reproduces_lees_sphere():
+    # second method: the local-similarity integral with Newtonian p = cos^2 on the sphere
+    # against Lees' closed form (both hypersonic, rho mu ~ p); 1 % to theta = 1.2 rad
+    # (the closed form takes u_e from Newtonian flow, the integral from isentropic expansion)
+    from rotornet_ctrl.aero.heating import lees_sphere_distribution, local_similarity_heating
+
+    th = np.linspace(0.0, 1.2, 2401)
+    q = local_similarity_heating(th, np.sin(th), np.cos(th) ** 2, math.sqrt(0.4 / 1.4))
+    ref = lees_sphere_distribution(th)
+    assert np.max(np.abs(q - ref)) < 0.01
+    assert lees_sphere_distribution(0.0) == 1.0
+
+
+def test_disk_model_centre_and_rim():
+    # centre 0.56 of the sphere (the model's calibration, Section IV.B); the rim of the
+    # locally similar disk falls short of the report's 0.82 (eq 10): recorded, not hidden
+    from rotornet_ctrl.aero.heating import disk_heating_distribution
+
+    assert disk_heating_distribution(0.0) == pytest.approx(0.56, rel=1e-12)
+    rim = disk_heating_distribution(1.0)
+    assert 0.56 < rim < 0.82

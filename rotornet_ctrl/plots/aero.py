@@ -7,7 +7,7 @@ import numpy as np
 from rotornet_ctrl.plots._axes import figure_axes, style_axes
 
 __all__ = ["plot_aero_coefficients", "plot_rim_heating", "plot_glide_conditions",
-           "plot_glide_trajectory"]
+           "plot_glide_trajectory", "plot_heating_distributions"]
 
 
 def plot_aero_coefficients(table, coning_deg=(0.0, 10.0, 20.0, 30.0, 40.0), ax=None):
@@ -155,4 +155,38 @@ def plot_glide_trajectory(result, spec, ax=None):
     axes[3].plot(e.t, np.degrees(result.alpha), "C2", label="alpha (deg)")
     axes[3].plot(e.t, 100 * result.lift_to_drag, "C4", label="100 x vertical L/D")
     style_axes(axes[3], xlabel="time (s)", ylabel="incidence, L/D", zero="y", legend=True)
+    return fig
+
+
+def plot_heating_distributions(rim_temperature_degF=1650.0, ax=None):
+    """Figs 14-15: heating over the sphere and the flat disk, and the disk's temperatures.
+
+    Left: q / q_s(R) (the sphere's stagnation heating at the same radius): the sphere
+    (Lees, against s/R) and the local-similarity disk model (against r/R) of
+    :mod:`rotornet_ctrl.aero.heating`, with the report's 0.56 (centre) and 0.82 (rim,
+    eq 10) marked.  Right: the disk's radiative-equilibrium temperature with the rim at
+    ``rim_temperature_degF`` (tau ~ q^(1/4)), for the model and for the report's
+    two values.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from rotornet_ctrl.aero.heating import disk_heating_distribution, lees_sphere_distribution
+
+    fig, (a0, a1) = figure_axes(ax, ncols=2, figsize=(11, 4.5))
+    th = np.linspace(0.0, math.pi / 2, 301)
+    a0.plot(th, lees_sphere_distribution(th), "C0", label="sphere (Lees), x = s/R")
+    x = np.linspace(0.0, 1.0, 301)
+    qd = disk_heating_distribution(x)
+    a0.plot(x, qd, "C1", label="flat disk, local similarity, x = r/R")
+    a0.plot([0.0, 1.0], [0.56, 0.82], "k*", ms=10, label="CR-247: disk 0.56 centre, 0.82 rim")
+    style_axes(a0, xlabel="x", ylabel="q / q_s(R)", legend=True,
+               title="Heating distributions (Fig 14)")
+    t_rim = (rim_temperature_degF + 459.67)
+    a1.plot(x, t_rim * (qd / qd[-1]) ** 0.25 - 459.67, "C1", label="disk model, rim fixed")
+    a1.plot([0.0, 1.0], [t_rim * (0.56 / 0.82) ** 0.25 - 459.67, rim_temperature_degF], "k*",
+            ms=10, label="CR-247 values (0.56, 0.82)")
+    style_axes(a1, xlabel="r / R", ylabel="temperature (degF)", legend=True,
+               title=f"Disk temperatures, rim at {rim_temperature_degF:g} degF (Fig 15)")
     return fig

@@ -49,6 +49,13 @@ def build(outdir, quick):
                          "q ~ sqrt(p) with Newtonian p: +10 % at 15 deg for beta_b = 50 deg "
                          "(rim 27 deg); the flat disk loses 3 % (the report's +10 % is data)"))
 
+    png = outdir / "fig14_15_heating_distributions.png"
+    _save(pa.plot_heating_distributions(), png)
+    arts.append(Artifact(png, "Figs 14-15", "Sphere (Lees) and flat-disk (local similarity, "
+                         "centre 0.56 calibrated, sonic corner) heating over q_s(R), and disk "
+                         "temperatures with the rim at 1650 degF; the model's rim reaches "
+                         "0.64, not the report's 0.82; the shallow cone is not drawn"))
+
     # trim (Fig 47: fixed cg offset)
     trows = []
     for b in (10.0, 20.0, 30.0, 40.0):
