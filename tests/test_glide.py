@@ -32,7 +32,7 @@ def _at_speed(res, speed):
 
 
 def test_glide_holds_its_limits(glide):
-    # Load: 5 % over N = 10 allowed, measured 4.8 %: at the corner where the temperature
+    # Load: 5 % over N = 10 allowed, measured 2.6 %: at the corner where the temperature
     # limit hands over to the load limit the lift must reverse from L/D = -0.25 to about
     # 0 through the attitude response (40 deg at 5 deg/s plus tau = 5.25 s), and C_D rises
     # 10 % as the incidence falls (a direct feedthrough of the command into the drag).
@@ -173,3 +173,21 @@ def test_bad_aero_parameters_one_line(capsys):
     assert "\n" not in err and "coning" in err
     assert main(["aero", "--coning", "10", "--angle-of-attack", "-5"]) == 2
     assert "angle_of_attack" in capsys.readouterr().err
+
+
+def test_altitude_loop_margin():
+    # python-control: the default gains keep a positive phase margin with the 5.25 s
+    # attitude lag, and a faster loop (w = 0.3 rad/s) loses it (closed loop unstable) -
+    # independent of the simulation: the closed-loop poles against the margin's verdict
+    import dataclasses
+
+    import numpy as np
+
+    from rotornet_ctrl.guidance.glide import GlideSpec, loop_margins
+
+    pm, wc, poles = loop_margins(GlideSpec())
+    assert pm == pytest.approx(32.6, abs=0.5)
+    assert np.all(poles.real < 0)
+    pm3, _, poles3 = loop_margins(dataclasses.replace(GlideSpec(), natural_frequency=0.3,
+                                                      damping_ratio=0.7))
+    assert pm3 < 0 and np.any(poles3.real > 0)

@@ -45,8 +45,10 @@ deceleration is above N_max g_0 (the loop is then pulling up as hard as the
 lift allows).  ``lift-limited`` is appended while the command saturates.
 
 Time scales: the loop's natural period 2 pi/w must be long against the attitude
-time constant (a first-order lag tau costs phase w tau at the crossover);
-:meth:`EquilibriumGlide.describe` states the ratio.
+time constant (a first-order lag tau costs phase atan(tau w_c) at the crossover);
+:func:`altitude_loop` is the linearised loop as a python-control transfer
+function and :func:`loop_margins` its phase margin; :meth:`EquilibriumGlide.describe`
+states the period ratio and the margin.
 """
 
 from __future__ import annotations
@@ -61,6 +63,7 @@ from rotornet_ctrl import constants as c
 from rotornet_ctrl import units as un
 
 __all__ = ["GlideSpec", "EquilibriumGlide", "load_glide_spec", "glide_entry_state", "fly_case",
+           "altitude_loop", "loop_margins",
            "guided_summary", "robustness_table", "entry_corridor", "ScaledAtmosphere",
            "GUIDANCE_KINDS"]
 
@@ -114,7 +117,7 @@ class GlideSpec:
     max_temperature: float = 1172.0
     design_speed: float = 0.0
     natural_frequency: float = 0.1
-    damping_ratio: float = 0.7
+    damping_ratio: float = 1.0
     max_angle_of_attack: float = math.radians(20.0)
     alpha_rate_limit: float = math.radians(5.0)
     attitude_time_constant: float = 5.25
@@ -157,7 +160,7 @@ def load_glide_spec(case, kind=None):
         [guidance]      kind = "none" | "equilibrium-glide", max_load_factor [g] = 10,
                         max_temperature [degF] (default the case rotor's limit),
                         design_speed [ft/s] (default the entry speed),
-                        natural_frequency [rad/s] = 0.1, damping_ratio = 0.7,
+                        natural_frequency [rad/s] = 0.1, damping_ratio = 1.0,
                         max_angle_of_attack [deg] = 20, alpha_rate_limit [deg/s] = 5,
                         attitude_time_constant [s] = 5.25, lift_to_drag = 0
         [aerodynamics]  model = "newtonian" (the coned net's table) | "program"
@@ -233,6 +236,50 @@ def load_glide_spec(case, kind=None):
         raise ValueError(f"{path}: [guidance]: {exc}") from None
 
 
+def altitude_loop(spec):
+    """The linearised altitude loop as a python-control transfer function.
+
+    Small errors about the reference: the altitude error e obeys e'' = (D/m) d(L/D),
+    the commanded d(L/D) reaches the vehicle through the first-order attitude
+    response 1/(tau s + 1), and the cascade is the PD law w^2 + 2 zeta w s on e (the
+    rate clip inactive).  Loop transfer function::
+
+        L(s) = (2 zeta w s + w^2) / (s^2 (tau s + 1))
+
+    Parameters
+    ----------
+    spec : GlideSpec
+        Gains (w, zeta) and the attitude time constant tau (s).
+
+    Returns
+    -------
+    control.TransferFunction
+    """
+    import control
+
+    w, z, tau = spec.natural_frequency, spec.damping_ratio, spec.attitude_time_constant
+    return control.tf([2 * z * w, w * w], [tau, 1.0, 0.0, 0.0])
+
+
+def loop_margins(spec):
+    """Phase margin (deg), crossover (rad/s) and closed-loop poles of :func:`altitude_loop`.
+
+    The attitude lag costs phase atan(tau w_c) at the crossover; the default gains
+    (w = 0.1 rad/s, zeta = 1) with tau = 5.25 s keep 33 deg (zeta = 0.7 would keep 27
+    deg, w = 0.3 rad/s none: the loop is then unstable).  The rate limit on the
+    incidence is not in this linear model.
+
+    Returns
+    -------
+    (float, float, numpy.ndarray)
+    """
+    import control
+
+    loop = altitude_loop(spec)
+    _, pm, _, wc = control.margin(loop)
+    return float(pm), float(wc), control.feedback(loop, 1).poles()
+
+
 class EquilibriumGlide:
     """The equilibrium-glide guidance law (module docstring).
 
@@ -253,6 +300,7 @@ class EquilibriumGlide:
         self.aero = aero
         self._last = 0.0
         self._ld_max = (None, None)
+        self._margin = None
 
     def initial_state(self, flight):
         """No integrator states."""
@@ -345,11 +393,13 @@ class EquilibriumGlide:
         """One line: the law, its limits and the time-scale ratio."""
         s = self.spec
         ratio = (2 * math.pi / s.natural_frequency) / s.attitude_time_constant
+        if self._margin is None:
+            self._margin = loop_margins(s)[0]
         return (f"equilibrium-glide guidance (N_max = {s.max_load_factor:g}, tau_max = "
                 f"{un.K_to_degF(s.max_temperature):.0f} degF, alpha <= "
                 f"{math.degrees(s.max_angle_of_attack):.0f} deg at "
                 f"{math.degrees(s.alpha_rate_limit):.0f} deg/s, loop period / attitude tau = "
-                f"{ratio:.1f})")
+                f"{ratio:.1f}, phase margin {self._margin:.0f} deg)")
 
 
 def glide_entry_state(case, spec, aero, speed):
