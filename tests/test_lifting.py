@@ -49,7 +49,7 @@ def test_energy_budget_with_banked_lift(case):
     # Non-rotating planet: lift does no work, so u^2/2 - g0 rp^2/r + drag work is constant.
     # Tolerance 1e-7 of |E|: integration error at rtol 1e-8 over ~500 steps.
     res = simulate_lifting(case, aero=aero_table(), alpha0=math.radians(10.0),
-                           bank=math.radians(60.0))
+                           bank=math.radians(60.0), track_drag_work=True)
     e = res.entry
     mu = case.planet.surface_gravity * case.planet.radius**2
     energy = e.u**2 / 2 - mu / (case.planet.radius + e.h) + res.drag_work

@@ -38,7 +38,7 @@ re-solved for it (stated approximation).
 Attitude: alpha follows its command through a first-order response with time
 constant ``attitude_time_constant`` (the precession mode's decay time from the
 8-DOF model, :func:`rotornet_ctrl.aero.trim.attitude_time_constant`) and a rate
-limit: dalpha/dt = clip((alpha_cmd - alpha)/tau, -rate, rate).  The trim is
+limit, smooth: dalpha/dt = rate tanh((alpha_cmd - alpha)/(tau rate)).  The trim is
 quasi-steady: the moment about the cg vanishes at the commanded alpha (the cg
 offset it needs is recorded), valid while tau is short against the trajectory's
 own time scales (stated by the guidance).
@@ -118,11 +118,15 @@ class LiftingSystem(rn.EntrySystem):
         tau of the first-order attitude response (s), > 0.
     alpha_rate_limit : float, optional
         Largest |dalpha/dt| (rad/s), > 0.
+    track_drag_work : bool, optional
+        Integrate the specific drag work w as a state (for the energy budget).  Off
+        by default: its error estimate would set the step size (1.6x the steps), and
+        w then stays 0.
     """
 
     def __init__(self, case, rotor_program=None, *, aero=None, guidance=None, alpha0=0.0,
                  bank=0.0, heading0=0.0, attitude_time_constant=5.0,
-                 alpha_rate_limit=math.radians(2.0)):
+                 alpha_rate_limit=math.radians(2.0), track_drag_work=False):
         rotor = RotorModel(case.rotor)
         if not isinstance(rotor_program, pg.Program):
             rotor_program = rn.make_program(case, rotor, rotor_program)
@@ -138,6 +142,7 @@ class LiftingSystem(rn.EntrySystem):
         self.tau = v.check_positive("attitude_time_constant", attitude_time_constant, "s")
         self.alpha_rate = v.check_positive("alpha_rate_limit", alpha_rate_limit, "rad/s")
         self._n_rotor = len(rotor_program.state_names)
+        self.track_drag_work = bool(track_drag_work)
         vehicle = VehicleParams(case.mass, case.area, case.planet, case.atmosphere,
                                 case.gravity, case.curvature)
         super().__init__(vehicle, rotor, _Composite(self), case.max_coning)
@@ -192,10 +197,14 @@ class LiftingSystem(rn.EntrySystem):
         if alpha_cmd == alpha:
             dalpha = 0.0
         else:
-            dalpha = min(max((alpha_cmd - alpha) / self.tau, -self.alpha_rate), self.alpha_rate)
+            # first-order response with a smooth rate limit: tau for small errors,
+            # the rate limit for large ones (tanh: no kink for the step-size control)
+            r = self.alpha_rate
+            dalpha = r * math.tanh((alpha_cmd - alpha) / (self.tau * r))
         vr = (du, dth, dh, ds)
         zr = self.rotor_program.state_rates(fp, z_r, cmd, vr)
-        rates = [du, dth, dh, ds, dpsi, dchi, a_drag * fp.u, dalpha] + list(zr) + list(g_rates)
+        dw = a_drag * fp.u if self.track_drag_work else 0.0
+        rates = [du, dth, dh, ds, dpsi, dchi, dw, dalpha] + list(zr) + list(g_rates)
         extra = {"lift_to_drag": ld * cs, "lift_to_drag_total": ld, "bank": bank,
                  "alpha_cmd": alpha_cmd, "phase": phase, "drag_coefficient": cd}
         return fp, cmd, a_drag, rates, extra
@@ -234,8 +243,8 @@ class LiftingResult:
         Heading (rad).
     crossrange : numpy.ndarray
         Crossrange r_p chi (m).
-    drag_work : numpy.ndarray
-        Specific drag work (J/kg).
+    drag_work : numpy.ndarray or None
+        Specific drag work (J/kg), when tracked (``track_drag_work``).
     alpha, alpha_cmd : numpy.ndarray
         Signed angle of attack and its command (rad).
     lift_to_drag : numpy.ndarray
@@ -270,7 +279,8 @@ def simulate_lifting(case, rotor_program=None, *, progress=None, **system_option
         Called with the fraction of speed lost (0-1).
     **system_options
         :class:`LiftingSystem` options (``aero``, ``guidance``, ``alpha0``, ``bank``,
-        ``heading0``, ``attitude_time_constant``, ``alpha_rate_limit``).
+        ``heading0``, ``attitude_time_constant``, ``alpha_rate_limit``,
+        ``track_drag_work``).
 
     Returns
     -------
@@ -283,6 +293,7 @@ def simulate_lifting(case, rotor_program=None, *, progress=None, **system_option
     def col(k):
         return np.array([r[k] for r in rows], dtype=float)
 
-    return LiftingResult(res, col("psi"), col("crossrange"), col("drag_work"), col("alpha"),
+    work = col("drag_work") if system.track_drag_work else None
+    return LiftingResult(res, col("psi"), col("crossrange"), work, col("alpha"),
                          col("alpha_cmd"), col("lift_to_drag"), col("bank"),
                          tuple(r["phase"] for r in rows))

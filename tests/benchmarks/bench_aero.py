@@ -38,13 +38,30 @@ def main(repeats=5):
     tb.aero_table()  # from disk
     load = time.perf_counter() - t0
     print(f"aero table: build {build:.2f} s (target < 30 s), load from cache {load * 1e3:.1f} ms")
+    from rotornet_ctrl.entry import lifting, runner
+
+    calls = {"n": 0}
+    for cls in (lifting.LiftingSystem, runner.EntrySystem):  # count right-hand sides
+        orig = cls.rhs
+
+        def rhs(self, t, x, orig=orig):
+            calls["n"] += 1
+            return orig(self, t, x)
+        cls.rhs = rhs
     for name in ("cr247-table1-lift", "cr247-glide"):
         case = load_case(name)
         fly_case(case)
+        calls["n"] = 0
         ball = _median(lambda: simulate(case), repeats)
+        n_ball = calls["n"] / repeats
+        calls["n"] = 0
         guided = _median(lambda: fly_case(case), repeats)
-        print(f"{name}: ballistic planar {ball * 1e3:.0f} ms, guided 3-DOF {guided * 1e3:.0f} ms, "
-              f"ratio {guided / ball:.2f} (target <= 3)")
+        n_guided = calls["n"] / repeats
+        print(f"{name}: ballistic planar {ball * 1e3:.0f} ms ({n_ball:.0f} RHS), guided 3-DOF "
+              f"{guided * 1e3:.0f} ms ({n_guided:.0f} RHS), time ratio {guided / ball:.2f} "
+              f"(target <= 3), RHS ratio {n_guided / n_ball:.2f}")
+    print("(cr247-glide's unguided entry at 46,000 ft/s skips out at once: its ratio is not "
+          "a cost comparison)")
 
 
 if __name__ == "__main__":
