@@ -20,6 +20,10 @@ def add_arguments(p):
     traj.add_argument("--coupled", dest="hold", action="store_const", const=False,
                       help="spin decay with the drag fed back into the trajectory "
                            "(spin-decay only)")
+    p.add_argument("--guidance", choices=("none", "equilibrium-glide"), default=None,
+                   help="fly in 3-DOF with lift: the case's [guidance]/[aerodynamics], this "
+                        "guidance (none: constant incidence); without files, program "
+                        "override or spin control")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--out", metavar="DIR",
                    help="write histories (CSV) and summary (JSON) here (checked before the run; "
@@ -65,6 +69,18 @@ def run(args):
     from rotornet_ctrl.entry import load_case, simulate
 
     case = load_case(args.case)
+    if args.guidance is not None:
+        given = [flag for flag, val in (
+            ("--out", args.out), ("--plot", args.plot or None), ("--program", args.program),
+            ("--hold-trajectory/--coupled", args.hold),
+            ("--spin-control", getattr(args, "spin_control", None))) if val is not None]
+        if given:
+            raise ValueError(f"{', '.join(given)}: not available with --guidance (the 3-DOF "
+                             "lifting run flies its case's own guidance, without spin "
+                             "control, and writes no files)")
+        from rotornet_ctrl.cli.cmd_aero import run_guided
+
+        return run_guided(case, args)
     kind = args.program or case.program.kind
     from rotornet_ctrl.cli import _spin
 

@@ -224,6 +224,10 @@ def max_entry_speed(planet_name, planet):
     return math.hypot(v_esc_sun + v_orb, v_esc)
 
 
+#: Sections parsed by other modules from the same file: [guidance] and [aerodynamics]
+#: by :func:`rotornet_ctrl.guidance.glide.load_glide_spec`.
+EXTENSION_SECTIONS = ("guidance", "aerodynamics")
+
 _REQUIRED = {"": ["description"], "atmosphere": ["kind"], "vehicle": ["weight", "area"],
              "rotor": ["weight", "material"], "entry": ["velocity", "angle", "altitude"],
              "program": ["kind"]}
@@ -239,6 +243,8 @@ class _Reader:
 
     def check_keys(self):
         for k, val in self.data.items():
+            if isinstance(val, dict) and k in EXTENSION_SECTIONS:
+                continue  # parsed (and checked) by the module that owns them
             if isinstance(val, dict):
                 if k not in _SCHEMA or k == "":
                     self.fail(k, f"unknown section [{k}]; expected one of "
