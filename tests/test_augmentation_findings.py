@@ -8,13 +8,18 @@ series with the actuator".  Measured at the point of the cr247-fig17 entry where
 the vehicle is unstable through the spiral alone (``plant.spiral_point``).
 
 Rigid net tilt (the default; CR-247 Section IX's (nearly) rigid tilt of the net on
-the hub) with report_default's cg 0.5 m aft.  What the model gives (the numbers
-are in the module docstring of ``rotornet_ctrl.augmentation`` and the report
-page): all three findings hold.  The displacement that stabilises the spiral is
--90 deg in our convention (the hub tilted 90 deg *behind* the error in the sense
-of the spin; the spiral whirls against the spin, so this is 90 deg ahead in the
-sense of the spiral's own whirl), least gain 0.062 on a fine grid; the nutation is
-destabilised at |A| = 0.006; the series compliance turns +1.26 1/s into -0.082 1/s.
+the hub) with report_default's hub ring b/R = 0.15 and cg 0.9 m aft (scaled with R
+for the case vehicle).  The spiral-only point is the entry's last sample
+(4.33 deg coning, Omega = 120.7 rad/s, spiral +0.0657 - 0.692i 1/s); the 30.4 deg
+point, whose single growing root +2.91 + 1.93i 1/s is the violent divergence, is not
+a spiral point (``spiral_point`` asks for growth below the divergence threshold).
+What the model gives there (``measure_findings`` with the grids of the fixture):
+all three findings hold.  The displacement that stabilises the spiral is -90 deg in our convention (best phase -85 deg on the 5 deg grid; the
+hub tilted 90 deg *behind* the error in the sense of the spin; the spiral whirls
+against the spin, so this is 90 deg ahead in the sense of the spiral's own whirl),
+least gain 0.039 (0.0394 at -90 deg); the nutation is destabilised at |A| = 0.0080
+(a fifth of it; at b/R = 0.075 and 0.5 m it was a tenth, 0.006 against 0.062); the
+series compliance turns +1.10 1/s into -0.077 1/s.
 """
 
 import math

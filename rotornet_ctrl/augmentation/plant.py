@@ -487,7 +487,11 @@ def spiral_point(cset, slow_fraction=0.1):
     the payload, i.e. the stiff actuator at zero gain) is a slow whirl: |s| below
     ``slow_fraction`` of the spin rate and oscillatory (not
     :func:`rotornet_ctrl.stability.naming.non_oscillating`, which excludes the
-    near-real root of the divergence); of those, the one with the
+    near-real root of the divergence) and mild, growing slower than
+    :func:`rotornet_ctrl.stability.naming.divergence_threshold` (the coalesced pair
+    past the boundary can keep |Im| > |Re| / 2 at high coning: at b/R = 0.15 the
+    cr247-fig17 entry at 30.4 deg has its single growing root at +2.91 + 1.93i 1/s,
+    the violent divergence, not a spiral); of those, the one with the
     largest spiral growth rate is returned.
 
     Parameters
@@ -516,7 +520,8 @@ def spiral_point(cset, slow_fraction=0.1):
         unstable = np.flatnonzero(w[i].real > 0)
         z = w[i, unstable[0]] if unstable.size == 1 else 0j
         if (unstable.size == 1 and abs(z) < slow_fraction * omega[i]
-                and not _naming.non_oscillating(z)):
+                and not _naming.non_oscillating(z)
+                and z.real < _naming.divergence_threshold(omega[i])):
             j = int(unstable[0])
             if best is None or w[i, j].real > w[best[0], best[1]].real:
                 best = (i, j)
