@@ -24,6 +24,7 @@ from rotornet_ctrl.augmentation.loop import (
 )
 from rotornet_ctrl.augmentation.tuning import tune
 from rotornet_ctrl.stability.modes import first_order_form
+from rotornet_ctrl.stability import verdict as vd
 
 COND = dynamics.FlightCondition.report_default()
 LP = ap.loop_plant(COND)
@@ -134,7 +135,8 @@ def test_tune_over_the_mild_conditions_stabilises_every_one_flap_only():
 
 def test_tune_stabilises_every_condition_rigid_tilt_cg_inside_the_boundary():
     # Rigid net tilt (default) with the cg 0.3 m aft: below the Fig 37 critical height
-    # over the whole entry (0.42 m at 30 deg coning for b/R = 0.075), so the open loop
+    # over the whole entry (0.83 m at 30 deg coning for b/R = 0.15, derivations/
+    # README.md; 0.43 m even at the former b/R = 0.075), so the open loop
     # has only the slow whirls to fix.  The test: the tuned design is at least
     # as good as the coarse map's best point and every condition of the set is stable.
     cset = ap.condition_set("cr247-fig17", n_points=12, cg_height=0.3)
@@ -147,13 +149,17 @@ def test_tune_stabilises_every_condition_rigid_tilt_cg_inside_the_boundary():
 
 
 def test_tune_over_the_full_window_rigid_tilt():
-    # Rigid net tilt (default), full window: the open loop diverges violently at 61-67 s
-    # (28-33 deg coning, past the Fig 37 boundary: growth > 1 1/s).  What the model
-    # gives (package docstring): the bounded loop (|A| <= 3) brings every condition
-    # below the divergence threshold (0.05 1/s), the violent divergence included, but
-    # leaves the worst case near neutral: no single gain set found is stable at every
-    # condition (a 25 x 36 x 9 x 9 grid's best largest growth is +0.003 1/s), so the
-    # test asserts the reduction, not stability.
+    # Rigid net tilt (default: b/R = 0.15, cg 0.9 m aft, h/R scaled to the case), full
+    # window (12 samples): the open loop diverges violently at the two 31-32 deg samples
+    # (past the Fig 37 boundary: +3.07 and +4.17 1/s) and is mildly unstable through
+    # the spiral at seven more (up to +0.066 1/s at 4.33 deg).  What the model gives:
+    # the tuned series design (|A| = 1.71 at -3.9 deg, k_s = 7.2e5 N m/rad,
+    # c_s = 1.75e4 N m s/rad) stabilises every condition, the violent divergence
+    # included: worst damping ratio +0.011, largest growth -0.00028 1/s (at 0.77 deg).
+    # (At b/R = 0.075 and 0.5 m the best design found left the worst case near neutral,
+    # +0.003 1/s: the wider hub ring is what makes the whole window stabilisable.)
+    # Independent of the tuner's own bookkeeping: the verdict of the closed-loop roots
+    # recomputed at the tuned gains says stable at every condition.
     cset = ap.condition_set("cr247-fig17", n_points=12)
     assert cset.condition.net_tilt == "rigid"
     w0, _ = closed_loop_eigenvalues(cset.plant, 0.0, 0.0, float(COND.hub_stiffness),
@@ -161,8 +167,11 @@ def test_tune_over_the_full_window_rigid_tilt():
     assert w0.real.max() > 1.0
     res = tune(cset.plant, ap.default_bounds(cset.condition), actuator="series")
     assert res.worst_damping_ratio >= res.coarse_worst_damping_ratio
-    assert np.max(res.growth_rate) < 0.05
-    assert abs(res.worst_damping_ratio) < 0.01
+    g = res.gains
+    w, _ = closed_loop_eigenvalues(cset.plant, g.gain, g.phase, g.ks, g.cs)
+    assert np.all(vd.max_growth_rate(w) < 0)
+    assert res.all_stable and np.max(res.growth_rate) < 0
+    assert res.worst_damping_ratio > 0
 
 
 def test_closed_loop_modes_names_and_zero_gain():
@@ -181,9 +190,13 @@ def test_margins_two_ways_on_the_model():
 
     c, _ = flight_cases.case_condition("cr247-fig17", at="spiral")
     p = ap.loop_plant(c)
-    # the Fig 39 relief design under rigid net tilt (package docstring): stable
-    # (-0.082 1/s), so margins exist
-    g = AugmentationGains(0.093, math.radians(-90.0), 2.0e5, 4.31e3)
+    # the Fig 39 relief design under rigid net tilt at the spiral point (b/R = 0.15,
+    # 0.9 m; tests/test_augmentation_findings.py: relief gain 0.059, k_s 2.39e5,
+    # c_s 2.95e3) at -90 deg: stable (-0.078 1/s, by the verdict), so margins exist
+    # (gain up 1.12, down 3.99, phase lead 1.35 rad, lag 1.20 rad measured)
+    g = AugmentationGains(0.059, math.radians(-90.0), 2.39e5, 2.95e3)
+    w, _ = closed_loop_eigenvalues(p, g.gain, g.phase, g.ks, g.cs)
+    assert vd.max_growth_rate(w) < 0
     m1 = loop_margins(p, g.gain, g.phase, g.ks, g.cs)
     m2 = frequency_margins(p, g)
     # 1e-3: bisection tolerance 1e-4 (relative / rad) in loop_margins
