@@ -36,8 +36,8 @@ def flap():
 @pytest.fixture(scope="module")
 def stable(base):
     # 10 deg coning with the cg on the hub plane: below the Fig 37 boundary for
-    # b/R = 0.075 (critical h/R ~ +0.19 at 10 deg with rigid tilt, +0.13 flap-only),
-    # so no coalesced pair.
+    # b/R = 0.15 (critical h = 2.90 m = 0.38 R at 10 deg with rigid tilt, 2.49 m =
+    # 0.32 R flap-only; derivations/README.md), so no coalesced pair.
     return base.rebalanced(coning=math.radians(10.0), cg_height=0.0)
 
 
@@ -48,7 +48,9 @@ def fig37(base):
 
 @pytest.fixture(scope="module")
 def fig37_flap(flap):
-    return f37.divergence_boundaries(flap, (0.075,), quick=True)
+    # the vehicle's own b/R = 0.15 and the former 0.075, kept as the comparison the
+    # brute-force check below was written for
+    return f37.divergence_boundaries(flap, (0.075, 0.15), quick=True)
 
 
 def same_roots(a, b):
@@ -124,54 +126,73 @@ def test_naming_does_not_depend_on_list_order(stable):
 
 
 def test_default_condition_is_inside_the_boundary_with_a_mild_spiral(base, fig37):
-    # report_default (rigid net tilt) has h = 0.5 m = 0.065 R aft at 25 deg and
-    # b/R = 0.075; derivations/README.md (review, a separate search) puts the rigid-tilt
-    # boundary there at h = 0.533 m: no coalesced pair, and the only growing mode is
-    # the spiral, mild (below the 0.05 1/s divergence threshold; CR-247 Section IX's
+    # report_default (rigid net tilt) has h = 0.9 m = 0.117 R aft at 25 deg and
+    # b/R = 0.15; derivations/README.md (divergence_study.py, a separate scan in h at
+    # exactly 25 deg) puts the rigid-tilt boundary there at h = 1.051 m: no coalesced
+    # pair, and the only growing mode is the spiral, mild (+0.0042 1/s measured, below
+    # the 0.047 1/s divergence threshold at Omega = 46.6 rad/s; CR-247 Section IX's
     # "mild spiral instability").
     r = rn.analyse(base)
     assert base.net_tilt == "rigid"
+    assert float(base.hub_radius / base.net_radius) == pytest.approx(0.15, rel=1e-12)
     names = [m.name for m in r.modes]
     assert "divergence (growing)" not in names
     assert [m.name for m in r.unstable] == ["spiral"]
     assert 0 < r.mode("spiral").growth_rate_per_s < naming.divergence_threshold(r.spin_rate)
-    c = [c for c in fig37.curves if c.hub_radius_over_R == 0.075][0]
+    c = [c for c in fig37.curves if c.hub_radius_over_R == 0.15][0]
     h25 = np.interp(25.0, c.coning_deg, c.cg_height_over_R)
     assert h25 > float(base.cg_height / base.net_radius)
-    # the README's 0.533 m, to the quick grid's interpolation between 23 and 25.5 deg
-    # plus the 0.001 R tolerance (the curve bends by ~0.002 R over that interval)
-    assert h25 * float(base.net_radius) == pytest.approx(0.533, abs=0.025)
+    # the README's 1.051 m: the quick grid's linear interpolation between 23 and
+    # 25.5 deg (the curve's second difference there is 0.028 m, so <= 0.004 m), the
+    # bisection tolerance 0.001 R = 0.008 m, and the study's onset extrapolation
+    # (sigma^2 linear in h from a 0.02 Omega growth, ~0.005 m): 0.02 m in all
+    # (1.054 m measured).
+    assert h25 * float(base.net_radius) == pytest.approx(1.051, abs=0.02)
+    # below the band the vehicle is stable (the band's lower edge is 0.77 m): at
+    # 0.7 m every root but the structural zero decays (the verdict, from the roots)
+    from rotornet_ctrl.stability import verdict as vd
+
+    A, _ = rn.complex_matrix(base.rebalanced(cg_height=0.7))
+    assert vd.verdict_of_matrix(A)[1].stable
 
 
 def test_rigid_tilt_beyond_the_boundary_is_a_static_divergence(base):
-    # h = 1 m at 25 deg is past the rigid-tilt boundary: the two slow whirls coalesce
-    # near zero frequency (README: +6.58 + 0.064i, -6.56 + 0.051i 1/s).  Expectation
+    # h = 2 m at 25 deg is past the rigid-tilt boundary (1.05 m at b/R = 0.15; 1.9 times
+    # it, as the former test's 1 m was at b/R = 0.075): the two slow whirls coalesce
+    # at low frequency (measured +8.044 + 0.445i, -8.019 + 0.417i 1/s).  Expectation
     # independent of the naming code: without damping a gyroscopic system past a
     # static divergence has the pair +-sigma exactly; the small damping (hub damper,
     # aerodynamic rate terms) shifts both real parts alike, so |Re g + Re d| is a
-    # small fraction of sigma (5 % allowed, 0.2 % observed), and the frequency is a
-    # tiny fraction of the spin (a divergence, not a flutter: < 1 % of Omega;
-    # README 0.14 %).  The two Im differ by 25 % of each other (0.064 vs 0.051) but
-    # by 0.2 % of |lambda|: equal "within 5 % of the modulus" is the criterion.
-    r = rn.analyse(base.rebalanced(cg_height=1.0))
+    # small fraction of sigma (5 % allowed, 0.3 % observed).  A divergence, not a
+    # flutter: |Im| < 0.1 |Re| (0.055 observed; the pair grows e^(2 pi 10) per turn
+    # of its whirl at most), and the whirl is slower than the onset whirl at the
+    # boundary, 0.028 Omega (derivations/README.md; 0.0095 Omega observed: the pair
+    # drifts toward zero frequency past the coalescence).  The two Im differ by 7 %
+    # of each other but by 0.3 % of |lambda|: equal "within 5 % of the modulus".
+    r = rn.analyse(base.rebalanced(cg_height=2.0))
     g, d = r.mode("divergence (growing)"), r.mode("divergence (decaying)")
     assert g.growth_rate_per_s > 1.0 and d.growth_rate_per_s < -1.0
     assert abs(g.growth_rate_per_s + d.growth_rate_per_s) < 0.05 * g.growth_rate_per_s
     om = float(base.spin_rate)
-    assert g.frequency_rad_s < 0.01 * om and d.frequency_rad_s < 0.01 * om
+    for m in (g, d):
+        assert abs(m.eigenvalue.imag) < 0.1 * abs(m.eigenvalue.real)
+        assert m.frequency_rad_s < 0.028 * om
     assert abs(g.eigenvalue.imag - d.eigenvalue.imag) < 0.05 * abs(g.eigenvalue)
 
 
 def test_flap_tilt_default_is_beyond_the_divergence(flap, fig37_flap):
-    # Flap-only net tilt, h = 1 m = 0.13 R aft at 25 deg, b/R = 0.075: its Fig 37 curve
-    # at 25 deg is near h/R = -0.11 (below the hub plane), so the coalesced pair must be
-    # there, at a forward whirl of ~0.085/rev with both Im equal within 5 %.
+    # Flap-only net tilt, h = 1 m = 0.13 R aft at 25 deg, b/R = 0.15 (the vehicle's):
+    # its Fig 37 curve at 25 deg is near h = -0.21 m (h/R = -0.027, below the hub
+    # plane; derivations/README.md), so the coalesced pair must be there, at a slow
+    # forward whirl with both Im equal within 5 % (damping shifts both alike;
+    # measured +10.747 + 3.331i and -10.740 + 3.310i 1/s, 0.071/rev).
     r = rn.analyse(flap)
     g = r.mode("divergence (growing)")
     d = r.mode("divergence (decaying)")
     assert g.growth_rate_per_s > 1.0 and d.growth_rate_per_s < -1.0
     assert g.frequency_rad_s == pytest.approx(d.frequency_rad_s, rel=0.05)
-    c = fig37_flap.curves[0]
+    assert float(flap.hub_radius / flap.net_radius) == pytest.approx(0.15, rel=1e-12)
+    c = [c for c in fig37_flap.curves if c.hub_radius_over_R == 0.15][0]
     h25 = np.interp(25.0, c.coning_deg, c.cg_height_over_R)
     assert h25 < 0.0 < float(flap.cg_height / flap.net_radius)
 
@@ -189,35 +210,42 @@ def test_critical_cg_height_positive_at_every_coning_angle(fig37, fig37_flap):
 
 @pytest.mark.parametrize("tilt", ["rigid", "flap"])
 def test_divergence_pair_named_past_the_boundary(tilt):
-    # 10 deg, b/R = 0.075: critical h/R ~ 0.19 (rigid), 0.13 (flap); at 0.25 two of the
-    # slow roots have coalesced into a pair +-sigma (a static divergence): named as such,
-    # and the slow translation whirl keeps the name spiral (not the growing root).
+    # 10 deg, b/R = 0.15: critical h/R = 0.38 (rigid), 0.32 (flap) (derivations/
+    # README.md); at 0.5 two of the slow roots have coalesced into a pair +-sigma (a
+    # static divergence; measured rigid +3.63 - 0.80i / -3.61 - 0.85i, flap +5.57 -
+    # 0.93i / -5.59 - 0.96i 1/s): named as such, and the slow translation whirl keeps
+    # the name spiral (not the growing root; -0.064 and -0.022 1/s).  1 % on the
+    # pair's symmetry: damping shifts both real parts alike (0.5 % observed).
     base = dynamics.FlightCondition.report_default(net_tilt=tilt)
-    c = base.rebalanced(coning=math.radians(10.0), cg_height=0.25 * base.net_radius)
+    c = base.rebalanced(coning=math.radians(10.0), cg_height=0.5 * base.net_radius)
     r = rn.analyse(c)
     g, d = r.mode("divergence (growing)"), r.mode("divergence (decaying)")
     assert g.growth_rate_per_s > 1.0
     assert g.growth_rate_per_s == pytest.approx(-d.growth_rate_per_s, rel=0.01)
-    assert abs(r.mode("spiral").growth_rate_per_s) < 0.05
+    # the spiral is slow beside the pair: |Re| under 5 % of sigma (1.8 % and 0.4 %
+    # observed; the wider ring damps it at 0.064 1/s here, so the former absolute
+    # 0.05 1/s of b/R = 0.075 is no longer the scale)
+    assert abs(r.mode("spiral").growth_rate_per_s) < 0.05 * g.growth_rate_per_s
     names = [m.name for m in r.modes]
     assert "nutation" not in names and "precession" not in names
 
 
 def test_left_over_slow_root_keeps_its_tracked_name(base):
-    # Rigid tilt at 25 deg: the spiral and the nutation coalesce at h/R ~ 0.069; the
-    # precession (backward whirl, net precessing on the hub) is left.  Independent of
-    # the shape naming past the boundary: follow the precession branch by root
-    # tracking (MAC + assignment) from h = 0.065 R, where all three are named, to
-    # h = 0.1 R; its end must be the root named "precession" there, not the
-    # divergence pair and not "spiral".
+    # Rigid tilt at 25 deg, b/R = 0.15: the spiral and the nutation coalesce at
+    # h/R ~ 0.137 (1.05 m); the precession (backward whirl, net precessing on the hub)
+    # is left.  Independent of the shape naming past the boundary: follow the
+    # precession branch by root tracking (MAC + assignment) from h = 0.13 R (1.0 m),
+    # where all three are named, to h = 0.2 R (the same 0.95 and 1.46 of the boundary
+    # as the former 0.065 R and 0.1 R at b/R = 0.075); its end must be the root named
+    # "precession" there, not the divergence pair and not "spiral".
     R = float(base.net_radius)
-    vals = np.linspace(0.065, 0.1, 36)
-    loc = sweeps.parameter_sweep(base, "cg_height", vals, reference=0.065)
+    vals = np.linspace(0.13, 0.2, 71)
+    loc = sweeps.parameter_sweep(base, "cg_height", vals, reference=0.13)
     end = complex(loc.branch("precession").real[-1], loc.branch("precession").imag[-1])
-    r = rn.analyse(base.rebalanced(cg_height=0.1 * R))
+    r = rn.analyse(base.rebalanced(cg_height=0.2 * R))
     names = [m.name for m in r.modes]
     assert "divergence (growing)" in names and "spiral" not in names
-    # tracking steps of 0.001 R move this root by ~0.01 1/s: 1e-6 is exact identity
+    # tracking steps of 0.001 R move this root by <= 0.018 1/s: 1e-6 is exact identity
     assert abs(r.mode("precession").eigenvalue - end) < 1e-6 * abs(end)
 
 
