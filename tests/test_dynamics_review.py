@@ -199,19 +199,23 @@ def test_rigid_tilt_hub_stiffness_is_the_ring_tension_term(beta_deg):
 
 
 def test_rigid_tilt_report_vehicle_stable_on_the_hub_plane_divergent_aft():
-    """The report's vehicle at 25 deg: rigid-tilt net stable for h = 0, divergent at h = 1 m.
+    """The report's vehicle at 25 deg: rigid-tilt net stable for h = 0, divergent at h = 2 m.
 
     CR-247 Section IX: the violent divergence "occurs at high coning angles when the
     center of gravity of the payload is located off of the hub plane", offset by hub
-    radius.  The static estimate (1/2) b cot(beta) = 0.62 m lies between 0 and 1 m.
+    radius.  At the report's b/R = 0.15 (b = 1.154 m) the static estimate
+    (1/2) b cot(beta) = 1.24 m lies between 0 and 2 m (the model's boundary is 1.05 m,
+    derivations/README.md; 1 m, the former b/R = 0.075 test point, is now inside it).
     The flap-only net diverges at both.  Thresholds: the translation root is exactly
-    0 (|Re| < 1e-9 Omega); the divergence grows at > 0.1 Omega.
+    0 (|Re| < 1e-9 Omega); the divergence grows at > 0.1 Omega (measured 0.17 Omega
+    rigid, 0.30 Omega flap at 2 m).
     """
     for tilt, stable_at_zero in (("rigid", True), ("flap", False)):
         cond = dyn.FlightCondition.report_default(net_tilt=tilt)
+        assert float(cond.hub_radius / cond.net_radius) == pytest.approx(0.15, rel=1e-12)
         om = float(cond.spin_rate)
         top = [dyn.complex_form(cond.replace(cg_height=h)).eigenvalues().real.max()
-               for h in (0.0, 1.0)]
+               for h in (0.0, 2.0)]
         assert (top[0] < 1e-9 * om) == stable_at_zero
         assert top[1] > 0.1 * om
 

@@ -42,14 +42,18 @@ def test_stability_default_json(capsys):
 
 
 def test_stability_net_tilt_option(capsys):
-    # flap-only net tilt (the earlier model) diverges at 25 deg with the cg 0.5 m aft:
-    # its boundary is below the hub plane there (derivations/README.md, "Review")
+    # flap-only net tilt (the earlier model) diverges at 25 deg with the cg 0.9 m aft:
+    # at b/R = 0.15 its boundary is below the hub plane there (-0.21 m,
+    # derivations/README.md); the rigid tilt diverges past its 1.05 m boundary (2 m:
+    # +8.04 1/s), and at the default 0.9 m has the mild spiral alone
     d = run_json(capsys, ["stability", "default", "--net-tilt", "flap", "--json"])
-    assert d["net_tilt"] == "flap"
+    assert d["net_tilt"] == "flap" and d["cg_height_m"] == pytest.approx(0.9)
     assert "divergence (growing)" in d["unstable_modes"]
-    r = run_json(capsys, ["stability", "default", "--net-tilt", "rigid", "--cg-height", "1 m",
+    r = run_json(capsys, ["stability", "default", "--net-tilt", "rigid", "--cg-height", "2 m",
                           "--json"])
     assert r["net_tilt"] == "rigid" and "divergence (growing)" in r["unstable_modes"]
+    r = run_json(capsys, ["stability", "default", "--net-tilt", "rigid", "--json"])
+    assert r["unstable_modes"] == ["spiral"]
     assert main(["stability", "default", "--net-tilt", "gimbal"]) == 2
     capsys.readouterr()
 
@@ -143,7 +147,9 @@ def test_case_vehicle_scaling():
         # lengths scale with R: the same h/R and b/R as report_default
         assert float(v.cg_height / v.net_radius) == pytest.approx(
             float(base.cg_height / base.net_radius), rel=1e-12)
-        assert float(v.hub_radius / v.net_radius) == pytest.approx(0.075, rel=1e-12)
+        # CR-247 Sections II and X: a clamp ring of "perhaps fifteen percent" of the
+        # disk diameter, so b/R = 0.15 for every case (the report vehicle's ratio)
+        assert float(v.hub_radius / v.net_radius) == pytest.approx(0.15, rel=1e-12)
         mu = total / float(base.payload_mass + base.hub_mass + base.net_mass)
         assert float(v.payload_inertia) == pytest.approx(
             float(base.payload_inertia) * mu * lam**2, rel=1e-12)
