@@ -41,55 +41,52 @@ rotates the command *in the spin direction*: phi = -90 deg is the hub tilted 90 
 What the model gives (the report's findings, measured)
 ------------------------------------------------------
 Rigid net tilt (``net_tilt="rigid"``, the default: the Rotornet tilts as a (nearly)
-rigid body on the hub, CR-247 Section IX) and ``report_default``'s cg 0.5 m aft.  At
-the point of the ``cr247-fig17`` entry where the vehicle is unstable through the
-spiral alone (t = 91.5 s, coning 4.4 deg, spin 120.8 rad/s; 9.7 g on the
-trajectory, 18.0 g in the linear model's own equilibrium (17.5 g with the unscaled
-vehicle); the spiral root 0.063 - 0.744i 1/s, a slow whirl against the spin), with
-1 deg / 0.001 grids and a 25 x 25 (k_s, c_s) grid.  The numbers below were measured
-with report_default's unscaled vehicle, before the case service
-(:mod:`rotornet_ctrl.flight_cases`) gave every command the case's vehicle (3 % lighter
-for cr247-fig17); with it they move by a few percent (spiral 0.065 - 0.745i 1/s,
-least gain 0.064, nutation crossing 0.0056 at -90 deg, now resolved to 1e-4 rather
-than the gain grid's step; ``rotornet report`` recomputes them):
+rigid body on the hub, CR-247 Section IX), the hub ring b/R = 0.15 (CR-247 Sections
+II and X) and ``report_default``'s cg 0.9 m aft, scaled with R for the case vehicle
+(:mod:`rotornet_ctrl.flight_cases`).  At the point of the ``cr247-fig17`` entry where
+the vehicle is unstable through the spiral alone (``plant.spiral_point``: t = 91.7 s,
+coning 4.33 deg, spin 120.7 rad/s; 9.5 g on the trajectory, 17.4 g in the linear
+model's own equilibrium; the spiral root 0.0657 - 0.692i 1/s, a slow whirl against
+the spin), with 5 deg / 0.0025 grids (crossings refined to
+``findings.CROSSING_RESOLUTION``) and a 12 x 12 (k_s, c_s) grid
+(``tests/test_augmentation_findings.py``; ``rotornet report`` recomputes them on its
+own grids):
 
-1. Spiral stabilised near 90 deg displacement: yes.  The least gain is at
-   phi = -90 deg, |A| = 0.062 rad/rad; phi = +90 deg never stabilises it
-   (|A| <= 0.2).  The sign is -90 deg in our convention: the hub 90 deg behind the
-   error in the sense of the spin, which is 90 deg *ahead* in the sense of the
-   spiral's own (backward) whirl.  The report does not say which sign it meant.
+1. Spiral stabilised near 90 deg displacement: yes.  The least gain is near
+   phi = -90 deg (-85 deg on the 5 deg grid), |A| = 0.039 rad/rad (0.0394 at
+   -90 deg); phi = +90 deg never stabilises it (|A| <= 0.2).  The sign is -90 deg in
+   our convention: the hub 90 deg behind the error in the sense of the spin, which
+   is 90 deg *ahead* in the sense of the spiral's own (backward) whirl.  The report
+   does not say which sign it meant.
 2. A higher mode destabilised by the gain: yes, the nutation (forward whirl,
-   21.0 rad/s = 0.17 cycles/rev with the hub locked) crosses at |A| = 0.006 at
-   phi = -90 deg, a tenth of the gain the spiral needs, so with the stiff actuator
-   no (|A|, phi) on the map stabilises every mode at once: stronger than the
-   report's "tended to".
-3. Series compliance relieves it: yes.  At |A| = 0.093 (1.5 x the spiral's least
-   gain) the stiff actuator leaves the largest growth rate at +1.26 1/s; the best
-   k_s, c_s of the grid (2.0e5 N m/rad, 4.3e3 N m s/rad, inside the grid) give
-   -0.082 1/s, every root stable.
+   30.5 rad/s = 0.25 cycles/rev with the hub locked) crosses at |A| = 0.0080, a
+   fifth of the gain the spiral needs (a tenth at the former b/R = 0.075 and
+   0.5 m: 0.006 against 0.062), so with the stiff actuator no (|A|, phi) on the map
+   stabilises every mode at once: stronger than the report's "tended to".
+3. Series compliance relieves it: yes.  At |A| = 0.059 (1.5 x the spiral's least
+   gain) the stiff actuator leaves the largest growth rate at +1.10 1/s; the best
+   k_s, c_s of the grid (2.4e5 N m/rad, 3.0e3 N m s/rad) give -0.077 1/s, every
+   root stable.
 
-At 4.4 deg coning the net-tilt kinematics hardly matters (flap-only: least gain
-0.061, the nutation at 0.006, +1.23 against -0.082 1/s); the numbers differ from
-the earlier ones (least gain 0.026 at -86 deg) through the cg height, 1 m then.
+At 4.33 deg coning the net-tilt kinematics hardly matters (flap-only: least gain
+0.039, the nutation at 0.0080, +1.10 against -0.076 1/s).
 
 Along the whole entry window (1 g to half the peak deceleration after it, 12
-points) the rigid-tilt vehicle with the cg 0.5 m aft also has the violent
-divergence of Fig 37 at peak coning (t = 59.6-70.9 s, 26-33 deg coning;
-open-loop growth up to 4.7 1/s at the 12 points, 4.9 1/s sampled finely), and there the
-loop can do what it could not with flap-only tilt: a bounded loop (|A| <= 3) brings
-every condition below 0.05 1/s.  ``rotornet tune cr247-fig17`` (series actuator,
-damping objective) gives |A| = 3.0 (the bound), phi = -1.1 deg, k_s = 2.0e6 N m/rad,
-c_s = 2.0e5 N m s/rad (the bound), worst damping ratio -0.0011 (growth +0.018 1/s at
-t = 61.5 s, +0.0016 1/s at 91.5 s): not stable everywhere.  With
-``--objective real_part`` the tuner finds |A| = 3.0, phi = -1.7 deg, k_s = 1.25e6,
-c_s = 5.8e4, stable at all 12 points (worst damping 2.5e-5) but with no margins
-to speak of (gain x1.08 / /1.06, phase +0.14 / -0.002 deg), and unstable between
-them (+0.011 1/s at t = 62.4 s on a 24-point set).  A 25 x 36 x 9 x 9 grid's best
-largest growth over the 12 points is +0.003 1/s.  So no single gain set found
-stabilises every condition robustly; ``--mild-only`` (dropping the two points past
-the boundary) does not help the damping-objective tuner (worst -0.0024).  With
-flap-only tilt the divergence is beyond any bounded gain (worst damping -0.70 at
-56.2 s, growth 16.6 1/s).
+points) the rigid-tilt vehicle with the cg 0.9 m aft also has the violent
+divergence of Fig 37 at peak coning (the two points at 31-32 deg coning,
+open-loop growth +3.07 and +4.17 1/s; the spiral grows at seven more, up to
++0.066 1/s), and there the loop does what it could not with flap-only tilt: the
+tuned series design (``tune``, damping objective: |A| = 1.71, phi = -3.9 deg,
+k_s = 7.2e5 N m/rad, c_s = 1.75e4 N m s/rad) makes every condition stable, the
+violent divergence included: worst damping ratio +0.011, largest growth
+-0.00028 1/s (at 0.77 deg coning), margins gain x1.64 / /4.21, phase +1.9 /
+-1.1 deg (slim in phase).  Over the report's 16-point worst-case set the same
+tuner (coarse grid 9 x 16 x 7 x 7) gives |A| = 2.89, phi = -3.3 deg, all 16 stable
+(largest growth -0.00024 1/s, worst damping +0.0097).  (At the former b/R = 0.075
+and 0.5 m no single gain set found stabilised every condition: the best largest
+growth of a 25 x 36 x 9 x 9 grid was +0.003 1/s; the wider hub ring is what makes
+the whole entry stabilisable.)  With flap-only tilt the divergence is beyond any
+bounded gain (worst damping -0.53 at t = 56.4 s, growth 12.2 1/s).
 """
 
 __all__ = []

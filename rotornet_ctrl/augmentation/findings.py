@@ -30,9 +30,10 @@ __all__ = ["AugmentationFindings", "measure_findings", "CROSSING_RESOLUTION"]
 #: locus refined inside the bracket to this step (the branch followed from |A| = 0
 #: through the coarse grid, then finely) locates it, Re interpolated linearly
 #: between the last fine step on one side and the first on the other.  1e-4 is
-#: ~2 % of the smallest crossing measured (the nutation at ~0.006 at the
-#: cr247-fig17 spiral-only point, b/R = 0.075); a 101-point grid over 0-0.5 had
-#: put it at 0.0103 (its step, 0.005, the error).
+#: ~1 % of the smallest crossing measured (the nutation at 0.0080 at the
+#: cr247-fig17 spiral-only point, b/R = 0.15; ~0.006 at the former b/R = 0.075,
+#: 2 %); a 101-point grid over 0-0.5 had put that one at 0.0103 (its step, 0.005,
+#: the error).
 CROSSING_RESOLUTION = 1e-4
 
 
