@@ -155,7 +155,8 @@ def whirl_growth(conds, direction, threshold=None):
     threshold : float or array_like, optional
         Subtracted growth rate (1/s); default ``naming.divergence_threshold`` of
         each condition's spin rate (1e-3 |Omega|).  In the Fig 37 plane the mild
-        spiral grows at up to ~0.003-0.006 1/s (+0.0035 1/s at the default), the
+        spiral grows at up to ~0.01 1/s (+0.0042 1/s at the default, 0.03 1/s within
+        0.01 m of the coalescence at 25 deg, b/R = 0.15), the
         divergence, where two roots coalesce, as the square root of the distance
         past the coalescence, to ~1 1/s within 0.003 R of cg height; the boundary
         moves by less than the 0.001 R tolerance when the threshold doubles (a

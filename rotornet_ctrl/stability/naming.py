@@ -52,14 +52,16 @@ Mode names (by shape, not by list position; see :func:`name_modes`)
     precessing on the hub), forward and backward; the model has two roots per
     complex coordinate, so the net's regressive flap is not a separate root.  As
     the cg moves aft, the nutation slows and takes on translation (rigid tilt,
-    25 deg: 7.8 rad/s at h = 0, 2.2 rad/s and 94 % translation at 0.5 m).
+    25 deg, b/R = 0.15: 11.0 rad/s and 3 % translation at h = 0, 4.8 rad/s and
+    58 % translation at the default 0.9 m).
 ``divergence (growing)``, ``divergence (decaying)``
     two slow roots once they have coalesced (equal frequency within 5 % of their
     modulus, real parts of opposite sign and nearly equal size): the violent
     divergence of CR-247 Fig 37.  With flap-only net tilt the nutation and the
-    precession coalesce at a forward whirl (~0.085 /rev at 25 deg), the root left
-    is named spiral; with rigid net tilt the spiral and the nutation coalesce near
-    zero frequency (a static divergence, below 1 % of the spin), and the root left,
+    precession coalesce at a forward whirl (~0.07 /rev at 25 deg, b/R = 0.15), the
+    root left is named spiral; with rigid net tilt the spiral and the nutation
+    coalesce at a small frequency (a static divergence: 2.8 % of the spin at the
+    onset, 25 deg, b/R = 0.15, below 1 % at twice the critical cg height), and the root left,
     carrying the net's tilt, is named precession (rule in :func:`name_modes`).
 ``net flapping progressive``
     net tilt relative to the hub, forward whirl (the ``(1 + nu)`` flap whirl,
