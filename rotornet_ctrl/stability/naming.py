@@ -11,17 +11,23 @@ Thresholds (each used everywhere its question is asked)
     ``|Im| <= 0.5 |Re|``: a root that turns less than 1/(4 pi) cycle per e-folding
     time is non-oscillating (no whirl direction).  Scale-free (a ratio of the
     root's own parts).  Why 0.5: the complex form has no conjugate symmetry, so a
-    real root carries a small Im (the path root: 0.11 |Re| at the cr247-fig17
+    real root carries a small Im (the path root: 0.12 |Re| at the cr247-fig17
     spiral-only point; the divergent root drifting backward past the Fig 37
-    boundary at 6-12 deg coning: up to 0.24 |Re|), while every whirl the model
-    names has ``|Im| > 2 |Re|`` and the flap-only model's backward-whirl
-    instability ``|Im| >= 5 |Re|``.  (The code had 0.1, 0.25, 0.5 and 1.0 for this
+    boundary at 6-12 deg coning, b/R = 0.075: up to 0.24 |Re|), while every whirl
+    the model names has ``|Im| > 2 |Re|`` and the flap-only model's backward-whirl
+    instability ``|Im| >= 5 |Re|``.  At b/R = 0.15 the divergent pair itself whirls
+    faster just past the coalescence (+1.89 + 1.25i 1/s at 1.1 m, 25 deg; +2.91 +
+    1.93i at the cr247-fig17 30.4 deg point), which this ratio counts as
+    oscillating: the pair is named by :func:`name_modes`'s coalescence test, and
+    ``augmentation.plant.spiral_point`` asks for growth below the divergence
+    threshold besides.  (The code had 0.1, 0.25, 0.5 and 1.0 for this
     one question.)
 :data:`DIVERGENCE_GROWTH_PER_RAD`
     a coalesced pair is the Fig 37 divergence when it grows faster than
     ``1e-3 |Omega|`` (e-folding within 1000 rad of spin, ~160 revolutions):
-    relative to the spin, the model's time scale (at report_default's 46.8 rad/s:
-    0.047 1/s, doubling in 15 s; the mild spiral grows at 0.003-0.006 1/s there,
+    relative to the spin, the model's time scale (at report_default's 46.6 rad/s:
+    0.047 1/s, doubling in 15 s; the mild spiral grows at 0.0042 1/s there, up to
+    ~0.01 1/s in its band,
     the divergence at ~1 1/s within 0.003 R of cg height past the coalescence).
 :data:`COALESCENCE_FREQUENCY_RTOL`, :data:`COALESCENCE_SYMMETRY_RTOL`
     a coalesced pair shares its frequency within 5 % of its modulus and its real
