@@ -14,7 +14,8 @@ for the case vehicle).  The spiral-only point is the entry's last sample
 point, whose single growing root +2.91 + 1.93i 1/s is the violent divergence, is not
 a spiral point (``spiral_point`` asks for growth below the divergence threshold).
 What the model gives there (``measure_findings`` with the grids of the fixture):
-all three findings hold.  The displacement that stabilises the spiral is -90 deg in our convention (best phase -85 deg on the 5 deg grid; the
+all three findings hold.  The displacement that stabilises the spiral is -90 deg in
+our convention (best phase -85 deg on the 5 deg grid; the
 hub tilted 90 deg *behind* the error in the sense of the spin; the spiral whirls
 against the spin, so this is 90 deg ahead in the sense of the spiral's own whirl),
 least gain 0.039 (0.0394 at -90 deg); the nutation is destabilised at |A| = 0.0080
