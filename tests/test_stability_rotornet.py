@@ -250,8 +250,9 @@ def test_left_over_slow_root_keeps_its_tracked_name(base):
 
 
 def test_path_root_named_at_the_spiral_point():
-    # At the cr247-fig17 spiral-only point (t = 91.5 s, 4.4 deg) the path artefact is
-    # -0.0840 + 0.0094i 1/s (|Im| = 0.11 |Re|), once left unnamed ("mode 2"); it must
+    # At the cr247-fig17 spiral-only point (t = 91.7 s, 4.33 deg at b/R = 0.15, 0.9 m;
+    # t = 91.5 s, 4.4 deg before) the path artefact is -0.0847 + 0.0103i 1/s
+    # (|Im| = 0.12 |Re|), once left unnamed ("mode 2"); it must
     # sit at -N g / u within 3 % (the lateral-velocity equation decouples to first
     # order, as at the default) and every root must have a name.
 
