@@ -185,7 +185,7 @@ def build(outdir, quick):
 
     # Tuned over the whole entry window from 1 g to the end of the critical phase,
     # the violent divergence near peak coning included: with rigid net tilt (the
-    # default) a bounded loop brings it near neutral (package docstring of
+    # default, b/R = 0.15) a bounded loop stabilises it (package docstring of
     # rotornet_ctrl.augmentation), so leaving it out (mild_only, needed with the
     # flap-only tilt, where no bounded gain touches it) would hide the worst case.
     cset = ap.condition_set("cr247-fig17", n_points=6 if quick else 16)
