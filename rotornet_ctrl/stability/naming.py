@@ -11,17 +11,23 @@ Thresholds (each used everywhere its question is asked)
     ``|Im| <= 0.5 |Re|``: a root that turns less than 1/(4 pi) cycle per e-folding
     time is non-oscillating (no whirl direction).  Scale-free (a ratio of the
     root's own parts).  Why 0.5: the complex form has no conjugate symmetry, so a
-    real root carries a small Im (the path root: 0.11 |Re| at the cr247-fig17
+    real root carries a small Im (the path root: 0.12 |Re| at the cr247-fig17
     spiral-only point; the divergent root drifting backward past the Fig 37
-    boundary at 6-12 deg coning: up to 0.24 |Re|), while every whirl the model
-    names has ``|Im| > 2 |Re|`` and the flap-only model's backward-whirl
-    instability ``|Im| >= 5 |Re|``.  (The code had 0.1, 0.25, 0.5 and 1.0 for this
+    boundary at 6-12 deg coning, b/R = 0.075: up to 0.24 |Re|), while every whirl
+    the model names has ``|Im| > 2 |Re|`` and the flap-only model's backward-whirl
+    instability ``|Im| >= 5 |Re|``.  At b/R = 0.15 the divergent pair itself whirls
+    faster just past the coalescence (+1.89 + 1.25i 1/s at 1.1 m, 25 deg; +2.91 +
+    1.93i at the cr247-fig17 30.4 deg point), which this ratio counts as
+    oscillating: the pair is named by :func:`name_modes`'s coalescence test, and
+    ``augmentation.plant.spiral_point`` asks for growth below the divergence
+    threshold besides.  (The code had 0.1, 0.25, 0.5 and 1.0 for this
     one question.)
 :data:`DIVERGENCE_GROWTH_PER_RAD`
     a coalesced pair is the Fig 37 divergence when it grows faster than
     ``1e-3 |Omega|`` (e-folding within 1000 rad of spin, ~160 revolutions):
-    relative to the spin, the model's time scale (at report_default's 46.8 rad/s:
-    0.047 1/s, doubling in 15 s; the mild spiral grows at 0.003-0.006 1/s there,
+    relative to the spin, the model's time scale (at report_default's 46.6 rad/s:
+    0.047 1/s, doubling in 15 s; the mild spiral grows at 0.0042 1/s there, up to
+    ~0.01 1/s in its band,
     the divergence at ~1 1/s within 0.003 R of cg height past the coalescence).
 :data:`COALESCENCE_FREQUENCY_RTOL`, :data:`COALESCENCE_SYMMETRY_RTOL`
     a coalesced pair shares its frequency within 5 % of its modulus and its real
@@ -52,14 +58,16 @@ Mode names (by shape, not by list position; see :func:`name_modes`)
     precessing on the hub), forward and backward; the model has two roots per
     complex coordinate, so the net's regressive flap is not a separate root.  As
     the cg moves aft, the nutation slows and takes on translation (rigid tilt,
-    25 deg: 7.8 rad/s at h = 0, 2.2 rad/s and 94 % translation at 0.5 m).
+    25 deg, b/R = 0.15: 11.0 rad/s and 3 % translation at h = 0, 4.8 rad/s and
+    58 % translation at the default 0.9 m).
 ``divergence (growing)``, ``divergence (decaying)``
     two slow roots once they have coalesced (equal frequency within 5 % of their
     modulus, real parts of opposite sign and nearly equal size): the violent
     divergence of CR-247 Fig 37.  With flap-only net tilt the nutation and the
-    precession coalesce at a forward whirl (~0.085 /rev at 25 deg), the root left
-    is named spiral; with rigid net tilt the spiral and the nutation coalesce near
-    zero frequency (a static divergence, below 1 % of the spin), and the root left,
+    precession coalesce at a forward whirl (~0.07 /rev at 25 deg, b/R = 0.15), the
+    root left is named spiral; with rigid net tilt the spiral and the nutation
+    coalesce at a small frequency (a static divergence: 2.8 % of the spin at the
+    onset, 25 deg, b/R = 0.15, below 1 % at twice the critical cg height), and the root left,
     carrying the net's tilt, is named precession (rule in :func:`name_modes`).
 ``net flapping progressive``
     net tilt relative to the hub, forward whirl (the ``(1 + nu)`` flap whirl,
