@@ -1,4 +1,4 @@
-"""Tuning the gyro/actuator loop over a set of flight conditions, and gain schedules.
+"""Tuning the gyro/actuator loop over flight conditions: fixed gains and gain schedules.
 
 :func:`tune` chooses |A|, phi and (for the series actuator) k_s, c_s to maximise the
 worst damping ratio over every mode of every flight condition of a set (or, with
@@ -6,25 +6,44 @@ worst damping ratio over every mode of every flight condition of a set (or, with
 (:class:`TuningBounds`): the gain |A|, the series spring and damper ranges, and the
 actuator's moment authority per unit gyro error, |A| k_s (N m/rad).  The search is
 global then local: a coarse grid over the bounds (vectorised eigen-solves of every
-grid point at every condition), then Nelder-Mead (``scipy.optimize.minimize``, with
-bounds) from the best grid point.  Nelder-Mead keeps its best vertex, and the
-starting point is a vertex, so the tuned worst case is never below the grid's best.
+grid point at every condition), then, from the best ``starts`` grid points, the
+trust-region minimax method of :mod:`rotornet_ctrl.augmentation.optimise`
+(eigenvalue gradients from left/right eigenvectors, one LP per step).  Every
+accepted step raises the worst case, so the tuned design is never below its grid
+start.
+
+:func:`tune_schedule` tunes a :class:`GainSchedule`: gains at nodes of a scheduling
+variable read from the flight condition (:data:`SCHEDULE_VARIABLES`), interpolated
+between them, all nodes optimised together for the worst case over the samples.  It
+starts from the fixed optimum at every node (the schedule is then the fixed set
+exactly), so the tuned schedule is never worse than the fixed set on the samples it
+was tuned on.  :func:`gains_at` gives the gains of a design (fixed or scheduled) at
+a flight condition: the one function the CLI, the report and the flight model call.
+
+Scheduling variable
+-------------------
+The default is the flight speed (``speed_m_s``).  Along the report's entry
+(``cr247-fig17``, 1 g to half the peak deceleration) dynamic pressure, coning angle
+and spin all turn round inside the window (q peaks at t = 70 s, coning at 63 s, the
+spin has its minimum at 60 s), so a table on any one of them must give the rising
+and the falling branch the same gains although their plants differ (13 deg coning at
+q = 344 Pa before the peak, 5 deg at 481 Pa after it).  The speed falls
+monotonically through the whole entry, so every condition of the window has its own
+node interval, and it is measured on board (navigation).  ``dynamic_pressure_Pa``,
+``coning_deg`` and ``spin_rate_rad_s`` are accepted (a schedule on them is still a
+function of the condition; the optimiser then serves both branches with one table).
 
 Roots counted: every closed-loop root except the exact zeros of ignorable states
 (the free lateral position).  The flight-path root of the model (real, near
 -N g / u, an artefact of holding the speed fixed) is kept: it is real and stable,
 so it never sets the worst damping ratio (1 for a stable real root), but with
 ``objective="real_part"`` it bounds what can be reached at about -N g / u.
-
-:func:`tune_schedule` tunes at several scheduling points and interpolates;
-:func:`compare_schedule` sets a schedule against one fixed gain set.
 """
 
 import dataclasses
 import math
 
 import numpy as np
-from scipy.optimize import minimize
 
 from rotornet_ctrl import _validate as v
 from rotornet_ctrl.augmentation.loop import (
@@ -34,16 +53,28 @@ from rotornet_ctrl.augmentation.loop import (
     damping_ratio,
 )
 from rotornet_ctrl.augmentation.maps import LoopMargins, loop_margins
+from rotornet_ctrl.augmentation.optimise import (
+    eigenvalue_gradients,
+    maximise_min,
+    score_gradients,
+)
 from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.stability import verdict as _verdict
 
 __all__ = [
     "OBJECTIVES",
+    "SCHEDULE_VARIABLES",
+    "DEFAULT_SCHEDULE_VARIABLE",
     "TuningBounds",
     "TuneResult",
     "GainSchedule",
+    "ScheduleResult",
     "ScheduleComparison",
+    "schedule_values",
+    "gains_at",
+    "design_arrays",
     "evaluate",
+    "evaluate_design",
     "tune",
     "tune_schedule",
     "compare_schedule",
@@ -51,6 +82,16 @@ __all__ = [
 
 #: Objectives of :func:`tune`.
 OBJECTIVES = ("damping", "real_part")
+
+#: Scheduling variables: name (with unit) -> (FlightCondition field, factor to the unit).
+SCHEDULE_VARIABLES = {
+    "speed_m_s": ("speed", 1.0),
+    "dynamic_pressure_Pa": ("dynamic_pressure", 1.0),
+    "coning_deg": ("coning", 180.0 / math.pi),
+    "spin_rate_rad_s": ("spin_rate", 1.0),
+}
+#: Default scheduling variable (module docstring: why the speed).
+DEFAULT_SCHEDULE_VARIABLE = "speed_m_s"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -142,6 +183,110 @@ def evaluate(plant, gains):
     return damping_ratio(w).min(axis=-1), _verdict.max_growth_rate(w, 0)
 
 
+def _perturbations(gain_tolerance, phase_tolerance):
+    gtol = float(v.check_range("gain_tolerance", gain_tolerance, 1.0, 100.0))
+    ptol = float(v.check_range("phase_tolerance", phase_tolerance, 0.0, math.pi / 2, "rad"))
+    # (gain factor, phase offset) of the robust score: nominal first
+    perturb = [(1.0, 0.0)]
+    if gtol > 1.0:
+        perturb += [(gtol, 0.0), (1.0 / gtol, 0.0)]
+    if ptol > 0.0:
+        perturb += [(1.0, ptol), (1.0, -ptol)]
+    return gtol, ptol, np.array([q[0] for q in perturb]), np.array([q[1] for q in perturb])
+
+
+class _Problem:
+    """The worst-case score of per-sample parameters theta (n, p), with gradients.
+
+    theta = (|A|, phi, ln k_s, ln c_s) (series) or (|A|, phi) (stiff) per sample;
+    each piece is one root of one sample at one robustness perturbation.
+    """
+
+    def __init__(self, plant, bounds, series, objective, gf, po):
+        self.plant = plant
+        self.bounds = bounds
+        self.series = series
+        self.objective = objective
+        self.gf = gf
+        self.po = po
+        self.p = 4 if series else 2
+        self.n = plant.batch_shape[0] if plant.batch_shape else 1
+        self.plant_b = plant if plant.batch_shape else plant.take(None)
+        self.lower = [0.0, -4.0 * math.pi] + ([math.log(bounds.ks_range[0]),
+                                              math.log(bounds.cs_range[0])] if series else [])
+        self.upper = [bounds.gain_max, 4.0 * math.pi] + ([math.log(bounds.ks_range[1]),
+                                                        math.log(bounds.cs_range[1])]
+                                                       if series else [])
+        self.scale = [bounds.gain_max, 1.0] + ([1.0, 1.0] if series else [])
+
+    def pieces(self, theta):
+        """Scores (K,) and gradients (K, n, p) w.r.t. each sample's theta."""
+        th = np.asarray(theta, float)
+        g = th[None, :, 0] * self.gf[:, None]
+        ph = th[None, :, 1] + self.po[:, None]
+        ks = np.exp(th[None, :, 2]) if self.series else None
+        cs = np.exp(th[None, :, 3]) if self.series else None
+        w, dw = eigenvalue_gradients(self.plant_b, g, ph, ks, cs, self.bounds.gyro_lag)
+        s, ds = score_gradients(w, dw, self.objective)  # (q, n, m), (q, n, m, p)
+        ds = ds.copy()
+        ds[..., 0] *= self.gf[:, None, None]
+        q, n, m = s.shape
+        G = np.zeros((q, n, m, n, self.p))
+        idx = np.arange(n)
+        G[:, idx, :, idx, :] = np.moveaxis(ds, 1, 0)
+        return s.reshape(-1), G.reshape(q * n * m, n, self.p)
+
+    def authority(self, theta):
+        """c = |A| k_s / M - 1 <= 0 per sample, and dc/dtheta (n, n, p)."""
+        th = np.asarray(theta, float)
+        M = self.bounds.moment_authority
+        ks = np.exp(th[:, 2])
+        c = th[:, 0] * ks / M - 1.0
+        J = np.zeros((th.shape[0], th.shape[0], self.p))
+        i = np.arange(th.shape[0])
+        J[i, i, 0] = ks / M
+        J[i, i, 2] = th[:, 0] * ks / M
+        return c, J
+
+    @property
+    def has_authority(self):
+        return self.series and math.isfinite(self.bounds.moment_authority)
+
+    def gains(self, th):
+        th = np.asarray(th, float)
+        if self.series:
+            return AugmentationGains(float(th[0]), float(th[1]), float(math.exp(th[2])),
+                                     float(math.exp(th[3])), self.bounds.gyro_lag)
+        return AugmentationGains(float(th[0]), float(th[1]), None, None, self.bounds.gyro_lag)
+
+
+def _solve(prob, W, X0, maxiter):
+    """Maximise the worst piece over node parameters X (N, p), sample theta = W X."""
+    N = W.shape[1]
+    p = prob.p
+
+    def fun(x):
+        X = x.reshape(N, p)
+        f, G = prob.pieces(W @ X)  # G: (K, n, p)
+        return f, np.einsum("kip,ij->kjp", G, W).reshape(len(f), N * p)
+
+    cons = None
+    if prob.has_authority:
+        # at the samples and at the nodes themselves
+        Wc = np.vstack([W, np.eye(N)])
+
+        def cons(x):
+            X = x.reshape(N, p)
+            c, J = prob.authority(Wc @ X)
+            return c, np.einsum("aip,ij->ajp", J, Wc).reshape(len(c), N * p)
+
+    lower = np.tile(prob.lower, N)
+    upper = np.tile(prob.upper, N)
+    x0 = np.clip(np.asarray(X0, float).reshape(-1), lower, upper)
+    return maximise_min(fun, x0, lower, upper, np.tile(prob.scale, N), constraints=cons,
+                        maxiter=maxiter)
+
+
 @dataclasses.dataclass(frozen=True)
 class TuneResult:
     """Result of :func:`tune`.
@@ -171,7 +316,7 @@ class TuneResult:
     bounds : TuningBounds
         The bounds used.
     n_evaluations : int
-        Objective evaluations of the local search.
+        Objective evaluations of the local searches (each with its gradients).
     score : float
         The maximised (robust) score: worst damping ratio (or minus the largest
         real part, 1/s) over conditions and the gain/phase perturbations.
@@ -179,6 +324,8 @@ class TuneResult:
         The same at the best coarse-grid point (``score >= coarse_score``).
     gain_tolerance, phase_tolerance : float
         Robustness asked for (factor; rad).
+    start_scores : tuple of float
+        Score reached from each local start (best grid points first).
     """
 
     gains: AugmentationGains
@@ -197,6 +344,7 @@ class TuneResult:
     coarse_score: float
     gain_tolerance: float
     phase_tolerance: float
+    start_scores: tuple = ()
 
 
 def _score(w, objective):
@@ -206,9 +354,40 @@ def _score(w, objective):
     return -w.real.max(axis=-1)
 
 
+def _grid(plant, bounds, series, objective, coarse, gf, po):
+    """Coarse-grid scores (the global start) and the grid's parameter arrays."""
+    nb = len(plant.batch_shape)
+    nG, nP, nK, nC = (int(x) for x in coarse)
+    if min(nG, nP) < 2 or (series and min(nK, nC) < 2):
+        raise ValueError(f"coarse = {coarse!r}: every grid size must be >= 2")
+    g = np.linspace(bounds.gain_max / nG, bounds.gain_max, nG)
+    p = np.linspace(-math.pi, math.pi, nP, endpoint=False)
+    if series:
+        k = np.geomspace(*bounds.ks_range, nK)
+        c = np.geomspace(*bounds.cs_range, nC)
+        G, P, K, C = np.meshgrid(g, p, k, c, indexing="ij")
+    else:
+        G, P = np.meshgrid(g, p, indexing="ij")
+        K = C = None
+    exp = (...,) + (None,) * (nb + 1)
+    kv = None if K is None else K[exp]
+    cv = None if C is None else C[exp]
+    gp = G[exp] * gf.reshape((-1,) + (1,) * nb)
+    pp = P[exp] + po.reshape((-1,) + (1,) * nb)
+    w, _ = closed_loop_eigenvalues(plant, gp, pp, kv, cv, bounds.gyro_lag)
+    s = _score(w, objective)
+    scores = s.reshape(s.shape[: G.ndim] + (-1,)).min(axis=-1)
+    if series and math.isfinite(bounds.moment_authority):
+        scores = np.where(G * K <= bounds.moment_authority, scores, -np.inf)
+    if not np.any(np.isfinite(scores)):
+        raise ComputationError("no coarse grid point satisfies the bounds")
+    theta = [G, P] + ([np.log(K), np.log(C)] if series else [])
+    return scores, np.stack(theta, axis=-1)
+
+
 def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7, 7),
-         maxiter=400, gain_tolerance=1.0, phase_tolerance=0.0):
-    """Tune the loop for the worst case over a set of flight conditions.
+         maxiter=300, gain_tolerance=1.0, phase_tolerance=0.0, starts=3):
+    """Tune one fixed gain set for the worst case over a set of flight conditions.
 
     Parameters
     ----------
@@ -222,17 +401,19 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
         Maximise the worst damping ratio, or minimise the largest real part (1/s).
     coarse : tuple of int
         Grid sizes (|A|, phi, k_s, c_s) of the global start; the last two are
-        ignored for the stiff actuator.  |A| from gain_max/(n-1) up (0 excluded:
+        ignored for the stiff actuator.  |A| from gain_max/n up (0 excluded:
         the open loop needs no tuning), phi over a full turn, k_s and c_s
         log-spaced over their ranges.
     maxiter : int
-        Nelder-Mead iteration limit.
+        Step limit of each local (minimax SLP) search.
     gain_tolerance : float
         Robustness in gain (>= 1): each design is scored at the worst of |A|,
         |A| x gain_tolerance and |A| / gain_tolerance, so the tuned loop keeps at
         least that gain margin.  1 for none.
     phase_tolerance : float
         Robustness in phase (rad, >= 0): scored also at phi +- phase_tolerance.
+    starts : int
+        Local searches, from the best ``starts`` grid points; the best result wins.
 
     Returns
     -------
@@ -249,98 +430,27 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
     v.check_choice("objective", objective, OBJECTIVES)
     if len(plant.batch_shape) > 1:
         raise ValueError(f"plant batch shape {plant.batch_shape}: a 1-D set of conditions is required")
-    nb = len(plant.batch_shape)
+    starts = int(v.check_range("starts", starts, 1, 1000))
     series = actuator == "series"
-    nG, nP, nK, nC = (int(x) for x in coarse)
-    if min(nG, nP) < 2 or (series and min(nK, nC) < 2):
-        raise ValueError(f"coarse = {coarse!r}: every grid size must be >= 2")
-    tau = bounds.gyro_lag
-    gtol = float(v.check_range("gain_tolerance", gain_tolerance, 1.0, 100.0))
-    ptol = float(v.check_range("phase_tolerance", phase_tolerance, 0.0, math.pi / 2, "rad"))
-    # (gain factor, phase offset) of the robust score: nominal first
-    perturb = [(1.0, 0.0)]
-    if gtol > 1.0:
-        perturb += [(gtol, 0.0), (1.0 / gtol, 0.0)]
-    if ptol > 0.0:
-        perturb += [(1.0, ptol), (1.0, -ptol)]
-    gf = np.array([p_[0] for p_ in perturb])
-    po = np.array([p_[1] for p_ in perturb])
-    g = np.linspace(bounds.gain_max / nG, bounds.gain_max, nG)
-    p = np.linspace(-math.pi, math.pi, nP, endpoint=False)
-    if series:
-        k = np.geomspace(*bounds.ks_range, nK)
-        c = np.geomspace(*bounds.cs_range, nC)
-        G, P, K, C = np.meshgrid(g, p, k, c, indexing="ij")
-    else:
-        G, P = np.meshgrid(g, p, indexing="ij")
-        K = C = None
-    grid_shape = G.shape
-
-    exp = (...,) + (None,) * (nb + 1)
-
-    def batch_eval(Gv, Pv, Kv, Cv):
-        # axes: grid..., perturbation, conditions...
-        kv = None if Kv is None else Kv[exp]
-        cv = None if Cv is None else Cv[exp]
-        gp = Gv[exp] * gf.reshape((-1,) + (1,) * nb)
-        pp = Pv[exp] + po.reshape((-1,) + (1,) * nb)
-        w, _ = closed_loop_eigenvalues(plant, gp, pp, kv, cv, tau)
-        s = _score(w, objective)
-        return s.reshape(s.shape[: Gv.ndim] + (-1,)).min(axis=-1)
-
-    scores = batch_eval(G, P, K, C)
-    if series and math.isfinite(bounds.moment_authority):
-        scores = np.where(G * K <= bounds.moment_authority, scores, -np.inf)
-    if not np.any(np.isfinite(scores)):
-        raise ComputationError("no coarse grid point satisfies the bounds")
-    i0 = np.unravel_index(np.argmax(scores), grid_shape)
-    x0 = [G[i0], P[i0]] + ([math.log(K[i0]), math.log(C[i0])] if series else [])
-
-    lo = [0.0, -2.0 * math.pi] + ([math.log(bounds.ks_range[0]), math.log(bounds.cs_range[0])]
-                                  if series else [])
-    hi = [bounds.gain_max, 2.0 * math.pi] + ([math.log(bounds.ks_range[1]),
-                                              math.log(bounds.cs_range[1])] if series else [])
-
-    def unpack(x):
-        if series:
-            return x[0], x[1], math.exp(x[2]), math.exp(x[3])
-        return x[0], x[1], None, None
-
-    n_eval = [0]
-
-    def f(x):
-        n_eval[0] += 1
-        a, ph, ks, cs = unpack(x)
-        if a < 0 or a > bounds.gain_max:
-            return 1e6
-        if a * gtol > 1e6:
-            return 1e6
-        gp = (a * gf).reshape((-1,) + (1,) * nb)
-        pp = (ph + po).reshape((-1,) + (1,) * nb)
-        w, _ = closed_loop_eigenvalues(plant, gp, pp, ks, cs, tau)
-        val = float(np.min(_score(w, objective)))
-        if series and a * ks > bounds.moment_authority:
-            val -= 10.0 * (a * ks / bounds.moment_authority - 1.0) + 1.0
-        return -val
-
-    f0 = f(np.array(x0))
-    steps = np.array([0.1 * bounds.gain_max, math.radians(15.0)] + ([0.5, 0.5] if series else []))
-    simplex = [np.array(x0)]
-    for j in range(len(x0)):
-        xj = np.array(x0, dtype=float)
-        xj[j] += steps[j] if xj[j] + steps[j] <= hi[j] else -steps[j]
-        simplex.append(xj)
-    res = minimize(f, x0, method="Nelder-Mead", bounds=list(zip(lo, hi, strict=True)),
-                   options=dict(initial_simplex=np.array(simplex), maxiter=maxiter,
-                                xatol=1e-4, fatol=1e-6))
-    x = res.x if res.fun <= f0 else np.array(x0)
-    score = -float(min(res.fun, f0))
-    coarse_score = -float(f0)
-    a, ph, ks, cs = unpack(x)
-    ph = math.remainder(ph, 2.0 * math.pi)
-    gains = AugmentationGains(float(a), float(ph), ks, cs, tau)
-    a0, p0, k0, c0 = unpack(np.array(x0))
-    coarse_gains = AugmentationGains(float(a0), float(math.remainder(p0, 2 * math.pi)), k0, c0, tau)
+    gtol, ptol, gf, po = _perturbations(gain_tolerance, phase_tolerance)
+    scores, theta = _grid(plant, bounds, series, objective, coarse, gf, po)
+    flat = scores.reshape(-1)
+    order = np.argsort(-flat, kind="stable")[:starts]
+    order = order[np.isfinite(flat[order])]
+    prob = _Problem(plant, bounds, series, objective, gf, po)
+    W = np.ones((prob.n, 1))
+    runs = []
+    for k in order:
+        x0 = theta.reshape(-1, prob.p)[k]
+        r = _solve(prob, W, x0[None, :], maxiter)
+        runs.append((r, x0, float(flat[k])))
+    best, x0, coarse_score = max(runs, key=lambda t: t[0]["value"])
+    # the best grid point's own score (the first start) is the global start's
+    coarse_score = float(flat[order[0]])
+    x = best["x"]
+    gains = prob.gains(x)
+    gains = gains.replace(phase=float(math.remainder(gains.phase, 2.0 * math.pi)))
+    coarse_gains = prob.gains(theta.reshape(-1, prob.p)[order[0]])
     zeta, growth = evaluate(plant, gains)
     zeta = np.atleast_1d(zeta)
     growth = np.atleast_1d(growth)
@@ -348,103 +458,346 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
     all_stable = bool(np.all(growth < 0))  # verdict: max_growth_rate < 0 everywhere
     margins = None
     if all_stable and gains.gain > 0:
-        margins = loop_margins(plant, gains.gain, gains.phase, gains.ks, gains.cs, tau)
+        margins = loop_margins(plant, gains.gain, gains.phase, gains.ks, gains.cs,
+                               bounds.gyro_lag)
     return TuneResult(
         gains=gains, worst_damping_ratio=float(zeta.min()), worst_condition=worst,
         damping_ratio=zeta, growth_rate=growth, all_stable=all_stable,
         coarse_gains=coarse_gains, coarse_worst_damping_ratio=float(
             np.min(evaluate(plant, coarse_gains)[0])),
-        margins=margins, objective=objective, bounds=bounds, n_evaluations=n_eval[0],
-        score=score, coarse_score=coarse_score, gain_tolerance=gtol, phase_tolerance=ptol,
+        margins=margins, objective=objective, bounds=bounds,
+        n_evaluations=int(sum(r[0]["evaluations"] for r in runs)),
+        score=float(best["value"]), coarse_score=coarse_score, gain_tolerance=gtol,
+        phase_tolerance=ptol, start_scores=tuple(float(r[0]["value"]) for r in runs),
     )
+
+
+#: What a schedule does outside its nodes: hold the end node's gains.
+OUTSIDE = ("hold", "error")
 
 
 @dataclasses.dataclass(frozen=True)
 class GainSchedule:
-    """Gains tuned at scheduling points, interpolated between them.
+    """Gains at nodes of a scheduling variable, interpolated between them.
 
     Attributes
     ----------
     variable : str
-        Name and unit of the scheduling variable (e.g. ``"time_s"``).
+        Scheduling variable, one of :data:`SCHEDULE_VARIABLES` (name with unit,
+        e.g. ``"speed_m_s"``), read from the flight condition by :func:`gains_at`.
     points : numpy.ndarray
-        Increasing scheduling-variable values of the nodes.
+        Increasing node values of the variable (its unit).
     gains : tuple of AugmentationGains
-        Tuned gains at each node (all the same actuator model and gyro lag).
+        Gains at each node (all the same actuator model and gyro lag).
+    outside : {"hold", "error"}
+        Outside the nodes: hold the end node's gains (stated in the gains file), or
+        raise ``ValueError``.
+    fixed : AugmentationGains or None
+        The fixed gain set the schedule was warm-started from (the gains file's
+        ``[augmentation]`` table), for comparison; never used by :meth:`at`.
 
     Notes
     -----
-    Interpolation (clamped outside the nodes is not done: a value outside raises):
-    |A| linear, phi linear after unwrapping, k_s and c_s linear in their logarithm
-    (they are tuned in log space).
+    Interpolation is piecewise linear in the variable: |A| and phi linear (phi as
+    written at the nodes, no unwrapping: the optimiser moves it continuously), k_s
+    and c_s linear in their logarithm (they are tuned in log space).
     """
 
     variable: str
     points: np.ndarray
     gains: tuple
+    outside: str = "hold"
+    fixed: AugmentationGains | None = None
 
     def __post_init__(self):
+        v.check_choice("variable", self.variable, tuple(SCHEDULE_VARIABLES))
+        v.check_choice("outside", self.outside, OUTSIDE)
         pts = np.asarray(self.points, dtype=float)
         if pts.ndim != 1 or pts.size != len(self.gains) or pts.size < 1:
-            raise ValueError("points and gains must be 1-D and of the same length")
+            raise ValueError(f"points ({pts.size}) and gains ({len(self.gains)}) must be 1-D "
+                             "and of the same length, at least 1")
+        v.check_finite("points", pts, self.variable)
         if np.any(np.diff(pts) <= 0):
-            raise ValueError("schedule points must increase")
-        if len({g.actuator for g in self.gains}) != 1:
+            raise ValueError(f"points = {pts.tolist()!r}: schedule points must increase")
+        acts = {g.actuator for g in self.gains}
+        if len(acts) != 1:
             raise ValueError("every scheduled gain set must use the same actuator model")
+        if len({g.gyro_lag for g in self.gains}) != 1:
+            raise ValueError("every scheduled gain set must have the same gyro lag (s)")
+        if self.fixed is not None and self.fixed.actuator not in acts:
+            raise ValueError(f"the fixed gains' actuator {self.fixed.actuator!r} differs from "
+                             f"the schedule's {acts.pop()!r}")
         object.__setattr__(self, "points", pts)
+        object.__setattr__(self, "gains", tuple(self.gains))
+
+    @property
+    def actuator(self):
+        """``"stiff"`` or ``"series"``."""
+        return self.gains[0].actuator
+
+    @property
+    def gyro_lag(self):
+        """Gyro lag (s)."""
+        return self.gains[0].gyro_lag
+
+    def weights(self, x):
+        """Interpolation matrix (n, n_nodes) of values ``x`` (the variable's unit)."""
+        x = np.atleast_1d(np.asarray(x, dtype=float))
+        v.check_finite(self.variable, x)
+        lo, hi = float(self.points[0]), float(self.points[-1])
+        if self.outside == "error":
+            v.check_range(self.variable, x, lo, hi)
+        xc = np.clip(x, lo, hi)  # "hold": stated policy of the schedule, not a silent clip
+        n_nodes = self.points.size
+        W = np.zeros((x.size, n_nodes))
+        if n_nodes == 1:
+            W[:, 0] = 1.0
+            return W
+        j = np.clip(np.searchsorted(self.points, xc, side="right") - 1, 0, n_nodes - 2)
+        t = (xc - self.points[j]) / (self.points[j + 1] - self.points[j])
+        W[np.arange(x.size), j] = 1.0 - t
+        W[np.arange(x.size), j + 1] = t
+        return W
+
+    def node_parameters(self):
+        """Node parameters (n_nodes, p): (|A|, phi, ln k_s, ln c_s) or (|A|, phi)."""
+        rows = []
+        for g in self.gains:
+            r = [g.gain, g.phase]
+            if g.ks is not None:
+                r += [math.log(g.ks), math.log(max(g.cs, 1e-300))]
+            rows.append(r)
+        return np.array(rows)
+
+    def arrays(self, x):
+        """Interpolated (|A|, phi, k_s, c_s) arrays at values ``x`` (k_s, c_s None if stiff)."""
+        th = self.weights(x) @ self.node_parameters()
+        if self.actuator == "series":
+            return th[:, 0], th[:, 1], np.exp(th[:, 2]), np.exp(th[:, 3])
+        return th[:, 0], th[:, 1], None, None
 
     def at(self, x):
-        """Interpolated :class:`AugmentationGains` at scheduling value ``x``."""
-        x = v.check_range(self.variable, x, float(self.points[0]), float(self.points[-1]))
-        gs = self.gains
-        a = np.interp(x, self.points, [g.gain for g in gs])
-        ph = np.interp(x, self.points, np.unwrap([g.phase for g in gs]))
-        if gs[0].ks is None:
-            ks = cs = None
-        else:
-            ks = float(np.exp(np.interp(x, self.points, np.log([g.ks for g in gs]))))
-            cs = float(np.exp(np.interp(x, self.points, np.log([max(g.cs, 1e-300) for g in gs]))))
-        return AugmentationGains(float(a), float(math.remainder(ph, 2 * math.pi)), ks, cs,
-                                 gs[0].gyro_lag)
+        """Interpolated :class:`AugmentationGains` at scheduling value ``x`` (its unit)."""
+        v.check_finite(self.variable, x)
+        if np.ndim(x) != 0:
+            raise ValueError(f"{self.variable} = {x!r}: one value is required")
+        a, ph, ks, cs = self.arrays(float(x))
+        return AugmentationGains(float(a[0]), float(math.remainder(float(ph[0]), 2 * math.pi)),
+                                 None if ks is None else float(ks[0]),
+                                 None if cs is None else float(cs[0]), self.gyro_lag)
 
 
-def tune_schedule(plant, points, node_indices, bounds, variable="time_s", **tune_kwargs):
-    """Tune at several conditions of a set and build a :class:`GainSchedule`.
+def schedule_values(condition, variable):
+    """Value(s) of a scheduling variable at flight condition(s), in its unit.
+
+    Parameters
+    ----------
+    condition : FlightCondition
+        One condition or a batch.
+    variable : str
+        One of :data:`SCHEDULE_VARIABLES`.
+
+    Returns
+    -------
+    float or numpy.ndarray
+    """
+    v.check_choice("variable", variable, tuple(SCHEDULE_VARIABLES))
+    field, factor = SCHEDULE_VARIABLES[variable]
+    x = np.asarray(getattr(condition, field), dtype=float) * factor
+    return float(x) if x.ndim == 0 else x
+
+
+def gains_at(gains, condition):
+    """The loop gains of a design at one flight condition.
+
+    Parameters
+    ----------
+    gains : AugmentationGains or GainSchedule
+        A fixed set (returned as it is) or a schedule (interpolated at the
+        condition's value of its variable; outside its nodes as its ``outside``
+        says).  :func:`rotornet_ctrl.augmentation.gains_file.read_gains` returns
+        either, as the file holds.
+    condition : FlightCondition
+        One flight condition (scalar fields), SI.
+
+    Returns
+    -------
+    AugmentationGains
+    """
+    if isinstance(gains, AugmentationGains):
+        return gains
+    if not isinstance(gains, GainSchedule):
+        raise ValueError(f"gains = {gains!r} is neither AugmentationGains nor a GainSchedule")
+    x = schedule_values(condition, gains.variable)
+    if np.ndim(x) != 0:
+        raise ValueError("condition is a batch; gains_at takes one flight condition "
+                         "(use design_arrays for a batch)")
+    return gains.at(x)
+
+
+def design_arrays(gains, condition):
+    """Per-condition (|A|, phi, k_s, c_s, gyro lag) of a design over a batch of conditions.
+
+    Parameters
+    ----------
+    gains : AugmentationGains or GainSchedule
+    condition : FlightCondition
+        Batch of n conditions.
+
+    Returns
+    -------
+    tuple
+        ``(gain, phase, ks, cs, gyro_lag)``: arrays (n,) (or scalars for a fixed
+        set; ks, cs None for the stiff actuator) and the lag (s).
+    """
+    if isinstance(gains, AugmentationGains):
+        return gains.gain, gains.phase, gains.ks, gains.cs, gains.gyro_lag
+    if not isinstance(gains, GainSchedule):
+        raise ValueError(f"gains = {gains!r} is neither AugmentationGains nor a GainSchedule")
+    x = schedule_values(condition, gains.variable)
+    return (*gains.arrays(x), gains.gyro_lag)
+
+
+def evaluate_design(plant, condition, gains):
+    """Worst damping ratio and largest real part (1/s) per condition of a design.
 
     Parameters
     ----------
     plant : LoopPlant
-        Plants, batch shape (n_cond,).
-    points : array_like
-        Scheduling-variable value of each condition, increasing, shape (n_cond,).
-    node_indices : sequence of int
-        Conditions at which gains are tuned (each tuned for its neighbourhood: the
-        conditions between the neighbouring nodes).
-    bounds : TuningBounds
-        Search bounds.
-    variable : str
-        Name (with unit) of the scheduling variable.
-    **tune_kwargs
-        Passed to :func:`tune`.
+        Plants of the batch ``condition`` (batch shape (n,)).
+    condition : FlightCondition
+        The batch (the schedule's variable is read from it).
+    gains : AugmentationGains or GainSchedule
 
     Returns
     -------
-    GainSchedule
+    (numpy.ndarray, numpy.ndarray, numpy.ndarray)
+        Worst damping ratio (n,), largest real part (n,) (the verdict's
+        :func:`~rotornet_ctrl.stability.verdict.max_growth_rate`), and the roots (n, m).
     """
-    pts = np.asarray(points, dtype=float)
+    g, ph, ks, cs, lag = design_arrays(gains, condition)
+    w, _ = closed_loop_eigenvalues(plant, g, ph, ks, cs, lag)
+    return damping_ratio(w).min(axis=-1), _verdict.max_growth_rate(w, 0), w
+
+
+@dataclasses.dataclass(frozen=True)
+class ScheduleResult:
+    """Result of :func:`tune_schedule`.
+
+    Attributes
+    ----------
+    schedule : GainSchedule
+        The tuned schedule (``fixed`` set to the warm start).
+    fixed : TuneResult
+        The fixed-gain optimum it started from.
+    values : numpy.ndarray
+        Scheduling-variable value of each tuning sample.
+    damping_ratio, growth_rate : numpy.ndarray
+        Worst damping ratio and largest real part (1/s) per sample with the schedule.
+    fixed_damping_ratio, fixed_growth_rate : numpy.ndarray
+        The same with the fixed set.
+    score, fixed_score : float
+        The maximised (robust) worst-case score of the schedule and of the fixed set
+        on the samples (``score >= fixed_score``).
+    all_stable : bool
+        Every sample stable with the schedule (the verdict).
+    iterations : int
+        LP steps of the joint search.
+    """
+
+    schedule: GainSchedule
+    fixed: TuneResult
+    values: np.ndarray
+    damping_ratio: np.ndarray
+    growth_rate: np.ndarray
+    fixed_damping_ratio: np.ndarray
+    fixed_growth_rate: np.ndarray
+    score: float
+    fixed_score: float
+    all_stable: bool
+    iterations: int
+
+
+def tune_schedule(plant, values, nodes, bounds, variable=DEFAULT_SCHEDULE_VARIABLE,
+                  fixed=None, actuator="series", objective="damping", maxiter=400,
+                  gain_tolerance=1.0, phase_tolerance=0.0, **tune_kwargs):
+    """Tune a gain schedule over a set of conditions, warm-started from the fixed optimum.
+
+    Parameters
+    ----------
+    plant : LoopPlant
+        Plants, batch shape (n,).
+    values : array_like
+        The scheduling variable at each condition, shape (n,), in its unit
+        (:func:`schedule_values`).
+    nodes : int or array_like
+        Number of nodes (evenly spaced from the smallest to the largest sample
+        value), or the increasing node values.
+    bounds : TuningBounds
+        Search bounds (applied at every node; the moment authority at every node
+        and every sample).
+    variable : str
+        One of :data:`SCHEDULE_VARIABLES`.
+    fixed : TuneResult, optional
+        The fixed optimum to start from; tuned here (:func:`tune`) if not given.
+    actuator, objective, gain_tolerance, phase_tolerance
+        As in :func:`tune`.
+    maxiter : int
+        Step limit of the joint search.
+    **tune_kwargs
+        Passed to :func:`tune` when ``fixed`` is not given.
+
+    Returns
+    -------
+    ScheduleResult
+        Never worse than the fixed set on these samples: at the start every node
+        holds the fixed gains (the schedule *is* the fixed set there), and every
+        accepted step raises the worst case.
+    """
+    v.check_choice("actuator", actuator, ACTUATORS)
+    v.check_choice("objective", objective, OBJECTIVES)
+    v.check_choice("variable", variable, tuple(SCHEDULE_VARIABLES))
+    x = np.asarray(values, dtype=float)
     n = plant.batch_shape[0] if plant.batch_shape else 0
-    if pts.shape != (n,):
-        raise ValueError(f"points has shape {pts.shape}; ({n},) is required, one per condition")
-    nodes = sorted(set(int(i) for i in node_indices))
-    if not nodes or nodes[0] < 0 or nodes[-1] >= n:
-        raise ValueError(f"node_indices = {list(node_indices)!r} must lie in 0..{n - 1}")
-    gains = []
-    for j, i in enumerate(nodes):
-        lo = nodes[j - 1] if j > 0 else i
-        hi = nodes[j + 1] if j + 1 < len(nodes) else i
-        idx = np.arange(lo, hi + 1)
-        gains.append(tune(plant.take(idx), bounds, **tune_kwargs).gains)
-    return GainSchedule(variable, pts[nodes], tuple(gains))
+    if x.shape != (n,):
+        raise ValueError(f"values has shape {x.shape}; ({n},) is required, one per condition")
+    v.check_finite("values", x, variable)
+    if np.ndim(nodes) == 0:
+        k = int(v.check_range("nodes", nodes, 1, 100))
+        pts = np.linspace(x.min(), x.max(), k) if k > 1 else np.array([x.mean()])
+    else:
+        pts = np.asarray(nodes, dtype=float)
+    if fixed is None:
+        fixed = tune(plant, bounds, actuator=actuator, objective=objective,
+                     gain_tolerance=gain_tolerance, phase_tolerance=phase_tolerance,
+                     **tune_kwargs)
+    elif fixed.gains.actuator != actuator:
+        raise ValueError(f"fixed gains use the {fixed.gains.actuator!r} actuator, not {actuator!r}")
+    start = GainSchedule(variable, pts, tuple(fixed.gains for _ in pts), fixed=fixed.gains)
+    series = actuator == "series"
+    _, _, gf, po = _perturbations(gain_tolerance, phase_tolerance)
+    prob = _Problem(plant, bounds, series, objective, gf, po)
+    W = start.weights(x)
+    X0 = start.node_parameters()
+    fixed_score = float(np.min(prob.pieces(W @ X0)[0]))
+    r = _solve(prob, W, X0, maxiter)
+    X = r["x"].reshape(X0.shape)
+    node_gains = tuple(prob.gains(row) for row in X)
+    sched = GainSchedule(variable, pts, node_gains, fixed=fixed.gains)
+    cond_like = _Values(variable, x)
+    z, gr, _ = evaluate_design(plant, cond_like, sched)
+    zf, gff = evaluate(plant, fixed.gains)
+    return ScheduleResult(sched, fixed, x, z, gr, np.atleast_1d(zf), np.atleast_1d(gff),
+                          float(r["value"]), fixed_score, bool(np.all(gr < 0)),
+                          int(r["iterations"]))
+
+
+class _Values:
+    """A stand-in condition carrying only a scheduling variable's values."""
+
+    def __init__(self, variable, x):
+        field, factor = SCHEDULE_VARIABLES[variable]
+        setattr(self, field, np.asarray(x, float) / factor)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -468,14 +821,23 @@ class ScheduleComparison:
     fixed_growth_rate: np.ndarray
 
 
-def compare_schedule(plant, points, schedule, fixed):
-    """Evaluate a :class:`GainSchedule` and a fixed gain set at each condition."""
-    pts = np.asarray(points, dtype=float)
-    zs, gs = [], []
-    for i, x in enumerate(pts):
-        z, gr = evaluate(plant.take(i), schedule.at(x))
-        zs.append(float(z))
-        gs.append(float(gr))
+def compare_schedule(plant, condition, schedule, fixed):
+    """Evaluate a :class:`GainSchedule` and a fixed gain set at each condition of a batch.
+
+    Parameters
+    ----------
+    plant : LoopPlant
+        Plants of ``condition`` (batch (n,)).
+    condition : FlightCondition
+        The batch (the schedule's variable is read from it).
+    schedule : GainSchedule
+    fixed : AugmentationGains
+
+    Returns
+    -------
+    ScheduleComparison
+    """
+    zs, gs, _ = evaluate_design(plant, condition, schedule)
     zf, gf = evaluate(plant, fixed)
-    return ScheduleComparison(pts, np.array(zs), np.atleast_1d(zf), np.array(gs),
-                              np.atleast_1d(gf))
+    pts = np.atleast_1d(schedule_values(condition, schedule.variable))
+    return ScheduleComparison(pts, zs, np.atleast_1d(zf), gs, np.atleast_1d(gf))
