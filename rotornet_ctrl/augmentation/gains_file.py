@@ -11,15 +11,20 @@ Format (SI, angles in degrees as the CLI prints them)::
     cs_N_m_s_per_rad = 4.0e3     # series damper (series actuator only)
     gyro_lag_s = 0.0             # gyro first-order lag
 
-    [schedule]                   # optional: gains tuned at several points
-    variable = "time_s"
-    points = [...]
+    [schedule]                   # optional: gains at nodes of a condition variable
+    variable = "speed_m_s"       # speed_m_s, dynamic_pressure_Pa, coning_deg, spin_rate_rad_s
+    outside = "hold"             # outside the nodes: "hold" the end gains, or "error"
+    points = [...]               # increasing node values of the variable
     gain = [...]
     phase_deg = [...]
     ks_N_m_per_rad = [...]
     cs_N_m_s_per_rad = [...]
 
-Read with :mod:`tomllib`; written by hand (a few scalar and array keys), with
+With a ``[schedule]`` table :func:`read_gains` returns the
+:class:`~rotornet_ctrl.augmentation.tuning.GainSchedule` (its ``fixed`` the
+``[augmentation]`` set), else the fixed :class:`AugmentationGains`;
+:func:`~rotornet_ctrl.augmentation.tuning.gains_at` gives the gains at a flight
+condition from either.  Read with :mod:`tomllib`; written by hand (a few scalar and array keys), with
 ``repr`` of each float so that reading back gives the same numbers bit for bit.
 """
 
@@ -30,11 +35,11 @@ from pathlib import Path
 from rotornet_ctrl.augmentation.loop import AugmentationGains
 from rotornet_ctrl.augmentation.tuning import GainSchedule
 
-__all__ = ["write_gains", "read_gains", "read_schedule"]
+__all__ = ["write_gains", "read_gains"]
 
 _SCALAR_KEYS = {"actuator", "gain", "phase_deg", "ks_N_m_per_rad", "cs_N_m_s_per_rad",
                 "gyro_lag_s"}
-_SCHEDULE_KEYS = {"variable", "points", "gain", "phase_deg", "ks_N_m_per_rad",
+_SCHEDULE_KEYS = {"variable", "outside", "points", "gain", "phase_deg", "ks_N_m_per_rad",
                   "cs_N_m_s_per_rad"}
 
 
@@ -79,8 +84,10 @@ def write_gains(path, gains, schedule=None, comment=None):
     if schedule is not None:
         if schedule.gains[0].gyro_lag != gains.gyro_lag:
             raise ValueError("the schedule's gyro lag differs from the fixed gains'")
-        var = str(schedule.variable).replace('"', "")
-        lines += ["", "[schedule]", f'variable = "{var}"', f"points = {_arr(schedule.points)}",
+        if schedule.actuator != gains.actuator:
+            raise ValueError("the schedule's actuator differs from the fixed gains'")
+        lines += ["", "[schedule]", f'variable = "{schedule.variable}"',
+                  f'outside = "{schedule.outside}"', f"points = {_arr(schedule.points)}",
                   f"gain = {_arr(g.gain for g in schedule.gains)}",
                   f"phase_deg = {_arr(math.degrees(g.phase) for g in schedule.gains)}"]
         if schedule.gains[0].ks is not None:
@@ -109,31 +116,7 @@ def _num(table, key, where):
     return float(val)
 
 
-def read_gains(path):
-    """Read the fixed gain set of a gains file.
-
-    Parameters
-    ----------
-    path : str or pathlib.Path
-        TOML file written by :func:`write_gains` (or by hand in that format).
-
-    Returns
-    -------
-    AugmentationGains
-
-    Raises
-    ------
-    ValueError
-        For a missing file, invalid TOML, a missing or unknown key, or a bad value.
-    """
-    data = _load(path)
-    unknown = set(data) - {"augmentation", "schedule"}
-    if unknown:
-        raise ValueError(f"gains file: unknown table {sorted(unknown)[0]!r}; "
-                         "allowed: augmentation, schedule")
-    if "augmentation" not in data:
-        raise ValueError("gains file: the [augmentation] table is missing")
-    t = data["augmentation"]
+def _fixed(t):
     bad = set(t) - _SCALAR_KEYS
     if bad:
         raise ValueError(f"augmentation.{sorted(bad)[0]} is not a known key; allowed: "
@@ -158,31 +141,87 @@ def read_gains(path):
                              math.radians(_num(t, "phase_deg", "augmentation")), ks, cs, lag)
 
 
-def read_schedule(path):
-    """Read the ``[schedule]`` table of a gains file as a :class:`GainSchedule` (or None)."""
-    fixed = read_gains(path)
-    data = _load(path)
-    if "schedule" not in data:
-        return None
-    t = data["schedule"]
+def _schedule(t, fixed):
+    from rotornet_ctrl.augmentation.tuning import SCHEDULE_VARIABLES
+
+    if not isinstance(t, dict):
+        raise ValueError("schedule must be a table ([schedule])")
     bad = set(t) - _SCHEDULE_KEYS
     if bad:
-        raise ValueError(f"schedule.{sorted(bad)[0]} is not a known key")
+        raise ValueError(f"schedule.{sorted(bad)[0]} is not a known key; allowed: "
+                         + ", ".join(sorted(_SCHEDULE_KEYS)))
     need = ["variable", "points", "gain", "phase_deg"]
     if fixed.actuator == "series":
         need += ["ks_N_m_per_rad", "cs_N_m_s_per_rad"]
+    elif "ks_N_m_per_rad" in t or "cs_N_m_s_per_rad" in t:
+        raise ValueError("schedule: ks/cs given for the stiff actuator")
     for key in need:
         if key not in t:
             raise ValueError(f"schedule.{key} is missing")
-    n = len(t["points"])
+    var = t["variable"]
+    if var not in SCHEDULE_VARIABLES:
+        raise ValueError(f"schedule.variable = {var!r} is not one of "
+                         + ", ".join(repr(k) for k in SCHEDULE_VARIABLES))
+    outside = t.get("outside", "hold")
+    if outside not in ("hold", "error"):
+        raise ValueError(f"schedule.outside = {outside!r} is not one of 'hold', 'error'")
+    pts = t["points"]
+    if not isinstance(pts, list) or not pts:
+        raise ValueError(f"schedule.points = {pts!r} must be a non-empty array of numbers")
+    n = len(pts)
+    cols = {}
     for key in need[1:]:
-        if not isinstance(t[key], list) or len(t[key]) != n:
-            raise ValueError(f"schedule.{key} must be an array of {n} numbers")
+        col = t[key]
+        if not isinstance(col, list) or len(col) != n:
+            raise ValueError(f"schedule.{key} must be an array of {n} numbers (as points)")
+        for j, x in enumerate(col):
+            if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
+                raise ValueError(f"schedule.{key}[{j}] = {x!r} is not a finite number")
+        cols[key] = [float(x) for x in col]
+    if any(b <= a for a, b in zip(cols["points"], cols["points"][1:])):
+        raise ValueError(f"schedule.points = {cols['points']!r} must increase")
     gains = []
     for i in range(n):
-        ks = t["ks_N_m_per_rad"][i] if fixed.actuator == "series" else None
-        cs = t["cs_N_m_s_per_rad"][i] if fixed.actuator == "series" else None
-        gains.append(AugmentationGains(float(t["gain"][i]), math.radians(float(t["phase_deg"][i])),
-                                       None if ks is None else float(ks),
-                                       None if cs is None else float(cs), fixed.gyro_lag))
-    return GainSchedule(str(t["variable"]), [float(x) for x in t["points"]], tuple(gains))
+        ks = cols["ks_N_m_per_rad"][i] if fixed.actuator == "series" else None
+        cs = cols["cs_N_m_s_per_rad"][i] if fixed.actuator == "series" else None
+        try:
+            gains.append(AugmentationGains(cols["gain"][i], math.radians(cols["phase_deg"][i]),
+                                           ks, cs, fixed.gyro_lag))
+        except ValueError as exc:
+            raise ValueError(f"schedule node {i}: {exc}") from None
+    return GainSchedule(var, cols["points"], tuple(gains), outside=outside, fixed=fixed)
+
+
+def read_gains(path):
+    """Read a gains file: the fixed set, or the schedule if the file has one.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        TOML file written by :func:`write_gains` (or by hand in that format).
+
+    Returns
+    -------
+    AugmentationGains or GainSchedule
+        The ``[augmentation]`` set, or (with a ``[schedule]`` table) the schedule,
+        whose ``fixed`` is the ``[augmentation]`` set; use
+        :func:`~rotornet_ctrl.augmentation.tuning.gains_at` for the gains at a
+        condition.
+
+    Raises
+    ------
+    ValueError
+        For a missing file, invalid TOML, a missing or unknown key, or a bad value
+        (one line naming the key).
+    """
+    data = _load(path)
+    unknown = set(data) - {"augmentation", "schedule"}
+    if unknown:
+        raise ValueError(f"gains file: unknown table {sorted(unknown)[0]!r}; "
+                         "allowed: augmentation, schedule")
+    if "augmentation" not in data:
+        raise ValueError("gains file: the [augmentation] table is missing")
+    fixed = _fixed(data["augmentation"])
+    if "schedule" not in data:
+        return fixed
+    return _schedule(data["schedule"], fixed)

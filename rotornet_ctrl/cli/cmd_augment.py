@@ -66,6 +66,9 @@ def run(args):
     g = co.gains_from_args(args)
     cond, src = flight_cases.case_condition(args.case, at=args.at, program=args.program,
                                             net_tilt=args.net_tilt, **co.vehicle_changes(args))
+    from rotornet_ctrl.augmentation.tuning import gains_at
+
+    g = gains_at(g, cond)  # a scheduled gains file: its gains at this condition
     res = ap.closed_loop_modes(cond, g)
     out = {"case": args.case}
     co.condition_json(out, cond, src)

@@ -128,6 +128,13 @@ def run(args):
         # read first: a bad file is bad input (ValueError, exit 2) before any work
         gains = read_gains(args.gains)
     cond, src, note = condition_for(args)
+    scheduled = False
+    if gains is not None:
+        from rotornet_ctrl.augmentation.tuning import GainSchedule, gains_at
+
+        # a scheduled gains file: its gains at this condition (one function, gains_at)
+        scheduled = isinstance(gains, GainSchedule)
+        gains = gains_at(gains, cond)
     res = rn.analyse(cond)
     out = {"case": args.case}
     co.condition_json(out, cond, src)
@@ -153,6 +160,7 @@ def run(args):
         unstable = [m.name for m in cla["closed_loop"].unstable]
         out["gains_file"] = str(args.gains)
         out["gains"] = gains_dict(gains)
+        out["gains_scheduled"] = scheduled
     out["eigenvalues"] = pairs(eig)
     out["eigenvalues_complex_form"] = pairs(eig_c)
     out["forms_agree_per_s"] = agree

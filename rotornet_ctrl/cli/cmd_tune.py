@@ -52,7 +52,19 @@ def add_arguments(p):
                    help="keep only the conditions whose hub-locked open loop doubles slower "
                         "than 3.5 s (drops the violent divergence, a design constraint: Fig 37)")
     p.add_argument("--schedule", type=int, default=0, metavar="N",
-                   help="also tune a schedule at N nodes and compare it with the fixed set")
+                   help="also tune a schedule at N nodes (all together, from the fixed "
+                        "optimum), compare it with the fixed set and write it")
+    p.add_argument("--schedule-variable", default="speed_m_s",
+                   choices=("speed_m_s", "dynamic_pressure_Pa", "coning_deg", "spin_rate_rad_s"),
+                   help="scheduling variable read from the flight condition (default speed: "
+                        "q, coning and spin all turn round inside the entry window)")
+    p.add_argument("--hold", action="store_true",
+                   help="with --schedule: tune at the nominal and +-20%% cg heights, add the "
+                        "conditions of a refinement grid where the schedule does worse and "
+                        "re-tune (verification.design_for_entry), then the dense check")
+    p.add_argument("--dense-check", type=int, default=0, metavar="K",
+                   help="check the design (schedule if any, else the fixed set) on K x --points "
+                        "conditions (K >= 5) at the nominal and +-20%% cg heights")
     co.add_program_argument(p)
     co.add_vehicle_arguments(p)
     co.add_fail_unstable_argument(p)
@@ -65,7 +77,12 @@ def run(args):
     from rotornet_ctrl._json import finite_or_null
     from rotornet_ctrl.augmentation import plant as ap
     from rotornet_ctrl.augmentation.gains_file import write_gains
-    from rotornet_ctrl.augmentation.tuning import compare_schedule, tune, tune_schedule
+    from rotornet_ctrl.augmentation.tuning import (
+        compare_schedule,
+        schedule_values,
+        tune,
+        tune_schedule,
+    )
     from rotornet_ctrl.cli._common import emit_json
     from rotornet_ctrl.cli.cmd_augment import gains_json
 
@@ -114,16 +131,51 @@ def run(args):
     schedule = None
     if args.schedule:
         n = len(res.damping_ratio)
-        v.check_range("schedule", args.schedule, 2, n)
-        nodes = sorted({round(k * (n - 1) / (args.schedule - 1)) for k in range(args.schedule)})
-        schedule = tune_schedule(cset.plant, cset.points, nodes, bounds, variable=cset.variable,
-                                 actuator=args.actuator, objective=args.objective)
-        cmp = compare_schedule(cset.plant, cset.points, schedule, res.gains)
+        v.check_range("schedule", args.schedule, 2, max(n, 2))
+        x = np.atleast_1d(schedule_values(cset.condition, args.schedule_variable))
+        nodes = np.unique(np.quantile(x, np.linspace(0.0, 1.0, args.schedule)))
+        sres = tune_schedule(cset.plant, x, nodes, bounds, variable=args.schedule_variable,
+                             fixed=res, actuator=args.actuator, objective=args.objective,
+                             gain_tolerance=args.gain_tolerance,
+                             phase_tolerance=args.phase_tolerance)
+        schedule = sres.schedule
+        if args.hold:
+            from rotornet_ctrl.augmentation.verification import design_for_entry
+
+            ed = design_for_entry(args.case, n_samples=args.points, n_nodes=args.schedule,
+                                  variable=args.schedule_variable, program=args.program,
+                                  net_tilt=args.net_tilt, actuator=args.actuator,
+                                  objective=args.objective, bounds=bounds,
+                                  **co.vehicle_changes(args))
+            sres, schedule = ed.schedule, ed.design
+            out["entry_design"] = {"n_samples": ed.n_samples, "exchanges": ed.exchanges,
+                                   "fixed_dense_check": {
+                                       k: x for k, x in ed.fixed_check.as_dict().items()
+                                       if k != "conditions"}}
+            if not args.dense_check:
+                out["dense_check"] = ed.check.as_dict()
+        cmp = compare_schedule(cset.plant, cset.condition, schedule, res.gains)
         out["schedule"] = {
-            "variable": cset.variable, "points": list(map(float, schedule.points)),
+            "variable": schedule.variable, "points": list(map(float, schedule.points)),
+            "outside": schedule.outside,
             "worst_damping_ratio_scheduled": float(cmp.scheduled_damping_ratio.min()),
             "worst_damping_ratio_fixed": float(cmp.fixed_damping_ratio.min()),
+            "score_scheduled": sres.score, "score_fixed": sres.fixed_score,
+            "all_stable_scheduled": sres.all_stable,
+            "nodes": [],
         }
+        for g_node in schedule.gains:
+            node = {}
+            gains_json(node, g_node)
+            out["schedule"]["nodes"].append(node)
+    if args.dense_check:
+        from rotornet_ctrl.augmentation.verification import dense_check
+
+        v.check_range("dense_check", args.dense_check, 5, 100)
+        design = schedule if schedule is not None else res.gains
+        dc = dense_check(design, args.case, args.dense_check * args.points, program=args.program,
+                         net_tilt=args.net_tilt, **co.vehicle_changes(args))
+        out["dense_check"] = dc.as_dict()
     if args.out:
         write_gains(args.out, res.gains, schedule=schedule,
                     comment=f"rotornet tune {args.case} (net tilt {args.net_tilt}): worst damping ratio "
@@ -146,8 +198,15 @@ def run(args):
               f" / -{math.degrees(m.phase_lag):.1f} deg")
     if "schedule" in out:
         s = out["schedule"]
-        print(f"  schedule ({len(s['points'])} nodes): worst damping {s['worst_damping_ratio_scheduled']:.4f}"
-              f" against fixed {s['worst_damping_ratio_fixed']:.4f}")
+        print(f"  schedule ({len(s['points'])} nodes on {s['variable']}): worst damping "
+              f"{s['worst_damping_ratio_scheduled']:.4f} against fixed "
+              f"{s['worst_damping_ratio_fixed']:.4f} on the tuning samples")
+    if "dense_check" in out:
+        d = out["dense_check"]
+        alpha = d["min_disk_margin_alpha"]
+        print(f"  dense check ({d['n_conditions']} conditions x cg {d['cg_heights_m']} m): "
+              f"worst damping {d['worst_damping_ratio']:.4f}, {d['n_unstable']} unstable"
+              + ("" if alpha is None else f", smallest disk margin alpha {alpha:.3g}"))
     if args.out:
         print(f"  wrote {args.out}")
     return code

@@ -8,7 +8,8 @@ unstable through the spiral alone
 the series spring/damper compliance, and the (k_s, c_s) map at a gain that
 destabilises a higher mode with the stiff actuator.  Then the loop tuned for the
 worst case along the ``cr247-fig17`` entry: worst damping per condition, the
-worst-case table, the tuned-gain loci and a gain schedule against the fixed set.
+worst-case table, the tuned-gain loci, and the scheduled design's dense check
+(nominal and dispersed cg heights, disk margins) against the fixed set.
 """
 
 import math
@@ -175,7 +176,7 @@ def build(outdir, quick):
     from rotornet_ctrl.augmentation import plant as ap
     from rotornet_ctrl.augmentation.gains_file import write_gains
     from rotornet_ctrl.augmentation.maps import tilt_gain_locus
-    from rotornet_ctrl.augmentation.tuning import compare_schedule, tune, tune_schedule
+    from rotornet_ctrl.augmentation.tuning import tune
     from rotornet_ctrl.plots import augmentation as pa
 
     from rotornet_ctrl import flight_cases
@@ -241,15 +242,53 @@ def build(outdir, quick):
     arts.append(Artifact(p, "", "tuned-gain root locus at the worst condition, |A| from 0 to twice "
                          "the tuned value at the tuned phase and compliance"))
 
-    n = len(res.damping_ratio)
-    nodes = [0, n // 2, n - 1] if n >= 3 else list(range(n))
-    sched = tune_schedule(cset.plant, cset.points, nodes, bounds, variable=cset.variable,
-                          actuator="series", coarse=coarse)
-    cmp = compare_schedule(cset.plant, cset.points, sched, res.gains)
-    fig = pa.plot_schedule_comparison(cmp, xlabel="time along cr247-fig17 (s)")
-    p = outdir / "augmentation_schedule.png"
+    # the scheduled design that holds (augmentation.verification): tuned at the
+    # nominal and dispersed cg heights with exchange steps, checked on a dense set
+    from rotornet_ctrl.augmentation.verification import design_for_entry
+
+    ed = design_for_entry("cr247-fig17", n_samples=6 if quick else 24,
+                          n_nodes=3 if quick else 4, exchange_steps=1 if quick else 3,
+                          margins=not quick, bounds=bounds)
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for a, h in enumerate(ed.check.cg_heights_m):
+        ax.plot(ed.check.t_s, ed.check.damping_ratio[a], "-", label=f"schedule, cg {h:.2f} m")
+        ax.plot(ed.fixed_check.t_s, ed.fixed_check.damping_ratio[a], ":",
+                label=f"fixed set, cg {h:.2f} m")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_yscale("symlog", linthresh=1e-3)
+    ax.set_xlabel("time along cr247-fig17 (s)")
+    ax.set_ylabel("worst damping ratio")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    p = outdir / "augmentation_dense_check.png"
     fig.savefig(p, dpi=110)
     plt.close(fig)
-    arts.append(Artifact(p, "", f"gains tuned at {len(nodes)} points and interpolated in time, "
-                         "against the one fixed set"))
+    chk = ed.check
+    verdict_txt = (f"stable at all {chk.stable.size} dense conditions, worst damping "
+                   f"{chk.worst_damping_ratio:.4g}" if chk.all_stable else
+                   f"{chk.n_unstable} of {chk.stable.size} dense conditions unstable, worst "
+                   f"damping {chk.worst_damping_ratio:.4g}")
+    arts.append(Artifact(p, "", f"dense check of the scheduled design ({len(ed.design.points)} "
+                         f"nodes on {ed.design.variable}; tuned on {ed.n_samples} samples, "
+                         f"{ed.exchanges} exchange steps; {ed.n_dense} conditions per cg height "
+                         f"at {', '.join(f'{h:.2f}' for h in chk.cg_heights_m)} m): "
+                         f"{verdict_txt}; the fixed set: {ed.fixed_check.n_unstable} unstable, "
+                         f"worst {ed.fixed_check.worst_damping_ratio:.4g}"))
+    rows = [[r["cg_height_m"], r["t_s"], r["worst_damping_ratio"], r["max_growth_rate_per_s"],
+             int(r["stable"]), r["disk_margin_alpha"], r["disk_gain_margin_factor"],
+             r["disk_phase_margin_deg"], float(ed.fixed_check.damping_ratio[
+                 chk.cg_heights_m.index(r["cg_height_m"]),
+                 int(np.argmin(np.abs(chk.t_s - r["t_s"])))])]
+            for r in chk.as_dict()["conditions"]]
+    arts.append(Artifact(_csv(outdir / "augmentation_dense_check.csv",
+                              ["cg_height_m", "t_s", "worst_damping_ratio", "max_growth_per_s",
+                               "stable", "disk_margin_alpha", "disk_gain_margin_factor",
+                               "disk_phase_margin_deg", "fixed_set_worst_damping_ratio"], rows),
+                         "", "dense check per condition: the verdict, damping, disk margin at the "
+                             "actuator (empty where unstable), and the fixed set's damping"))
+    p = write_gains(outdir / "augmentation_schedule_gains.toml", ed.schedule.fixed.gains,
+                    schedule=ed.design,
+                    comment=f"scheduled design over {ed.description}")
+    arts.append(Artifact(p, "", "the scheduled gains file (rotornet stability --gains reads it; "
+                         "gains_at gives the gains at a condition)"))
     return arts
