@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from rotornet_ctrl.augmentation.gains_file import read_gains, read_schedule, write_gains
+from rotornet_ctrl.augmentation.gains_file import read_gains, write_gains
 from rotornet_ctrl.augmentation.loop import (
     AugmentationGains,
     closed_loop_eigenvalues,
@@ -107,22 +107,100 @@ def test_tune_respects_moment_authority():
     assert res.gains.gain * res.gains.ks <= 2.0e3 * (1 + 1e-9)
 
 
-def test_schedule_interpolates_and_is_no_worse_at_nodes():
-    pts = np.arange(6.0)
-    sched = tune_schedule(SET, pts, [0, 2, 5], BOUNDS, actuator="stiff", coarse=(5, 12, 2, 2))
-    fixed = tune(SET, BOUNDS, actuator="stiff", coarse=(5, 12, 2, 2)).gains
-    cmp = compare_schedule(SET, pts, sched, fixed)
-    assert cmp.scheduled_damping_ratio.shape == (6,)
-    # at a node tuned for itself and its neighbours the schedule is at least as good
-    # at that node as one set tuned for all six conditions, to 1e-6
-    g0 = sched.at(0.0)
-    assert g0 == sched.gains[0]
-    mid = sched.at(1.0)
-    assert min(sched.gains[0].gain, sched.gains[1].gain) <= mid.gain <= max(
-        sched.gains[0].gain, sched.gains[1].gain)
-    with pytest.raises(ValueError, match="time_s"):
-        sched.at(7.0)
-    assert cmp.fixed_damping_ratio.min() <= cmp.scheduled_damping_ratio.max() + 1e-9
+class _Cond:
+    """A stand-in flight condition carrying a speed (m/s) per plant of SET."""
+
+    def __init__(self, speed):
+        self.speed = np.asarray(speed, float)
+
+
+SPEEDS = np.array([7800.0, 7000.0, 6000.0, 5000.0, 4000.0, 3000.0])
+
+
+@pytest.mark.parametrize("actuator", ["stiff", "series"])
+def test_schedule_is_never_worse_than_the_fixed_set_on_its_samples(actuator):
+    fixed = tune(SET, BOUNDS, actuator=actuator, coarse=(5, 12, 3, 3))
+    res = tune_schedule(SET, SPEEDS, 3, BOUNDS, variable="speed_m_s", fixed=fixed,
+                        actuator=actuator)
+    # the start is the fixed set exactly (every node holds it), and every accepted
+    # step raises the worst case: exact inequality, no tolerance
+    assert res.fixed_score == pytest.approx(fixed.score, abs=1e-12)
+    assert res.score >= res.fixed_score
+    assert res.damping_ratio.min() >= res.fixed_damping_ratio.min() - 1e-12
+    cmp = compare_schedule(SET, _Cond(SPEEDS), res.schedule, fixed.gains)
+    np.testing.assert_allclose(cmp.scheduled_damping_ratio, res.damping_ratio, atol=1e-12)
+    # interpolation: at a node the node's gains; between, |A| between its neighbours
+    s = res.schedule
+    assert s.at(float(s.points[0])).gain == pytest.approx(s.gains[0].gain)
+    mid = s.at(0.5 * float(s.points[0] + s.points[1]))
+    assert min(s.gains[0].gain, s.gains[1].gain) <= mid.gain <= max(s.gains[0].gain,
+                                                                      s.gains[1].gain)
+    # outside the nodes: "hold" gives the end node's gains, as the file states
+    assert s.at(1.0e5).gain == pytest.approx(s.gains[-1].gain)
+
+
+def test_gains_at_reads_the_schedule_variable():
+    from rotornet_ctrl.augmentation.tuning import GainSchedule, gains_at
+
+    g1 = AugmentationGains(1.0, 0.2, 1e5, 1e3)
+    g2 = AugmentationGains(2.0, 0.4, 4e5, 4e3)
+    s = GainSchedule("speed_m_s", [1000.0, 3000.0], (g1, g2))
+    g = gains_at(s, _Cond(2000.0))
+    # linear in |A| and phi, log-linear in k_s, c_s: geometric means at the midpoint
+    assert g.gain == pytest.approx(1.5) and g.phase == pytest.approx(0.3)
+    assert g.ks == pytest.approx(2e5) and g.cs == pytest.approx(2e3)
+    assert gains_at(g1, _Cond(2000.0)) is g1
+    with pytest.raises(ValueError, match="speed_m_s"):
+        GainSchedule("speed_m_s", [1000.0, 3000.0], (g1, g2), outside="error").at(5000.0)
+    with pytest.raises(ValueError, match="variable"):
+        GainSchedule("time_s", [1.0], (g1,))
+
+
+def test_eigenvalue_gradient_matches_finite_differences():
+    # d lambda = w^H dF v / (w^H v) against central differences of the roots; the
+    # roots are matched by nearest neighbour.  Step 1e-5 relative: truncation
+    # O(h^2) ~ 1e-10 and roundoff ~ eps |lambda| / h ~ 1e-11 |lambda|, so 1e-5
+    # relative to the largest gradient of the set is a loose, failing-if-wrong bound.
+    from rotornet_ctrl.augmentation.optimise import eigenvalue_gradients
+
+    for lag in (0.0, 0.05):
+        th = np.array([0.7, 0.4, math.log(3e4), math.log(120.0)])
+        w, G = eigenvalue_gradients(SET, th[0], th[1], math.exp(th[2]), math.exp(th[3]), lag)
+        for j in range(4):
+            h = 1e-5 * max(1.0, abs(th[j]))
+            tp, tm = th.copy(), th.copy()
+            tp[j] += h
+            tm[j] -= h
+            wp, _ = closed_loop_eigenvalues(SET, tp[0], tp[1], math.exp(tp[2]), math.exp(tp[3]), lag)
+            wm, _ = closed_loop_eigenvalues(SET, tm[0], tm[1], math.exp(tm[2]), math.exp(tm[3]), lag)
+            for i in range(w.shape[0]):
+                ip = [int(np.argmin(abs(wp[i] - z))) for z in w[i]]
+                im = [int(np.argmin(abs(wm[i] - z))) for z in w[i]]
+                fd = (wp[i][ip] - wm[i][im]) / (2 * h)
+                assert np.max(np.abs(fd - G[i, :, j])) <= 1e-5 * np.max(np.abs(G[i, :, j])) + 1e-9
+    # stiff actuator: dF from a central difference of the matrix, same formula
+    w, G = eigenvalue_gradients(SET, 0.7, 0.4)
+    for j, (dg, dp) in enumerate(((1e-6, 0.0), (0.0, 1e-6))):
+        wp, _ = closed_loop_eigenvalues(SET, 0.7 + dg, 0.4 + dp)
+        wm, _ = closed_loop_eigenvalues(SET, 0.7 - dg, 0.4 - dp)
+        for i in range(w.shape[0]):
+            ip = [int(np.argmin(abs(wp[i] - z))) for z in w[i]]
+            im = [int(np.argmin(abs(wm[i] - z))) for z in w[i]]
+            fd = (wp[i][ip] - wm[i][im]) / 2e-6
+            assert np.max(np.abs(fd - G[i, :, j])) <= 1e-5 * np.max(np.abs(G[i, :, j])) + 1e-9
+
+
+def test_minimax_optimiser_finds_the_kink_of_a_max_min():
+    # max_x min(x, 2 - x) = 1 at x = 1, a kink where both pieces are active:
+    # the LP step lands on it, where a smooth method would oscillate
+    from rotornet_ctrl.augmentation.optimise import maximise_min
+
+    def fun(x):
+        return np.array([x[0], 2.0 - x[0]]), np.array([[1.0], [-1.0]])
+
+    r = maximise_min(fun, [0.1], [-10.0], [10.0], [1.0])
+    assert r["x"][0] == pytest.approx(1.0, abs=1e-9)
+    assert r["value"] == pytest.approx(1.0, abs=1e-9)
 
 
 @pytest.mark.parametrize("gains", [
@@ -139,15 +217,50 @@ def test_gains_file_round_trip_gives_same_closed_loop(tmp_path, gains):
     np.testing.assert_allclose(np.sort_complex(w1), np.sort_complex(w2), rtol=1e-13, atol=1e-13)
 
 
-def test_gains_file_with_schedule(tmp_path):
-    pts = np.arange(6.0)
-    sched = tune_schedule(SET, pts, [0, 5], BOUNDS, actuator="series", coarse=(4, 8, 3, 3))
-    path = write_gains(tmp_path / "g.toml", sched.gains[0], schedule=sched)
-    back = read_schedule(path)
-    np.testing.assert_array_equal(back.points, sched.points)
-    for a, b in zip(back.gains, sched.gains, strict=True):
+@pytest.mark.parametrize("actuator", ["stiff", "series"])
+def test_gains_file_with_schedule_round_trip(tmp_path, actuator):
+    fixed = tune(SET, BOUNDS, actuator=actuator, coarse=(4, 8, 3, 3))
+    res = tune_schedule(SET, SPEEDS, 3, BOUNDS, fixed=fixed, actuator=actuator, maxiter=40)
+    path = write_gains(tmp_path / "g.toml", fixed.gains, schedule=res.schedule)
+    back = read_gains(path)
+    np.testing.assert_array_equal(back.points, res.schedule.points)
+    assert back.variable == "speed_m_s" and back.outside == "hold"
+    assert back.fixed.gain == fixed.gains.gain
+    for a, b in zip(back.gains, res.schedule.gains, strict=True):
         assert a.gain == b.gain and a.ks == b.ks and a.cs == b.cs
         assert a.phase == pytest.approx(b.phase, abs=1e-15)
+    # the same closed loop at every sample from the file as from the tuner
+    cmp1 = compare_schedule(SET, _Cond(SPEEDS), res.schedule, fixed.gains)
+    cmp2 = compare_schedule(SET, _Cond(SPEEDS), back, back.fixed)
+    np.testing.assert_allclose(cmp1.scheduled_damping_ratio, cmp2.scheduled_damping_ratio,
+                               rtol=1e-12, atol=1e-14)
+
+
+_FIX = "[augmentation]\nactuator = \"stiff\"\ngain = 1.0\nphase_deg = 90.0\n"
+
+
+@pytest.mark.parametrize("table, word", [
+    ("variable = \"time_s\"\npoints = [1.0]\ngain = [1.0]\nphase_deg = [0.0]\n", "variable"),
+    ("variable = \"speed_m_s\"\npoints = [1.0, 2.0]\ngain = [1.0]\nphase_deg = [0.0, 0.0]\n",
+     "schedule.gain"),
+    ("variable = \"speed_m_s\"\npoints = [2.0, 1.0]\ngain = [1.0, 1.0]\nphase_deg = [0.0, 0.0]\n",
+     "increase"),
+    ("variable = \"speed_m_s\"\npoints = [1.0]\ngain = [\"x\"]\nphase_deg = [0.0]\n",
+     "schedule.gain"),
+    ("variable = \"speed_m_s\"\npoints = [1.0]\ngain = [-1.0]\nphase_deg = [0.0]\n", "node 0"),
+    ("variable = \"speed_m_s\"\npoints = [1.0]\ngain = [1.0]\n", "phase_deg"),
+    ("variable = \"speed_m_s\"\npoints = [1.0]\ngain = [1.0]\nphase_deg = [0.0]\nfoo = 1\n",
+     "foo"),
+    ("variable = \"speed_m_s\"\noutside = \"wrap\"\npoints = [1.0]\ngain = [1.0]\n"
+     "phase_deg = [0.0]\n", "outside"),
+    ("variable = \"speed_m_s\"\npoints = []\ngain = []\nphase_deg = []\n", "points"),
+])
+def test_bad_schedule_table_is_one_line_error(tmp_path, table, word):
+    p = tmp_path / "bad.toml"
+    p.write_text(_FIX + "[schedule]\n" + table)
+    with pytest.raises(ValueError, match=word) as exc:
+        read_gains(p)
+    assert "\n" not in str(exc.value)
 
 
 @pytest.mark.parametrize("text, word", [

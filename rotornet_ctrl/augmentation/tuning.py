@@ -255,8 +255,12 @@ class _Problem:
     def gains(self, th):
         th = np.asarray(th, float)
         if self.series:
-            return AugmentationGains(float(th[0]), float(th[1]), float(math.exp(th[2])),
-                                     float(math.exp(th[3])), self.bounds.gyro_lag)
+            # exp(log(bound)) can miss the bound by an ulp: put it back on the range
+            # (the search variable itself never leaves its bounds)
+            ks = min(max(math.exp(th[2]), self.bounds.ks_range[0]), self.bounds.ks_range[1])
+            cs = min(max(math.exp(th[3]), self.bounds.cs_range[0]), self.bounds.cs_range[1])
+            return AugmentationGains(float(th[0]), float(th[1]), float(ks), float(cs),
+                                     self.bounds.gyro_lag)
         return AugmentationGains(float(th[0]), float(th[1]), None, None, self.bounds.gyro_lag)
 
 
