@@ -43,6 +43,10 @@ name                       what it is
 ``tilt_gain_locus``        roots against |A| at one phase (``GainLocus``, Fig 38 loci)
 ``condition_set``          flight conditions along an entry, for tuning
 ``TuningBounds``, ``tune`` worst-case tuning of the gains (``TuneResult``)
+``tune_schedule``          a gain schedule, warm-started from the fixed optimum
+``gains_at``               the gains of a design (fixed or scheduled) at a condition
+``design_for_entry``       scheduled design along an entry, with its dense check
+``entry_answer``           can a schedule stabilise an entry window? (or the bound)
 =========================  ==============================================================
 
 Result objects have a ``.plot(ax=None)`` in python-control's style (matplotlib is
@@ -83,6 +87,10 @@ _EXPORTS = {
     "tilt_gain_locus": ("rotornet_ctrl.augmentation.maps", "tilt_gain_locus"),
     "TuningBounds": ("rotornet_ctrl.augmentation.tuning", "TuningBounds"),
     "tune": ("rotornet_ctrl.augmentation.tuning", "tune"),
+    "tune_schedule": ("rotornet_ctrl.augmentation.tuning", "tune_schedule"),
+    "gains_at": ("rotornet_ctrl.augmentation.tuning", "gains_at"),
+    "design_for_entry": ("rotornet_ctrl.augmentation.verification", "design_for_entry"),
+    "entry_answer": ("rotornet_ctrl.augmentation.verification", "entry_answer"),
 }
 
 __all__ = ["__version__", *_EXPORTS]

@@ -6,8 +6,11 @@ Measures (medians of repeated runs):
   (stiff actuator; eigen-solves with eigenvectors + branch tracking), target < 5 s;
 * the same map's bare eigenvalues (no tracking), and bare ``numpy.linalg.eigvals`` on
   the same stack, for the ratio;
-* a full ``tune`` (coarse grid + Nelder-Mead + margins) over 20 flight conditions
-  along the ``cr247-fig17`` trajectory, series actuator, target < 60 s.
+* a full ``tune`` (coarse grid + minimax SLP from 3 starts + margins) over 20 flight
+  conditions along the ``cr247-fig17`` trajectory, series actuator, target < 60 s;
+* with ``--schedule``: the scheduled design that holds over the window
+  (``verification.design_for_entry``: 24 samples at 3 cg heights, 4 nodes, exchange
+  steps, dense check at 5x with disk margins), once, target < 5 min.
 
 ``--plant reference`` runs the same on the closed-form test plant instead (no
 dynamics model needed).  The machine is shared: the load average is printed.
@@ -34,6 +37,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--plant", choices=("rotornet", "reference"), default="rotornet")
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--schedule", action="store_true", help="also time the scheduled design")
     args = ap.parse_args(argv)
 
     from rotornet_ctrl.augmentation.loop import closed_loop_matrix, stack_plants
@@ -80,6 +84,18 @@ def main(argv=None):
           f"{t_eig:.3f} s; map / bare eigvals = {t_map / t_eig:.1f}")
     print(f"tune over {many.batch_shape[0]} conditions (series): median {t_tune:.2f} s  (target < 60 s); "
           f"{res.n_evaluations} local evaluations; worst damping {res.worst_damping_ratio:.4f}")
+    if args.schedule and args.plant == "rotornet":
+        from rotornet_ctrl.augmentation.verification import design_for_entry
+
+        t0 = time.perf_counter()
+        ed = design_for_entry("cr247-fig17")
+        t_s = time.perf_counter() - t0
+        print(f"scheduled design over the cr247-fig17 window: {t_s:.1f} s (target < 300 s); "
+              f"{ed.n_samples} samples after {ed.exchanges} exchange steps, dense check "
+              f"{ed.n_dense} x {len(ed.check.cg_heights_m)} cg heights: worst damping "
+              f"{ed.check.worst_damping_ratio:.4f}, {ed.check.n_unstable} unstable "
+              f"(fixed set {ed.fixed_check.worst_damping_ratio:.4f}, "
+              f"{ed.fixed_check.n_unstable} unstable)")
 
 
 if __name__ == "__main__":
