@@ -26,7 +26,12 @@ Submodules (import what you need):
     Fig 38/39 maps, root loci against the hub-tilt gain |A| (``tilt_gain_locus``),
     gain and phase margins.
 ``tuning``
-    worst-case tuning over a set of flight conditions, gain schedules.
+    worst-case tuning over a set of flight conditions, gain schedules, ``gains_at``.
+``optimise``
+    eigenvalue gradients (left/right eigenvectors) and the minimax trust-region SLP.
+``verification``
+    dense check along an entry (dispersed cg, disk margins), the scheduled design
+    that holds, the answer at a vehicle.
 ``findings``
     the report's three qualitative findings, measured.
 ``gains_file``
@@ -76,20 +81,20 @@ Along the whole entry window (1 g to half the peak deceleration after it, 12
 points) the rigid-tilt vehicle with the cg 0.5 m aft also has the violent
 divergence of Fig 37 at peak coning (t = 59.6-70.9 s, 26-33 deg coning;
 open-loop growth up to 4.7 1/s at the 12 points, 4.9 1/s sampled finely), and there the
-loop can do what it could not with flap-only tilt: a bounded loop (|A| <= 3) brings
-every condition below 0.05 1/s.  ``rotornet tune cr247-fig17`` (series actuator,
-damping objective) gives |A| = 3.0 (the bound), phi = -1.1 deg, k_s = 2.0e6 N m/rad,
-c_s = 2.0e5 N m s/rad (the bound), worst damping ratio -0.0011 (growth +0.018 1/s at
-t = 61.5 s, +0.0016 1/s at 91.5 s): not stable everywhere.  With
-``--objective real_part`` the tuner finds |A| = 3.0, phi = -1.7 deg, k_s = 1.25e6,
-c_s = 5.8e4, stable at all 12 points (worst damping 2.5e-5) but with no margins
-to speak of (gain x1.08 / /1.06, phase +0.14 / -0.002 deg), and unstable between
-them (+0.011 1/s at t = 62.4 s on a 24-point set).  A 25 x 36 x 9 x 9 grid's best
-largest growth over the 12 points is +0.003 1/s.  So no single gain set found
-stabilises every condition robustly; ``--mild-only`` (dropping the two points past
-the boundary) does not help the damping-objective tuner (worst -0.0024).  With
-flap-only tilt the divergence is beyond any bounded gain (worst damping -0.70 at
-56.2 s, growth 16.6 1/s).
+loop can do what it could not with flap-only tilt.  ``rotornet tune cr247-fig17``
+(series actuator, damping objective, 12 points; the minimax search of
+:mod:`~rotornet_ctrl.augmentation.optimise` from the coarse grid) gives |A| = 2.36,
+phi = -5.6 deg, k_s = 3.2e5 N m/rad, c_s = 1.5e4 N m s/rad, worst damping ratio +0.0040,
+stable at all 12 points (Nelder-Mead, before it, stopped at -0.0023 with 8 of 12
+unstable), margins gain x1.06 / /1.24, phase +0.9 / -0.4 deg.  ``--objective
+real_part``: stable at all 12, worst damping 1.9e-4, phase margin 0.005 deg.
+``--mild-only`` (dropping the two points past the boundary): +0.0060 over 10.  With
+flap-only tilt the divergence is beyond any bounded gain (worst damping -0.65 at
+76.6 s, growth 17.5 1/s at |A| = 3).  A fixed set stable at its samples is not stable
+between them and at dispersed cg heights; the speed-scheduled design of
+:mod:`~rotornet_ctrl.augmentation.verification` is (``entry_answer``: stable at all
+140 dense conditions x cg 0.4/0.5/0.6 m, worst damping +0.0046, where a fixed set
+tuned over the same samples leaves 56 unstable).
 """
 
 __all__ = []
