@@ -83,3 +83,35 @@ def test_tune_writes_a_schedule_that_stability_reads(tmp_path, capsys):
     d2 = json.loads(capsys.readouterr().out)
     assert d2["gains_scheduled"] is True
     assert code == 0
+
+
+def test_entry_answer_bounds_an_unreachable_window():
+    # |A| <= 1e-4 cannot touch the spiral and the divergence: the answer must say
+    # "not stabilised", and its single-condition bound, started also from the
+    # design's own gains there, is never below the design's damping at that point
+    from rotornet_ctrl.augmentation.tuning import TuningBounds
+    from rotornet_ctrl.augmentation.verification import entry_answer
+
+    cs = ap.condition_set(CASE, n_points=3)
+    b0 = ap.default_bounds(cs.condition)
+    tiny = TuningBounds(1e-4, b0.ks_range, b0.cs_range)
+    a = entry_answer(CASE, n_samples=3, starts=2, sweep_factors=(1.0,), cg_dispersion=(),
+                     exchange_steps=0, margins=False, bounds=tiny)
+    assert not a.stabilised
+    assert a.design.check.n_unstable > 0
+    assert a.bound_damping_ratio >= a.design.check.worst_damping_ratio - 1e-12
+    assert a.bound_damping_ratio < 0  # the open loop's instability is beyond 1e-4 rad/rad
+    assert isinstance(a.bound_mode, str) and a.bound_mode
+    assert len(a.sweep) == 1
+
+
+@pytest.mark.parametrize("argv, word", [
+    (["--hold"], "--schedule"),
+    (["--dense-check", "2"], "dense_check"),
+])
+def test_tune_bad_new_options(capsys, argv, word):
+    from rotornet_ctrl.cli import main
+
+    assert main(["tune", CASE, "--points", "3", *argv]) == 2
+    err = capsys.readouterr().err
+    assert word in err and err.count("\n") == 1

@@ -390,7 +390,7 @@ def _grid(plant, bounds, series, objective, coarse, gf, po):
 
 
 def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7, 7),
-         maxiter=300, gain_tolerance=1.0, phase_tolerance=0.0, starts=3):
+         maxiter=300, gain_tolerance=1.0, phase_tolerance=0.0, starts=3, extra_starts=()):
     """Tune one fixed gain set for the worst case over a set of flight conditions.
 
     Parameters
@@ -418,6 +418,9 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
         Robustness in phase (rad, >= 0): scored also at phi +- phase_tolerance.
     starts : int
         Local searches, from the best ``starts`` grid points; the best result wins.
+    extra_starts : sequence of AugmentationGains
+        Further starts (e.g. a design to be beaten: the result is then at least as
+        good as each of them, within the bounds).
 
     Returns
     -------
@@ -448,6 +451,13 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
         x0 = theta.reshape(-1, prob.p)[k]
         r = _solve(prob, W, x0[None, :], maxiter)
         runs.append((r, x0, float(flat[k])))
+    for g0 in extra_starts:
+        if g0.actuator != actuator:
+            raise ValueError(f"extra start {g0!r} is not a {actuator!r}-actuator gain set")
+        x0 = np.array([g0.gain, g0.phase] + ([math.log(g0.ks), math.log(max(g0.cs, 1e-300))]
+                                             if series else []))
+        r = _solve(prob, W, x0[None, :], maxiter)
+        runs.append((r, x0, -math.inf))
     best, x0, coarse_score = max(runs, key=lambda t: t[0]["value"])
     # the best grid point's own score (the first start) is the global start's
     coarse_score = float(flat[order[0]])

@@ -315,7 +315,8 @@ def _stack_sets(sets, variable):
 def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VARIABLE,
                      cg_dispersion=CG_DISPERSION, dense_factor=DENSE_FACTOR, program=None,
                      net_tilt="rigid", actuator="series", objective="damping", bounds=None,
-                     exchange_steps=3, margins=True, **vehicle_changes):
+                     exchange_steps=3, margins=True, gain_tolerance=1.0, phase_tolerance=0.0,
+                     **vehicle_changes):
     """Tune a fixed set and a schedule along a case's entry and check them densely.
 
     Parameters
@@ -343,6 +344,9 @@ def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VA
         does worse than on its samples are added and the schedule re-tuned.
     margins : bool
         Disk margins in the dense check.
+    gain_tolerance, phase_tolerance : float
+        Robustness of the tuning (factor, rad), as in
+        :func:`~rotornet_ctrl.augmentation.tuning.tune`.
 
     Returns
     -------
@@ -352,16 +356,17 @@ def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VA
 
     n_samples = int(v.check_range("n_samples", n_samples, 2, 500))
     dense_factor = int(v.check_range("dense_factor", dense_factor, 5, 100))
+    rob = {"gain_tolerance": gain_tolerance, "phase_tolerance": phase_tolerance}
     heights = _cg_heights(case, net_tilt, cg_dispersion, vehicle_changes)
     sets = _condition_sets(case, n_samples, heights, program, net_tilt, vehicle_changes)
     if bounds is None:
         bounds = ap.default_bounds(sets[0].condition)
     plant, x = _stack_sets(sets, variable)
-    fixed = tune(plant, bounds, actuator=actuator, objective=objective)
+    fixed = tune(plant, bounds, actuator=actuator, objective=objective, **rob)
     xs = np.sort(np.atleast_1d(schedule_values(sets[0].condition, variable)))
     nodes = np.unique(np.quantile(xs, np.linspace(0.0, 1.0, int(n_nodes))))
     sched = tune_schedule(plant, x, nodes, bounds, variable=variable, fixed=fixed,
-                          actuator=actuator, objective=objective)
+                          actuator=actuator, objective=objective, **rob)
     # exchange: a refinement grid (3x, offset from the dense check's) between samples
     refine = _condition_sets(case, 3 * n_samples + 1, heights, program, net_tilt,
                              vehicle_changes)
@@ -380,10 +385,10 @@ def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VA
                              + [s.plant.take(i) for _, s, i in add])
         x = np.concatenate([x, [float(schedule_values(s.condition.take(i), variable))
                                 for _, s, i in add]])
-        fixed = tune(plant, bounds, actuator=actuator, objective=objective)
+        fixed = tune(plant, bounds, actuator=actuator, objective=objective, **rob)
         # re-tuned from the fixed optimum of the enlarged samples (never worse than it)
         sched = tune_schedule(plant, x, nodes, bounds, variable=variable, fixed=fixed,
-                              actuator=actuator, objective=objective)
+                              actuator=actuator, objective=objective, **rob)
         steps += 1
     n_dense = dense_factor * int(plant.batch_shape[0] // len(heights) + 1)
     check = dense_check(sched.schedule, case, n_dense, heights, program, net_tilt, margins,
@@ -405,7 +410,11 @@ class EntryAnswer:
         The schedule is stable with positive worst damping on the whole dense check.
     bound_damping_ratio : float or None
         If not: the best worst damping reached at the dense check's worst condition
-        alone, from ``starts`` starts (an upper bound for any schedule there).
+        alone, from ``starts`` grid starts and the design's own gains there.  Any
+        schedule gives that condition one gain set, so no schedule does better there
+        than the best single-condition gains: the bound is as good as the local
+        searches from those starts find (a best found, not a certificate of the
+        global optimum).
     bound_t_s, bound_cg_height_m : float or None
         Where.
     bound_mode : str or None
@@ -470,13 +479,17 @@ def entry_answer(case="cr247-fig17", n_samples=24, starts=12, sweep_factors=(0.5
     veh_changes = {k: x for k, x in design_kwargs.items()
                    if k not in ("n_nodes", "variable", "cg_dispersion", "dense_factor",
                                 "program", "net_tilt", "actuator", "objective", "bounds",
-                                "exchange_steps", "margins")}
+                                "exchange_steps", "margins", "gain_tolerance",
+                                "phase_tolerance")}
     prog = design_kwargs.get("program")
     nt = design_kwargs.get("net_tilt", "rigid")
     cs = ap.condition_set(case, n_points=d.n_dense, program=prog, net_tilt=nt,
                           **{**veh_changes, "cg_height": h}).subset([int(i)])
-    b = ap.default_bounds(cs.condition)
-    r = tune(cs.plant, b, starts=starts)
+    b = design_kwargs.get("bounds") or ap.default_bounds(cs.condition)
+    act = design_kwargs.get("actuator", "series")
+    # the design's own gains there are a start too, so the bound is never below them
+    r = tune(cs.plant, b, actuator=act, starts=starts,
+             extra_starts=(gains_at(d.design, cs.condition.take(0)),))
     cl = ap.closed_loop_modes(cs.condition.take(0), r.gains)
     mode = min(cl.modes, key=lambda m: m.damping_ratio).name
     sweep = []
@@ -484,7 +497,7 @@ def entry_answer(case="cr247-fig17", n_samples=24, starts=12, sweep_factors=(0.5
     for f in sweep_factors:
         c2 = ap.condition_set(case, n_points=d.n_dense, program=prog, net_tilt=nt,
                               **{**veh_changes, "cg_height": h0 * f}).subset([int(i)])
-        sweep.append((h0 * f, tune(c2.plant, ap.default_bounds(c2.condition),
+        sweep.append((h0 * f, tune(c2.plant, b, actuator=act,
                                    starts=starts).worst_damping_ratio))
     return EntryAnswer(d, False, r.worst_damping_ratio, float(d.check.t_s[i]), h, mode,
                        tuple(sweep))

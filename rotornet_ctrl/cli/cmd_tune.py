@@ -89,6 +89,10 @@ def run(args):
     from rotornet_ctrl.cli import _case_options as co
 
     v.check_range("points", args.points, 1, 500)
+    if args.dense_check:
+        v.check_range("dense_check", args.dense_check, 5, 100)
+    if args.hold and not args.schedule:
+        raise ValueError("--hold tunes a schedule: give --schedule N (N >= 2) with it")
     cset = ap.condition_set(args.case, n_points=args.points, program=args.program,
                             net_tilt=args.net_tilt, **co.vehicle_changes(args))
     if args.mild_only:
@@ -134,11 +138,6 @@ def run(args):
         v.check_range("schedule", args.schedule, 2, max(n, 2))
         x = np.atleast_1d(schedule_values(cset.condition, args.schedule_variable))
         nodes = np.unique(np.quantile(x, np.linspace(0.0, 1.0, args.schedule)))
-        sres = tune_schedule(cset.plant, x, nodes, bounds, variable=args.schedule_variable,
-                             fixed=res, actuator=args.actuator, objective=args.objective,
-                             gain_tolerance=args.gain_tolerance,
-                             phase_tolerance=args.phase_tolerance)
-        schedule = sres.schedule
         if args.hold:
             from rotornet_ctrl.augmentation.verification import design_for_entry
 
@@ -146,6 +145,8 @@ def run(args):
                                   variable=args.schedule_variable, program=args.program,
                                   net_tilt=args.net_tilt, actuator=args.actuator,
                                   objective=args.objective, bounds=bounds,
+                                  gain_tolerance=args.gain_tolerance,
+                                  phase_tolerance=args.phase_tolerance,
                                   **co.vehicle_changes(args))
             sres, schedule = ed.schedule, ed.design
             out["entry_design"] = {"n_samples": ed.n_samples, "exchanges": ed.exchanges,
@@ -154,6 +155,12 @@ def run(args):
                                        if k != "conditions"}}
             if not args.dense_check:
                 out["dense_check"] = ed.check.as_dict()
+        else:
+            sres = tune_schedule(cset.plant, x, nodes, bounds, variable=args.schedule_variable,
+                                 fixed=res, actuator=args.actuator, objective=args.objective,
+                                 gain_tolerance=args.gain_tolerance,
+                                 phase_tolerance=args.phase_tolerance)
+            schedule = sres.schedule
         cmp = compare_schedule(cset.plant, cset.condition, schedule, res.gains)
         out["schedule"] = {
             "variable": schedule.variable, "points": list(map(float, schedule.points)),
@@ -171,7 +178,6 @@ def run(args):
     if args.dense_check:
         from rotornet_ctrl.augmentation.verification import dense_check
 
-        v.check_range("dense_check", args.dense_check, 5, 100)
         design = schedule if schedule is not None else res.gains
         dc = dense_check(design, args.case, args.dense_check * args.points, program=args.program,
                          net_tilt=args.net_tilt, **co.vehicle_changes(args))
