@@ -403,11 +403,12 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
         Series compliance (tunes |A|, phi, k_s, c_s) or stiff actuator (|A|, phi).
     objective : {"damping", "real_part"}
         Maximise the worst damping ratio, or minimise the largest real part (1/s).
-    coarse : tuple of int
+    coarse : tuple of int or None
         Grid sizes (|A|, phi, k_s, c_s) of the global start; the last two are
         ignored for the stiff actuator.  |A| from gain_max/n up (0 excluded:
         the open loop needs no tuning), phi over a full turn, k_s and c_s
-        log-spaced over their ranges.
+        log-spaced over their ranges.  None: no grid, only ``extra_starts``
+        (a re-tuning from a known design).
     maxiter : int
         Step limit of each local (minimax SLP) search.
     gain_tolerance : float
@@ -440,31 +441,34 @@ def tune(plant, bounds, actuator="series", objective="damping", coarse=(9, 16, 7
     starts = int(v.check_range("starts", starts, 1, 1000))
     series = actuator == "series"
     gtol, ptol, gf, po = _perturbations(gain_tolerance, phase_tolerance)
-    scores, theta = _grid(plant, bounds, series, objective, coarse, gf, po)
-    flat = scores.reshape(-1)
-    order = np.argsort(-flat, kind="stable")[:starts]
-    order = order[np.isfinite(flat[order])]
     prob = _Problem(plant, bounds, series, objective, gf, po)
     W = np.ones((prob.n, 1))
     runs = []
-    for k in order:
-        x0 = theta.reshape(-1, prob.p)[k]
-        r = _solve(prob, W, x0[None, :], maxiter)
-        runs.append((r, x0, float(flat[k])))
+    if coarse is not None:
+        scores, theta = _grid(plant, bounds, series, objective, coarse, gf, po)
+        flat = scores.reshape(-1)
+        order = np.argsort(-flat, kind="stable")[:starts]
+        order = order[np.isfinite(flat[order])]
+        for k in order:
+            x0 = theta.reshape(-1, prob.p)[k]
+            r = _solve(prob, W, x0[None, :], maxiter)
+            runs.append((r, x0, float(flat[k])))
+    elif not extra_starts:
+        raise ValueError("coarse = None needs extra_starts (a design to start from)")
     for g0 in extra_starts:
         if g0.actuator != actuator:
             raise ValueError(f"extra start {g0!r} is not a {actuator!r}-actuator gain set")
         x0 = np.array([g0.gain, g0.phase] + ([math.log(g0.ks), math.log(max(g0.cs, 1e-300))]
                                              if series else []))
         r = _solve(prob, W, x0[None, :], maxiter)
-        runs.append((r, x0, -math.inf))
-    best, x0, coarse_score = max(runs, key=lambda t: t[0]["value"])
-    # the best grid point's own score (the first start) is the global start's
-    coarse_score = float(flat[order[0]])
+        runs.append((r, x0, float(r["start_value"])))
+    best = max(runs, key=lambda t: t[0]["value"])[0]
+    # the global start: the best grid point (or, without a grid, the first extra start)
+    _, x_start, coarse_score = runs[0]
     x = best["x"]
     gains = prob.gains(x)
     gains = gains.replace(phase=float(math.remainder(gains.phase, 2.0 * math.pi)))
-    coarse_gains = prob.gains(theta.reshape(-1, prob.p)[order[0]])
+    coarse_gains = prob.gains(x_start)
     zeta, growth = evaluate(plant, gains)
     zeta = np.atleast_1d(zeta)
     growth = np.atleast_1d(growth)

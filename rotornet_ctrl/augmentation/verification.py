@@ -385,7 +385,9 @@ def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VA
                              + [s.plant.take(i) for _, s, i in add])
         x = np.concatenate([x, [float(schedule_values(s.condition.take(i), variable))
                                 for _, s, i in add]])
-        fixed = tune(plant, bounds, actuator=actuator, objective=objective, **rob)
+        # the fixed optimum of the enlarged samples, re-tuned from the previous one
+        fixed = tune(plant, bounds, actuator=actuator, objective=objective, coarse=None,
+                     extra_starts=(fixed.gains,), **rob)
         # re-tuned from the fixed optimum of the enlarged samples (never worse than it)
         sched = tune_schedule(plant, x, nodes, bounds, variable=variable, fixed=fixed,
                               actuator=actuator, objective=objective, **rob)
