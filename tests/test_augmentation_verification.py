@@ -115,3 +115,36 @@ def test_tune_bad_new_options(capsys, argv, word):
     assert main(["tune", CASE, "--points", "3", *argv]) == 2
     err = capsys.readouterr().err
     assert word in err and err.count("\n") == 1
+
+
+def test_eigenvalue_and_damping_gradients_on_the_rotornet_model():
+    # the 8-DOF model along the entry (3 conditions, series loop): d lambda from the
+    # left/right eigenvectors against central differences of the roots (step 1e-5
+    # relative; measured agreement ~1e-8 of the largest gradient, bound 1e-6), and the
+    # least-damped root's d zeta (what the tuner's LP uses): 1e-4 relative plus the
+    # difference's roundoff: roots good to ~1e-14 (some 50 eps) of the largest
+    # (|lambda| ~ 600 1/s), so zeta to ~1e-14 max|lambda| / |lambda_k|, over 2h (for
+    # the slow spiral-like root, 5e-6 against a derivative of 3e-5; seen: 2e-8)
+    from rotornet_ctrl.augmentation.loop import closed_loop_eigenvalues, damping_ratio
+    from rotornet_ctrl.augmentation.optimise import eigenvalue_gradients, score_gradients
+
+    pl = ap.condition_set(CASE, n_points=3).plant
+    th = np.array([1.5, 0.3, math.log(4e5), math.log(2e4)])
+    w, G = eigenvalue_gradients(pl, th[0], th[1], math.exp(th[2]), math.exp(th[3]))
+    z, dz = score_gradients(w, G, "damping")
+    for j in range(4):
+        h = 1e-5 * max(1.0, abs(th[j]))
+        tp, tm = th.copy(), th.copy()
+        tp[j] += h
+        tm[j] -= h
+        wp, _ = closed_loop_eigenvalues(pl, tp[0], tp[1], math.exp(tp[2]), math.exp(tp[3]))
+        wm, _ = closed_loop_eigenvalues(pl, tm[0], tm[1], math.exp(tm[2]), math.exp(tm[3]))
+        for i in range(w.shape[0]):
+            ip = [int(np.argmin(abs(wp[i] - x))) for x in w[i]]
+            im = [int(np.argmin(abs(wm[i] - x))) for x in w[i]]
+            fd = (wp[i][ip] - wm[i][im]) / (2 * h)
+            assert np.max(np.abs(fd - G[i, :, j])) <= 1e-6 * np.max(np.abs(G[i, :, j]))
+            k = int(np.argmin(z[i]))
+            fdz = (damping_ratio(wp[i][ip[k]]) - damping_ratio(wm[i][im[k]])) / (2 * h)
+            noise = 1e-14 * np.abs(w[i]).max() / abs(w[i][k]) / h
+            assert float(fdz) == pytest.approx(float(dz[i, k, j]), rel=1e-4, abs=noise)

@@ -286,9 +286,11 @@ class EntryDesign:
     fixed_check : DenseCheck
         Dense check of the fixed set (same conditions).
     n_samples : int
-        Tuning samples along the window (per cg height), after the exchange steps.
+        Tuning samples in all (every cg height), after the exchange steps.
     n_dense : int
-        Dense-check conditions along the window (per cg height).
+        Dense-check conditions along the window (per cg height): ``dense_factor``
+        x ``n_samples`` asked, fewer if the trajectory has fewer samples in the
+        window (then every one of them).
     exchanges : int
         Exchange steps taken (conditions added from a separate refinement grid).
     description : str
@@ -392,13 +394,16 @@ def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VA
         sched = tune_schedule(plant, x, nodes, bounds, variable=variable, fixed=fixed,
                               actuator=actuator, objective=objective, **rob)
         steps += 1
-    n_dense = dense_factor * int(plant.batch_shape[0] // len(heights) + 1)
-    check = dense_check(sched.schedule, case, n_dense, heights, program, net_tilt, margins,
-                        **vehicle_changes)
-    fcheck = dense_check(fixed.gains, case, n_dense, heights, program, net_tilt, False,
-                         **vehicle_changes)
+    # dense_factor x the samples asked for; the trajectory's own samples limit it (the
+    # cr247-fig17 window holds 121, all of them used from 24 x 5 up): n_dense is what
+    # the check got
+    check = dense_check(sched.schedule, case, dense_factor * n_samples, heights, program,
+                        net_tilt, margins, **vehicle_changes)
+    fcheck = dense_check(fixed.gains, case, dense_factor * n_samples, heights, program,
+                         net_tilt, False, **vehicle_changes)
     return EntryDesign(fixed, sched, sched.schedule, check, fcheck,
-                       int(plant.batch_shape[0]), n_dense, steps, sets[0].description)
+                       int(plant.batch_shape[0]), int(check.t_s.size), steps,
+                       sets[0].description)
 
 
 @dataclasses.dataclass(frozen=True)
