@@ -93,7 +93,7 @@ flap-only tilt the divergence is beyond any bounded gain (worst damping -0.65 at
 76.6 s, growth 17.5 1/s at |A| = 3).  A fixed set stable at its samples is not stable
 between them and at dispersed cg heights; the speed-scheduled design of
 :mod:`~rotornet_ctrl.augmentation.verification` is (``entry_answer``: stable at all
-140 dense conditions x cg 0.4/0.5/0.6 m, worst damping +0.0046, where a fixed set
+120 dense conditions x cg 0.4/0.5/0.6 m, worst damping +0.0046, where a fixed set
 tuned over the same samples leaves 56 unstable).
 """
 
