@@ -47,6 +47,10 @@ name                       what it is
 ``trim_angle_of_attack``   trim incidence from a cg offset, hub tilt or moment source
 ``simulate_lifting``       a case flown in 3-DOF over a sphere with lift (``LiftingResult``)
 ``fly_guided``             a case flown with its [guidance] (equilibrium glide)
+``tune_schedule``          a gain schedule, warm-started from the fixed optimum
+``gains_at``               the gains of a design (fixed or scheduled) at a condition
+``design_for_entry``       scheduled design along an entry, with its dense check
+``entry_answer``           can a schedule stabilise an entry window? (or the bound)
 =========================  ==============================================================
 
 Result objects have a ``.plot(ax=None)`` in python-control's style (matplotlib is
@@ -94,6 +98,10 @@ _EXPORTS = {
     "trim_angle_of_attack": ("rotornet_ctrl.aero.trim", "trim_angle_of_attack"),
     "simulate_lifting": ("rotornet_ctrl.entry.lifting", "simulate_lifting"),
     "fly_guided": ("rotornet_ctrl.guidance.glide", "fly_case"),
+    "tune_schedule": ("rotornet_ctrl.augmentation.tuning", "tune_schedule"),
+    "gains_at": ("rotornet_ctrl.augmentation.tuning", "gains_at"),
+    "design_for_entry": ("rotornet_ctrl.augmentation.verification", "design_for_entry"),
+    "entry_answer": ("rotornet_ctrl.augmentation.verification", "entry_answer"),
 }
 
 __all__ = ["__version__", *_EXPORTS]

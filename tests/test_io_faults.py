@@ -21,7 +21,7 @@ from pathlib import Path
 import pytest
 
 from rotornet_ctrl import _io
-from rotornet_ctrl.augmentation.gains_file import read_gains, read_schedule, write_gains
+from rotornet_ctrl.augmentation.gains_file import read_gains, write_gains
 from rotornet_ctrl.augmentation.loop import AugmentationGains
 from rotornet_ctrl.cli import main
 from rotornet_ctrl.entry import load_case, simulate
@@ -169,23 +169,21 @@ def test_permission_denied_reading_a_case(tmp_path, monkeypatch, capsys):
 
 
 def test_malformed_schedule_is_refused_not_ignored(tmp_path):
-    # Before: read_gains ignored a [schedule] table entirely, read_schedule raised
-    # TypeError on a non-array "points".
+    # Before: read_gains ignored a [schedule] table entirely, and a non-array "points"
+    # raised TypeError.
     base = write_gains(tmp_path / "g.toml", GAINS).read_text()
     rest = ('gain = [1.0, 1.0]\nphase_deg = [0.0, 0.0]\nks_N_m_per_rad = [1.0, 1.0]\n'
             'cs_N_m_s_per_rad = [1.0, 1.0]\n')
-    cases = [('[schedule]\nvariable = "time_s"\npoints = 3\n' + rest, "points"),
+    cases = [('[schedule]\nvariable = "speed_m_s"\npoints = 3\n' + rest, "points"),
              ("schedule = 5\n", "table"),
-             ('[schedule]\nvariable = "time_s"\npoints = [0.0, "a"]\n' + rest, r"points\[1\]"),
+             ('[schedule]\nvariable = "speed_m_s"\npoints = [0.0, "a"]\n' + rest, r"points\[1\]"),
              ('[schedule]\nvariable = ""\npoints = [0.0, 1.0]\n' + rest, "variable"),
-             ('[schedule]\nvariable = "time_s"\npoints = [1.0, 0.0]\n' + rest, "increase")]
+             ('[schedule]\nvariable = "speed_m_s"\npoints = [1.0, 0.0]\n' + rest, "increase")]
     for bad, msg in cases:
         p = tmp_path / "bad.toml"
         p.write_text(bad + base if bad.startswith("schedule =") else base + bad)
         with pytest.raises(ValueError, match=msg):
             read_gains(p)
-        with pytest.raises(ValueError, match=msg):
-            read_schedule(p)
 
 
 # --------------------------------------------------------------------- output paths

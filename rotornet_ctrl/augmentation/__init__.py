@@ -26,7 +26,12 @@ Submodules (import what you need):
     Fig 38/39 maps, root loci against the hub-tilt gain |A| (``tilt_gain_locus``),
     gain and phase margins.
 ``tuning``
-    worst-case tuning over a set of flight conditions, gain schedules.
+    worst-case tuning over a set of flight conditions, gain schedules, ``gains_at``.
+``optimise``
+    eigenvalue gradients (left/right eigenvectors) and the minimax trust-region SLP.
+``verification``
+    dense check along an entry (dispersed cg, disk margins), the scheduled design
+    that holds, the answer at a vehicle.
 ``findings``
     the report's three qualitative findings, measured.
 ``gains_file``
@@ -75,18 +80,22 @@ Along the whole entry window (1 g to half the peak deceleration after it, 12
 points) the rigid-tilt vehicle with the cg 0.9 m aft also has the violent
 divergence of Fig 37 at peak coning (the two points at 31-32 deg coning,
 open-loop growth +3.07 and +4.17 1/s; the spiral grows at seven more, up to
-+0.066 1/s), and there the loop does what it could not with flap-only tilt: the
-tuned series design (``tune``, damping objective: |A| = 1.71, phi = -3.9 deg,
-k_s = 7.2e5 N m/rad, c_s = 1.75e4 N m s/rad) makes every condition stable, the
-violent divergence included: worst damping ratio +0.011, largest growth
--0.00028 1/s (at 0.77 deg coning), margins gain x1.64 / /4.21, phase +1.9 /
--1.1 deg (slim in phase).  Over the report's 16-point worst-case set the same
-tuner (coarse grid 9 x 16 x 7 x 7) gives |A| = 2.89, phi = -3.3 deg, all 16 stable
-(largest growth -0.00024 1/s, worst damping +0.0097).  (At the former b/R = 0.075
++0.066 1/s), and there the loop does what it could not with flap-only tilt: the tuned series design
+(``rotornet tune cr247-fig17``, damping objective, the minimax search of
+:mod:`~rotornet_ctrl.augmentation.optimise` from the coarse grid; gains and margins in
+the report's ``augmentation_gains.toml`` and tuning table) makes every condition
+stable, the violent divergence included (``tests/test_augmentation_rotornet.py``
+checks it by the verdict of the recomputed closed-loop roots), with slim margins.
+(At the former b/R = 0.075
 and 0.5 m no single gain set found stabilised every condition: the best largest
 growth of a 25 x 36 x 9 x 9 grid was +0.003 1/s; the wider hub ring is what makes
 the whole entry stabilisable.)  With flap-only tilt the divergence is beyond any
 bounded gain (worst damping -0.53 at t = 56.4 s, growth 12.2 1/s).
+A fixed set stable at its samples need not be stable between them or at dispersed cg
+heights; the speed-scheduled design of :mod:`~rotornet_ctrl.augmentation.verification`
+is checked on a dense set (``entry_answer``; at the former b/R = 0.075 and 0.5 m: stable
+at all 120 dense conditions x cg 0.4/0.5/0.6 m, worst damping +0.0046, where a fixed set
+tuned over the same samples left 56 unstable).
 """
 
 __all__ = []

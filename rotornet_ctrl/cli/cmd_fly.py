@@ -84,12 +84,13 @@ def _parse_disturbance(items):
 def _gains(path):
     if path is None:
         return None, "none (open loop)"
-    from rotornet_ctrl.augmentation.gains_file import read_gains, read_schedule
+    from rotornet_ctrl.augmentation.gains_file import read_gains
+    from rotornet_ctrl.augmentation.tuning import GainSchedule
 
-    fixed = read_gains(path)
-    sched = read_schedule(path)
-    if sched is not None:
-        return sched, f"{path}: schedule on {sched.variable} ({len(sched.points)} nodes)"
+    gains = read_gains(path)  # the fixed set, or the schedule when the file has one
+    if isinstance(gains, GainSchedule):
+        return gains, f"{path}: schedule on {gains.variable} ({len(gains.points)} nodes)"
+    fixed = gains
     return fixed, (f"{path}: |A| = {fixed.gain:.4g}, phase = {math.degrees(fixed.phase):.2f} deg, "
                    f"{fixed.actuator} actuator")
 

@@ -22,7 +22,6 @@ from rotornet_ctrl.flight.model import (
 from rotornet_ctrl.flight.simulate import (
     LOOP_STATE_NAMES,
     METHODS,
-    SCHEDULE_VARIABLES,
     ActuatorLimits,
     Disturbance,
     FlightResult,
@@ -33,4 +32,4 @@ from rotornet_ctrl.flight.trajectory import FlightSchedule
 
 __all__ = ["COORDINATES", "CYCLIC_STATES", "INPUTS", "STATE_NAMES", "NonlinearModel", "Vehicle",
            "complex_step_jacobian", "FlightSchedule", "fly", "FlightResult", "ActuatorLimits",
-           "GyroModel", "Disturbance", "LOOP_STATE_NAMES", "METHODS", "SCHEDULE_VARIABLES"]
+           "GyroModel", "Disturbance", "LOOP_STATE_NAMES", "METHODS"]

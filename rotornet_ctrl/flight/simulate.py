@@ -39,18 +39,16 @@ from scipy.integrate import solve_ivp
 
 from rotornet_ctrl import _validate as v
 from rotornet_ctrl.augmentation.loop import AugmentationGains, rotation_gain
-from rotornet_ctrl.augmentation.tuning import GainSchedule
+from rotornet_ctrl.augmentation.tuning import SCHEDULE_VARIABLES, GainSchedule
 from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.flight.model import STATE_NAMES, NonlinearModel, Vehicle
 from rotornet_ctrl.flight.trajectory import FlightSchedule
 
 __all__ = ["ActuatorLimits", "GyroModel", "Disturbance", "FlightResult", "fly",
-           "SCHEDULE_VARIABLES", "LOOP_STATE_NAMES", "METHODS"]
+           "LOOP_STATE_NAMES", "METHODS"]
 
 #: Integration methods offered (scipy ``solve_ivp``): implicit, for the stiff hub modes.
 METHODS = ("BDF", "Radau", "LSODA")
-#: Scheduling variables a gains file's ``[schedule]`` may use, and how they are read.
-SCHEDULE_VARIABLES = ("time_s", "dynamic_pressure_Pa", "coning_deg", "spin_rate_rad_s")
 #: Closed-loop states: the model's, the gyro filter (2) and the actuator position (2).
 LOOP_STATE_NAMES = STATE_NAMES + ("gyro_x", "gyro_y", "delta_x", "delta_y")
 _NP = len(STATE_NAMES)
@@ -218,14 +216,12 @@ class FlightResult:
         }
 
 
-def _schedule_value(variable, t, qbar, omega, beta):
-    if variable == "time_s":
-        return t
-    if variable == "dynamic_pressure_Pa":
-        return qbar
-    if variable == "coning_deg":
-        return math.degrees(beta)
-    return omega
+def _schedule_value(variable, qbar, speed, omega, beta):
+    """The schedule's variable at the flown state, read as the tuner reads it from a
+    flight condition (``augmentation.tuning.SCHEDULE_VARIABLES``: field and unit)."""
+    field, factor = SCHEDULE_VARIABLES[variable]
+    state = {"dynamic_pressure": qbar, "speed": speed, "spin_rate": omega, "coning": beta}
+    return float(state[field]) * factor
 
 
 class _Loop:
@@ -237,9 +233,6 @@ class _Loop:
         self.fixed = gains if isinstance(gains, AugmentationGains) or gains is None else None
         self.sched = gains if isinstance(gains, GainSchedule) else None
         if self.sched is not None:
-            if self.sched.variable not in SCHEDULE_VARIABLES:
-                raise ValueError(f"schedule variable = {self.sched.variable!r} is not one of "
-                                 + ", ".join(SCHEDULE_VARIABLES))
             self.lag = self.sched.gains[0].gyro_lag
         else:
             self.lag = 0.0 if gains is None else gains.gyro_lag
@@ -256,10 +249,10 @@ class _Loop:
         self.n_jac = 0
         self.n_jac_rhs = 0
 
-    def gains_at(self, t, qbar, omega, beta):
+    def gains_at(self, qbar, speed, omega, beta):
         if self.sched is None:
             return self.fixed
-        x = _schedule_value(self.sched.variable, t, qbar, omega, beta)
+        x = _schedule_value(self.sched.variable, qbar, speed, omega, beta)
         lo, hi = float(self.sched.points[0]), float(self.sched.points[-1])
         if not lo <= x <= hi:
             self.held = True
@@ -275,7 +268,7 @@ class _Loop:
         meas = alpha
         if self.noise is not None:
             meas = meas + np.array([np.interp(t, self.noise_t, self.noise[:, k]) for k in (0, 1)])
-        g = self.gains_at(t, qbar, om_ref, beta_ref)
+        g = self.gains_at(qbar, speed, om_ref, beta_ref)
         if self.lag > 0:
             e_f_dot = (meas - e_f) / self.lag
             e = e_f
