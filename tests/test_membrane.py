@@ -16,19 +16,15 @@ from rotornet_ctrl.dynamics import FlightCondition, matrices
 from rotornet_ctrl.dynamics.membrane import (complex_eigenvalues, complex_matrices,
                                              membrane_build, membrane_condition_matrices,
                                              membrane_matrices, rigid_generator_matrices,
-                                             steady_state)
-from rotornet_ctrl.dynamics.model import _first_order_from
+                                             steady_state, vehicle_arguments)
 from rotornet_ctrl.net import STANDARD_NET
 from rotornet_ctrl.vibration import isotensoid_out_of_plane_exact, net_modes
 from rotornet_ctrl.vibration.modes import ISOTENSOID_NET
 
 
 def _vehicle(cond, **over):
-    kw = dict(spin_rate=cond.spin_rate, speed=cond.speed, payload_mass=cond.payload_mass,
-              payload_inertia=cond.payload_inertia, cg_height=cond.cg_height,
-              hub_mass=cond.hub_mass, hub_transverse_inertia=cond.hub_transverse_inertia,
-              hub_polar_inertia=cond.hub_polar_inertia, hub_stiffness=cond.hub_stiffness,
-              hub_damping=cond.hub_damping, net_mass=cond.net_mass, net_radius=cond.net_radius)
+    # the condition's vehicle, its hub as hub_body (hub plus the net inside the ring)
+    kw = vehicle_arguments(cond)
     kw.update(over)
     return kw
 
@@ -89,16 +85,22 @@ def test_invariants(report_membrane):
         # [[P, -Q], [Q, P]]: FD noise bound 1e-8 (observed <= 3e-9 in Kc)
         assert np.abs(A[:n, :n] - A[n:, n:]).max() <= 1e-8 * s, name
         assert np.abs(A[:n, n:] + A[n:, :n]).max() <= 1e-8 * s, name
-    # total translational mass: payload + hub + the net outboard of the hub ring
+    # total translational mass: payload + hub body (the hub and the net inside the
+    # ring) + the FE net outboard of the ring = the whole vehicle (total_mass); the FE
+    # net's share by its Gauss quadrature against the net's radial mass moment
     m_out = cond.net_mass * (1 - cond.design.radial_moment(0, 0.0)
                              + cond.design.radial_moment(0, float(cond.hub_radius
                                                                   / cond.net_radius)))
-    assert lm.M[0, 0] == pytest.approx(cond.payload_mass + cond.hub_mass + m_out, rel=1e-3)
+    m_hub_body = cond.hub_body[0]
+    # (observed 2e-13: the same density integrated two ways)
+    assert lm.M[0, 0] - cond.payload_mass - m_hub_body == pytest.approx(m_out, rel=1e-9)
+    assert lm.M[0, 0] == pytest.approx(cond.total_mass, rel=1e-3)
 
 
 def test_gyroscopic_matrix_proportional_to_spin(report_membrane):
     cond, _ = report_membrane
-    build = membrane_build(25.0, dataclasses.replace(cond.design, hub_radius_over_R=0.075),
+    bR = float(cond.hub_radius / cond.net_radius)      # the vehicle's own hub ring
+    build = membrane_build(25.0, dataclasses.replace(cond.design, hub_radius_over_R=bR),
                            n_shapes=4)
     g1 = membrane_matrices(build, **_vehicle(cond, spin_rate=10.0)).G
     g2 = membrane_matrices(build, **_vehicle(cond, spin_rate=30.0)).G
@@ -107,7 +109,7 @@ def test_gyroscopic_matrix_proportional_to_spin(report_membrane):
 
 def test_complex_form_matches_real_eigenvalues(report_membrane):
     _, lm = report_membrane
-    A, _, _ = _first_order_from(lm)
+    A, _ = lm.first_order()
     ev_r = np.sort_complex(np.linalg.eigvals(A))
     ev_c = complex_eigenvalues(lm)
     ev_c = np.sort_complex(np.concatenate([ev_c, np.conj(ev_c)]))
@@ -230,8 +232,8 @@ def test_cli_stability_membrane_has_the_trajectory_state(capsys):
 
     from rotornet_ctrl.cli import main
 
-    code = main(["stability", "cr247-fig17", "--net-model", "membrane", "--hub-radius", "0.15",
-                 "--json"])
+    # the case vehicle's hub ring is the trajectory net's (b/R 0.15, REPORT_VEHICLE)
+    code = main(["stability", "cr247-fig17", "--net-model", "membrane", "--json"])
     assert code == 0
     out = json.loads(capsys.readouterr().out)
     assert out["net_model"] == "membrane"
@@ -299,7 +301,7 @@ def test_spinning_payload_nutation_closed_form():
 
 def test_column_load_about_the_hub():
     # Payload and hub tilting together about the hub centre (x_p = -h theta, alpha =
-    # theta): the stiffness is linear in h with slope a_d (m_h + m_net) - D, D the axial
+    # theta): the stiffness is linear in h with slope a_d (m_hub + m_net) - D, D the axial
     # force the model carries (net and tabs by its own Newtonian quadrature, plus the hub
     # cap): -a_d m_P when D balances the deceleration (derivations/README.md, the rigid
     # cone's test_column_load_about_the_hub).  Linear to 1e-9; the slope to 1e-3
@@ -319,7 +321,8 @@ def test_column_load_about_the_hub():
         ks.append(v @ lm.K @ v)
     s1, s2 = (ks[1] - ks[0]) / 0.5, (ks[2] - ks[1]) / 0.5
     assert s2 == pytest.approx(s1, rel=1e-9)
-    m_net = lm.M[0, 0] - cond.payload_mass - cond.hub_mass
+    m_hub = cond.hub_body[0]                       # the hub and the net inside the ring
+    m_net = lm.M[0, 0] - cond.payload_mass - m_hub  # the FE net outboard of the ring
     D = q * R**2 * (b.net_axial_force + math.pi * (b.drag_coefficient - b.drag_coefficient_net))
-    assert s1 == pytest.approx(a * (cond.hub_mass + m_net) - D, rel=1e-3)
+    assert s1 == pytest.approx(a * (m_hub + m_net) - D, rel=1e-3)
     assert s1 == pytest.approx(-a * cond.payload_mass, rel=5e-3)

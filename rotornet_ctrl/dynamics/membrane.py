@@ -57,7 +57,10 @@ hub rotations, linearised numerically):
   model carries);
 * payload and hub (rigid bodies, hub spring and damper, the deceleration field on
   their masses): the 8-DOF model's own generated terms with the net removed
-  (``_generated`` with zero net mass and area moments).
+  (``_generated`` with zero net mass and area moments).  The hub is the 8-DOF
+  model's hub body (``FlightCondition.hub_body``): the hub's own plus the net inside
+  the hub ring, which is clamped in the hub and moves with it; the FE net (the
+  shapes) starts at the ring.
 
 Why Newtonian: the vibration work found the coned net's first flapping mode below
 1/rev with a follower pressure and above it with the Newtonian magnitude change
@@ -94,10 +97,11 @@ from rotornet_ctrl import _validate as v
 from rotornet_ctrl.errors import ComputationError
 
 from . import _generated as gen
+from .condition import net_inboard
 from .model import LinearMatrices
 
 __all__ = ["MembraneBuild", "membrane_build", "membrane_matrices", "membrane_condition_matrices",
-           "complex_matrices", "complex_eigenvalues", "membrane_coordinates",
+           "complex_matrices", "complex_eigenvalues", "membrane_coordinates", "vehicle_arguments",
            "PRESSURE_MODELS", "DEFAULT_N_SHAPES", "DEFAULT_N_AZIMUTH", "steady_state"]
 
 #: Pressure models of the perturbed membrane (see the module docstring).
@@ -692,11 +696,15 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
     cg_height : float or array_like
         Payload cg aft of the hub plane h (m).
     hub_mass, hub_transverse_inertia, hub_polar_inertia : float or array_like
-        Hub mass (kg), transverse and polar inertias (kg m^2).
+        Mass (kg), transverse and polar inertias (kg m^2) of all that moves with the
+        hub: the hub's own plus the net inside the hub ring
+        (``FlightCondition.hub_body``, the 8-DOF model's hub).  The FE net starts at
+        the ring, so the inboard net is in these and not in the shapes.
     hub_stiffness, hub_damping : float or array_like
         Hub tilt spring (N m/rad) and damper (N m s/rad).
     net_mass, net_radius : float or array_like
-        Net mass m_R (net and tabs, kg) and effective radius R (m).
+        Net mass m_R (net and tabs over the whole disk, the inboard part included,
+        kg) and effective radius R (m).
     dynamic_pressure, deceleration : float or array_like, optional
         Steady qbar (Pa) and a_d (m/s^2); the membrane equilibrium's
         (:func:`steady_state`) by default.
@@ -722,12 +730,14 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
     mP, IP = np.asarray(payload_mass, float), np.asarray(payload_inertia, float)
     h = np.asarray(cg_height, float)
     mh = np.asarray(hub_mass, float)
-    total = mP + mh + mR
+    b = build.design.hub_radius_over_R * R
+    # the decelerated mass: payload, hub body (inboard net included) and the net
+    # outboard of the ring (= FlightCondition.total_mass for the hub_body arguments)
+    total = mP + mh + mR - net_inboard(build.design, mR, R, b)[0]
     q0, a0 = steady_state(build, Om, mR, R, total)
     qbar = q0 if dynamic_pressure is None else np.asarray(dynamic_pressure, float)
     a_d = a0 if deceleration is None else np.asarray(deceleration, float)
     u = np.asarray(speed, float)
-    b = build.design.hub_radius_over_R * R
     shape = np.broadcast_shapes(Om.shape, R.shape, mR.shape, mP.shape, IP.shape, h.shape,
                                 mh.shape, qbar.shape, a_d.shape, u.shape,
                                 np.shape(hub_stiffness), np.shape(hub_damping),
@@ -755,7 +765,7 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
     args = dict(m_P=mP, I_P=IP, h=h, m_h=mh, I_h=hub_transverse_inertia, J_h=hub_polar_inertia,
                 k_h=hub_stiffness, c_h=hub_damping, b=b, beta=math.radians(build.coning_deg),
                 Omega=Om, qbar=qbar, u=u, a_d=a_d, Mn0=zero, Mn1=zero, Mn2=zero, A0=zero,
-                A1=zero, A2=zero, A3=zero)
+                A1=zero, A2=zero, A3=zero, kappa=zero + gen.NET_TILT["rigid"])
     g = dict(zip(gen.MATRICES, gen.linear_matrices(
         *[np.broadcast_to(np.asarray(args[k], float), shape) for k in gen.ARGUMENTS]),
         strict=True))
@@ -839,12 +849,22 @@ def membrane_condition_matrices(cond, build=None, **build_options):
             abs(build.coning_deg - beta[0]) > 1e-9:
         raise ValueError(f"build is for {build.coning_deg} deg, b/R = "
                          f"{build.design.hub_radius_over_R}; cond is {beta[0]} deg, b/R = {bR[0]}")
-    return membrane_matrices(
-        build, spin_rate=cond.spin_rate, speed=cond.speed, payload_mass=cond.payload_mass,
-        payload_inertia=cond.payload_inertia, cg_height=cond.cg_height, hub_mass=cond.hub_mass,
-        hub_transverse_inertia=cond.hub_transverse_inertia,
-        hub_polar_inertia=cond.hub_polar_inertia, hub_stiffness=cond.hub_stiffness,
-        hub_damping=cond.hub_damping, net_mass=cond.net_mass, net_radius=cond.net_radius)
+    return membrane_matrices(build, **vehicle_arguments(cond))
+
+
+def vehicle_arguments(cond):
+    """Return a FlightCondition's vehicle as :func:`membrane_matrices` keywords.
+
+    Spin rate, speed, payload, cg height, hub spring and damper, net mass and radius,
+    and the hub as ``cond.hub_body`` (the hub's own plus the net inside the ring, as
+    the 8-DOF model takes it).  Override any of them by keyword at the call.
+    """
+    m_h, I_h, J_h = cond.hub_body
+    return dict(spin_rate=cond.spin_rate, speed=cond.speed, payload_mass=cond.payload_mass,
+                payload_inertia=cond.payload_inertia, cg_height=cond.cg_height, hub_mass=m_h,
+                hub_transverse_inertia=I_h, hub_polar_inertia=J_h,
+                hub_stiffness=cond.hub_stiffness, hub_damping=cond.hub_damping,
+                net_mass=cond.net_mass, net_radius=cond.net_radius)
 
 
 def complex_matrices(lm):
@@ -911,7 +931,7 @@ def rigid_generator_matrices(cond, n_azimuth=DEFAULT_N_AZIMUTH):
     a = dict(zip(gen.ARGUMENTS, (float(x) for x in cond.generated_arguments()), strict=True))
     kin = _RigidGeneratorKinematics(a["b"], a["beta"], float(cond.net_radius - cond.hub_radius),
                                     (a["Mn0"], a["Mn1"], a["Mn2"]),
-                                    1.0 if cond.net_tilt == "rigid" else 0.0)
+                                    a["kappa"])
     psi = 2 * np.pi * np.arange(n_azimuth) / n_azimuth
     h = a["h"]
     wm = kin.m_mass[:, None] * np.full(n_azimuth, 1.0 / n_azimuth)[None, :]
@@ -931,7 +951,7 @@ def rigid_generator_matrices(cond, n_azimuth=DEFAULT_N_AZIMUTH):
             + g["K_decel"] + g["K_spring"])
     from .model import COORDINATES, _assemble
 
-    ref = _assemble(cond.generated_arguments(), cond.net_tilt)
+    ref = _assemble(cond.generated_arguments())
     parts = {"net_M": un["M"], "net_G": Om * un["G"], "net_D_aero": qbar / u * un["D_aero"],
              "net_K_inertia": Om**2 * un["K_cf"], "net_K_decel": a_d * un["K_decel"],
              "net_K_aero": qbar * un["K_aero"]}

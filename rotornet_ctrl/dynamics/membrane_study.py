@@ -13,18 +13,16 @@ import math
 
 import numpy as np
 
-from .membrane import complex_eigenvalues, complex_matrices, membrane_build, membrane_matrices
+from .membrane import (complex_eigenvalues, complex_matrices, membrane_build, membrane_matrices,
+                       vehicle_arguments)
 
 __all__ = ["growth_vs_cg_height", "boundary_table"]
 
 
 def _vehicle_kw(cond):
-    return dict(spin_rate=cond.spin_rate, speed=cond.speed, payload_mass=cond.payload_mass,
-                payload_inertia=cond.payload_inertia, hub_mass=cond.hub_mass,
-                hub_transverse_inertia=cond.hub_transverse_inertia,
-                hub_polar_inertia=cond.hub_polar_inertia, hub_stiffness=cond.hub_stiffness,
-                hub_damping=cond.hub_damping, net_mass=cond.net_mass,
-                net_radius=cond.net_radius)
+    kw = vehicle_arguments(cond)
+    del kw["cg_height"]
+    return kw
 
 
 def _max_growth(ev):

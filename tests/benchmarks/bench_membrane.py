@@ -40,7 +40,7 @@ def main(argv=None):
     from rotornet_ctrl.dynamics import FlightCondition, complex_form
     from rotornet_ctrl.dynamics.flutter import flutter_map
     from rotornet_ctrl.dynamics.membrane import (complex_eigenvalues, membrane_build,
-                                                 membrane_matrices)
+                                                 membrane_matrices, vehicle_arguments)
 
     print(f"load average {os.getloadavg()}")
     base = FlightCondition.report_default()
@@ -56,10 +56,10 @@ def main(argv=None):
     h = rng.uniform(0.0, 0.3 * R, n)
     om = rng.uniform(20.0, 60.0, n)
     u = rng.uniform(2000.0, 7000.0, n)
-    veh = dict(payload_mass=base.payload_mass, payload_inertia=base.payload_inertia,
-               hub_mass=base.hub_mass, hub_transverse_inertia=base.hub_transverse_inertia,
-               hub_polar_inertia=base.hub_polar_inertia, hub_stiffness=base.hub_stiffness,
-               hub_damping=base.hub_damping, net_mass=base.net_mass, net_radius=R)
+    # the vehicle, its hub as hub_body (the net inside the ring moves with the hub)
+    veh = vehicle_arguments(base.rebalanced(hub_radius=bR * R))
+    for k in ("spin_rate", "speed", "cg_height"):
+        del veh[k]
 
     def membrane_all():
         out = []
