@@ -35,8 +35,9 @@ At a trajectory point the coning angle, spin rate and speed are the trajectory's
 the linear model then solves its *own* equilibrium for the dynamic pressure and
 deceleration (``FlightCondition.from_trajectory_point``: the exactly conical
 rigid-generator cone, not the trajectory's membrane net), so the analysed
-deceleration differs from the trajectory's (33.3 g analysed against 19.4 g flown
-at the cr247-fig17 peak, b/R = 0.075).  :class:`CaseSource` carries both, and the
+deceleration differs from the trajectory's (32.7 g analysed against 19.4 g flown
+at the cr247-fig17 peak, b/R = 0.15; the membrane model, :func:`membrane_point`,
+analyses the trajectory's own 19.4 g).  :class:`CaseSource` carries both, and the
 commands print both (``trajectory_deceleration_g`` beside ``deceleration_g``).
 
 Vehicle changes (``cg_height``, ``hub_radius``, ``hub_stiffness`` ..., SI) are
