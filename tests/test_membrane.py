@@ -40,8 +40,10 @@ def test_rigid_generators_reduce_to_the_8dof_model(tilt, coning_deg, b_over_R):
     lm = rigid_generator_matrices(cond)
     ref = matrices(cond)
     # Each matrix to 1e-7 of its largest entry: the inner finite differences round at
-    # ~eps/h^2 ~ 1e-9 of the accelerations (observed 2e-9); an error in any term
-    # (a factor, a sign, a second-order kinematic term) is O(1) of its entry.
+    # ~eps/h^2 ~ 1e-9 of the accelerations (observed 4e-8 in the small skew part Kc,
+    # 8e-10 of K's largest entry: it grows as the step shrinks, so it is rounding; the
+    # others <= 2e-9); an error in any term (a factor, a sign, a second-order kinematic
+    # term, the inboard net left out of the hub) is O(1e-3..1) of its entry.
     for name in ("M", "G", "D", "K", "Kc"):
         A, B = getattr(lm, name), getattr(ref, name)
         assert np.abs(A - B).max() <= 1e-7 * np.abs(B).max(), name
@@ -205,6 +207,8 @@ def test_condition_has_the_trajectory_deceleration_and_dynamic_pressure():
     bR = rotor.hub_radius_over_R if rotor.hub_radius_over_R is not None else 0.15
     veh, _ = case_vehicle("cr247-fig17", hub_radius=bR * float(rotor.radius))
     qbar, a_d = trajectory_point_steady_state(res, i, veh)
+    # 1 % (the bound; observed 2e-7: the runner flies the same coned solution
+    # and decelerates the same total mass, payload + hub + the whole net)
     assert qbar == pytest.approx(float(np.asarray(res.q)[i]), rel=1e-2)
     assert a_d == pytest.approx(float(np.asarray(res.deceleration)[i]), rel=1e-2)
 
@@ -237,7 +241,8 @@ def test_cli_stability_membrane_has_the_trajectory_state(capsys):
     assert code == 0
     out = json.loads(capsys.readouterr().out)
     assert out["net_model"] == "membrane"
-    # the analysed q and deceleration are the trajectory's (1 %: the bound)
+    # the analysed q and deceleration are the trajectory's (1 %: the bound;
+    # observed 506.6367 / 506.6366 Pa and 19.37726 g both, 2e-7)
     assert out["membrane_dynamic_pressure_Pa"] == pytest.approx(
         out["trajectory_dynamic_pressure_Pa"], rel=1e-2)
     assert out["membrane_deceleration_m_s2"] == pytest.approx(
@@ -258,7 +263,7 @@ def test_cli_membrane_refused_where_not_supported(cmd, capsys):
 def test_convergence_with_retained_shapes_and_mesh():
     # The slow whirl roots at 25 deg, b/R 0.15, h = 0 (report_default vehicle): the
     # change from 6 to 8 shapes is below 0.2 % and smaller than from 4 to 6 (observed
-    # 2 % and 1e-4); the mesh (12 vs 24 elements) changes them by < 1e-4 (observed 1e-5).
+    # 8e-4 and 1.8 %); the mesh (12 vs 24 elements) changes them by < 1e-4 (observed 5e-5).
     base = FlightCondition.report_default()
     cond = base.rebalanced(coning=math.radians(25.0), hub_radius=0.15 * float(base.net_radius),
                            cg_height=0.0)
@@ -304,9 +309,11 @@ def test_column_load_about_the_hub():
     # theta): the stiffness is linear in h with slope a_d (m_hub + m_net) - D, D the axial
     # force the model carries (net and tabs by its own Newtonian quadrature, plus the hub
     # cap): -a_d m_P when D balances the deceleration (derivations/README.md, the rigid
-    # cone's test_column_load_about_the_hub).  Linear to 1e-9; the slope to 1e-3
-    # (observed 1.6e-4, not traced further); and within 0.5 % of -a_d m_P (the model's
-    # drag is 0.27 % below the coned solution's C_D, which sets a_d).
+    # cone's test_column_load_about_the_hub).  Linear to 1e-9 (observed 4e-11); the slope
+    # to 1e-6 (observed 1e-9; it was 1.6e-4 while the net inside the hub ring was left
+    # out of the model's hub but decelerated in total_mass); and within 0.5 % of -a_d m_P
+    # (observed 0.28 %: the model's drag is 0.27 % below the coned solution's C_D, which
+    # sets a_d).
     base = FlightCondition.report_default()
     R = float(base.net_radius)
     cond = base.rebalanced(coning=math.radians(25.0), hub_radius=0.15 * R)
@@ -324,5 +331,5 @@ def test_column_load_about_the_hub():
     m_hub = cond.hub_body[0]                       # the hub and the net inside the ring
     m_net = lm.M[0, 0] - cond.payload_mass - m_hub  # the FE net outboard of the ring
     D = q * R**2 * (b.net_axial_force + math.pi * (b.drag_coefficient - b.drag_coefficient_net))
-    assert s1 == pytest.approx(a * (m_hub + m_net) - D, rel=1e-3)
+    assert s1 == pytest.approx(a * (m_hub + m_net) - D, rel=1e-6)
     assert s1 == pytest.approx(-a * cond.payload_mass, rel=5e-3)

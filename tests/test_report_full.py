@@ -29,7 +29,15 @@ def test_sweep_names_modes_at_the_base_condition():
 
 
 @pytest.mark.slow
-def test_full_report_builds(tmp_path):
+def test_full_report_builds(tmp_path, monkeypatch):
+    # The membrane section's full grids (18 membrane builds, a 7 x 4 x 5 flutter map,
+    # 10 trajectory points) take 130 s alone; here it builds on its quick grids, which
+    # still run every step of the section (boundary table, flutter map and margin,
+    # figures) inside the full report; tests/test_membrane_report.py checks its numbers.
+    from rotornet_ctrl.report import sec_membrane
+
+    full_build = sec_membrane.build
+    monkeypatch.setattr(sec_membrane, "build", lambda outdir, quick: full_build(outdir, True))
     arts = build_report(tmp_path, quick=False)
     assert len(arts) > 80
     for a in arts:
