@@ -107,14 +107,15 @@ __all__ = ["MembraneBuild", "membrane_build", "membrane_matrices", "membrane_con
 #: Pressure models of the perturbed membrane (see the module docstring).
 PRESSURE_MODELS = ("newtonian", "follower")
 #: Retained n = 1 shapes by default (eigenvectors nearest zero, orthonormalised): the
-#: slow whirl roots change by 2 % from 4 to 6 shapes and by 1e-4 from 6 to 8
-#: (convergence table in the notes, ``tests/benchmarks/bench_membrane.py``).
+#: slow whirl roots change by 1.8 % from 4 to 6 shapes and by 8e-4 from 6 to 8
+#: (25 deg, b/R 0.15, h = 0; ``tests/benchmarks/bench_membrane.py --convergence``,
+#: ``tests/test_membrane.py::test_convergence_with_retained_shapes_and_mesh``).
 DEFAULT_N_SHAPES = 6
 #: Azimuth points of the quadrature (exact for the trigonometric degree <= 7 of
 #: products of n = 1 fields with the frame rotations' first and second orders).
 DEFAULT_N_AZIMUTH = 12
 #: Elements along the net for the build (the vibration model's default is 48;
-#: 24 keeps a build near a second, and the convergence table shows < 1e-4 change).
+#: 24 keeps a build near a second; 12 elements change the slow roots by 5e-5).
 DEFAULT_N_ELEMENTS = 24
 
 # finite-difference steps of the inner derivatives (as tests/test_dynamics_nonlinear.py):
