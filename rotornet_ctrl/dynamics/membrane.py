@@ -761,7 +761,8 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
         "D_aero": e(qbar / u * R**4) * build.part("D_aero", hR) * SS,
         "K_cap": e(qbar * R**3) * build.part("K_cap", hR) * SS,
     }
-    # payload and hub: the generated 8-DOF terms with no net (zero moments)
+    # payload and hub: the generated 8-DOF terms with no net (zero moments; the net
+    # tilt kinematics kappa then enters no term, checked: kappa 0 and 1 agree exactly)
     zero = np.zeros(shape)
     args = dict(m_P=mP, I_P=IP, h=h, m_h=mh, I_h=hub_transverse_inertia, J_h=hub_polar_inertia,
                 k_h=hub_stiffness, c_h=hub_damping, b=b, beta=math.radians(build.coning_deg),
