@@ -34,7 +34,7 @@ def _at_speed(res, speed):
 def test_glide_holds_its_limits(glide):
     # Load: 5 % over N = 10 allowed, measured 2.6 %: at the corner where the temperature
     # limit hands over to the load limit the lift must reverse from L/D = -0.25 to about
-    # 0 through the attitude response (40 deg at 5 deg/s plus tau = 5.25 s), and C_D rises
+    # 0 through the attitude response (40 deg at 5 deg/s plus tau = 4.24 s), and C_D rises
     # 10 % as the incidence falls (a direct feedthrough of the command into the drag).
     # Temperature: held on the limit by feedback; 2 degF (0.1 % of tau, 0.4 % of q).
     _, _, spec, s = glide
@@ -176,8 +176,9 @@ def test_bad_aero_parameters_one_line(capsys):
 
 
 def test_altitude_loop_margin():
-    # python-control: the default gains keep a positive phase margin with the 5.25 s
-    # attitude lag, and a faster loop (w = 0.3 rad/s) loses it (closed loop unstable) -
+    # python-control: the default gains keep a positive phase margin with the 4.24 s
+    # attitude lag, and a faster loop (w = 0.4 rad/s; 0.3 rad/s with the former 5.25 s lag,
+    # the margin crossing zero near 0.33 rad/s at 4.24 s) loses it (closed loop unstable) -
     # independent of the simulation: the closed-loop poles against the margin's verdict
     import dataclasses
 
@@ -186,8 +187,10 @@ def test_altitude_loop_margin():
     from rotornet_ctrl.guidance.glide import GlideSpec, loop_margins
 
     pm, wc, poles = loop_margins(GlideSpec())
-    assert pm == pytest.approx(32.6, abs=0.5)
+    # 37.9 deg at tau = 4.24 s (b/R = 0.15; 32.6 deg at the former 5.25 s): the margin is
+    # python-control's on the linear loop, pinned here to catch a change of the loop model
+    assert pm == pytest.approx(37.9, abs=0.5)
     assert np.all(poles.real < 0)
-    pm3, _, poles3 = loop_margins(dataclasses.replace(GlideSpec(), natural_frequency=0.3,
+    pm3, _, poles3 = loop_margins(dataclasses.replace(GlideSpec(), natural_frequency=0.4,
                                                       damping_ratio=0.7))
     assert pm3 < 0 and np.any(poles3.real > 0)

@@ -16,19 +16,15 @@ from rotornet_ctrl.dynamics import FlightCondition, matrices
 from rotornet_ctrl.dynamics.membrane import (complex_eigenvalues, complex_matrices,
                                              membrane_build, membrane_condition_matrices,
                                              membrane_matrices, rigid_generator_matrices,
-                                             steady_state)
-from rotornet_ctrl.dynamics.model import _first_order_from
+                                             steady_state, vehicle_arguments)
 from rotornet_ctrl.net import STANDARD_NET
 from rotornet_ctrl.vibration import isotensoid_out_of_plane_exact, net_modes
 from rotornet_ctrl.vibration.modes import ISOTENSOID_NET
 
 
 def _vehicle(cond, **over):
-    kw = dict(spin_rate=cond.spin_rate, speed=cond.speed, payload_mass=cond.payload_mass,
-              payload_inertia=cond.payload_inertia, cg_height=cond.cg_height,
-              hub_mass=cond.hub_mass, hub_transverse_inertia=cond.hub_transverse_inertia,
-              hub_polar_inertia=cond.hub_polar_inertia, hub_stiffness=cond.hub_stiffness,
-              hub_damping=cond.hub_damping, net_mass=cond.net_mass, net_radius=cond.net_radius)
+    # the condition's vehicle, its hub as hub_body (hub plus the net inside the ring)
+    kw = vehicle_arguments(cond)
     kw.update(over)
     return kw
 
@@ -44,8 +40,10 @@ def test_rigid_generators_reduce_to_the_8dof_model(tilt, coning_deg, b_over_R):
     lm = rigid_generator_matrices(cond)
     ref = matrices(cond)
     # Each matrix to 1e-7 of its largest entry: the inner finite differences round at
-    # ~eps/h^2 ~ 1e-9 of the accelerations (observed 2e-9); an error in any term
-    # (a factor, a sign, a second-order kinematic term) is O(1) of its entry.
+    # ~eps/h^2 ~ 1e-9 of the accelerations (observed 4e-8 in the small skew part Kc,
+    # 8e-10 of K's largest entry: it grows as the step shrinks, so it is rounding; the
+    # others <= 2e-9); an error in any term (a factor, a sign, a second-order kinematic
+    # term, the inboard net left out of the hub) is O(1e-3..1) of its entry.
     for name in ("M", "G", "D", "K", "Kc"):
         A, B = getattr(lm, name), getattr(ref, name)
         assert np.abs(A - B).max() <= 1e-7 * np.abs(B).max(), name
@@ -89,16 +87,22 @@ def test_invariants(report_membrane):
         # [[P, -Q], [Q, P]]: FD noise bound 1e-8 (observed <= 3e-9 in Kc)
         assert np.abs(A[:n, :n] - A[n:, n:]).max() <= 1e-8 * s, name
         assert np.abs(A[:n, n:] + A[n:, :n]).max() <= 1e-8 * s, name
-    # total translational mass: payload + hub + the net outboard of the hub ring
+    # total translational mass: payload + hub body (the hub and the net inside the
+    # ring) + the FE net outboard of the ring = the whole vehicle (total_mass); the FE
+    # net's share by its Gauss quadrature against the net's radial mass moment
     m_out = cond.net_mass * (1 - cond.design.radial_moment(0, 0.0)
                              + cond.design.radial_moment(0, float(cond.hub_radius
                                                                   / cond.net_radius)))
-    assert lm.M[0, 0] == pytest.approx(cond.payload_mass + cond.hub_mass + m_out, rel=1e-3)
+    m_hub_body = cond.hub_body[0]
+    # (observed 2e-13: the same density integrated two ways)
+    assert lm.M[0, 0] - cond.payload_mass - m_hub_body == pytest.approx(m_out, rel=1e-9)
+    assert lm.M[0, 0] == pytest.approx(cond.total_mass, rel=1e-3)
 
 
 def test_gyroscopic_matrix_proportional_to_spin(report_membrane):
     cond, _ = report_membrane
-    build = membrane_build(25.0, dataclasses.replace(cond.design, hub_radius_over_R=0.075),
+    bR = float(cond.hub_radius / cond.net_radius)      # the vehicle's own hub ring
+    build = membrane_build(25.0, dataclasses.replace(cond.design, hub_radius_over_R=bR),
                            n_shapes=4)
     g1 = membrane_matrices(build, **_vehicle(cond, spin_rate=10.0)).G
     g2 = membrane_matrices(build, **_vehicle(cond, spin_rate=30.0)).G
@@ -107,7 +111,7 @@ def test_gyroscopic_matrix_proportional_to_spin(report_membrane):
 
 def test_complex_form_matches_real_eigenvalues(report_membrane):
     _, lm = report_membrane
-    A, _, _ = _first_order_from(lm)
+    A, _ = lm.first_order()
     ev_r = np.sort_complex(np.linalg.eigvals(A))
     ev_c = complex_eigenvalues(lm)
     ev_c = np.sort_complex(np.concatenate([ev_c, np.conj(ev_c)]))
@@ -203,6 +207,8 @@ def test_condition_has_the_trajectory_deceleration_and_dynamic_pressure():
     bR = rotor.hub_radius_over_R if rotor.hub_radius_over_R is not None else 0.15
     veh, _ = case_vehicle("cr247-fig17", hub_radius=bR * float(rotor.radius))
     qbar, a_d = trajectory_point_steady_state(res, i, veh)
+    # 1 % (the bound; observed 2e-7: the runner flies the same coned solution
+    # and decelerates the same total mass, payload + hub + the whole net)
     assert qbar == pytest.approx(float(np.asarray(res.q)[i]), rel=1e-2)
     assert a_d == pytest.approx(float(np.asarray(res.deceleration)[i]), rel=1e-2)
 
@@ -230,12 +236,13 @@ def test_cli_stability_membrane_has_the_trajectory_state(capsys):
 
     from rotornet_ctrl.cli import main
 
-    code = main(["stability", "cr247-fig17", "--net-model", "membrane", "--hub-radius", "0.15",
-                 "--json"])
+    # the case vehicle's hub ring is the trajectory net's (b/R 0.15, REPORT_VEHICLE)
+    code = main(["stability", "cr247-fig17", "--net-model", "membrane", "--json"])
     assert code == 0
     out = json.loads(capsys.readouterr().out)
     assert out["net_model"] == "membrane"
-    # the analysed q and deceleration are the trajectory's (1 %: the bound)
+    # the analysed q and deceleration are the trajectory's (1 %: the bound;
+    # observed 506.6367 / 506.6366 Pa and 19.37726 g both, 2e-7)
     assert out["membrane_dynamic_pressure_Pa"] == pytest.approx(
         out["trajectory_dynamic_pressure_Pa"], rel=1e-2)
     assert out["membrane_deceleration_m_s2"] == pytest.approx(
@@ -256,7 +263,7 @@ def test_cli_membrane_refused_where_not_supported(cmd, capsys):
 def test_convergence_with_retained_shapes_and_mesh():
     # The slow whirl roots at 25 deg, b/R 0.15, h = 0 (report_default vehicle): the
     # change from 6 to 8 shapes is below 0.2 % and smaller than from 4 to 6 (observed
-    # 2 % and 1e-4); the mesh (12 vs 24 elements) changes them by < 1e-4 (observed 1e-5).
+    # 8e-4 and 1.8 %); the mesh (12 vs 24 elements) changes them by < 1e-4 (observed 5e-5).
     base = FlightCondition.report_default()
     cond = base.rebalanced(coning=math.radians(25.0), hub_radius=0.15 * float(base.net_radius),
                            cg_height=0.0)
@@ -299,12 +306,14 @@ def test_spinning_payload_nutation_closed_form():
 
 def test_column_load_about_the_hub():
     # Payload and hub tilting together about the hub centre (x_p = -h theta, alpha =
-    # theta): the stiffness is linear in h with slope a_d (m_h + m_net) - D, D the axial
+    # theta): the stiffness is linear in h with slope a_d (m_hub + m_net) - D, D the axial
     # force the model carries (net and tabs by its own Newtonian quadrature, plus the hub
     # cap): -a_d m_P when D balances the deceleration (derivations/README.md, the rigid
-    # cone's test_column_load_about_the_hub).  Linear to 1e-9; the slope to 1e-3
-    # (observed 1.6e-4, not traced further); and within 0.5 % of -a_d m_P (the model's
-    # drag is 0.27 % below the coned solution's C_D, which sets a_d).
+    # cone's test_column_load_about_the_hub).  Linear to 1e-9 (observed 4e-11); the slope
+    # to 1e-6 (observed 1e-9; it was 1.6e-4 while the net inside the hub ring was left
+    # out of the model's hub but decelerated in total_mass); and within 0.5 % of -a_d m_P
+    # (observed 0.28 %: the model's drag is 0.27 % below the coned solution's C_D, which
+    # sets a_d).
     base = FlightCondition.report_default()
     R = float(base.net_radius)
     cond = base.rebalanced(coning=math.radians(25.0), hub_radius=0.15 * R)
@@ -319,7 +328,8 @@ def test_column_load_about_the_hub():
         ks.append(v @ lm.K @ v)
     s1, s2 = (ks[1] - ks[0]) / 0.5, (ks[2] - ks[1]) / 0.5
     assert s2 == pytest.approx(s1, rel=1e-9)
-    m_net = lm.M[0, 0] - cond.payload_mass - cond.hub_mass
+    m_hub = cond.hub_body[0]                       # the hub and the net inside the ring
+    m_net = lm.M[0, 0] - cond.payload_mass - m_hub  # the FE net outboard of the ring
     D = q * R**2 * (b.net_axial_force + math.pi * (b.drag_coefficient - b.drag_coefficient_net))
-    assert s1 == pytest.approx(a * (cond.hub_mass + m_net) - D, rel=1e-3)
+    assert s1 == pytest.approx(a * (m_hub + m_net) - D, rel=1e-6)
     assert s1 == pytest.approx(-a * cond.payload_mass, rel=5e-3)

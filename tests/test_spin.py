@@ -35,8 +35,9 @@ def test_zero_authority_reproduces_spin_decay(case, omega0):
     # the coupled spin-decay run (simulate's own path) against the controller with a
     # zero-torque motor: the same ODE plus states whose rates are exactly zero.  The
     # step sequence differs (the error norm counts the extra states), so agreement is
-    # to the integration tolerance: 1e-5 relative on omega (rtol 1e-8 per step, the
-    # drag feedback amplifying differences toward the coning limit: 3e-6 seen, plus the
+    # to the integration tolerance: 3e-5 relative on omega (rtol 1e-8 per step, the
+    # drag feedback amplifying differences toward the coning limit: 3e-6 seen at
+    # b/R = 0.075, 1.5e-5 at b/R = 0.15, where the coning limit comes sooner, plus the
     # spline interpolation of the recorded history), 1e-3 s on the end time: the run
     # ends where the coning reaches the shock-detachment limit (rising ~1 deg/s there),
     # and the event time inherits the two step sequences' coning difference (4e-4 s
@@ -50,7 +51,7 @@ def test_zero_authority_reproduces_spin_decay(case, omega0):
     t, keep = cl.entry.t, np.concatenate([[True], np.diff(cl.entry.t) > 1e-9])
     w = CubicSpline(t[keep], cl.entry.omega[keep])(sd.t)  # not np.interp: its error is 1e-5
     inner = sd.t < sd.t[-1] - 1.0
-    assert np.max(np.abs(w[inner] / sd.omega[inner] - 1.0)) < 1e-5
+    assert np.max(np.abs(w[inner] / sd.omega[inner] - 1.0)) < 3e-5
     assert cl.max_coning_deg == pytest.approx(math.degrees(sd.max_coning.value), abs=1e-6)
     assert cl.spin_impulse_N_m_s == 0.0 and not cl.holds
 

@@ -120,7 +120,7 @@ class GlideSpec:
     damping_ratio: float = 1.0
     max_angle_of_attack: float = math.radians(20.0)
     alpha_rate_limit: float = math.radians(5.0)
-    attitude_time_constant: float = 5.25
+    attitude_time_constant: float = 4.24
     lift_to_drag: float = 0.0
     aerodynamics: bool = True
     max_rate_error: float = 100.0
@@ -162,7 +162,7 @@ def load_glide_spec(case, kind=None):
                         design_speed [ft/s] (default the entry speed),
                         natural_frequency [rad/s] = 0.1, damping_ratio = 1.0,
                         max_angle_of_attack [deg] = 20, alpha_rate_limit [deg/s] = 5,
-                        attitude_time_constant [s] = 5.25, lift_to_drag = 0
+                        attitude_time_constant [s] = 4.24, lift_to_drag = 0
         [aerodynamics]  model = "newtonian" (the coned net's table) | "program"
                         (the program's C_D and L/D)
 
@@ -265,8 +265,9 @@ def loop_margins(spec):
     """Phase margin (deg), crossover (rad/s) and closed-loop poles of :func:`altitude_loop`.
 
     The attitude lag costs phase atan(tau w_c) at the crossover; the default gains
-    (w = 0.1 rad/s, zeta = 1) with tau = 5.25 s keep 33 deg (zeta = 0.7 would keep 27
-    deg, w = 0.3 rad/s none: the loop is then unstable).  The rate limit on the
+    (w = 0.1 rad/s, zeta = 1) with tau = 4.24 s (the precession decay of the report's
+    vehicle at b/R = 0.15, cg 0.9 m) keep 38 deg (33 deg with the 5.25 s of the former
+    b/R = 0.075; zeta = 0.7 keeps 32 deg, w = 0.3 rad/s only 11 deg).  The rate limit on the
     incidence is not in this linear model.
 
     Returns
