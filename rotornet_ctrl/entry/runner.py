@@ -81,9 +81,17 @@ class EntrySystem:
         cmd = self.program.command(fp, z)
         a_drag = 0.5 * fp.rho * fp.u * fp.u * self.vehicle.area * cmd.drag_coefficient \
             / self.vehicle.mass
-        vr = _rates(self.vehicle, fp.u, fp.theta, fp.h, a_drag, cmd.lift_to_drag)
+        vr = self.vehicle_rates(t, fp, a_drag, cmd)
         zr = self.program.state_rates(fp, z, cmd, vr)
         return fp, cmd, a_drag, list(vr) + list(zr)
+
+    def vehicle_rates(self, t, fp, a_drag, cmd):
+        """Rates of (u, theta, h, range) at a flight point: eqs (13)-(15) with lift.
+
+        The one hook a held-trajectory run overrides (the trajectory prescribed, the
+        spin and the controller states integrated along it).
+        """
+        return _rates(self.vehicle, fp.u, fp.theta, fp.h, a_drag, cmd.lift_to_drag)
 
     def rhs(self, t, x):
         """dx/dt of the closed system (vehicle states, then program states)."""

@@ -480,15 +480,9 @@ def held_system(case, trajectory, program, rotor):
     t_last = float(tr.t[-1])
 
     class _Held(runner.EntrySystem):
-        def evaluate(self, t, x):
-            fp = self.flight_point(t, x)
-            z = x[4:]
-            cmd = self.program.command(fp, z)
-            a_drag = 0.5 * fp.rho * fp.u * fp.u * self.vehicle.area * cmd.drag_coefficient \
-                / self.vehicle.mass
-            vr = tuple(float(a) for a in dspline(min(t, t_last)))
-            zr = self.program.state_rates(fp, z, cmd, vr)
-            return fp, cmd, a_drag, list(vr) + list(zr)
+        def vehicle_rates(self, t, fp, a_drag, cmd):
+            # the held trajectory's own rates (the report's Fig 19 comparison mode)
+            return tuple(float(a) for a in dspline(min(t, t_last)))
 
     return _Held(base.vehicle, base.rotor, base.program, base.max_coning)
 
