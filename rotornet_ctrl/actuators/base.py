@@ -1,5 +1,6 @@
 """Base class of the spin-torque actuators: saturation, rate limit and lag in one place."""
 
+import abc
 import math
 
 from rotornet_ctrl import _validate as v
@@ -26,8 +27,8 @@ def lagged_rate(target, value, lag, rate_limit):
     return r, False
 
 
-class Actuator:
-    """A spin-torque actuator whose states ride in the entry ODE.
+class Actuator(abc.ABC):
+    """A spin-torque actuator whose states ride in the entry ODE (an abstract base).
 
     Subclasses set ``name``, ``state_names``, ``authority_name`` (what the least-
     authority search varies) and implement :meth:`torque` and :meth:`rates`.
@@ -51,29 +52,29 @@ class Actuator:
 
     # -- what subclasses provide ------------------------------------------------
     @property
+    @abc.abstractmethod
     def authority(self):
         """The actuator's authority (its ``authority_name``, SI)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def with_authority(self, value):
         """A copy with authority ``value`` (SI); the other parameters kept."""
-        raise NotImplementedError
 
     def initial_state(self):
         """Initial actuator states (list of float)."""
         return [0.0] * len(self.state_names)
 
+    @abc.abstractmethod
     def torque(self, flight, omega, xa):
         """Torque on the rotor about its spin axis (N m) for actuator states ``xa``."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def rates(self, flight, omega, xa, demand):
         """Actuator state rates for a demanded torque (N m); returns (rates, saturated)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def torque_limits(self, flight, omega, xa):
         """(lowest, highest) torque (N m) the actuator can deliver now (for anti-windup)."""
-        raise NotImplementedError
 
     def rim_mass(self, xa):
         """Mass carried at the rim radius by the actuator (kg), part of the spin inertia."""
@@ -87,13 +88,13 @@ class Actuator:
         """Propellant consumed so far (kg)."""
         return 0.0
 
+    @abc.abstractmethod
     def system_mass(self, propellant=0.0):
         """Actuator mass (kg) by the class's stated rule, given propellant consumed (kg)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def mass_rule(self):
         """One line stating the mass rule of :meth:`system_mass`."""
-        raise NotImplementedError
 
     def describe(self):
         """One line naming the actuator and its limits (SI)."""
