@@ -7,19 +7,12 @@ shared, so timings are inflated by whatever else runs).
 """
 
 import os
-import statistics
 import sys
 import tempfile
 import time
+from _timing import median_time as _median
 
 
-def _median(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def main(repeats=5):

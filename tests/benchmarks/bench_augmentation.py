@@ -18,19 +18,12 @@ dynamics model needed).  The machine is shared: the load average is printed.
 
 import argparse
 import os
-import statistics
 import time
 
 import numpy as np
+from _timing import median_time as _median_time
 
 
-def _median_time(fn, repeat):
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
 
 
 def main(argv=None):

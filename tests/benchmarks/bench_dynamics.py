@@ -15,16 +15,13 @@ import time
 from pathlib import Path
 
 import numpy as np
+from _timing import times
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 def _median(fn, repeat):
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
+    ts = times(fn, repeat)
     return statistics.median(ts), ts
 
 

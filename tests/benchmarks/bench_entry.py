@@ -9,15 +9,12 @@ import os
 import statistics
 import sys
 import time
+from _timing import times
 
 
 def _median(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), min(times)
+    ts = times(fn, repeats)
+    return statistics.median(ts), min(ts)
 
 
 def main(repeats=15):

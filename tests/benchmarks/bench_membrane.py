@@ -16,19 +16,12 @@ import argparse
 import dataclasses
 import math
 import os
-import statistics
 import time
 
 import numpy as np
+from _timing import median_time as _median_time
 
 
-def _median_time(fn, repeat):
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
 
 
 def main(argv=None):

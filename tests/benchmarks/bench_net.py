@@ -12,21 +12,17 @@ import math
 import os
 import statistics
 import tempfile
-import time
 
 import numpy as np
 
 from rotornet_ctrl.net import STANDARD_NET, coned_table
 from rotornet_ctrl.net import table as table_mod
+from _timing import times
 
 
 def _median_time(fn, repeats):
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), min(times)
+    ts = times(fn, repeats)
+    return statistics.median(ts), min(ts)
 
 
 def main(argv=None):

@@ -18,17 +18,9 @@ The machine is shared: the load average is printed.
 import contextlib
 import io
 import os
-import statistics
-import time
+from _timing import median_time as _median_time
 
 
-def _median_time(fn, repeat):
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
 
 
 def _old_split(text):

@@ -8,23 +8,17 @@ machine's load (printed at the end); nothing here is asserted.
 
 import os
 import statistics
-import time
 
 import numpy as np
 
 from rotornet_ctrl import aerothermal as at
 from rotornet_ctrl import sizing as sz
 from rotornet_ctrl.materials import get_material
+from _timing import times
 
 
 def median_time(fn, repeat=7, number=200):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        for _ in range(number):
-            fn()
-        times.append((time.perf_counter() - t0) / number)
-    return statistics.median(times)
+    return statistics.median(times(fn, repeat, number))
 
 
 def main():

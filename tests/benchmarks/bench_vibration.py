@@ -11,22 +11,14 @@ The machine is shared: the load average is printed beside the timings.
 import argparse
 import math
 import os
-import statistics
-import time
 
 from rotornet_ctrl.net import STANDARD_NET, solve_coned_at_beta
 from rotornet_ctrl.vibration import DEFAULT_N_ELEMENTS, net_modes
 from rotornet_ctrl.vibration import modes as vm
 from rotornet_ctrl.vibration.fem import assemble, build_mesh, solve_quadratic
+from _timing import median_time
 
 
-def median_time(fn, repeat):
-    ts = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
 
 
 def main():
