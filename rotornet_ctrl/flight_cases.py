@@ -43,6 +43,24 @@ commands print both (``trajectory_deceleration_g`` beside ``deceleration_g``).
 Vehicle changes (``cg_height``, ``hub_radius``, ``hub_stiffness`` ..., SI) are
 applied to the case's vehicle after the scaling, by ``FlightCondition.rebalanced``
 (a new hub radius scales the hub inertias as b^2).
+
+A payload that spins with the rotor
+-----------------------------------
+A case with ``[spin_control] payload_spins_with_rotor = true`` (``cr247-mars``: CR-247
+Section XI, "the payload on this vehicle spins with the rotor") gets a vehicle whose
+payload spins: ``payload_spin_inertia`` = its polar inertia C_P (:func:`case_vehicle`,
+:data:`PAYLOAD_SPIN_KEY`), which the membrane model carries as the payload's
+gyroscopic term (``dynamics.membrane.vehicle_arguments``), so every command that
+builds the membrane model of the case analyses the spinning payload and says so
+("payload spinning with the rotor" in the vehicle description).  The rigid-net 8-DOF
+model's payload is despun by construction: :func:`case_condition` refuses such a
+case with ``net_model="rigid"``, and the 8-DOF model itself refuses any condition
+with C_P > 0 (``dynamics.matrices``).  The gyro/actuator augmentation loop is
+modelled on a despun payload (its gyro and servo lags act in the non-rotating
+frame; the hub-tilt actuator sits on the bearing), so :func:`check_loop_case`
+refuses such a case for ``augment``, ``augment-map``, ``tune`` and
+``stability --gains``; the hub-motor spin actuator is refused by
+``guidance.spin`` for the same reason.
 """
 
 import dataclasses
@@ -57,12 +75,24 @@ from rotornet_ctrl.errors import ComputationError
 
 __all__ = ["DEFAULT_CASE", "POINTS", "CaseSource", "CaseConditionSet", "check_case",
            "case_vehicle", "case_trajectory", "trajectory_window", "case_condition",
-           "case_condition_set", "MembranePoint", "membrane_point", "case_flight"]
+           "case_condition_set", "MembranePoint", "membrane_point", "case_flight",
+           "PAYLOAD_SPIN_KEY", "payload_spins", "check_loop_case"]
 
 #: The case name of ``FlightCondition.report_default``.
 DEFAULT_CASE = "default"
 #: The named trajectory points (besides a time in s).
 POINTS = ("peak-deceleration", "spiral")
+
+
+#: The case key of a payload that spins with the rotor (``[spin_control]`` table).
+PAYLOAD_SPIN_KEY = "payload_spins_with_rotor"
+#: Polar over pitch inertia of the payload, C_P / I_P, when a case gives neither: the
+#: uniform cylinder of ``FlightCondition.report_default`` (radius r = 0.9 m, length
+#: L = 3 m, I_P = m (3 r^2 + L^2) / 12, whose pitch inertia every case vehicle scales),
+#: C_P = m r^2 / 2, so C_P / I_P = 6 r^2 / (3 r^2 + L^2) = 0.4252.  Our assumption:
+#: CR-247 gives no inertias of the Mars probe (Figs 45-46 show its layout only), and
+#: the case schema has no payload inertia.
+PAYLOAD_POLAR_OVER_PITCH = 6 * 0.9**2 / (3 * 0.9**2 + 3.0**2)
 
 
 def _dyn():
@@ -127,6 +157,48 @@ def case_trajectory(case, program=None):
     return _fly(_cache_key(case), program)
 
 
+def payload_spins(case):
+    """Return True if ``case``'s payload spins with the rotor (``[spin_control]`` key).
+
+    ``"default"`` (the manned vehicle on its bearing) does not.
+
+    Parameters
+    ----------
+    case : str
+        ``"default"``, a built-in case or a TOML path.
+    """
+    if check_case(case) == DEFAULT_CASE:
+        return False
+    from rotornet_ctrl import entry
+
+    return bool(dict(entry.load_case(case).spin_control).get(PAYLOAD_SPIN_KEY, False))
+
+
+def check_loop_case(case):
+    """Refuse (ValueError) the augmentation loop on a case whose payload spins.
+
+    The loop (``rotornet_ctrl.augmentation``) is modelled on a despun payload: its
+    gyro reads the payload attitude in the non-rotating frame and the gyro and
+    servo lags act there, and the hub-tilt actuator sits between the hub and the
+    payload's bearing.  On a payload that spins with the rotor the same hardware
+    turns at Omega (every lag would act at the spin-shifted frequency), which the
+    model does not have.  Returns ``case`` otherwise.
+    """
+    if payload_spins(case):
+        raise ValueError(f"case {case!r}: [spin_control] {PAYLOAD_SPIN_KEY} = true; the "
+                         "augmentation loop (gyro and hub-tilt actuator on a despun payload) "
+                         "is not modelled for a payload that spins with the rotor")
+    return case
+
+
+def _refuse_rigid(case, net_model):
+    """ValueError for the rigid-net model on a case whose payload spins (see module doc)."""
+    if net_model == "rigid" and payload_spins(case):
+        raise ValueError(f"case {case!r}: [spin_control] {PAYLOAD_SPIN_KEY} = true, and the "
+                         "rigid-net 8-DOF model's payload is despun by construction; analyse "
+                         "it with --net-model membrane (net_model='membrane')")
+
+
 def case_vehicle(case, net_tilt="rigid", **vehicle_changes):
     """Return the case's vehicle as a condition at report_default's flight state.
 
@@ -143,7 +215,11 @@ def case_vehicle(case, net_tilt="rigid", **vehicle_changes):
     -------
     (FlightCondition, str)
         The vehicle (use ``.vehicle()`` for its fields) and a description of it,
-        stating the scale factors.
+        stating the scale factors.  A case whose payload spins with the rotor
+        (:func:`payload_spins`) gets ``payload_spin_inertia`` = C_P =
+        :data:`PAYLOAD_POLAR_OVER_PITCH` times its (scaled) pitch inertia, unless
+        ``vehicle_changes`` gives ``payload_spin_inertia`` (kg m^2); the description
+        then says "payload spinning with the rotor" and gives C_P.
     """
     dyn = _dyn()
     base = dyn.FlightCondition.report_default(net_tilt=net_tilt)
@@ -177,6 +253,15 @@ def case_vehicle(case, net_tilt="rigid", **vehicle_changes):
     if changes:
         veh = veh.rebalanced(**changes)
         what += " with " + ", ".join(f"{k} = {float(x):.4g}" for k, x in sorted(changes.items()))
+    if payload_spins(case) and "payload_spin_inertia" not in changes:
+        # the steady state does not depend on the payload's spin: replace, not rebalance
+        veh = veh.replace(payload_spin_inertia=PAYLOAD_POLAR_OVER_PITCH
+                          * float(veh.payload_inertia))
+        what += (f", payload spinning with the rotor ([spin_control] {PAYLOAD_SPIN_KEY}; "
+                 f"C_P {float(veh.payload_spin_inertia):.4g} kg m^2 = "
+                 f"{PAYLOAD_POLAR_OVER_PITCH:.4f} I_P, the report_default cylinder's ratio)")
+    elif np.any(np.asarray(veh.payload_spin_inertia) > 0):
+        what += ", payload spinning with the rotor"
     return veh, what + f", net tilt {net_tilt}"
 
 
@@ -262,6 +347,9 @@ def case_condition(case, at=None, program=None, net_tilt="rigid", net_model="rig
     net_tilt : {"rigid", "flap"}
         Net-tilt kinematics.
     net_model : {"rigid", "membrane"}
+        ``"rigid"`` is refused (ValueError naming the case, the key and
+        ``--net-model membrane``) for a case whose payload spins with the rotor
+        (:func:`payload_spins`; the 8-DOF payload is despun).
         The net model that picks the ``"spiral"`` point (the point where *that*
         model's hub-locked vehicle is unstable through the spiral alone,
         :func:`rotornet_ctrl.augmentation.plant.spiral_point` on its plants); the
@@ -277,6 +365,7 @@ def case_condition(case, at=None, program=None, net_tilt="rigid", net_model="rig
     """
     dyn = _dyn()
     _refuse_trajectory_options(case, at=at, program=program)
+    _refuse_rigid(case, net_model)
     veh, vwhat = case_vehicle(case, net_tilt, **vehicle_changes)
     if case == DEFAULT_CASE:
         return veh, CaseSource(case, vwhat, None, "report_default flight state")
@@ -476,8 +565,10 @@ class MembranePoint:
         """JSON-ready dict (SI and g; roots as [re, im] pairs)."""
         from rotornet_ctrl.dynamics.membrane import DEFAULT_STRUCTURAL_DAMPING
 
+        cp = float(self.cond.payload_spin_inertia)
         return {"net_model": "membrane", "n_shapes": self.n_shapes,
                 "net_structural_damping": DEFAULT_STRUCTURAL_DAMPING,
+                "payload_spins_with_rotor": cp > 0, "payload_spin_inertia_kg_m2": cp,
                 "coordinates": list(self.matrices.coordinates),
                 "membrane_dynamic_pressure_Pa": self.dynamic_pressure,
                 "membrane_deceleration_m_s2": self.deceleration,
@@ -543,6 +634,11 @@ def case_flight(case, net_tilt="rigid", **vehicle_changes):
     from rotornet_ctrl import entry
     from rotornet_ctrl.flight import FlightPath
 
+    if payload_spins(case):
+        raise ValueError(f"case {case!r}: [spin_control] {PAYLOAD_SPIN_KEY} = true; the "
+                         "nonlinear flight model's payload is despun (no roll freedom, the "
+                         "spin torque reacted on it): it does not fly a payload that spins "
+                         "with the rotor")
     veh, _ = case_vehicle(case, net_tilt, **vehicle_changes)
     if check_case(case) == DEFAULT_CASE:
         return veh, FlightPath.frozen_at(veh)

@@ -12,7 +12,6 @@ mass, radius), not from stored numbers, so nothing here depends on b/R.
 
 import json
 import math
-import shutil
 
 import numpy as np
 import pytest
@@ -27,9 +26,16 @@ from rotornet_ctrl.stability import rotornet as rn
 
 @pytest.fixture(scope="module")
 def user_case(tmp_path_factory):
-    """A user's case file: the Mars case (another mass and radius), copied."""
+    """A user's case file: the Mars case (another mass and radius), copied, despun.
+
+    cr247-mars's payload spins with the rotor, which the rigid-net model refuses
+    (tests/test_mars_stability.py); this user's vehicle has a bearing instead.
+    """
     p = tmp_path_factory.mktemp("case") / "my-mars.toml"
-    shutil.copy(case_path("cr247-mars"), p)
+    text = case_path("cr247-mars").read_text()
+    old = "payload_spins_with_rotor = true"
+    assert old in text
+    p.write_text(text.replace(old, "payload_spins_with_rotor = false"))
     return str(p)
 
 

@@ -66,6 +66,12 @@ def run_membrane(args, cond, src, note, gains):
         line += (f"; the trajectory has q {out['trajectory_dynamic_pressure_Pa']:.1f} Pa, "
                  f"{traj:.2f} g")
     print(line)
+    if out["payload_spins_with_rotor"]:
+        print(f"  payload spinning with the rotor: polar inertia C_P "
+              f"{out['payload_spin_inertia_kg_m2']:.4g} kg m^2 (its gyroscopic term C_P Omega "
+              "on the payload tilt)")
+    else:
+        print("  payload despun (on its bearing)")
     omega = float(cond.spin_rate)
     if cla is not None:
         print(f"  closed loop ({args.gains}): {gains.actuator} actuator, |A| {gains.gain:.4g} "

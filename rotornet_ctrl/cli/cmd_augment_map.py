@@ -39,6 +39,7 @@ def run(args):
     from rotornet_ctrl.cli._common import emit_json
     from rotornet_ctrl.report.sec_augmentation import write_maps
 
+    flight_cases.check_loop_case(args.case)   # the loop is modelled on a despun payload
     cond, src = flight_cases.case_condition(args.case, at=co.point(args), program=args.program,
                                             net_tilt=args.net_tilt, net_model=co.net_model(args),
                                             **co.vehicle_changes(args))

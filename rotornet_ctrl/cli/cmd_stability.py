@@ -40,6 +40,11 @@ With the stiff actuator at zero gain the loop is not the open loop: the hub is
 held on the payload (its tilt and rate are no states); with the series actuator
 at zero gain and k_s, c_s equal to the vehicle's own hub spring and damper it is.
 
+A case whose payload spins with the rotor (``[spin_control] payload_spins_with_rotor``,
+``cr247-mars``) is analysed with ``--net-model membrane`` only, with the payload's
+gyroscopic term (:mod:`rotornet_ctrl.flight_cases`); the rigid-net 8-DOF model (despun
+payload) and ``--gains`` (the loop on a despun payload) refuse it (exit 2).
+
 ``--net-tilt {rigid,flap}`` picks the kinematics of the net's tilt mode
 (``dynamics.FlightCondition.net_tilt``, ``derivations/README.md`` "Review"):
 ``rigid`` (default), the (nearly) rigid tilt of the cone relative to the hub that
@@ -128,6 +133,9 @@ def run(args):
 
         # read first: a bad file is bad input (ValueError, exit 2) before any work
         gains = read_gains(args.gains)
+        from rotornet_ctrl.flight_cases import check_loop_case
+
+        check_loop_case(args.case)   # the loop is modelled on a despun payload
     cond, src, note = condition_for(args)
     scheduled = False
     if gains is not None:

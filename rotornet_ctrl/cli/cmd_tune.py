@@ -133,6 +133,9 @@ def run(args):
         v.check_range("dense_check", args.dense_check, 5, 100)
     if args.hold and not args.schedule:
         raise ValueError("--hold tunes a schedule: give --schedule N (N >= 2) with it")
+    from rotornet_ctrl.flight_cases import check_loop_case
+
+    check_loop_case(args.case)   # the loop is modelled on a despun payload
     cset = ap.condition_set(args.case, n_points=args.points, program=args.program,
                             net_tilt=args.net_tilt, net_model=co.net_model(args),
                             **co.vehicle_changes(args))

@@ -175,7 +175,8 @@ class FlightCondition:
     Parameters
     ----------
     payload_mass : float or array_like
-        Payload mass m_P (kg), > 0.  Does not spin (bearing to the hub).
+        Payload mass m_P (kg), > 0.  Does not spin (bearing to the hub) unless
+        ``payload_spin_inertia`` > 0.
     payload_inertia : float or array_like
         Payload transverse (pitch) inertia about its own cg (kg m^2), > 0.
     cg_height : float or array_like
@@ -227,6 +228,13 @@ class FlightCondition:
         hub").  ``"flap"``: every generator flaps about its hinge tangent only
         (tangentially rigid generators), kept for comparison; it diverges with the
         cg on the hub plane above ~15-20 deg coning, which the report does not find.
+    payload_spin_inertia : float or array_like
+        Polar inertia C_P (kg m^2), >= 0, of a payload that spins with the rotor
+        (no bearing: CR-247 Section XI's Mars probe, "the payload on this vehicle spins
+        with the rotor"); 0 (default): the despun payload of the manned vehicle.  Only
+        the membrane model (``dynamics.membrane``, ``payload_spin_inertia``) carries
+        it; the 8-DOF model's payload is despun by construction and refuses a
+        condition with C_P > 0 (:func:`rotornet_ctrl.dynamics.matrices`).
 
     Notes
     -----
@@ -261,6 +269,7 @@ class FlightCondition:
     speed: object
     design: NetDesign = STANDARD_NET
     net_tilt: str = "rigid"
+    payload_spin_inertia: object = 0.0
 
     def __post_init__(self):
         chk = {
@@ -279,6 +288,7 @@ class FlightCondition:
             "dynamic_pressure": (v.check_nonnegative, "Pa"),
             "deceleration": (v.check_nonnegative, "m/s^2"),
             "speed": (v.check_positive, "m/s"),
+            "payload_spin_inertia": (v.check_nonnegative, "kg m^2"),
         }
         for name, (fn, unit) in chk.items():
             val = fn(name, getattr(self, name), unit)
@@ -580,7 +590,7 @@ class FlightCondition:
     def from_equilibrium(cls, coning, spin_rate, *, speed, payload_mass, payload_inertia,
                          cg_height, hub_radius, hub_stiffness, hub_damping, hub_polar_inertia,
                          hub_transverse_inertia, hub_mass, net_mass, net_radius,
-                         design=STANDARD_NET, net_tilt="rigid"):
+                         design=STANDARD_NET, net_tilt="rigid", payload_spin_inertia=0.0):
         """Return the steady coned state of this model at a coning angle and spin rate.
 
         The collective hinge moment of the rigid generators (centrifugal against
@@ -607,7 +617,8 @@ class FlightCondition:
                         hub_transverse_inertia=hub_transverse_inertia, hub_mass=hub_mass,
                         net_mass=net_mass, net_radius=net_radius, coning=coning,
                         spin_rate=spin_rate, dynamic_pressure=0.0, deceleration=0.0,
-                        speed=speed, design=design, net_tilt=net_tilt)
+                        speed=speed, design=design, net_tilt=net_tilt,
+                        payload_spin_inertia=payload_spin_inertia)
             cf, ha, hd, dq = gen.equilibrium_terms(*probe.generated_arguments())
             m = probe.total_mass
             denom = ha + hd * dq / m
@@ -732,4 +743,4 @@ _ARRAY_FIELDS = [f for f in dataclasses.fields(FlightCondition)
 #: rate, dynamic pressure, deceleration, speed).  :meth:`FlightCondition.vehicle`.
 VEHICLE_FIELDS = ("payload_mass", "payload_inertia", "cg_height", "hub_radius", "hub_stiffness",
                   "hub_damping", "hub_polar_inertia", "hub_transverse_inertia", "hub_mass",
-                  "net_mass", "net_radius", "design", "net_tilt")
+                  "net_mass", "net_radius", "design", "net_tilt", "payload_spin_inertia")

@@ -1001,8 +1001,10 @@ def vehicle_arguments(cond):
 
     Spin rate, speed, payload, cg height, hub spring and damper, net mass and radius,
     the hub as ``cond.hub_body`` (the hub's own plus the net inside the ring, as
-    the 8-DOF model takes it) and the net's structural damping
-    :data:`DEFAULT_STRUCTURAL_DAMPING`.  Override any of them by keyword at the call.
+    the 8-DOF model takes it), the payload's polar inertia if it spins with the rotor
+    (``cond.payload_spin_inertia``, 0 for a despun payload) and the net's structural
+    damping :data:`DEFAULT_STRUCTURAL_DAMPING`.  Override any of them by keyword at the
+    call.
     """
     m_h, I_h, J_h = cond.hub_body
     return dict(spin_rate=cond.spin_rate, speed=cond.speed, payload_mass=cond.payload_mass,
@@ -1010,6 +1012,7 @@ def vehicle_arguments(cond):
                 hub_transverse_inertia=I_h, hub_polar_inertia=J_h,
                 hub_stiffness=cond.hub_stiffness, hub_damping=cond.hub_damping,
                 net_mass=cond.net_mass, net_radius=cond.net_radius,
+                payload_spin_inertia=cond.payload_spin_inertia,
                 structural_damping=DEFAULT_STRUCTURAL_DAMPING)
 
 

@@ -226,7 +226,24 @@ def matrices(cond):
     >>> lm.M.shape, bool(np.allclose(lm.G, -lm.G.T))
     ((8, 8), True)
     """
-    return _assemble(cond.generated_arguments())
+    return _assemble(_despun_arguments(cond))
+
+
+def _despun_arguments(cond):
+    """``cond.generated_arguments()``, refused for a payload that spins with the rotor.
+
+    The 8-DOF model's payload is despun by construction (a bearing to the hub, CR-247
+    Section II; its kinetic energy has no spin term), so a condition with
+    ``payload_spin_inertia`` > 0 is never analysed as if it were despun.
+    """
+    cp = np.asarray(getattr(cond, "payload_spin_inertia", 0.0), dtype=float)
+    if np.any(cp > 0):
+        raise ValueError(
+            f"payload_spin_inertia = {float(np.max(cp)):.4g} kg m^2: the 8-DOF (rigid net) "
+            "model's payload is despun; a payload that spins with the rotor ([spin_control] "
+            "payload_spins_with_rotor) is analysed with the membrane model (--net-model "
+            "membrane, net_model='membrane')")
+    return cond.generated_arguments()
 
 
 def _first_order_form(M, V, K, Bq, out=None):
@@ -391,7 +408,7 @@ def _in_chunks(cond, build):
     instead of mapping and touching fresh memory for every full-size intermediate,
     which dominated the build of a 200 x 200 map.  Scalars stay scalars.
     """
-    args = cond.generated_arguments()
+    args = _despun_arguments(cond)
     shape = np.broadcast_shapes(*(np.shape(a) for a in args))
     size = math.prod(shape)
     if size <= _CHUNK:
