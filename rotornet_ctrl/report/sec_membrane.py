@@ -83,6 +83,7 @@ def build(outdir, quick):
     arts += _augmentation_comparison(outdir, quick)
     arts += _hub_moment_capability(outdir, quick)
     arts += _nutation_and_structural_damping(outdir, quick)
+    arts += _mars_spinning_payload(outdir, quick)
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for k, n in enumerate(hs):
         ax.semilogy(fm.coning_deg, np.maximum(fm.growth_over_spin[:, 0, k], 1e-7), "o-",
@@ -240,6 +241,50 @@ def _nutation_and_structural_damping(outdir, quick):
                      "the net's structural damping: the nutation's growth (driven by the "
                      "dissipation on the spinning net, the dual-spin energy sink) and the "
                      "least damping ratio of the net shapes above 2/rev")]
+
+
+def _mars_spinning_payload(outdir, quick):
+    """The Mars probe (cr247-mars, payload spinning with the rotor) along its entry.
+
+    The membrane model at evenly spaced points of the trajectory window, the payload
+    spinning (the case service's C_P) and, for comparison, the same vehicle despun
+    (C_P = 0); the verdicts from the roots (``flight_cases.membrane_point``), the
+    least stable root's name the namer's (``augmentation.plant.rn_modes``).
+    """
+    import numpy as np
+
+    from rotornet_ctrl import flight_cases
+    from rotornet_ctrl.augmentation.plant import rn_modes
+    from rotornet_ctrl.constants import G0
+
+    res = flight_cases.case_trajectory("cr247-mars")
+    i0, i1 = flight_cases.trajectory_window(res)
+    rows = []
+    for t in np.linspace(float(res.t[i0]), float(res.t[i1]), 3 if quick else 8):
+        cond, src = flight_cases.case_condition("cr247-mars", at=float(t), net_model="membrane")
+        Om = float(cond.spin_rate)
+        row = [src.t_s, float(np.degrees(cond.coning)), Om * 30 / np.pi,
+               src.trajectory_deceleration_m_s2 / G0, float(cond.payload_spin_inertia)]
+        for c in (cond, cond.replace(payload_spin_inertia=0.0)):
+            mp = flight_cases.membrane_point(c)
+            modes = rn_modes(c, "membrane")
+            big = max(abs(m.eigenvalue) for m in modes)
+            top = max((m for m in modes if abs(m.eigenvalue) > 1e-9 * big),  # not the x_p zero
+                      key=lambda m: m.eigenvalue.real)
+            row += [mp.verdict.stable, mp.verdict.max_growth_rate_per_s,
+                    top.eigenvalue.imag / Om, top.name]
+        rows.append(row)
+    p = outdir / "membrane_mars_spinning_payload.csv"
+    head = ["t_s", "coning_deg", "spin_rpm", "trajectory_deceleration_g",
+            "payload_spin_inertia_kg_m2"]
+    for k in ("spinning", "despun"):
+        head += [f"stable_{k}", f"max_growth_per_s_{k}", f"least_stable_freq_per_rev_{k}",
+                 f"least_stable_mode_{k}"]
+    _csv(p, head, rows)
+    return [Artifact(p, "Section XI (beyond)",
+                     "the Mars probe along its entry with the membrane net, unaugmented: the "
+                     "payload spinning with the rotor (the report's design) against the same "
+                     "vehicle despun; verdict and largest growth from the roots")]
 
 
 def _hub_moment_capability(outdir, quick):
