@@ -37,3 +37,11 @@ def test_section_builds_quick(tmp_path):
         assert z[0] == 0.0 and g[0] < 0
         assert z[-1] == DEFAULT_STRUCTURAL_DAMPING and g[-1] > 0
         assert all(b > a for a, b in zip(g, g[1:]))
+    # the Mars probe along its entry: the payload spins (C_P > 0), and each verdict is
+    # its roots' (stable exactly when the largest growth is negative)
+    mars = list(csv.DictReader(open(tmp_path / "membrane_mars_spinning_payload.csv")))
+    assert len(mars) == 3
+    for r in mars:
+        assert float(r["payload_spin_inertia_kg_m2"]) > 0
+        for k in ("spinning", "despun"):
+            assert (r[f"stable_{k}"] == "True") == (float(r[f"max_growth_per_s_{k}"]) < 0)
