@@ -69,8 +69,49 @@ def test_gyroscopic_matrix_gains_exactly_the_payload_spin_term(mars_peak):
     rest = dG.copy()
     rest[ax, ay] = rest[ay, ax] = 0.0
     assert np.abs(rest).max() < 1e-12 * cw
-    for k in ("M", "D", "K", "Kc"):
+    for k in ("M", "D", "K"):
         assert np.array_equal(getattr(lm, k), getattr(lm0, k)), k
+    # the mount turns with hub and payload: its damper adds Omega c_h J on the hub tilts
+    # alone (the rotating-frame rate), nothing else
+    ch = float(cond.hub_damping) * float(cond.spin_rate)
+    gx, gy = lm.coordinates.index("gamma_x"), lm.coordinates.index("gamma_y")
+    dK = lm.Kc - lm0.Kc
+    assert dK[gx, gy] == pytest.approx(ch, rel=1e-12) and dK[gy, gx] == pytest.approx(-ch, rel=1e-12)
+    dK[gx, gy] = dK[gy, gx] = 0.0
+    assert np.abs(dK).max() < 1e-12 * ch
+
+
+@pytest.mark.parametrize("whirl_over_spin", [0.5, 2.0])
+def test_rotating_mount_damper_is_internal_damping(mars_peak, whirl_over_spin):
+    # The limiting case of a Jeffcott rotor with rotating (internal) damping (Kimball
+    # 1924): the hub alone (no polar inertia, so no gyroscopic stiffening), on the mount
+    # spring k and damper c, the payload held by a huge inertia and the net, air and
+    # deceleration taken away.  With the payload spinning the mount turns with the hub
+    # and the hub tilt obeys I s^2 + c s + k - i c Omega = 0: the forward whirl grows
+    # below the threshold Omega > omega_n = sqrt(k / I) and decays above it.  The roots
+    # against that closed form to 1e-8 of Omega (the held payload's 1e9 kg m^2 leaves
+    # couplings of 1e-10); despun (c on the fixed-frame rate) it always decays.
+    cond, _ = mars_peak
+    build = mb._condition_build(cond)
+    Om = float(cond.spin_rate)
+    I_h = 0.2
+    k = I_h * (whirl_over_spin * Om) ** 2
+    c = 0.05 * 2 * np.sqrt(k * I_h)
+    kw = mb.vehicle_arguments(cond)
+    kw.update(payload_mass=1e9, payload_inertia=1e9, hub_mass=1.0, hub_transverse_inertia=I_h,
+              hub_polar_inertia=0.0, hub_stiffness=k, hub_damping=c, cg_height=0.0,
+              net_mass=1e-12, dynamic_pressure=0.0, deceleration=0.0, structural_damping=0.0)
+    for spin, shift in ((float(cond.payload_spin_inertia), -1j * c * Om), (0.0, 0.0)):
+        kw["payload_spin_inertia"] = spin
+        w = mb.complex_eigenvalues(mb.membrane_matrices(build, **kw))
+        want = np.roots([I_h, c, k + shift])
+        for z in want:
+            assert np.abs(w - z).min() < 1e-8 * Om
+        fwd = want[np.argmax(want.imag)]
+        if spin > 0:
+            assert (fwd.real > 0) == (whirl_over_spin < 1)
+        else:
+            assert fwd.real < 0
 
 
 def test_spinning_payload_alone_nutates_forward_at_C_over_A_times_spin(mars_peak):
@@ -130,13 +171,13 @@ def test_cli_says_the_payload_spins(mars_peak, capsys):
     import json
 
     cond, _ = mars_peak
-    code = main(["stability", MARS, "--net-model", "membrane", "--json"])
+    code = main(["stability", MARS, "--net-model", "membrane", "--json", "--fail-unstable"])
     out = json.loads(capsys.readouterr().out)
     assert out["payload_spins_with_rotor"] is True
     assert out["payload_spin_inertia_kg_m2"] == pytest.approx(float(cond.payload_spin_inertia),
                                                               rel=1e-12)
     assert "payload spinning with the rotor" in out["condition_source"]
-    assert (code == 0) == out["stable"]      # the exit code is the roots' verdict
+    assert code == (0 if out["stable"] else 3)     # the exit code is the roots' verdict
     main(["stability", MARS, "--net-model", "membrane"])
     text = capsys.readouterr().out
     assert "payload spinning with the rotor" in text

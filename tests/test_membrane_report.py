@@ -43,5 +43,5 @@ def test_section_builds_quick(tmp_path):
     assert len(mars) == 3
     for r in mars:
         assert float(r["payload_spin_inertia_kg_m2"]) > 0
-        for k in ("spinning", "despun"):
+        for k in ("spinning", "spinning_undamped_mount", "despun"):
             assert (r[f"stable_{k}"] == "True") == (float(r[f"max_growth_per_s_{k}"]) < 0)

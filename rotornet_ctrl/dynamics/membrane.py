@@ -729,7 +729,10 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
         probe of CR-247 Section XI, no bearing); 0 (default): the payload does not
         spin (the Fig 17 manned vehicle's bearing).  Its gyroscopic moment is the
         generated model's term of a spinning body (the hub's J_h term) on the
-        payload's own tilt.
+        payload's own tilt (``parts["G_payload_spin"]``), and the hub mount, which
+        then turns with hub and payload, damps the rotating-frame rate of the hub
+        tilt: a circulatory stiffness ``Omega c_h J`` on gamma
+        (``parts["Kc_hub_rotating"]``, in ``Kc``).
     structural_damping : float, optional
         zeta_s >= 0 (dimensionless), default 0 (the flight-condition path,
         :func:`vehicle_arguments`, gives :data:`DEFAULT_STRUCTURAL_DAMPING`):
@@ -826,6 +829,17 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
             gs[..., np.ix_([1, 5], [1, 5])[0], np.ix_([1, 5], [1, 5])[1]]
         parts["G_body"] = parts["G_body"] + Gp
         parts["G_payload_spin"] = Gp
+        # The hub mount then turns with hub and payload, so its damper acts on their
+        # relative tilt rate in the rotating frame, gamma' + Omega J gamma (J as the
+        # shapes' below): rotating ("internal") damping, a circulatory stiffness
+        # Omega c_h J on gamma, the form of the net's Kelvin-Voigt term (rotating
+        # damping destabilises a forward whirl slower than the spin: Kimball, "Internal
+        # friction theory of shaft whirling", GE Review 1924).  The despun payload's
+        # mount damps the non-rotating rate (the 8-DOF model's).
+        Jg = np.zeros((n, n))
+        Jg[2, nb + 2], Jg[nb + 2, 2] = 1.0, -1.0
+        parts["Kc_hub_rotating"] = (e(np.where(np.broadcast_to(JP, shape) > 0, Om, 0.0))
+                                    * (parts["D_hub_body"] @ Jg))
     zs = np.asarray(v.check_nonnegative("structural_damping", structural_damping), float)
     if zs.shape != ():
         raise ValueError("structural_damping must be a scalar (dimensionless zeta_s)")
@@ -834,6 +848,8 @@ def membrane_matrices(build, *, spin_rate, speed, payload_mass, payload_inertia,
     D = parts["D_aero"] + parts["D_hub_body"]
     Ktot = sum(parts[k] for k in ("K_inertia_net", "K_strain", "K_decel_net", "K_aero", "K_cap",
                                   "K_inertia_body", "K_decel_body", "K_spring_body"))
+    if "Kc_hub_rotating" in parts:
+        Ktot = Ktot + parts["Kc_hub_rotating"]
     if zs > 0:
         J = np.zeros((n, n))  # the n = 1 shapes' material rate q' + Omega J q
         for k in range(build.n_shapes):

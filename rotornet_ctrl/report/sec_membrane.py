@@ -247,9 +247,11 @@ def _mars_spinning_payload(outdir, quick):
     """The Mars probe (cr247-mars, payload spinning with the rotor) along its entry.
 
     The membrane model at evenly spaced points of the trajectory window, the payload
-    spinning (the case service's C_P) and, for comparison, the same vehicle despun
-    (C_P = 0); the verdicts from the roots (``flight_cases.membrane_point``), the
-    least stable root's name the namer's (``augmentation.plant.rn_modes``).
+    spinning (the case service's C_P; the hub mount turns with it, so its damper acts
+    on the rotating-frame rate), the same with an undamped mount (c_h = 0: what the
+    dissipation on the spinning body does) and the same vehicle despun (C_P = 0); the
+    verdicts from the roots (``flight_cases.membrane_point``), the least stable root's
+    name the namer's (``augmentation.plant.rn_modes``).
     """
     import numpy as np
 
@@ -265,7 +267,7 @@ def _mars_spinning_payload(outdir, quick):
         Om = float(cond.spin_rate)
         row = [src.t_s, float(np.degrees(cond.coning)), Om * 30 / np.pi,
                src.trajectory_deceleration_m_s2 / G0, float(cond.payload_spin_inertia)]
-        for c in (cond, cond.replace(payload_spin_inertia=0.0)):
+        for c in (cond, cond.replace(hub_damping=0.0), cond.replace(payload_spin_inertia=0.0)):
             mp = flight_cases.membrane_point(c)
             modes = rn_modes(c, "membrane")
             big = max(abs(m.eigenvalue) for m in modes)
@@ -277,14 +279,15 @@ def _mars_spinning_payload(outdir, quick):
     p = outdir / "membrane_mars_spinning_payload.csv"
     head = ["t_s", "coning_deg", "spin_rpm", "trajectory_deceleration_g",
             "payload_spin_inertia_kg_m2"]
-    for k in ("spinning", "despun"):
+    for k in ("spinning", "spinning_undamped_mount", "despun"):
         head += [f"stable_{k}", f"max_growth_per_s_{k}", f"least_stable_freq_per_rev_{k}",
                  f"least_stable_mode_{k}"]
     _csv(p, head, rows)
     return [Artifact(p, "Section XI (beyond)",
                      "the Mars probe along its entry with the membrane net, unaugmented: the "
-                     "payload spinning with the rotor (the report's design) against the same "
-                     "vehicle despun; verdict and largest growth from the roots")]
+                     "payload spinning with the rotor (the report's design), the same with an "
+                     "undamped hub mount, and the same vehicle despun; verdict and largest "
+                     "growth from the roots")]
 
 
 def _hub_moment_capability(outdir, quick):
