@@ -212,3 +212,17 @@ def test_loop_commands_refuse_a_spinning_payload(argv, capsys, tmp_path, monkeyp
 def test_nonlinear_flight_model_refuses_a_spinning_payload():
     with pytest.raises(ValueError, match="cr247-mars.*despun"):
         flight_cases.case_flight(MARS)
+
+
+def test_lifting_run_needs_no_attitude_model_without_lift(capsys):
+    # The 3-DOF run's attitude lag is the 8-DOF model's (despun) precession: refused
+    # when the run has a lift source, not needed at zero incidence (guidance none, no
+    # offset: the incidence stays 0, so the run is what it was with any lag).
+    code = main(["simulate", MARS, "--guidance", "equilibrium-glide"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1 and "spins with the rotor" in err
+    import json
+
+    assert main(["simulate", MARS, "--guidance", "none", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["max_angle_of_attack_deg"] == 0.0 and out["lift_to_drag_max"] == 0.0

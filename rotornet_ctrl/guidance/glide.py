@@ -979,15 +979,24 @@ def _lifting_options(case, spec, aero):
     rotor = RotorModel(case.rotor)  # one per run (each costs ~30 ms)
     opts = {"attitude_time_constant": spec.attitude_time_constant,
             "alpha_rate_limit": spec.alpha_rate_limit, "rotor": rotor}
-    if spec.attitude_schedule:
+    if spec.cg_lateral_offset != 0.0:  # refused with another lift source or a spinning payload
+        check_cg_offset(case, spec)
+    if spec.attitude_schedule and dict(case.spin_control).get("payload_spins_with_rotor"):
+        # the attitude response is the 8-DOF model's precession, whose payload is despun:
+        # not for this payload; without a lift source the run flies at zero incidence
+        # throughout and the attitude lag has nothing to follow, so none is needed
+        if spec.kind == "equilibrium-glide" or spec.lift_to_drag != 0.0:
+            raise ValueError(f"{case.source}: the payload spins with the rotor ([spin_control] "
+                             "payload_spins_with_rotor): the lifting run's attitude response "
+                             "(the 8-DOF model's precession, a despun payload) is not modelled "
+                             "for it; fly it without lift")
+    elif spec.attitude_schedule:
         opts["attitude_time_constant"], opts["attitude_mass_flux"] = \
             attitude_reference(case, rotor)
     if spec.aerodynamics:
         if aero is None:
             aero = aero_table(rotor.table.design)
         opts["aero"] = aero
-    if spec.cg_lateral_offset != 0.0:  # refused with another lift source or a spinning payload
-        check_cg_offset(case, spec)
     if spec.kind == "equilibrium-glide":
         if aero is None:
             raise ValueError("guidance equilibrium-glide needs aerodynamics.model = newtonian "
