@@ -76,7 +76,8 @@ def test_gyroscopic_matrix_gains_exactly_the_payload_spin_term(mars_peak):
     ch = float(cond.hub_damping) * float(cond.spin_rate)
     gx, gy = lm.coordinates.index("gamma_x"), lm.coordinates.index("gamma_y")
     dK = lm.Kc - lm0.Kc
-    assert dK[gx, gy] == pytest.approx(ch, rel=1e-12) and dK[gy, gx] == pytest.approx(-ch, rel=1e-12)
+    assert dK[gx, gy] == pytest.approx(ch, rel=1e-12)
+    assert dK[gy, gx] == pytest.approx(-ch, rel=1e-12)
     dK[gx, gy] = dK[gy, gx] = 0.0
     assert np.abs(dK).max() < 1e-12 * ch
 
