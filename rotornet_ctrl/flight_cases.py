@@ -246,7 +246,7 @@ def _point_source(case, vehicle_what, res, i, what):
                       float(res.q[i]))
 
 
-def case_condition(case, at=None, program=None, net_tilt="rigid", net_model="rigid",
+def case_condition(case, at=None, program=None, net_tilt="rigid", net_model=None,
                    **vehicle_changes):
     """Return the flight condition of a case at one point, and where it came from.
 
@@ -261,7 +261,8 @@ def case_condition(case, at=None, program=None, net_tilt="rigid", net_model="rig
         Program kind; default the case's own.  Refused for ``"default"``.
     net_tilt : {"rigid", "flap"}
         Net-tilt kinematics.
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`.
         The net model that picks the ``"spiral"`` point (the point where *that*
         model's hub-locked vehicle is unstable through the spiral alone,
         :func:`rotornet_ctrl.augmentation.plant.spiral_point` on its plants); the
@@ -284,6 +285,8 @@ def case_condition(case, at=None, program=None, net_tilt="rigid", net_model="rig
     at = "peak-deceleration" if at is None else at
     if at == "spiral":
         from rotornet_ctrl.augmentation import plant as ap
+
+        net_model = ap.resolve_net_model(net_model)
 
         cset = ap.condition_set(case, n_points=16, program=program, net_tilt=net_tilt,
                                 net_model=net_model, **vehicle_changes)

@@ -99,4 +99,42 @@ worst damping +0.0151 against the fixed set's +0.0020, and +0.0090 at the 595
 in-between conditions).
 """
 
-__all__ = []
+__all__ = ["NET_MODELS", "DEFAULT_NET_MODEL", "resolve_net_model"]
+
+#: Net models the loop closes on and every stability, boundary, augmentation and
+#: tuning analysis runs on (``--net-model``): ``"rigid"``, the 8-DOF model's
+#: rigid-generator cone at its own equilibrium (CR-247 Section IX's reading), and
+#: ``"membrane"``, the coned membrane net of :mod:`rotornet_ctrl.dynamics.membrane` at
+#: the trajectory's own q and deceleration.
+NET_MODELS = ("rigid", "membrane")
+
+#: The package's default net model: the one place it is decided.  Every API function
+#: that takes ``net_model`` takes ``None`` for it (:func:`resolve_net_model`), and
+#: every CLI command's ``--net-model`` defaults to it, so every command and the API
+#: give the same answer.
+DEFAULT_NET_MODEL = "rigid"
+
+
+def resolve_net_model(net_model=None):
+    """Return the net model to use: ``None`` is :data:`DEFAULT_NET_MODEL`.
+
+    Parameters
+    ----------
+    net_model : {"rigid", "membrane"} or None
+        The model asked for; None for the package's default.
+
+    Returns
+    -------
+    str
+        One of :data:`NET_MODELS`.
+
+    Raises
+    ------
+    ValueError
+        If ``net_model`` is not None and not one of :data:`NET_MODELS`.
+    """
+    if net_model is None:
+        return DEFAULT_NET_MODEL
+    from rotornet_ctrl import _validate as v
+
+    return v.check_choice("net_model", net_model, NET_MODELS)

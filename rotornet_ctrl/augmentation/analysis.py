@@ -20,7 +20,7 @@ from rotornet_ctrl.stability import naming
 __all__ = ["closed_loop_analysis"]
 
 
-def closed_loop_analysis(cond, gains, net_model="rigid"):
+def closed_loop_analysis(cond, gains, net_model=None):
     """Closed-loop modes of a flight condition with the augmentation loop closed.
 
     Two paths, checked against each other: the complex closed loop of
@@ -35,7 +35,8 @@ def closed_loop_analysis(cond, gains, net_model="rigid"):
         One flight condition (SI).
     gains : rotornet_ctrl.augmentation.loop.AugmentationGains
         The loop (|A| rad/rad, phase rad, k_s N m/rad, c_s N m s/rad, lag s).
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` (rigid).
         Net model of the plant (:func:`rotornet_ctrl.augmentation.plant.model_matrices`).
 
     Returns
@@ -53,6 +54,7 @@ def closed_loop_analysis(cond, gains, net_model="rigid"):
     ComputationError
         If the two forms disagree by more than ``1e-6`` of the largest root.
     """
+    net_model = ap.resolve_net_model(net_model)
     cl = ap.closed_loop_modes(cond, gains, net_model=net_model)
     ss = ap.augmented_state_space(cond, gains, net_model)
     w_real = np.sort_complex(np.linalg.eigvals(np.asarray(ss.A, dtype=float)))

@@ -21,6 +21,7 @@ import math
 import numpy as np
 
 from rotornet_ctrl import _validate as v
+from rotornet_ctrl.augmentation import DEFAULT_NET_MODEL, NET_MODELS, resolve_net_model
 from rotornet_ctrl.augmentation.loop import (
     LoopPlant,
     RealLoopSpec,
@@ -49,6 +50,8 @@ __all__ = [
     "spiral_point",
     "augmented_state_space",
     "NET_MODELS",
+    "DEFAULT_NET_MODEL",
+    "resolve_net_model",
     "OpenLoop",
     "open_loop",
     "model_matrices",
@@ -74,16 +77,11 @@ def _hub_restraint(cond):
             np.asarray(cond.hub_damping, dtype=float))
 
 
-#: Net models the loop closes on (``--net-model``): the 8-DOF rigid-generator cone and
-#: the coned membrane net of :mod:`rotornet_ctrl.dynamics.membrane`.
-NET_MODELS = ("rigid", "membrane")
+# The net models and the package's default (decided once, in the package):
+# rotornet_ctrl.augmentation.NET_MODELS, DEFAULT_NET_MODEL, resolve_net_model.
 
 
-def _check_net_model(net_model):
-    return v.check_choice("net_model", net_model, NET_MODELS)
-
-
-def model_matrices(cond, net_model="rigid"):
+def model_matrices(cond, net_model=None):
     """Return the real two-plane second-order model of a condition in either net model.
 
     The interface the loop closes on (:func:`plant_from_second_order`): ``M q'' +
@@ -95,7 +93,8 @@ def model_matrices(cond, net_model="rigid"):
     ----------
     cond : FlightCondition
         Condition, scalar or 1-D batch (SI).
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
         ``"rigid"``: :func:`rotornet_ctrl.dynamics.matrices` (the 8-DOF model at the
         condition's own equilibrium); ``"membrane"``:
         :func:`rotornet_ctrl.dynamics.membrane.condition_model` (the membrane net at
@@ -105,14 +104,14 @@ def model_matrices(cond, net_model="rigid"):
     -------
     LinearMatrices
     """
-    if _check_net_model(net_model) == "rigid":
+    if resolve_net_model(net_model) == "rigid":
         return _dyn().matrices(cond)
     from rotornet_ctrl.dynamics import membrane
 
     return membrane.condition_model(cond)[0]
 
 
-def plant_from_second_order(M, V, K, b, coordinates, k_hub, c_hub, net_model="rigid"):
+def plant_from_second_order(M, V, K, b, coordinates, k_hub, c_hub, net_model=None):
     """Return the loop plant of a complex second-order two-plane model (the one place).
 
     Any model ``M X'' + V X' + K X = b U`` (complex, X = x + i y over
@@ -133,8 +132,10 @@ def plant_from_second_order(M, V, K, b, coordinates, k_hub, c_hub, net_model="ri
         Complex coordinate names, containing ``"A"`` and ``"Gamma"``.
     k_hub, c_hub : float or array_like
         The model's own hub spring (N m/rad) and damper (N m s/rad), batch shape.
-    net_model : str
-        Recorded on the plant.
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
+        The model M, V, K come from, recorded on the plant (it names the plant's
+        open-loop modes, :func:`rn_modes`).
 
     Returns
     -------
@@ -164,10 +165,11 @@ def plant_from_second_order(M, V, K, b, coordinates, k_hub, c_hub, net_model="ri
     mdiag = np.diagonal(np.asarray(M), axis1=-2, axis2=-1).real
     return LoopPlant(F0=F0, b=bcol, k_hub=k_h, c_hub=c_h, i_att=i_att, i_rate=nq + i_att,
                      i_hub=i_hub, i_hub_rate=nq + i_hub, state_names=names,
-                     ignorable=tuple(zero_cols), net_model=net_model, mass_diag=mdiag)
+                     ignorable=tuple(zero_cols), net_model=resolve_net_model(net_model),
+                     mass_diag=mdiag)
 
 
-def loop_plant(cond, net_model="rigid"):
+def loop_plant(cond, net_model=None):
     """Return the complex-form plant of a flight condition (batched like ``cond``).
 
     Parameters
@@ -175,7 +177,8 @@ def loop_plant(cond, net_model="rigid"):
     cond : rotornet_ctrl.dynamics.FlightCondition
         Flight condition (fields scalars or arrays; the membrane model: scalar or
         1-D batch).
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
         Net model (:func:`model_matrices`).
 
     Returns
@@ -189,8 +192,9 @@ def loop_plant(cond, net_model="rigid"):
         spring and damper removed; the lateral position, on which nothing depends,
         is ignorable.
     """
+    net_model = resolve_net_model(net_model)
     k_h, c_h = _hub_restraint(cond)
-    if _check_net_model(net_model) == "rigid":
+    if net_model == "rigid":
         dyn = _dyn()
         cm = dyn.complex_form(cond)
         return plant_from_second_order(cm.M, cm.D, cm.K, cm.b, dyn.COMPLEX_COORDINATES, k_h, c_h,
@@ -203,14 +207,15 @@ def loop_plant(cond, net_model="rigid"):
                                    k_h, c_h, net_model)
 
 
-def real_loop(cond, net_model="rigid"):
+def real_loop(cond, net_model=None):
     """Return the real python-control plant and its :class:`RealLoopSpec`.
 
     Parameters
     ----------
     cond : rotornet_ctrl.dynamics.FlightCondition
         One flight condition (scalar fields).
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
         Net model (:func:`model_matrices`).
 
     Returns
@@ -222,7 +227,7 @@ def real_loop(cond, net_model="rigid"):
     import control
 
     dyn = _dyn()
-    if _check_net_model(net_model) == "rigid":
+    if resolve_net_model(net_model) == "rigid":
         ss = dyn.state_space(cond)
     else:
         if cond.shape != ():
@@ -245,7 +250,7 @@ def real_loop(cond, net_model="rigid"):
     return ss, spec
 
 
-def augmented_state_space(cond, gains, net_model="rigid"):
+def augmented_state_space(cond, gains, net_model=None):
     """Return the augmented vehicle as a python-control ``StateSpace`` (for simulators).
 
     The model of ``cond`` (``net_model``) with the loop ``gains`` closed (for the
@@ -258,7 +263,8 @@ def augmented_state_space(cond, gains, net_model="rigid"):
         One flight condition.
     gains : AugmentationGains
         The loop, e.g. from :func:`~rotornet_ctrl.augmentation.gains_file.read_gains`.
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
         Net model (:func:`model_matrices`).
 
     Returns
@@ -341,7 +347,7 @@ class ConditionSet:
 
 
 def condition_set(case, n_points=None, start_g=1.0, end_fraction=0.5, program=None,
-                  net_tilt="rigid", net_model="rigid", **vehicle_changes):
+                  net_tilt="rigid", net_model=None, **vehicle_changes):
     """Flight conditions along a case's trajectory as loop plants (or the single default).
 
     The conditions are the case service's
@@ -361,7 +367,8 @@ def condition_set(case, n_points=None, start_g=1.0, end_fraction=0.5, program=No
         Program kind; default the case's own.
     net_tilt : {"rigid", "flap"}
         Net-tilt kinematics.
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
         Net model of the plants (:func:`loop_plant`); the membrane model analyses
         each condition at the membrane equilibrium (the trajectory's q and
         deceleration, not the rigid cone's of ``details``).
@@ -374,7 +381,7 @@ def condition_set(case, n_points=None, start_g=1.0, end_fraction=0.5, program=No
     """
     from rotornet_ctrl import flight_cases
 
-    _check_net_model(net_model)
+    net_model = resolve_net_model(net_model)
     cc = flight_cases.case_condition_set(case, n_points, start_g, end_fraction, program=program,
                                          net_tilt=net_tilt, **vehicle_changes)
     desc = cc.description + ("" if net_model == "rigid" else f"; {net_model} net model")
@@ -420,7 +427,7 @@ def default_bounds(cond, gain_max=None, moment_authority=None, gyro_lag=0.0, ser
                                gyro_lag=gyro_lag, servo_lag=servo_lag)
 
 
-def rn_modes(cond, net_model="rigid", plant=None):
+def rn_modes(cond, net_model=None, plant=None):
     """Return the named open-loop modes of a flight condition in either net model.
 
     Rigid: the stability analysis's (:func:`rotornet_ctrl.stability.rotornet.analyse`).
@@ -436,7 +443,8 @@ def rn_modes(cond, net_model="rigid", plant=None):
     ----------
     cond : FlightCondition
         One flight condition.
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
         Net model.
     plant : LoopPlant, optional
         The membrane plant of ``cond`` (built if absent).
@@ -447,7 +455,7 @@ def rn_modes(cond, net_model="rigid", plant=None):
     """
     from rotornet_ctrl.stability import rotornet as rn
 
-    if _check_net_model(net_model) == "rigid":
+    if resolve_net_model(net_model) == "rigid":
         return rn.analyse(cond).modes
     from rotornet_ctrl.dynamics import membrane
     from rotornet_ctrl.stability import modes as _modes
@@ -498,14 +506,14 @@ class OpenLoop:
         return self.verdict.stable
 
 
-def open_loop(cond, net_model="rigid"):
+def open_loop(cond, net_model=None):
     """Return the open loop of one flight condition in either net model (:class:`OpenLoop`).
 
     Rigid: :func:`rotornet_ctrl.stability.rotornet.analyse` (its verdict); membrane:
     the roots of :func:`~rotornet_ctrl.augmentation.loop.open_loop_matrix` of the
     membrane plant (``stability.verdict.verdict_of_matrix``).
     """
-    if _check_net_model(net_model) == "rigid":
+    if resolve_net_model(net_model) == "rigid":
         from rotornet_ctrl.stability import rotornet as rn
 
         res = rn.analyse(cond)
@@ -646,7 +654,7 @@ class ClosedLoopModes:
 PATH_WHIRL = "whirl from the path root"
 
 
-def closed_loop_modes(cond, gains, n_track=60, net_model="rigid"):
+def closed_loop_modes(cond, gains, n_track=60, net_model=None):
     """Closed-loop modes with the loop ``gains``, each named by its open-loop origin.
 
     Parameters
@@ -657,7 +665,8 @@ def closed_loop_modes(cond, gains, n_track=60, net_model="rigid"):
         The loop.
     n_track : int
         Gain steps from 0 to |A| used to follow each root.
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
         Net model of the plant (:func:`loop_plant`).
 
     Returns

@@ -55,6 +55,7 @@ import math
 import numpy as np
 
 from rotornet_ctrl import _validate as v
+from rotornet_ctrl.augmentation import resolve_net_model
 from rotornet_ctrl.augmentation.loop import stack_plants
 from rotornet_ctrl.augmentation.maps import loop_transfer
 from rotornet_ctrl.augmentation.tuning import (
@@ -345,7 +346,7 @@ def window_times(case, n_points, program=None, offset=0.0):
     return t0 + h * (offset + np.arange(n_points))
 
 
-def window_set(case, times, cg_height=None, program=None, net_tilt="rigid", net_model="rigid",
+def window_set(case, times, cg_height=None, program=None, net_tilt="rigid", net_model=None,
                **vehicle_changes):
     """The conditions of a case's entry at arbitrary times of its window (:class:`WindowSet`).
 
@@ -366,7 +367,8 @@ def window_set(case, times, cg_height=None, program=None, net_tilt="rigid", net_
         cg height (m); default the case vehicle's.
     program, net_tilt, **vehicle_changes
         As in :func:`rotornet_ctrl.flight_cases.case_condition_set` (SI).
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` (rigid).
         Net model of the plants (:func:`rotornet_ctrl.augmentation.plant.loop_plant`,
         the one place a condition becomes a plant in either model); the membrane
         model analyses each condition at its coned membrane equilibrium (the
@@ -431,7 +433,7 @@ def _check(gains, sets, margins):
 
 
 def dense_check(gains, case, n_points, cg_heights=None, program=None, net_tilt="rigid",
-                margins=True, times=None, net_model="rigid", **vehicle_changes):
+                margins=True, times=None, net_model=None, **vehicle_changes):
     """Check a design on ``n_points`` conditions of a case's entry window at several cg heights.
 
     Parameters
@@ -451,7 +453,8 @@ def dense_check(gains, case, n_points, cg_heights=None, program=None, net_tilt="
         Compute the disk margin at every stable condition.
     times : array_like, optional
         The times (s) instead of the even grid (``n_points`` then ignored).
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` (rigid).
         Net model (:func:`window_set`).
 
     Returns
@@ -571,7 +574,7 @@ def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VA
                      cg_dispersion=CG_DISPERSION, dense_factor=DENSE_FACTOR, program=None,
                      net_tilt="rigid", actuator="series", objective="damping", bounds=None,
                      exchange_steps=6, margins=True, gain_tolerance=1.0, phase_tolerance=0.0,
-                     net_model="rigid", **vehicle_changes):
+                     net_model=None, **vehicle_changes):
     """Tune a fixed set and a schedule along a case's entry that dominates it on a dense check.
 
     1. Samples: ``n_samples`` times evenly over the window (:func:`window_times`) at
@@ -621,7 +624,8 @@ def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VA
     gain_tolerance, phase_tolerance : float
         Robustness of the tuning (factor, rad), as in
         :func:`~rotornet_ctrl.augmentation.tuning.tune`.
-    net_model : {"rigid", "membrane"}
+    net_model : {"rigid", "membrane"} or None
+        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` (rigid).
         Net model of every sample, dense and in-between condition (:func:`window_set`).
 
     Returns
@@ -631,6 +635,7 @@ def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VA
     from rotornet_ctrl import flight_cases
     from rotornet_ctrl.augmentation import plant as ap
 
+    net_model = resolve_net_model(net_model)
     n_samples = int(v.check_range("n_samples", n_samples, 2, 500))
     dense_factor = int(v.check_range("dense_factor", dense_factor, 5, 100))
     exchange_steps = int(v.check_range("exchange_steps", exchange_steps, 0, 100))
@@ -862,7 +867,7 @@ def entry_answer(case="cr247-fig17", n_samples=24, starts=12, sweep_factors=(0.5
                    if k not in _DESIGN_ONLY and k != "cg_height"}
     prog = design_kwargs.get("program")
     nt = design_kwargs.get("net_tilt", "rigid")
-    nm = design_kwargs.get("net_model", "rigid")
+    nm = resolve_net_model(design_kwargs.get("net_model"))
     ws = window_set(case, [t], h, prog, nt, nm, **veh_changes)
     cond = ws.condition.take(0)
     b = design_kwargs.get("bounds") or ap.default_bounds(ws.condition)

@@ -29,16 +29,17 @@ Meanings (the same in every command's ``--help``)
     (:data:`rotornet_ctrl.cli._common.EXIT_VERDICT`).
 """
 
+# The net models of ``--net-model`` and their default, decided once in
+# rotornet_ctrl.augmentation (``dynamics.membrane`` for "membrane").
+from rotornet_ctrl.augmentation import DEFAULT_NET_MODEL, NET_MODELS
 from rotornet_ctrl.cli._common import EXIT_VERDICT
 
 
 __all__ = ["EXIT_UNSTABLE", "add_case_argument", "add_point_argument", "add_program_argument",
            "add_vehicle_arguments", "add_loop_arguments", "add_fail_unstable_argument",
            "vehicle_changes", "point", "gains_from_args", "condition_json", "condition_lines",
-           "verdict_exit", "net_model", "NET_MODELS", "MEMBRANE_COMMANDS"]
+           "verdict_exit", "net_model", "NET_MODELS", "DEFAULT_NET_MODEL", "MEMBRANE_COMMANDS"]
 
-#: Net models of ``--net-model`` (``dynamics.membrane`` for "membrane").
-NET_MODELS = ("rigid", "membrane")
 #: Commands whose analysis runs on either net model: every stability, boundary,
 #: augmentation and tuning command (the loop closes on any two-plane second-order
 #: model, ``augmentation.plant.plant_from_second_order``).
@@ -105,11 +106,12 @@ def add_vehicle_arguments(p, cg_height=True, hub_radius=True):
                    help="kinematics of the net tilt mode: 'rigid' (default; the cone tilts "
                         "(nearly) rigidly relative to the hub, CR-247 Section IX) or 'flap' "
                         "(generators flap about their hinge tangents only)")
-    p.add_argument("--net-model", choices=NET_MODELS, default="rigid",
-                   help="'rigid' (default): the 8-DOF model's rigid-generator cone at its own "
+    p.add_argument("--net-model", choices=NET_MODELS, default=None,
+                   help="'rigid': the 8-DOF model's rigid-generator cone at its own "
                         "equilibrium; 'membrane': the coned membrane net with its n = 1 "
                         "vibration shapes at the trajectory's own q and deceleration and "
-                        "the net's structural damping zeta_s 0.005 (dynamics.membrane)")
+                        "the net's structural damping zeta_s 0.005 (dynamics.membrane); "
+                        f"default {DEFAULT_NET_MODEL!r}")
 
 
 def add_loop_arguments(p):
@@ -156,13 +158,17 @@ def _fraction_or_length(text, R, name):
 
 
 def net_model(args):
-    """Return ``--net-model`` ("rigid" if absent); ValueError where it is not supported yet.
+    """Return the net model of ``--net-model``; ValueError where it is not supported.
 
-    The one check of the option for every command: pass its value on to the
-    analysis (``net_model=co.net_model(args)``).
+    The one check and resolution of the option for every command: pass its value on
+    to the analysis (``net_model=co.net_model(args)``).  Absent, it is
+    :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` for the commands of
+    :data:`MEMBRANE_COMMANDS`, and "rigid" for the others (the only model they have).
     """
-    m = getattr(args, "net_model", "rigid")
+    m = getattr(args, "net_model", None)
     cmd = getattr(args, "command", None)
+    if m is None:
+        m = DEFAULT_NET_MODEL if cmd in MEMBRANE_COMMANDS else "rigid"
     if m != "rigid" and cmd not in MEMBRANE_COMMANDS:
         raise ValueError(f"--net-model = {m!r} is not supported by '{cmd}'; allowed: rigid "
                          f"(membrane: rotornet {', '.join(MEMBRANE_COMMANDS)}, rotornet flutter)")

@@ -52,7 +52,7 @@ def _loci_csv(path, loci, names):
     return _csv(path, ["phase_deg", "gain", "branch", "re_per_s", "im_rad_s"], rows)
 
 
-def write_maps(outdir, cond, quick=False, net_model="rigid"):
+def write_maps(outdir, cond, quick=False, net_model=None):
     """Write the Fig 38/39 maps and loci for one flight condition.
 
     Parameters
@@ -63,8 +63,9 @@ def write_maps(outdir, cond, quick=False, net_model="rigid"):
         The flight condition.
     quick : bool
         Coarse grids.
-    net_model : {"rigid", "membrane"}
-        Net model of the plant (``augmentation.plant.loop_plant``).
+    net_model : {"rigid", "membrane"} or None
+        Net model of the plant (``augmentation.plant.loop_plant``); None:
+        :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`.
 
     Returns
     -------
