@@ -257,18 +257,22 @@ def case_condition(case, at=None, program=None, net_tilt="rigid", net_model=None
     at : str or float, optional
         ``"peak-deceleration"`` (the default), ``"spiral"`` or a time (s).  Refused for
         ``"default"`` (one fixed condition, no trajectory), never silently ignored.
+        ``"spiral"`` is a flight condition of the case, the same whichever net model
+        analyses it: the report's spiral-only point, the trajectory sample where the
+        report's model (the rigid cone of CR-247 Section IX) finds the hub-locked
+        vehicle unstable through the spiral alone (the Figs 38-39 condition;
+        :func:`rotornet_ctrl.augmentation.plant.spiral_point` on the rigid model's
+        16-point condition set).
     program : str, optional
         Program kind; default the case's own.  Refused for ``"default"``.
     net_tilt : {"rigid", "flap"}
         Net-tilt kinematics.
     net_model : {"rigid", "membrane"} or None
         None (default): :data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`.
-        The net model that picks the ``"spiral"`` point (the point where *that*
-        model's hub-locked vehicle is unstable through the spiral alone,
-        :func:`rotornet_ctrl.augmentation.plant.spiral_point` on its plants); the
-        condition returned is the same kind either way (vehicle, coning, spin and
-        speed of the trajectory sample; :func:`membrane_point` makes the membrane
-        model of it).  Other points do not depend on it.
+        The net model that will analyse the condition; it picks no point (the
+        condition is the trajectory sample's vehicle, coning, spin and speed either
+        way; :func:`membrane_point` makes the membrane model of it) and is named in
+        the source of the ``"spiral"`` point ("analysed with the membrane net").
     **vehicle_changes
         Vehicle fields (SI), e.g. ``cg_height`` (m), set on the case's vehicle.
 
@@ -286,14 +290,16 @@ def case_condition(case, at=None, program=None, net_tilt="rigid", net_model=None
     if at == "spiral":
         from rotornet_ctrl.augmentation import plant as ap
 
+        # a flight condition of the case, picked by the report's model whichever
+        # model analyses it: one question, one answer from every command and the API
         net_model = ap.resolve_net_model(net_model)
-
         cset = ap.condition_set(case, n_points=16, program=program, net_tilt=net_tilt,
-                                net_model=net_model, **vehicle_changes)
+                                net_model="rigid", **vehicle_changes)
         k, _ = ap.spiral_point(cset)
         i = cset.indices[k]
-        what = ("its spiral-only point" if net_model == "rigid"
-                else f"its spiral-only point ({net_model} net model)")
+        what = "the report's spiral-only point (rigid-cone model)"
+        if net_model != "rigid":
+            what += f", analysed with the {net_model} net"
     elif at == "peak-deceleration":
         dec = np.asarray(res.deceleration, float)
         if dec.size == 0 or not np.all(np.isfinite(dec)):

@@ -102,12 +102,39 @@ def test_cli_tune_hold_builds_its_sets_with_the_membrane(monkeypatch, capsys):
     assert seen == ["membrane"]
 
 
-def test_spiral_point_is_the_requested_models(monkeypatch):
-    # two conditions of the window (its ends: 0.7 and 4.3 deg coning)
+def test_spiral_point_is_the_reports_whichever_model_analyses_it(monkeypatch):
+    # "spiral" is a flight condition of the case (one question, one answer from every
+    # command and the API): the sample where the report's model, the rigid cone of
+    # CR-247 Section IX, finds the hub-locked vehicle unstable through the spiral
+    # alone (Figs 38-39), whichever net model then analyses it
+    from rotornet_ctrl import flight_cases
+    from rotornet_ctrl.augmentation.loop import closed_loop_eigenvalues
+
+    picked = {m: flight_cases.case_condition(CASE, at="spiral", net_model=m)
+              for m in ("rigid", "membrane")}
+    (cr, sr), (cm, sm) = picked["rigid"], picked["membrane"]
+    assert sr.index == sm.index and sr.t_s == sm.t_s
+    for f in ("coning", "spin_rate", "speed", "cg_height"):
+        assert float(getattr(cr, f)) == float(getattr(cm, f)), f
+    assert "rigid-cone model" in sr.point and "rigid-cone model" in sm.point
+    assert "analysed with the membrane net" in sm.point and "membrane" not in sr.point
+    # recomputed from the rigid plants' zero-gain roots of the 16-point set: at the
+    # picked sample exactly one root grows, a slow (< 0.1 /rev) oscillatory whirl
+    rset = ap.condition_set(CASE, n_points=16, net_model="rigid")
+    k = list(rset.indices).index(sr.index)
+    w, _ = closed_loop_eigenvalues(rset.plant, 0.0, 0.0)
+    grow = np.flatnonzero(w[k].real > 0)
+    assert grow.size == 1
+    z = w[k, grow[0]]
+    assert abs(z) < 0.1 * float(rset.condition.spin_rate[k]) and abs(z.imag) > abs(z.real)
+
+    # the membrane model's own spiral-only search stays in the API
+    # (plant.spiral_point on a membrane condition set), at the window's two ends
+    # (0.7 and 4.3 deg coning): with the net's structural damping the hub-locked
+    # membrane vehicle's forward nutation is unstable at every condition
+    # (dissipation on the spinning net: the dual-spin energy sink,
+    # tests/test_membrane_damping.py), so it has no spiral-only point and says so
     cset = ap.condition_set(CASE, n_points=2, net_model="membrane")
-    # with the net's structural damping the hub-locked membrane vehicle's forward
-    # nutation is unstable at every condition (dissipation on the spinning net: the
-    # dual-spin energy sink, tests/test_membrane_damping.py): no spiral-only point
     with pytest.raises(ComputationError, match="membrane net model"):
         ap.spiral_point(cset)
     # an undamped net: the membrane's own slow whirl alone grows at both; the
@@ -115,8 +142,6 @@ def test_spiral_point_is_the_requested_models(monkeypatch):
     monkeypatch.setattr(mb, "DEFAULT_STRUCTURAL_DAMPING", 0.0)
     c0 = ap.condition_set(CASE, n_points=2, net_model="membrane")
     k, j = ap.spiral_point(c0)
-    from rotornet_ctrl.augmentation.loop import closed_loop_eigenvalues
-
     w, _ = closed_loop_eigenvalues(c0.plant, 0.0, 0.0)
     growing = [np.flatnonzero(w[i].real > 0) for i in range(2)]
     assert all(g.size == 1 for g in growing)

@@ -67,8 +67,10 @@ def add_case_argument(p, what):
 def add_point_argument(p, default):
     """Add ``--at`` (trajectory point of an entry case)."""
     p.add_argument("--at", default=None,
-                   help="point of an entry case: 'peak-deceleration', 'spiral' (the point "
-                        "unstable through the spiral alone) or a time in s "
+                   help="point of an entry case: 'peak-deceleration', 'spiral' (the "
+                        "report's spiral-only point: where the rigid cone of CR-247 Section "
+                        "IX finds the hub-locked vehicle unstable through the spiral alone, "
+                        "whichever --net-model analyses it) or a time in s "
                         f"(default: {default}; refused with CASE 'default')")
     p.set_defaults(_at_default=default)
 

@@ -4,8 +4,9 @@ CASE fixes the flight condition through the case service, as for every analysis
 command (:func:`rotornet_ctrl.flight_cases.case_condition`): ``default`` is
 ``dynamics.FlightCondition.report_default()``; an entry case (built-in or ``.toml``)
 is flown (its own program, or ``--program``) with its own vehicle and frozen at
-``--at``: its peak deceleration (default), ``spiral`` (where it is unstable through
-the spiral alone) or a time in s.  ``--cg-height``/``--hub-radius`` change the
+``--at``: its peak deceleration (default), ``spiral`` (the report's spiral-only point,
+where the rigid cone finds it unstable through the spiral alone, whichever
+``--net-model`` analyses it) or a time in s.  ``--cg-height``/``--hub-radius`` change the
 vehicle (bare: fraction of the net radius; or a length with a unit).  The loop:
 attitude gyro -> A = |A| e^{i phi} -> actuator tilting the hub relative to the
 payload; stiff actuator by default, the series spring/damper compliance (Fig 39)
