@@ -15,7 +15,8 @@ def _json(capsys, argv):
 
 
 def test_augment_json(capsys):
-    out = _json(capsys, ["augment", "cr247-fig17", "--at", "spiral", "--gain", "0.04",
+    out = _json(capsys, ["augment", "--net-model", "rigid",
+                         "cr247-fig17", "--at", "spiral", "--gain", "0.04",
                          "--phase", "-90", "--ks", "4.2e5 N*m/rad", "--cs", "5.2e3 N*m*s/rad",
                          "--json"])
     for key in ("gain", "phase_deg", "ks", "cs", "modes", "stable", "worst_damping_ratio",
@@ -32,21 +33,24 @@ def test_net_tilt_option_is_recorded_and_changes_the_model(capsys, tmp_path):
     # flap-only net diverges violently (its boundary lies below the hub plane above
     # ~20 deg: derivations/README.md), the rigid-tilt net does not (boundary ~0.6 m
     # at 22 deg): the open-loop growth must differ by orders of magnitude.
-    argv = ["augment", "cr247-fig17", "--gain", "0", "--phase", "0", "--json"]
+    argv = ["augment", "--net-model", "rigid",
+            "cr247-fig17", "--gain", "0", "--phase", "0", "--json"]
     rigid = _json(capsys, argv)
     flap = _json(capsys, argv + ["--net-tilt", "flap"])
     assert rigid["net_tilt"] == "rigid" and flap["net_tilt"] == "flap"
     assert flap["open_loop_max_growth_rate_per_s"] > 1.0
     assert rigid["open_loop_max_growth_rate_per_s"] < 0.05
-    m = _json(capsys, ["augment-map", "default", "--quick", "--net-tilt", "flap", "--out",
+    m = _json(capsys, ["augment-map", "--net-model", "rigid",
+                       "default", "--quick", "--net-tilt", "flap", "--out",
                        str(tmp_path), "--json"])
     assert m["net_tilt"] == "flap"
-    t = _json(capsys, ["tune", "default", "--net-tilt", "flap", "--json"])
+    t = _json(capsys, ["tune", "--net-model", "rigid", "default", "--net-tilt", "flap", "--json"])
     assert t["net_tilt"] == "flap"
 
 
 def test_augment_zero_gain_is_the_open_loop(capsys):
-    out = _json(capsys, ["augment", "default", "--gain", "0", "--phase", "0",
+    out = _json(capsys, ["augment", "--net-model", "rigid",
+                         "default", "--gain", "0", "--phase", "0",
                          "--ks", "2e6 N*m/rad", "--cs", "2e3 N*m*s/rad", "--json"])
     # the report vehicle's own hub restraint is 2e6 N m/rad, 2e3 N m s/rad
     assert out["max_growth_rate_per_s"] == pytest.approx(out["open_loop_max_growth_rate_per_s"],
@@ -55,7 +59,8 @@ def test_augment_zero_gain_is_the_open_loop(capsys):
 
 def test_tune_writes_a_gains_file_that_augment_reads(tmp_path, capsys):
     path = tmp_path / "gains.toml"
-    out = _json(capsys, ["tune", "cr247-fig17", "--points", "8", "--mild-only", "--out",
+    out = _json(capsys, ["tune", "--net-model", "rigid",
+                         "cr247-fig17", "--points", "8", "--mild-only", "--out",
                          str(path), "--json"])
     for key in ("gain", "phase_deg", "ks", "cs", "worst_damping_ratio", "worst_condition",
                 "margins", "all_stable"):
@@ -64,14 +69,16 @@ def test_tune_writes_a_gains_file_that_augment_reads(tmp_path, capsys):
     g = read_gains(path)
     assert g.gain == out["gain"] and g.ks == out["ks"]
     assert math.degrees(g.phase) == pytest.approx(out["phase_deg"], abs=1e-12)
-    again = _json(capsys, ["augment", "cr247-fig17", "--at", str(out["worst_condition"]["t_s"]),
+    again = _json(capsys, ["augment", "--net-model", "rigid",
+                           "cr247-fig17", "--at", str(out["worst_condition"]["t_s"]),
                            "--gains", str(path), "--json"])
     # the same loop at the worst condition: the same worst damping (1e-9: same matrices)
     assert again["worst_damping_ratio"] == pytest.approx(out["worst_damping_ratio"], abs=1e-9)
 
 
 def test_augment_map_writes_files(tmp_path, capsys):
-    out = _json(capsys, ["augment-map", "cr247-fig17", "--quick", "--out", str(tmp_path),
+    out = _json(capsys, ["augment-map", "--net-model", "rigid",
+                         "cr247-fig17", "--quick", "--out", str(tmp_path),
                          "--json"])
     assert any(f.endswith("fig38_gain_phase_map.png") for f in out["files"])
     assert any(f.endswith("fig39_compliance_map.png") for f in out["files"])

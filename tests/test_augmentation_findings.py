@@ -34,7 +34,7 @@ from rotornet_ctrl.augmentation.findings import measure_findings
 
 @pytest.fixture(scope="module")
 def findings():
-    cset = ap.condition_set("cr247-fig17", n_points=8)
+    cset = ap.condition_set("cr247-fig17", n_points=8, net_model="rigid")
     assert cset.condition.net_tilt == "rigid"
     i, si = ap.spiral_point(cset)
     plant = cset.plant.take(i)
@@ -86,7 +86,7 @@ def test_crossing_gains_resolved_independently_of_the_grid():
     from rotornet_ctrl.augmentation.findings import CROSSING_RESOLUTION
     from rotornet_ctrl.augmentation.maps import tilt_gain_locus
 
-    cset = ap.condition_set("cr247-fig17", n_points=8)
+    cset = ap.condition_set("cr247-fig17", n_points=8, net_model="rigid")
     i, si = ap.spiral_point(cset)
     plant = cset.plant.take(i)
     _, _, names = ap.open_loop_names(cset.condition.take(i), plant)

@@ -27,7 +27,7 @@ from rotornet_ctrl.stability.modes import first_order_form
 from rotornet_ctrl.stability import verdict as vd
 
 COND = dynamics.FlightCondition.report_default()
-LP = ap.loop_plant(COND)
+LP = ap.loop_plant(COND, net_model="rigid")
 
 
 def _match(a, b):
@@ -54,7 +54,7 @@ def test_zero_gain_with_own_restraint_is_the_models_open_loop():
 
 
 def test_hub_restraint_is_split_off_exactly():
-    other = ap.loop_plant(COND.replace(hub_stiffness=7.0e5, hub_damping=3.0e4))
+    other = ap.loop_plant(COND.replace(hub_stiffness=7.0e5, hub_damping=3.0e4), net_model="rigid")
     # F0 carries no hub spring or damper, so it must not depend on them (1e-9 of the
     # largest entry: the two complex forms are separate M^-1 solves)
     np.testing.assert_allclose(other.F0, LP.F0, rtol=0, atol=1e-9 * np.abs(LP.F0).max())
@@ -75,7 +75,7 @@ def test_python_control_loop_agrees_with_complex_numpy(series, lag):
     ks, cs = (3.0e5, 4.0e3) if series else (None, None)
     g = AugmentationGains(0.4, math.radians(80.0), ks, cs, lag)
     cond = COND.replace(hub_stiffness=ks, hub_damping=cs) if series else COND
-    ss, spec = ap.real_loop(cond)
+    ss, spec = ap.real_loop(cond, net_model="rigid")
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # complex data must never reach python-control
         cl = closed_loop_system(ss, spec, g)
@@ -89,7 +89,7 @@ def test_python_control_loop_agrees_with_complex_numpy(series, lag):
 def test_gains_file_round_trip_gives_the_same_closed_loop(tmp_path, gains):
     back = read_gains(write_gains(tmp_path / "gains.toml", gains))
     cond = COND if gains.ks is None else COND.replace(hub_stiffness=gains.ks, hub_damping=gains.cs)
-    ss, spec = ap.real_loop(cond)
+    ss, spec = ap.real_loop(cond, net_model="rigid")
     p1 = np.sort_complex(closed_loop_system(ss, spec, gains).poles())
     p2 = np.sort_complex(closed_loop_system(ss, spec, back).poles())
     # the file stores degrees: a few ulp of phase, far below 1e-10 relative in the poles
@@ -98,7 +98,7 @@ def test_gains_file_round_trip_gives_the_same_closed_loop(tmp_path, gains):
 
 @pytest.fixture(scope="module")
 def trajectory_set():
-    return ap.condition_set("cr247-fig17", n_points=6)
+    return ap.condition_set("cr247-fig17", n_points=6, net_model="rigid")
 
 
 def test_condition_set_spans_the_critical_phase(trajectory_set):
@@ -127,7 +127,7 @@ def test_tune_over_the_mild_conditions_stabilises_every_one_flap_only():
     # the atmosphere's layers or not) give a best of +0.0079 or -0.0012; at 0.95 m the
     # answer is +0.0097 or +0.0069 and the coarse grid's is negative in both.
     cset = ap.condition_set("cr247-fig17", n_points=12, net_tilt="flap",
-                            cg_height=0.95).mild_only()
+                            cg_height=0.95, net_model="rigid").mild_only()
     assert len(cset.points) >= 4
     res = tune(cset.plant, ap.default_bounds(cset.condition), actuator="series")
     assert res.all_stable
@@ -142,7 +142,7 @@ def test_tune_stabilises_every_condition_rigid_tilt_cg_inside_the_boundary():
     # README.md; 0.43 m even at the former b/R = 0.075), so the open loop
     # has only the slow whirls to fix.  The test: the tuned design is at least
     # as good as the coarse map's best point and every condition of the set is stable.
-    cset = ap.condition_set("cr247-fig17", n_points=12, cg_height=0.3)
+    cset = ap.condition_set("cr247-fig17", n_points=12, cg_height=0.3, net_model="rigid")
     assert cset.condition.net_tilt == "rigid"
     res = tune(cset.plant, ap.default_bounds(cset.condition), actuator="series")
     assert res.worst_damping_ratio >= res.coarse_worst_damping_ratio
@@ -163,7 +163,7 @@ def test_tune_over_the_full_window_rigid_tilt():
     # +0.003 1/s: the wider hub ring is what makes the whole window stabilisable.)
     # Independent of the tuner's own bookkeeping: the verdict of the closed-loop roots
     # recomputed at the tuned gains says stable at every condition.
-    cset = ap.condition_set("cr247-fig17", n_points=12)
+    cset = ap.condition_set("cr247-fig17", n_points=12, net_model="rigid")
     assert cset.condition.net_tilt == "rigid"
     w0, _ = closed_loop_eigenvalues(cset.plant, 0.0, 0.0, float(COND.hub_stiffness),
                                     float(COND.hub_damping))
@@ -179,8 +179,8 @@ def test_tune_over_the_full_window_rigid_tilt():
 
 def test_closed_loop_modes_names_and_zero_gain():
     res = ap.closed_loop_modes(COND, AugmentationGains(0.0, 0.0, float(COND.hub_stiffness),
-                                                       float(COND.hub_damping)))
-    ref = {m.name: m.eigenvalue for m in ap.rn_modes(COND)}
+                                                       float(COND.hub_damping)), net_model="rigid")
+    ref = {m.name: m.eigenvalue for m in ap.rn_modes(COND, net_model="rigid")}
     for m in res.modes:
         # zero gain with the model's own hub restraint: every root is its named mode
         assert abs(m.eigenvalue - ref[m.name]) < 1e-8 * max(1.0, abs(ref[m.name]))
@@ -191,8 +191,8 @@ def test_margins_two_ways_on_the_model():
 
     from rotornet_ctrl import flight_cases
 
-    c, _ = flight_cases.case_condition("cr247-fig17", at="spiral")
-    p = ap.loop_plant(c)
+    c, _ = flight_cases.case_condition("cr247-fig17", at="spiral", net_model="rigid")
+    p = ap.loop_plant(c, net_model="rigid")
     # the Fig 39 relief design under rigid net tilt at the spiral point (b/R = 0.15,
     # 0.9 m; tests/test_augmentation_findings.py: relief gain 0.059, k_s 2.39e5,
     # c_s 2.95e3) at -90 deg: stable (-0.078 1/s, by the verdict), so margins exist
@@ -214,7 +214,8 @@ def test_margins_two_ways_on_the_model():
 
 def test_augmented_state_space_from_a_gains_file(tmp_path):
     g = AugmentationGains(0.039, math.radians(-86.0), 6.3e5, 9.3e3)
-    sys = ap.augmented_state_space(COND, read_gains(write_gains(tmp_path / "g.toml", g)))
+    sys = ap.augmented_state_space(COND, read_gains(write_gains(tmp_path / "g.toml", g)),
+                                   net_model="rigid")
     w, _ = closed_loop_eigenvalues(LP, g.gain, g.phase, g.ks, g.cs)
     real = _drop_zeros(sys.poles(), 2)
     assert _match(np.concatenate([w, w.conj()]), real) < 1e-8 * np.max(np.abs(real))
@@ -237,7 +238,7 @@ def test_stiff_actuator_is_the_stiff_spring_limit_on_the_model():
 
 
 def test_gyro_lag_root_is_named():
-    res = ap.closed_loop_modes(COND, AugmentationGains(0.0, 0.0, gyro_lag=0.05))
+    res = ap.closed_loop_modes(COND, AugmentationGains(0.0, 0.0, gyro_lag=0.05), net_model="rigid")
     lag = [m for m in res.modes if m.name == "gyro lag"]
     assert len(lag) == 1
     # at zero gain the lag state feeds nothing back: its root is exactly -1/tau

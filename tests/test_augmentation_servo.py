@@ -35,7 +35,7 @@ GAINS = AugmentationGains(3.0, math.radians(-3.43), 9.0e5, 2.1e4)
 
 @pytest.fixture(scope="module")
 def conds():
-    cs = ap.condition_set(CASE, n_points=3, cg_height=0.9)
+    cs = ap.condition_set(CASE, n_points=3, cg_height=0.9, net_model="rigid")
     return [cs.condition.take(i) for i in (0, 1)]
 
 
@@ -56,7 +56,7 @@ def test_servo_loop_is_the_flown_loop_linearised(conds, tau):
     -2e-4 1/s) and the fast pair the 20 ms servo drives unstable (+5.6 1/s at
     40 rad/s at the first)."""
     for cond in conds:
-        w, _ = closed_loop_eigenvalues(ap.loop_plant(cond), GAINS.gain, GAINS.phase,
+        w, _ = closed_loop_eigenvalues(ap.loop_plant(cond, "rigid"), GAINS.gain, GAINS.phase,
                                        GAINS.ks, GAINS.cs, servo_lag=tau)
         lin = np.concatenate([w, np.conj(w)])
         lim = ActuatorLimits(stroke=math.radians(45.0), rate=20.0, time_constant=tau)
@@ -67,7 +67,7 @@ def test_servo_loop_is_the_flown_loop_linearised(conds, tau):
         assert abs(ev.real.max() - lin.real.max()) < 1e-7
     # the fast pair at the first condition with fly's default servo is unstable
     if tau == 0.02:
-        w, _ = closed_loop_eigenvalues(ap.loop_plant(conds[0]), GAINS.gain, GAINS.phase,
+        w, _ = closed_loop_eigenvalues(ap.loop_plant(conds[0], "rigid"), GAINS.gain, GAINS.phase,
                                        GAINS.ks, GAINS.cs, servo_lag=tau)
         k = int(np.argmax(w.real))
         assert w[k].real > 1.0 and abs(w[k].imag) > 20.0
@@ -83,9 +83,9 @@ def test_python_control_loop_with_servo_agrees_with_complex_numpy(conds, series,
     g = AugmentationGains(0.4 if not series else GAINS.gain, GAINS.phase, ks, cs, lag, 0.02)
     cond = conds[0]
     cond_r = cond.replace(hub_stiffness=ks, hub_damping=cs) if series else cond
-    ss, spec = ap.real_loop(cond_r)
+    ss, spec = ap.real_loop(cond_r, net_model="rigid")
     cl = closed_loop_system(ss, spec, g)
-    w, _ = closed_loop_eigenvalues(ap.loop_plant(cond), g.gain, g.phase, ks, cs, lag,
+    w, _ = closed_loop_eigenvalues(ap.loop_plant(cond, "rigid"), g.gain, g.phase, ks, cs, lag,
                                    servo_lag=g.servo_lag)
     real = cl.poles()
     real = real[np.abs(real) > 1e-9 * np.max(np.abs(real))]
@@ -100,7 +100,7 @@ def test_zero_servo_lag_is_todays_loop_and_a_vanishing_one_tends_to_it(conds):
     root shift at tau = 1e-5 s is 10x that at 1e-6 s (within 8..12; observed 10.0 and
     10.1), at 1e-6 s below 1e-4 of the largest |root| (observed 2e-3 and 9e-3 1/s of
     about 200 rad/s), and the servo's own root sits near -1/tau."""
-    P = ap.loop_plant(conds[0])
+    P = ap.loop_plant(conds[0], net_model="rigid")
     for ks, cs in ((None, None), (GAINS.ks, GAINS.cs)):
         F0, n0 = closed_loop_matrix(P, GAINS.gain, GAINS.phase, ks, cs, 0.01)
         F1, n1 = closed_loop_matrix(P, GAINS.gain, GAINS.phase, ks, cs, 0.01, servo_lag=0.0)
@@ -123,9 +123,9 @@ def test_servo_lag_is_carried_by_the_gains_file_and_refused_negative(tmp_path):
     assert back.servo_lag == 0.02
     with pytest.raises(ValueError, match="servo_lag"):
         AugmentationGains(1.0, 0.0, servo_lag=-0.01)
+    cond0 = ap.condition_set(CASE, n_points=1, net_model="rigid").condition.take(0)
     with pytest.raises(ValueError, match="servo_lag"):
-        closed_loop_matrix(ap.loop_plant(ap.condition_set(CASE, n_points=1).condition.take(0)),
-                           1.0, 0.0, servo_lag=-1.0)
+        closed_loop_matrix(ap.loop_plant(cond0, "rigid"), 1.0, 0.0, servo_lag=-1.0)
 
 
 def test_fly_defaults_to_the_servo_the_design_assumes(conds):
@@ -137,7 +137,7 @@ def test_fly_defaults_to_the_servo_the_design_assumes(conds):
     assert ActuatorLimits.for_design(GAINS).time_constant == ActuatorLimits().time_constant
     assert ActuatorLimits.for_design(g, time_constant=0.01).time_constant == 0.01
     cond = conds[0]
-    w, _ = closed_loop_eigenvalues(ap.loop_plant(cond), g.gain, g.phase, g.ks, g.cs,
+    w, _ = closed_loop_eigenvalues(ap.loop_plant(cond, "rigid"), g.gain, g.phase, g.ks, g.cs,
                                    servo_lag=g.servo_lag)
     ev = np.linalg.eigvals(loop_jacobian(cond, g))
     ev = ev[np.abs(ev) > 1e-7]

@@ -27,14 +27,14 @@ def _schedule():
 
 def test_dense_check_verdict_agrees_with_python_control_poles():
     sched = _schedule()
-    dc = dense_check(sched, CASE, 4, cg_heights=None, margins=False)
+    dc = dense_check(sched, CASE, 4, cg_heights=None, margins=False, net_model="rigid")
     assert dc.damping_ratio.shape == (3, 4)  # nominal and +-20 % cg
     # the check's conditions: evenly spaced times, between the trajectory's samples
     # (verification.window_set); python-control's poles of the same conditions
-    ws = window_set(CASE, dc.t_s, dc.cg_heights_m[0])
+    ws = window_set(CASE, dc.t_s, dc.cg_heights_m[0], net_model="rigid")
     for i in range(4):
         cond = ws.condition.take(i)
-        ss = ap.augmented_state_space(cond, gains_at(sched, cond))
+        ss = ap.augmented_state_space(cond, gains_at(sched, cond), net_model="rigid")
         poles = ss.poles()
         # the real form's poles: the complex form's roots, their conjugates and the
         # ignorable lateral position's two exact zeros (left out by the verdict)
@@ -46,8 +46,8 @@ def test_dense_check_verdict_agrees_with_python_control_poles():
 
 def test_window_set_is_the_trajectory_point_at_a_sample():
     """At a trajectory sample the interpolated condition is the sample's exactly."""
-    cs = ap.condition_set(CASE, n_points=5)
-    ws = window_set(CASE, cs.points)
+    cs = ap.condition_set(CASE, n_points=5, net_model="rigid")
+    ws = window_set(CASE, cs.points, net_model="rigid")
     # the same conditions to the bit, and the same plant to round-off: one path hands
     # the generated equilibrium code scalars, the other arrays of equal values, and
     # numpy's scalar and vectorised arithmetic may differ in the last bit (1 ulp of the
@@ -59,12 +59,12 @@ def test_window_set_is_the_trajectory_point_at_a_sample():
     assert np.array_equal(ws.plant.b, cs.plant.b)
     # between two samples: the coning angle, spin and speed lie between theirs
     t_mid = 0.5 * (cs.points[1] + cs.points[2])
-    mid = window_set(CASE, [t_mid]).condition
+    mid = window_set(CASE, [t_mid], net_model="rigid").condition
     for field in ("coning", "spin_rate", "speed"):
         a, b = (float(getattr(cs.condition, field)[k]) for k in (1, 2))
         assert min(a, b) <= float(getattr(mid, field)[0]) <= max(a, b)
     with pytest.raises(ValueError, match="times"):
-        window_set(CASE, [cs.points[-1] + 10.0])
+        window_set(CASE, [cs.points[-1] + 10.0], net_model="rigid")
 
 
 def test_disk_margin_formula_matches_python_control():
@@ -101,7 +101,8 @@ def test_tune_writes_a_schedule_that_stability_reads(tmp_path, capsys):
     from rotornet_ctrl.cli import main
 
     out = tmp_path / "g.toml"
-    code = main(["tune", CASE, "--points", "4", "--schedule", "2", "--out", str(out), "--json"])
+    code = main(["tune", "--net-model", "rigid",
+                 CASE, "--points", "4", "--schedule", "2", "--out", str(out), "--json"])
     assert code == 0
     d = json.loads(capsys.readouterr().out)
     s = d["schedule"]
@@ -109,7 +110,7 @@ def test_tune_writes_a_schedule_that_stability_reads(tmp_path, capsys):
     # never worse than the fixed set on its own samples
     assert s["score_scheduled"] >= s["score_fixed"]
     assert "[schedule]" in out.read_text()
-    code = main(["stability", CASE, "--gains", str(out), "--json"])
+    code = main(["stability", "--net-model", "rigid", CASE, "--gains", str(out), "--json"])
     d2 = json.loads(capsys.readouterr().out)
     assert d2["gains_scheduled"] is True
     assert code == 0
@@ -122,11 +123,11 @@ def test_entry_answer_bounds_an_unreachable_window():
     from rotornet_ctrl.augmentation.tuning import TuningBounds
     from rotornet_ctrl.augmentation.verification import entry_answer
 
-    cs = ap.condition_set(CASE, n_points=3)
+    cs = ap.condition_set(CASE, n_points=3, net_model="rigid")
     b0 = ap.default_bounds(cs.condition)
     tiny = TuningBounds(1e-4, b0.ks_range, b0.cs_range)
     a = entry_answer(CASE, n_samples=3, starts=2, sweep_factors=(1.0,), cg_dispersion=(),
-                     exchange_steps=0, margins=False, bounds=tiny)
+                     exchange_steps=0, margins=False, bounds=tiny, net_model="rigid")
     assert not a.stabilised
     assert a.design.check.n_unstable > 0
     assert a.bound_damping_ratio >= a.design.check.worst_damping_ratio - 1e-12
@@ -162,7 +163,7 @@ def test_eigenvalue_and_damping_gradients_on_the_rotornet_model():
     from rotornet_ctrl.augmentation.loop import closed_loop_eigenvalues, damping_ratio
     from rotornet_ctrl.augmentation.optimise import eigenvalue_gradients, score_gradients
 
-    pl = ap.condition_set(CASE, n_points=3).plant
+    pl = ap.condition_set(CASE, n_points=3, net_model="rigid").plant
     th = np.array([1.5, 0.3, math.log(4e5), math.log(2e4)])
     w, G = eigenvalue_gradients(pl, th[0], th[1], math.exp(th[2]), math.exp(th[3]))
     z, dz = score_gradients(w, G, "damping")

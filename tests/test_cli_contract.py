@@ -199,7 +199,8 @@ def test_rate_in_bare_per_second_is_ambiguous():
 
 
 def test_spin_in_hz_through_the_cli(capsys):
-    code, out, _ = run(capsys, ["stability", "default", "--spin", "7 Hz", "--json"])
+    code, out, _ = run(capsys, ["stability", "--net-model", "rigid",
+                                "default", "--spin", "7 Hz", "--json"])
     assert code == 0
     assert json.loads(out)["spin_rate_rpm"] == pytest.approx(420.0, rel=1e-12)
 
@@ -262,7 +263,7 @@ _UNIT_TOKENS = {"m", "s", "s2", "m2", "m3", "ft", "ft2", "ft3", "K", "Pa", "N", 
 _COLLECT = [
     SIZE,
     ["net", "--loading", "0.1"],
-    ["stability", "default"],
+    ["stability", "--net-model", "rigid", "default"],
     ["materials"],
     ["idealized", "--weight", "2000", "--area", "2000", "--cd", "1.75", "--velocity",
      "26000", "--angle", "5", "--scale-height", "23500"],
@@ -428,7 +429,8 @@ def test_help_states_the_exit_codes(capsys):
         assert f"\n  {c}" in out
 
 
-@pytest.mark.parametrize("argv", [["net", "--json"], ["cases"], ["stability", "default"]])
+@pytest.mark.parametrize("argv", [["net", "--json"], ["cases"],
+                                  ["stability", "--net-model", "rigid", "default"]])
 def test_broken_pipe_exits_quietly(argv):
     # `rotornet net --json | head -c 100`: the reader closes the pipe before all is
     # written.  Was: a BrokenPipeError traceback.  Now: exit 141, nothing on stderr.

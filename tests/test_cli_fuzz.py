@@ -45,12 +45,12 @@ BASE = {
     "cases": ["cases"],
     "net": ["net", "--loading", "0.1"],
     "modes": ["modes", "--elements", "8"],
-    "stability": ["stability", "default"],
+    "stability": ["stability", "--net-model", "rigid", "default"],
     "simulate": ["simulate", "cr247-table1", "--quiet"],
-    "augment": ["augment", "default", "--gain", "1", "--phase", "0"],
-    "tune": ["tune", "default", "--points", "1"],
-    "boundary": ["boundary", "default", "--quick", "--hub-radii", "0.15"],
-    "augment-map": ["augment-map", "default", "--quick"],
+    "augment": ["augment", "--net-model", "rigid", "default", "--gain", "1", "--phase", "0"],
+    "tune": ["tune", "--net-model", "rigid", "default", "--points", "1"],
+    "boundary": ["boundary", "--net-model", "rigid", "default", "--quick", "--hub-radii", "0.15"],
+    "augment-map": ["augment-map", "--net-model", "rigid", "default", "--quick"],
     "report": ["report", "--quick", "--quiet"],
     "derive": ["derive", "--no-figure"],
 }
@@ -327,7 +327,7 @@ def test_hostile_gains_file_keeps_the_contract(text, tmp_path_factory, monkeypat
     tmp = tmp_path_factory.mktemp("gains")
     f = tmp / "gains.toml"
     f.write_bytes(text.encode("utf-8", "surrogatepass"))
-    argv = ["stability", "default", "--gains", str(f)]
+    argv = ["stability", "--net-model", "rigid", "default", "--gains", str(f)]
     code, out, err = invoke(argv, tmp, monkeypatch)
     check_contract(argv, code, out, err)
 
@@ -340,7 +340,7 @@ def test_hostile_gains_file_keeps_the_contract(text, tmp_path_factory, monkeypat
 def test_gains_path_faults(make, tmp_path, monkeypatch):
     f = tmp_path / "g.toml"
     make(f)
-    argv = ["stability", "default", "--gains", str(f)]
+    argv = ["stability", "--net-model", "rigid", "default", "--gains", str(f)]
     code, out, err = invoke(argv, tmp_path, monkeypatch)
     check_contract(argv, code, out, err)
     assert code == 2
@@ -351,7 +351,7 @@ def test_unreadable_gains_file(tmp_path, monkeypatch):
     f = tmp_path / "g.toml"
     f.write_text(_GAINS)
     f.chmod(0)
-    argv = ["stability", "default", "--gains", str(f)]
+    argv = ["stability", "--net-model", "rigid", "default", "--gains", str(f)]
     code, out, err = invoke(argv, tmp_path, monkeypatch)
     check_contract(argv, code, out, err)
     assert code == 2

@@ -45,9 +45,10 @@ def _pairs(z):
 @pytest.mark.parametrize("case", ["cr247-fig17", "user"])
 def test_same_case_same_open_loop_roots_everywhere(case, user_case, capsys):
     case = user_case if case == "user" else case
-    _, st = _run_json(capsys, ["stability", case])
-    _, ag = _run_json(capsys, ["augment", case, "--gain", "0.05", "--phase", "-90"])
-    cond, src = flight_cases.case_condition(case)
+    _, st = _run_json(capsys, ["stability", "--net-model", "rigid", case])
+    _, ag = _run_json(capsys, ["augment", "--net-model", "rigid",
+                               case, "--gain", "0.05", "--phase", "-90"])
+    cond, src = flight_cases.case_condition(case, net_model="rigid")
     api = rn.analyse(cond).eigenvalues_complex_form
     a, b = _pairs(st["eigenvalues_complex_form"]), _pairs(ag["open_loop_eigenvalues_complex_form"])
     scale = np.abs(api).max()
@@ -76,10 +77,10 @@ def test_same_case_same_open_loop_roots_everywhere(case, user_case, capsys):
 
 
 def test_tune_set_uses_the_same_vehicle_and_program():
-    cset = ap.condition_set("cr247-fig17", n_points=4)
+    cset = ap.condition_set("cr247-fig17", n_points=4, net_model="rigid")
     res = flight_cases.case_trajectory("cr247-fig17")
     for k, i in enumerate(cset.indices):
-        c, _ = flight_cases.case_condition("cr247-fig17", at=float(res.t[i]))
+        c, _ = flight_cases.case_condition("cr247-fig17", at=float(res.t[i]), net_model="rigid")
         one = cset.condition.take(k)
         assert float(one.deceleration) == pytest.approx(float(c.deceleration), rel=1e-12)
         assert float(one.payload_mass) == pytest.approx(float(c.payload_mass), rel=1e-12)
@@ -99,22 +100,27 @@ def test_explicit_program_is_flown():
 
 def test_bare_cg_height_is_h_over_R_in_every_command(capsys):
     R = float(dynamics.FlightCondition.report_default().net_radius)
-    _, st = _run_json(capsys, ["stability", "default", "--cg-height", "0.03"])
-    _, ag = _run_json(capsys, ["augment", "default", "--gain", "0", "--phase", "0",
+    _, st = _run_json(capsys, ["stability", "--net-model", "rigid",
+                               "default", "--cg-height", "0.03"])
+    _, ag = _run_json(capsys, ["augment", "--net-model", "rigid",
+                               "default", "--gain", "0", "--phase", "0",
                                "--cg-height", "0.03"])
     assert st["cg_height_m"] == pytest.approx(0.03 * R, rel=1e-12)
     assert ag["cg_height_m"] == pytest.approx(0.03 * R, rel=1e-12)
     # a length with a unit is a length
-    _, ag = _run_json(capsys, ["augment", "default", "--gain", "0", "--phase", "0",
+    _, ag = _run_json(capsys, ["augment", "--net-model", "rigid",
+                               "default", "--gain", "0", "--phase", "0",
                                "--cg-height", "1 ft"])
     assert ag["cg_height_m"] == pytest.approx(0.3048, rel=1e-12)
 
 
 def test_bare_ks_is_SI(capsys):
-    _, ag = _run_json(capsys, ["augment", "default", "--gain", "0.5", "--phase", "-90",
+    _, ag = _run_json(capsys, ["augment", "--net-model", "rigid",
+                               "default", "--gain", "0.5", "--phase", "-90",
                                "--ks", "3e5", "--cs", "3e3"])
     assert ag["ks_N_m_per_rad"] == 3e5 and ag["cs_N_m_s_per_rad"] == 3e3
-    _, ag = _run_json(capsys, ["augment", "default", "--gain", "0.5", "--phase", "-90",
+    _, ag = _run_json(capsys, ["augment", "--net-model", "rigid",
+                               "default", "--gain", "0.5", "--phase", "-90",
                                "--ks", "3e5 ft*lbf/rad", "--cs", "3e3 ft*lbf*s/rad"])
     assert ag["ks_N_m_per_rad"] == pytest.approx(3e5 * 4.4482216152605 * 0.3048, rel=1e-12)
 
@@ -124,15 +130,16 @@ def test_fail_unstable_exit_code(capsys, tmp_path):
     its spiral grows, by the verdict of test_stability_verdict)."""
     unstable = not rn.analyse(dynamics.FlightCondition.report_default()).stable
     assert unstable
-    assert main(["stability", "default"]) == 0
-    assert main(["stability", "default", "--fail-unstable"]) == 3
+    assert main(["stability", "--net-model", "rigid", "default"]) == 0
+    assert main(["stability", "--net-model", "rigid", "default", "--fail-unstable"]) == 3
     # low coning with the cg on the hub plane: stable (spiral decays), exit 0
     low = dynamics.FlightCondition.report_default().rebalanced(coning=math.radians(10.0),
                                                               cg_height=0.0)
     assert rn.analyse(low).stable
-    assert main(["stability", "default", "--beta", "10", "--cg-height", "0",
+    assert main(["stability", "--net-model", "rigid", "default", "--beta", "10", "--cg-height", "0",
                  "--fail-unstable"]) == 0
-    assert main(["augment", "default", "--gain", "0", "--phase", "0", "--fail-unstable"]) == 3
+    assert main(["augment", "--net-model", "rigid",
+                 "default", "--gain", "0", "--phase", "0", "--fail-unstable"]) == 3
     capsys.readouterr()
     from rotornet_ctrl.cli import cmd_augment, cmd_stability, cmd_tune
 
@@ -150,7 +157,8 @@ def _help(mod):
 
 def test_tune_fail_unstable(capsys, tmp_path):
     """A tune over the default condition with a tiny gain bound cannot stabilise the spiral."""
-    code, out = _run_json(capsys, ["tune", "default", "--actuator", "stiff", "--gain-max",
+    code, out = _run_json(capsys, ["tune", "--net-model", "rigid",
+                                   "default", "--actuator", "stiff", "--gain-max",
                                    "1e-4", "--fail-unstable", "--out", str(tmp_path / "g.toml")])
     assert out["all_stable"] is False and code == 3
     assert out["n_unstable_conditions"] == 1
@@ -158,8 +166,9 @@ def test_tune_fail_unstable(capsys, tmp_path):
 
 
 def test_cli_program_option_is_flown_and_echoed(capsys):
-    _, own = _run_json(capsys, ["stability", "cr247-table1"])
-    _, cm = _run_json(capsys, ["stability", "cr247-table1", "--program", "constant-margin"])
+    _, own = _run_json(capsys, ["stability", "--net-model", "rigid", "cr247-table1"])
+    _, cm = _run_json(capsys, ["stability", "--net-model", "rigid",
+                               "cr247-table1", "--program", "constant-margin"])
     assert own["program"] == flight_cases.case_trajectory("cr247-table1").program
     assert cm["program"].startswith("constant-margin")
     assert own["trajectory_deceleration_g"] != cm["trajectory_deceleration_g"]

@@ -63,7 +63,7 @@ def test_open_loop_spiral_grows_at_the_linear_rate():
     window condition where that whirl grows fastest, the nonlinear model's payload
     tilt grows at the linear model's Re(lambda) within 10 % over 12 s (about one
     e-fold)."""
-    cs = ap.condition_set(CASE, n_points=N_POINTS, cg_height=CG_HEIGHTS[0])
+    cs = ap.condition_set(CASE, n_points=N_POINTS, cg_height=CG_HEIGHTS[0], net_model="rigid")
     best = None
     for i in range(N_POINTS):
         c = cs.condition.take(i)
@@ -90,9 +90,10 @@ def test_open_loop_spiral_grows_at_the_linear_rate():
 @pytest.fixture(scope="module")
 def verdicts():
     gains = read_gains(GAINS)
-    dc = dense_check(gains, CASE, N_POINTS, cg_heights=CG_HEIGHTS, margins=False)
+    dc = dense_check(gains, CASE, N_POINTS, cg_heights=CG_HEIGHTS, margins=False,
+                     net_model="rigid")
     # the dense check's own conditions (its window times, interpolated between samples)
-    sets = [window_set(CASE, dc.t_s, h) for h in CG_HEIGHTS]
+    sets = [window_set(CASE, dc.t_s, h, net_model="rigid") for h in CG_HEIGHTS]
     return gains, dc, sets
 
 
@@ -165,7 +166,8 @@ def test_unstable_verdict_grows_in_flight(verdicts):
     (tuned with its servo) has only a slow path-root divergence there (+0.019 1/s,
     a 200 s window its start barely excites)."""
     _, _, sets = verdicts
-    dc = dense_check(IDEAL, CASE, N_POINTS, cg_heights=CG_HEIGHTS, margins=False)
+    dc = dense_check(IDEAL, CASE, N_POINTS, cg_heights=CG_HEIGHTS, margins=False,
+                     net_model="rigid")
     gr = np.where(dc.stable, -np.inf, dc.growth_rate)
     a, i = np.unravel_index(np.argmax(gr), gr.shape)
     assert not dc.stable[a, i] and dc.growth_rate[a, i] > 1.0
@@ -192,7 +194,8 @@ def test_full_entry_bounded_with_the_gains_and_divergent_without():
     from rotornet_ctrl.cli.cmd_fly import flight_setup
 
     gains = read_gains(GAINS)
-    dc = dense_check(gains, CASE, 24, cg_heights=(CG_HEIGHTS[0],), margins=False)
+    dc = dense_check(gains, CASE, 24, cg_heights=(CG_HEIGHTS[0],), margins=False,
+                     net_model="rigid")
     assert dc.all_stable
     cond, path = flight_setup(CASE, cg_height=CG_HEIGHTS[0])
     dist = Disturbance(tilt=math.radians(2.0), tilt_rate=math.radians(0.5))

@@ -50,11 +50,11 @@ def test_one_interface_gives_the_rigid_plant(cond):
     # two paths to the rigid plant: dynamics.complex_form (loop_plant) and the real
     # LinearMatrices through membrane.complex_matrices; the same formula, so equal to
     # roundoff (1e-12 of the largest entry: the operations differ only in order)
-    ref = ap.loop_plant(cond)
+    ref = ap.loop_plant(cond, net_model="rigid")
     lm = ap.model_matrices(cond, "rigid")
     Mc, Vc, Kc, bc, _ = mb.complex_matrices(lm)
     p = ap.plant_from_second_order(Mc, Vc, Kc, bc, mb.complex_coordinates(lm.coordinates),
-                                   cond.hub_stiffness, cond.hub_damping)
+                                   cond.hub_stiffness, cond.hub_damping, net_model="rigid")
     assert p.state_names == ref.state_names
     assert np.abs(p.F0 - ref.F0).max() <= 1e-12 * np.abs(ref.F0).max()
     assert np.abs(p.b - ref.b).max() <= 1e-12 * np.abs(ref.b).max()

@@ -472,7 +472,7 @@ def test_sensor_lag_reaches_the_augmented_check(short, tmp_path):
     veh = study.stability_vehicle.vehicle()
     lagged = dataclasses.replace(g, gyro_lag=0.03)
     ref = [closed_loop_modes(dynamics.FlightCondition.from_trajectory_point(res, int(i), **veh),
-                             lagged) for i in stability_indices(res)]
+                             lagged, net_model="rigid") for i in stability_indices(res)]
     # the same roots by two paths: to the eigen-solver's rounding
     assert row["max_growth_rate_1_s"] == pytest.approx(max(m.max_growth_rate for m in ref),
                                                        rel=1e-9, abs=1e-12)

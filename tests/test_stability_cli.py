@@ -20,7 +20,7 @@ def run_json(capsys, argv):
 
 
 def test_stability_default_json(capsys):
-    d = run_json(capsys, ["stability", "default", "--json"])
+    d = run_json(capsys, ["stability", "--net-model", "rigid", "default", "--json"])
     for key in ("eigenvalues", "eigenvalues_complex_form", "modes", "coning_deg", "coning_rad",
                 "spin_rate_rpm", "spin_rate_rad_s", "cg_height_over_R", "hub_radius_over_R"):
         assert key in d
@@ -46,32 +46,37 @@ def test_stability_net_tilt_option(capsys):
     # at b/R = 0.15 its boundary is below the hub plane there (-0.21 m,
     # derivations/README.md); the rigid tilt diverges past its 1.05 m boundary (2 m:
     # +8.04 1/s), and at the default 0.9 m has the mild spiral alone
-    d = run_json(capsys, ["stability", "default", "--net-tilt", "flap", "--json"])
+    d = run_json(capsys, ["stability", "--net-model", "rigid",
+                          "default", "--net-tilt", "flap", "--json"])
     assert d["net_tilt"] == "flap" and d["cg_height_m"] == pytest.approx(0.9)
     assert "divergence (growing)" in d["unstable_modes"]
-    r = run_json(capsys, ["stability", "default", "--net-tilt", "rigid", "--cg-height", "2 m",
+    r = run_json(capsys, ["stability", "--net-model", "rigid",
+                          "default", "--net-tilt", "rigid", "--cg-height", "2 m",
                           "--json"])
     assert r["net_tilt"] == "rigid" and "divergence (growing)" in r["unstable_modes"]
-    r = run_json(capsys, ["stability", "default", "--net-tilt", "rigid", "--json"])
+    r = run_json(capsys, ["stability", "--net-model", "rigid",
+                          "default", "--net-tilt", "rigid", "--json"])
     assert r["unstable_modes"] == ["spiral"]
     assert main(["stability", "default", "--net-tilt", "gimbal"]) == 2
     capsys.readouterr()
 
 
 def test_stability_options_change_the_condition(capsys):
-    d = run_json(capsys, ["stability", "default", "--beta", "10", "--cg-height", "0",
+    d = run_json(capsys, ["stability", "--net-model", "rigid",
+                          "default", "--beta", "10", "--cg-height", "0",
                           "--hub-radius", "0.1", "--spin", "500", "--json"])
     assert d["coning_deg"] == pytest.approx(10.0)
     assert d["cg_height_over_R"] == 0.0
     assert d["hub_radius_over_R"] == pytest.approx(0.1)
     assert d["spin_rate_rpm"] == pytest.approx(500.0)
     # a length with a unit is a length, a bare number a fraction of R
-    e = run_json(capsys, ["stability", "default", "--cg-height", "1 m", "--json"])
+    e = run_json(capsys, ["stability", "--net-model", "rigid",
+                          "default", "--cg-height", "1 m", "--json"])
     assert e["cg_height_m"] == pytest.approx(1.0)
 
 
 def test_stability_case_and_text_output(capsys):
-    assert main(["stability", "cr247-fig17"]) == 0
+    assert main(["stability", "--net-model", "rigid", "cr247-fig17"]) == 0
     out = capsys.readouterr().out
     assert "peak deceleration" in out and "spiral" in out
 
@@ -92,7 +97,8 @@ def test_bad_input_exit_2(capsys, argv, needle):
 
 
 def test_boundary_json_and_files(capsys, tmp_path):
-    d = run_json(capsys, ["boundary", "default", "--hub-radii", "0.05", "0.1", "--quick",
+    d = run_json(capsys, ["boundary", "--net-model", "rigid",
+                          "default", "--hub-radii", "0.05", "0.1", "--quick",
                           "--out", str(tmp_path), "--json"])
     assert [c["hub_radius_over_R"] for c in d["curves"]] == [0.05, 0.1]
     for c in d["curves"]:
@@ -203,8 +209,8 @@ def test_stability_accepts_a_user_toml_case(tmp_path, capsys):
 
     p = tmp_path / "my17.toml"
     shutil.copy(case_path("cr247-fig17"), p)
-    assert main(["stability", "cr247-fig17", "--json"]) == 0
+    assert main(["stability", "--net-model", "rigid", "cr247-fig17", "--json"]) == 0
     ref = json.loads(capsys.readouterr().out)
-    assert main(["stability", str(p), "--json"]) == 0
+    assert main(["stability", "--net-model", "rigid", str(p), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["eigenvalues"] == ref["eigenvalues"]

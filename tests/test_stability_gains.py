@@ -75,9 +75,10 @@ def test_gains_file_gives_the_augmentation_api_closed_loop(capsys, tmp_path, lab
     gains = GAINS[label]
     path = write_gains(tmp_path / "gains.toml", gains, comment="test gains")
     if where == "default":
-        cond, argv = BASE, ["stability", "default"]
+        cond, argv = BASE, ["stability", "--net-model", "rigid", "default"]
     else:
-        cond, argv = LOW, ["stability", "default", "--beta", "10", "--cg-height", "0"]
+        cond, argv = LOW, ["stability", "--net-model", "rigid",
+                           "default", "--beta", "10", "--cg-height", "0"]
     d = run_json(capsys, argv + ["--gains", str(path), "--json"])
 
     # the gains as read
@@ -89,7 +90,7 @@ def test_gains_file_gives_the_augmentation_api_closed_loop(capsys, tmp_path, lab
     assert g["gyro_lag_s"] == gains.gyro_lag
 
     # complex form against closed_loop_modes called directly with the original gains
-    direct = ap.closed_loop_modes(cond, gains)
+    direct = ap.closed_loop_modes(cond, gains, net_model="rigid")
     c_cli = as_complex(d["eigenvalues_complex_form"])
     scale = float(np.abs(direct.eigenvalues).max())
     assert max_matched_distance(c_cli, direct.eigenvalues) <= RTOL * scale
@@ -101,7 +102,7 @@ def test_gains_file_gives_the_augmentation_api_closed_loop(capsys, tmp_path, lab
         assert abs(z - by_name[m["name"]]) <= RTOL * scale
         assert m["growth_rate_per_s"] == pytest.approx(z.real, abs=0.0)
     # real form against the augmented python-control StateSpace, independently
-    ss = ap.augmented_state_space(cond, gains)
+    ss = ap.augmented_state_space(cond, gains, net_model="rigid")
     w_ss = np.linalg.eigvals(np.asarray(ss.A, dtype=float))
     w_cli = as_complex(d["eigenvalues"])
     assert max_matched_distance(w_cli, w_ss) <= RTOL * float(np.abs(w_ss).max())
@@ -123,7 +124,8 @@ def test_zero_gain_series_on_the_hub_spring_is_the_open_loop(capsys, tmp_path, p
     # and the augmented system *is* the open loop (the phase is irrelevant).
     path = write_gains(tmp_path / "zero.toml",
                        AugmentationGains(0.0, math.radians(phase_deg), K_H, C_H))
-    d = run_json(capsys, ["stability", "default", "--gains", str(path), "--json"])
+    d = run_json(capsys, ["stability", "--net-model", "rigid",
+                          "default", "--gains", str(path), "--json"])
     ol = rn.analyse(BASE)
     w = as_complex(d["eigenvalues"])
     scale = float(np.abs(ol.eigenvalues).max())
@@ -152,7 +154,8 @@ def test_zero_gain_stiff_is_the_hub_locked_limit(capsys, tmp_path):
     # (5e4 times the vehicle's) the relative distance is ~6e-7; 1e-5 allows for
     # that, and the error must shrink ~100x from 1e9 to 1e11 (the 1/k_h rate).
     path = write_gains(tmp_path / "locked.toml", AugmentationGains(0.0, 0.0))
-    d = run_json(capsys, ["stability", "default", "--gains", str(path), "--json"])
+    d = run_json(capsys, ["stability", "--net-model", "rigid",
+                          "default", "--gains", str(path), "--json"])
     w = as_complex(d["eigenvalues_complex_form"])
 
     def rel_err(k):
@@ -170,7 +173,7 @@ def test_zero_gain_stiff_is_the_hub_locked_limit(capsys, tmp_path):
 
 def test_text_output_names_the_closed_loop(capsys, tmp_path):
     path = write_gains(tmp_path / "g.toml", GAINS["series"])
-    assert main(["stability", "default", "--gains", str(path)]) == 0
+    assert main(["stability", "--net-model", "rigid", "default", "--gains", str(path)]) == 0
     out = capsys.readouterr().out
     assert "closed loop" in out and "series actuator" in out and "spiral" in out
     # rigid net tilt at report_default (h = 0.5 m inside the boundary): the spiral alone

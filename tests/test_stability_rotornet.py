@@ -258,7 +258,7 @@ def test_path_root_named_at_the_spiral_point():
 
     from rotornet_ctrl import flight_cases
 
-    c, _ = flight_cases.case_condition("cr247-fig17", at="spiral")
+    c, _ = flight_cases.case_condition("cr247-fig17", at="spiral", net_model="rigid")
     r = rn.analyse(c)
     assert not any(m.name.startswith("mode ") for m in r.modes)
     assert r.mode(naming.PATH).eigenvalue.real == pytest.approx(float(rn.path_root(c)), rel=0.03)

@@ -69,8 +69,8 @@ def test_open_loop_verdict_equals_poles(name):
 def test_closed_loop_verdict_equals_poles(name, gname):
     cond = _conditions()[name]
     g = gains_at(GAINS[gname], cond)  # the file may hold a schedule: its gains here
-    stable, gmax = _oracle(ap.augmented_state_space(cond, g).poles())
-    cl = ap.closed_loop_modes(cond, g)
+    stable, gmax = _oracle(ap.augmented_state_space(cond, g, net_model="rigid").poles())
+    cl = ap.closed_loop_modes(cond, g, net_model="rigid")
     assert cl.stable == stable
     # the tracked roots reach the matrix's roots to ~1e-10 of the largest
     assert cl.max_growth_rate == pytest.approx(gmax, abs=1e-6 * np.abs(cl.eigenvalues).max())
@@ -80,12 +80,14 @@ def test_reports_gains_file_default_is_unstable_by_its_poles(capsys):
     """The committed gains at the default: the oracle decides, the CLI must agree."""
     cond = dynamics.FlightCondition.report_default()
     g = gains_at(read_gains(GAINS_FILE), cond)  # as the CLI reads a schedule
-    stable, _ = _oracle(ap.augmented_state_space(cond, g).poles())
-    assert main(["stability", "default", "--gains", str(GAINS_FILE), "--json"]) == 0
+    stable, _ = _oracle(ap.augmented_state_space(cond, g, net_model="rigid").poles())
+    assert main(["stability", "--net-model", "rigid",
+                 "default", "--gains", str(GAINS_FILE), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["closed_loop_stable"] is stable
     assert (out["unstable_modes"] == []) is stable
-    assert main(["augment", "default", "--gains", str(GAINS_FILE), "--json"]) == 0
+    assert main(["augment", "--net-model", "rigid",
+                 "default", "--gains", str(GAINS_FILE), "--json"]) == 0
     aug = json.loads(capsys.readouterr().out)
     assert aug["stable"] is stable
 
@@ -111,7 +113,7 @@ def test_one_non_oscillating_rule_open_and_closed_loop():
 
     for cond in _conditions().values():
         g = AugmentationGains(0.0, 0.0, float(cond.hub_stiffness), float(cond.hub_damping))
-        cl = closed_loop_analysis(cond, g)["modes"]
+        cl = closed_loop_analysis(cond, g, net_model="rigid")["modes"]
         ol = [m for m in rn.analyse(cond).modes if m.name != naming.NEUTRAL]
         for m in ol:
             k = int(np.argmin([abs(c.eigenvalue - m.eigenvalue) for c in cl]))

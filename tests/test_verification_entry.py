@@ -72,7 +72,7 @@ def test_two_block_mu_is_the_smallest_destabilising_perturbation():
 def test_two_axis_disk_margin_equals_the_complex_form():
     """The real 2x2 loop at the actuator, independent axis perturbations (mu), against
     the complex SISO form's max |S - 1/2| over both signs of omega (same grid)."""
-    cs = ap.condition_set(CASE, n_points=3)
+    cs = ap.condition_set(CASE, n_points=3, net_model="rigid")
     g = AugmentationGains(2.18, -0.027, 2.04e6, 5.5e4)
     grid = np.concatenate([-_OMEGA[::-1], _OMEGA])
     for i in range(3):
@@ -107,7 +107,7 @@ def test_dominates_is_per_cg_height():
 
 def test_schedule_start_keeps_the_fixed_guarantee():
     """A warm start worse than the fixed set is not used; a better one is continued."""
-    cs = ap.condition_set(CASE, n_points=4)
+    cs = ap.condition_set(CASE, n_points=4, net_model="rigid")
     b = ap.default_bounds(cs.condition)
     x = cs.condition.speed
     fixed = tune(cs.plant, b, coarse=(3, 6, 2, 2), starts=1)
@@ -124,11 +124,11 @@ def test_delivered_design_dominates_the_fixed_set_as_delivered():
     design is never worse than the fixed set on its own samples and, at every cg height,
     on the dense check; recomputed here from the roots with the one verdict."""
     ed = design_for_entry(CASE, n_samples=4, n_nodes=2, cg_dispersion=(1.2,),
-                          exchange_steps=1, margins=False)
+                          exchange_steps=1, margins=False, net_model="rigid")
     assert ed.schedule.score >= ed.schedule.fixed_score
     assert ed.n_dense == 20 and ed.check.damping_ratio.shape == (2, 20)
     for a, h in enumerate(ed.check.cg_heights_m):
-        ws = window_set(CASE, ed.check.t_s, h)
+        ws = window_set(CASE, ed.check.t_s, h, net_model="rigid")
         zd, _, wd = evaluate_design(ws.plant, ws.condition, ed.design)
         zf, _ = evaluate(ws.plant, ed.fixed.gains)
         np.testing.assert_allclose(zd, ed.check.damping_ratio[a], rtol=0, atol=1e-12)
@@ -166,7 +166,7 @@ def test_a_schedule_that_does_not_dominate_is_not_delivered(monkeypatch):
 
     monkeypatch.setattr(ver, "tune_schedule", spoiled)
     ed = design_for_entry(CASE, n_samples=2, n_nodes=2, cg_dispersion=(), exchange_steps=0,
-                          margins=False)
+                          margins=False, net_model="rigid")
     assert ed.fallback
     assert all(g == ed.fixed.gains for g in ed.design.gains)
     assert ed.dominates  # equal to the fixed set: not worse
@@ -178,7 +178,8 @@ def test_tune_schedule_alone_states_what_it_does_between_the_samples(tmp_path, c
     from rotornet_ctrl.cli import main
 
     out = tmp_path / "g.toml"
-    code = main(["tune", CASE, "--points", "4", "--schedule", "2", "--out", str(out),
+    code = main(["tune", "--net-model", "rigid",
+                 CASE, "--points", "4", "--schedule", "2", "--out", str(out),
                  "--json"])
     assert code == 0
     d = json.loads(capsys.readouterr().out)
@@ -194,9 +195,10 @@ def test_tune_schedule_alone_states_what_it_does_between_the_samples(tmp_path, c
     for h in b["cg_heights_m"]:
         zs = {"s": [], "f": []}
         for t in b["t_s"]:
-            cond = window_set(CASE, [t], h).condition.take(0)
+            cond = window_set(CASE, [t], h, net_model="rigid").condition.take(0)
             for key, design in (("s", sched), ("f", sched.fixed)):
-                poles = ap.augmented_state_space(cond, gains_at(design, cond)).poles()
+                poles = ap.augmented_state_space(cond, gains_at(design, cond),
+                                                 net_model="rigid").poles()
                 live = poles[np.abs(poles) > 1e-9 * np.abs(poles).max()]
                 zs[key].append(float(np.min(-live.real / np.abs(live))))
                 unstable[key] += int(not verdict(live, 0).stable)

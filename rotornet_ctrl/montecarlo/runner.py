@@ -419,7 +419,8 @@ def _augmented_check(study, model, result):
         g = dataclasses.replace(g0, gyro_lag=g0.gyro_lag + model.sensor_lag) \
             if model.sensor_lag else g0
         lag_added = g.gyro_lag - g0.gyro_lag
-        w = closed_loop_eigenvalues(loop_plant(cond), g.gain, g.phase, g.ks, g.cs,
+        # the rigid cone: the 8-DOF model the Monte Carlo flies and the gains are tuned on
+        w = closed_loop_eigenvalues(loop_plant(cond, "rigid"), g.gain, g.phase, g.ks, g.cs,
                                     g.gyro_lag, servo_lag=g.servo_lag)[0]
         growth = max(growth, float(verdict(w, 0).max_growth_rate_per_s))
         zeta = min(zeta, float(np.min(damping_ratio(w))))

@@ -13,6 +13,11 @@ worst-case table, the tuned-gain loci, and the scheduled design that holds
 (nominal and dispersed cg heights, two-axis disk margins) and in-between check
 against the fixed set, and the answer at the default vehicle
 (``augmentation_entry_answer.json``, its statement in the caption).
+
+Every number here reproduces CR-247 with the report's model, the rigid cone of
+Section IX, whatever the package's default net model
+(:data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`): each call passes
+``net_model="rigid"``.  The membrane net's counterparts are in ``sec_membrane``.
 """
 
 import math
@@ -80,10 +85,12 @@ def write_maps(outdir, cond, quick=False, net_model=None):
     from rotornet_ctrl.plots import augmentation as pa
     from rotornet_ctrl.plots._axes import deg
 
+    net_model = ap.resolve_net_model(net_model)
     plant = ap.loop_plant(cond, net_model)
     _, _, names = ap.open_loop_names(cond, plant)
     si = names.index("spiral") if "spiral" in names else None
     bounds = ap.default_bounds(cond)
+    model = "the rigid-cone model" if net_model == "rigid" else f"the {net_model} net model"
     nG, nP = (31, 36) if quick else (101, 120)
     phases = np.radians(np.linspace(-180.0, 180.0, nP, endpoint=False))
     # The map's gain range: up to 8 x the least gain that stabilises the spiral
@@ -107,7 +114,8 @@ def write_maps(outdir, cond, quick=False, net_model=None):
     fig.savefig(p, dpi=110)
     plt.close(fig)
     arts.append(Artifact(p, "Fig 38", "spiral growth (left) and least-damped other mode (right) "
-                         "over |A| and phase, stiff actuator; hatched: that mode stable, "
+                         f"over |A| and phase, stiff actuator ({model}); hatched: that mode "
+                         "stable, "
                          "cross-hatched: every root stable (the panels say when none is)"))
     arts.append(Artifact(_map_csv(outdir / "fig38_gain_phase_map.csv", m), "Fig 38",
                          "the map's numbers"))
@@ -197,15 +205,16 @@ def build(outdir, quick):
 
     from rotornet_ctrl import flight_cases
 
-    cond, _ = flight_cases.case_condition("cr247-fig17", at="spiral")
-    arts, _ = write_maps(outdir, cond, quick)
+    # the report's model throughout (module docstring)
+    cond, _ = flight_cases.case_condition("cr247-fig17", at="spiral", net_model="rigid")
+    arts, _ = write_maps(outdir, cond, quick, net_model="rigid")
 
     # Tuned over the whole entry window from 1 g to the end of the critical phase,
     # the violent divergence near peak coning included: with rigid net tilt (the
     # default, b/R = 0.15) a bounded loop stabilises it (package docstring of
     # rotornet_ctrl.augmentation), so leaving it out (mild_only, needed with the
     # flap-only tilt, where no bounded gain touches it) would hide the worst case.
-    cset = ap.condition_set("cr247-fig17", n_points=6 if quick else 16)
+    cset = ap.condition_set("cr247-fig17", n_points=6 if quick else 16, net_model="rigid")
     bounds = ap.default_bounds(cset.condition)
     coarse = (4, 8, 3, 3) if quick else (9, 16, 7, 7)
     res = tune(cset.plant, bounds, actuator="series", coarse=coarse)
@@ -220,8 +229,8 @@ def build(outdir, quick):
     achieved = (f"the tuned gains leave {n_unstable} of the {n_cond} conditions unstable"
                 if n_unstable else f"the tuned gains make all {n_cond} conditions stable")
     arts.append(Artifact(p, "", "tuned loop (series actuator): smallest damping ratio at each "
-                         "flight condition along the cr247-fig17 entry "
-                         f"({cset.condition.net_tilt} net tilt, {cset.source.vehicle}; "
+                         "flight condition along the cr247-fig17 entry (the rigid-cone model, "
+                         f"{cset.condition.net_tilt} net tilt, {cset.source.vehicle}; "
                          f"{achieved}; worst damping {res.worst_damping_ratio:.4g}, largest "
                          f"growth {float(np.max(res.growth_rate)):.3g} 1/s)"))
     rows = []
@@ -270,7 +279,8 @@ def build(outdir, quick):
     bounds_servo = ap.default_bounds(cset.condition, servo_lag=DESIGN_SERVO_LAG)
     ans = entry_answer("cr247-fig17", n_samples=6 if quick else 24,
                        n_nodes=3 if quick else 4, exchange_steps=1 if quick else 6,
-                       margins=not quick, bounds=bounds_servo, starts=3 if quick else 12)
+                       margins=not quick, bounds=bounds_servo, starts=3 if quick else 12,
+                       net_model="rigid")
     ed = ans.design
     chk, btw = ed.check, ed.between
     fig, ax = plt.subplots(figsize=(8, 4.5))
@@ -329,9 +339,10 @@ def build(outdir, quick):
                     schedule=None if ed.fallback else ed.design,
                     comment=f"delivered design over {ed.description}, servo "
                             f"{DESIGN_SERVO_LAG * 1e3:g} ms (rotornet tune cr247-fig17 "
-                            f"--points 24 --schedule 4 --hold --servo-lag "
+                            f"--net-model rigid --points 24 --schedule 4 --hold --servo-lag "
                             f"{DESIGN_SERVO_LAG:g} gives the same design)")
-    arts.append(Artifact(p, "", "the delivered gains file: the dense-checked design with its "
+    arts.append(Artifact(p, "", "the delivered gains file: the dense-checked design (rigid-cone "
+                         "model) with its "
                          f"{DESIGN_SERVO_LAG * 1e3:g} ms servo (rotornet stability/augment/fly "
                          "--gains read it; gains_at gives the gains at a condition)"))
     d = ans.as_dict()

@@ -216,7 +216,8 @@ def _nutation_and_structural_damping(outdir, quick):
          2 * mb.DEFAULT_STRUCTURAL_DAMPING)
     rows = []
     for t in times:
-        cond, src = flight_cases.case_condition("cr247-fig17", at=float(t))
+        cond, src = flight_cases.case_condition("cr247-fig17", at=float(t),
+                                                net_model="membrane")
         build = mb._condition_build(cond)
         Om = float(cond.spin_rate)
         for zs in zetas:
