@@ -268,7 +268,8 @@ def case_condition(case, at=None, program=None, net_tilt="rigid", net_model=None
     net_tilt : {"rigid", "flap"}
         Net-tilt kinematics.
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`.
+        None (default): :data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the membrane
+        net.
         The net model that will analyse the condition; it picks no point (the
         condition is the trajectory sample's vehicle, coning, spin and speed either
         way; :func:`membrane_point` makes the membrane model of it) and is named in
@@ -527,7 +528,8 @@ def membrane_point(cond, **build_options):
     A[:n, n:] = np.eye(n)
     A[n:, :n] = -np.linalg.solve(Mc, Kc)
     A[n:, n:] = -np.linalg.solve(Mc, Cc)
-    ev = np.linalg.eigvals(A)
+    # sorted before the verdict, so its root indices are those of the roots stored
+    ev = np.sort_complex(np.linalg.eigvals(A))
     bR = float(cond.hub_radius / cond.net_radius)
     import math
 
@@ -536,7 +538,7 @@ def membrane_point(cond, **build_options):
                               **build_options)
     q, a = mb.steady_state(build, float(cond.spin_rate), float(cond.net_mass),
                            float(cond.net_radius), float(cond.total_mass))
-    return MembranePoint(cond, lm, np.sort_complex(ev), verdict(ev, ignorable_states(A)),
+    return MembranePoint(cond, lm, ev, verdict(ev, ignorable_states(A)),
                          float(q), float(a), build.n_shapes)
 
 

@@ -36,7 +36,8 @@ def closed_loop_analysis(cond, gains, net_model=None):
     gains : rotornet_ctrl.augmentation.loop.AugmentationGains
         The loop (|A| rad/rad, phase rad, k_s N m/rad, c_s N m s/rad, lag s).
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the
+        membrane net.
         Net model of the plant (:func:`rotornet_ctrl.augmentation.plant.model_matrices`).
 
     Returns

@@ -94,7 +94,7 @@ def model_matrices(cond, net_model=None):
     cond : FlightCondition
         Condition, scalar or 1-D batch (SI).
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`DEFAULT_NET_MODEL`, the membrane net.
         ``"rigid"``: :func:`rotornet_ctrl.dynamics.matrices` (the 8-DOF model at the
         condition's own equilibrium); ``"membrane"``:
         :func:`rotornet_ctrl.dynamics.membrane.condition_model` (the membrane net at
@@ -133,7 +133,7 @@ def plant_from_second_order(M, V, K, b, coordinates, k_hub, c_hub, net_model=Non
     k_hub, c_hub : float or array_like
         The model's own hub spring (N m/rad) and damper (N m s/rad), batch shape.
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`DEFAULT_NET_MODEL`, the membrane net.
         The model M, V, K come from, recorded on the plant (it names the plant's
         open-loop modes, :func:`rn_modes`).
 
@@ -178,7 +178,7 @@ def loop_plant(cond, net_model=None):
         Flight condition (fields scalars or arrays; the membrane model: scalar or
         1-D batch).
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`DEFAULT_NET_MODEL`, the membrane net.
         Net model (:func:`model_matrices`).
 
     Returns
@@ -215,7 +215,7 @@ def real_loop(cond, net_model=None):
     cond : rotornet_ctrl.dynamics.FlightCondition
         One flight condition (scalar fields).
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`DEFAULT_NET_MODEL`, the membrane net.
         Net model (:func:`model_matrices`).
 
     Returns
@@ -264,7 +264,7 @@ def augmented_state_space(cond, gains, net_model=None):
     gains : AugmentationGains
         The loop, e.g. from :func:`~rotornet_ctrl.augmentation.gains_file.read_gains`.
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`DEFAULT_NET_MODEL`, the membrane net.
         Net model (:func:`model_matrices`).
 
     Returns
@@ -368,7 +368,7 @@ def condition_set(case, n_points=None, start_g=1.0, end_fraction=0.5, program=No
     net_tilt : {"rigid", "flap"}
         Net-tilt kinematics.
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`DEFAULT_NET_MODEL`, the membrane net.
         Net model of the plants (:func:`loop_plant`); the membrane model analyses
         each condition at the membrane equilibrium (the trajectory's q and
         deceleration, not the rigid cone's of ``details``).
@@ -444,7 +444,7 @@ def rn_modes(cond, net_model=None, plant=None):
     cond : FlightCondition
         One flight condition.
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`DEFAULT_NET_MODEL`, the membrane net.
         Net model.
     plant : LoopPlant, optional
         The membrane plant of ``cond`` (built if absent).
@@ -666,7 +666,7 @@ def closed_loop_modes(cond, gains, n_track=60, net_model=None):
     n_track : int
         Gain steps from 0 to |A| used to follow each root.
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`DEFAULT_NET_MODEL`, the membrane net.
         Net model of the plant (:func:`loop_plant`).
 
     Returns

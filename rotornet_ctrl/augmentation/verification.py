@@ -368,7 +368,8 @@ def window_set(case, times, cg_height=None, program=None, net_tilt="rigid", net_
     program, net_tilt, **vehicle_changes
         As in :func:`rotornet_ctrl.flight_cases.case_condition_set` (SI).
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the
+        membrane net.
         Net model of the plants (:func:`rotornet_ctrl.augmentation.plant.loop_plant`,
         the one place a condition becomes a plant in either model); the membrane
         model analyses each condition at its coned membrane equilibrium (the
@@ -454,7 +455,8 @@ def dense_check(gains, case, n_points, cg_heights=None, program=None, net_tilt="
     times : array_like, optional
         The times (s) instead of the even grid (``n_points`` then ignored).
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the
+        membrane net.
         Net model (:func:`window_set`).
 
     Returns
@@ -625,7 +627,8 @@ def design_for_entry(case, n_samples=24, n_nodes=4, variable=DEFAULT_SCHEDULE_VA
         Robustness of the tuning (factor, rad), as in
         :func:`~rotornet_ctrl.augmentation.tuning.tune`.
     net_model : {"rigid", "membrane"} or None
-        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` (rigid).
+        None (default): :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the
+        membrane net.
         Net model of every sample, dense and in-between condition (:func:`window_set`).
 
     Returns

@@ -38,7 +38,8 @@ from rotornet_ctrl.cli._common import EXIT_VERDICT
 __all__ = ["EXIT_UNSTABLE", "add_case_argument", "add_point_argument", "add_program_argument",
            "add_vehicle_arguments", "add_loop_arguments", "add_fail_unstable_argument",
            "vehicle_changes", "point", "gains_from_args", "condition_json", "condition_lines",
-           "verdict_exit", "net_model", "NET_MODELS", "DEFAULT_NET_MODEL", "MEMBRANE_COMMANDS"]
+           "verdict_exit", "net_model", "model_words", "NET_MODELS", "DEFAULT_NET_MODEL",
+           "MEMBRANE_COMMANDS"]
 
 #: Commands whose analysis runs on either net model: every stability, boundary,
 #: augmentation and tuning command (the loop closes on any two-plane second-order
@@ -94,8 +95,23 @@ def add_program_argument(p):
                         "[program])")
 
 
-def add_vehicle_arguments(p, cg_height=True, hub_radius=True):
-    """Add ``--cg-height``, ``--hub-radius`` (each optional) and ``--net-tilt``."""
+#: Why each net model would be the default (``--net-model`` help).
+_DEFAULT_WHY = {
+    "membrane": "the flexible membrane net passes the checks issue 13 names (reduction to the "
+                "8-DOF model, the vibration model's frequencies, convergence, the "
+                "trajectory's own loading, tuning along the entry); the rigid cone is the "
+                "report's reading (CR-247 Section IX), kept to reproduce it",
+    "rigid": "the report's reading (CR-247 Section IX)",
+}
+
+
+def add_vehicle_arguments(p, cg_height=True, hub_radius=True, rigid_only=False):
+    """Add ``--cg-height``, ``--hub-radius`` (each optional), ``--net-tilt``, ``--net-model``.
+
+    ``rigid_only``: the command has the rigid-cone model only (``rotornet fly``); its
+    ``--net-model`` takes "rigid" (the default there) and refuses "membrane"
+    (:func:`net_model`).
+    """
     if cg_height:
         p.add_argument("--cg-height", metavar="H", default=None,
                        help="payload cg aft of (on the payload side of) the hub plane: a bare "
@@ -108,12 +124,16 @@ def add_vehicle_arguments(p, cg_height=True, hub_radius=True):
                    help="kinematics of the net tilt mode: 'rigid' (default; the cone tilts "
                         "(nearly) rigidly relative to the hub, CR-247 Section IX) or 'flap' "
                         "(generators flap about their hinge tangents only)")
+    models = ("'rigid': the 8-DOF model's rigid-generator cone at its own equilibrium; "
+              "'membrane': the coned membrane net with its n = 1 vibration shapes at the "
+              "trajectory's own q and deceleration and the net's structural damping zeta_s "
+              "0.005 (dynamics.membrane)")
+    if rigid_only:
+        default = "only 'rigid' here (this command flies the rigid-cone model)"
+    else:
+        default = f"default {DEFAULT_NET_MODEL!r}: {_DEFAULT_WHY[DEFAULT_NET_MODEL]}"
     p.add_argument("--net-model", choices=NET_MODELS, default=None,
-                   help="'rigid': the 8-DOF model's rigid-generator cone at its own "
-                        "equilibrium; 'membrane': the coned membrane net with its n = 1 "
-                        "vibration shapes at the trajectory's own q and deceleration and "
-                        "the net's structural damping zeta_s 0.005 (dynamics.membrane); "
-                        f"default {DEFAULT_NET_MODEL!r}")
+                   help=f"{models}; {default}")
 
 
 def add_loop_arguments(p):
@@ -157,6 +177,11 @@ def _fraction_or_length(text, R, name):
     except ValueError:
         return u.parse_quantity(s, "m", "m", name)
     return v.check_finite(name, x, "(fraction of R)") * R
+
+
+def model_words(model):
+    """How a command's description line names the net model it used."""
+    return "rigid-cone model (8-DOF)" if model == "rigid" else f"{model}-net model"
 
 
 def net_model(args):

@@ -5,6 +5,8 @@ With ``--gains`` the augmentation loop is closed on the membrane model
 ``net_model="membrane"``); the verdict is then the closed loop's.
 """
 
+import numpy as np
+
 from rotornet_ctrl.cli import _case_options as co
 from rotornet_ctrl.cli._common import emit_json
 from rotornet_ctrl.constants import G0
@@ -33,6 +35,12 @@ def run_membrane(args, cond, src, note, gains):
     out.update(mp.as_dict())
     modes = ap.rn_modes(cond, "membrane")
     out["modes"] = [m.as_dict() for m in modes]
+    # the modes of the roots the verdict finds growing, chosen by root (as the rigid
+    # path's stability.rotornet ModalAnalysis.unstable), fastest first
+    w = np.asarray(mp.eigenvalues_complex_form)
+    out["unstable_modes"] = [
+        modes[int(np.argmin([abs(m.eigenvalue - w[i]) for m in modes]))].name
+        for i in mp.verdict.unstable]
     verdict = mp.verdict
     cla = None
     if gains is not None:
@@ -56,7 +64,7 @@ def run_membrane(args, cond, src, note, gains):
     if args.json:
         emit_json(out)
         return code
-    print(f"Rotornet membrane-net model: {args.case}")
+    print(f"Rotornet modes, {co.model_words('membrane')}: {args.case}")
     for line in co.condition_lines(out)[:2]:
         print(line)
     traj = out.get("trajectory_deceleration_g")
@@ -81,7 +89,8 @@ def run_membrane(args, cond, src, note, gains):
     for m in shown:
         z = m.eigenvalue
         print(f"  {m.name:28s} {z.real:>14.5g} {z.imag:>14.5g} {z.imag / omega:>11.4f}")
-    print(f"verdict: {'stable' if verdict.stable else 'UNSTABLE'} (largest growth "
+    names = ", ".join(out["unstable_modes"])
+    print(f"verdict: {'stable' if verdict.stable else 'UNSTABLE: ' + names} (largest growth "
           f"{verdict.max_growth_rate_per_s:.4g} 1/s)")
     return code
 

@@ -98,7 +98,7 @@ def run(args):
     if args.json:
         emit_json(out)
         return code
-    print(f"Augmented Rotornet: {args.case}" + ("" if model == "rigid" else f" ({model} net)"))
+    print(f"Augmented Rotornet, {co.model_words(model)}: {args.case}")
     for line in co.condition_lines(out):
         print(line)
     if model == "membrane":

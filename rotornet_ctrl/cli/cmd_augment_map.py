@@ -56,6 +56,7 @@ def run(args):
     if args.json:
         emit_json(summary)
     else:
+        print(f"Fig 38/39 maps, {co.model_words(model)}: {args.case}")
         print(f"wrote {len(arts)} files to {out}/")
         for line in co.condition_lines(head):
             print(line)

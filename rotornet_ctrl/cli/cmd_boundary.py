@@ -123,7 +123,7 @@ def run(args):
     if args.json:
         emit_json(out)
         return 0
-    print(f"Fig 37 divergence boundary: {args.case} ({where})")
+    print(f"Fig 37 divergence boundary, {co.model_words(model)}: {args.case} ({where})")
     print(f"  net tilt kinematics: {base.net_tilt}")
     print(f"  net model: {model}; indicator: {res.indicator}")
     tol = ("coning on grid lines" if res.coning_tol_deg is None

@@ -33,7 +33,7 @@ def add_arguments(p):
     from rotornet_ctrl.cli import _case_options as co
 
     # --cg-height (bare: h/R, as in every analysis command) and --net-tilt
-    co.add_vehicle_arguments(p, hub_radius=False)
+    co.add_vehicle_arguments(p, hub_radius=False, rigid_only=True)
     p.add_argument("--stroke", default="5 deg", help="actuator stroke (bare: deg)")
     p.add_argument("--rate-limit", default="20 deg/s", help="actuator rate limit (bare: deg/s)")
     p.add_argument("--servo-lag", default=None,

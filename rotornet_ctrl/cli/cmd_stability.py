@@ -1,4 +1,9 @@
-"""``rotornet stability CASE``: the modes of one flight condition of the 8-DOF model.
+"""``rotornet stability CASE``: the modes of one flight condition.
+
+The net model is ``--net-model`` (default
+:data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the membrane net;
+``rigid``: the 8-DOF model's rigid cone, the report's reading); the first output line
+names the one used.
 
 CASE fixes the flight condition through the case service
 (:func:`rotornet_ctrl.flight_cases.case_condition`, the same for every command):
@@ -49,9 +54,12 @@ tangents only (the earlier model, for comparison).  The JSON records it.
 
 import math
 
+from rotornet_ctrl.augmentation import DEFAULT_NET_MODEL
+
 COMMAND = "stability"
-HELP = ("modes of a flight condition (8-DOF linear model): frequencies, damping, "
-        "shapes, named spiral/nutation/net flapping/hub modes")
+HELP = (f"modes of a flight condition (--net-model, default {DEFAULT_NET_MODEL}; rigid: the "
+        "8-DOF linear model): frequencies, damping, shapes, named spiral/nutation/net "
+        "flapping/hub modes")
 
 
 def add_arguments(p):
@@ -141,7 +149,7 @@ def run(args):
 
         return run_membrane(args, cond, src, note, gains)
     res = rn.analyse(cond)
-    out = {"case": args.case}
+    out = {"case": args.case, "net_model": "rigid"}
     co.condition_json(out, cond, src)
     out["condition_source"] += note
 
@@ -156,7 +164,7 @@ def run(args):
     else:
         from rotornet_ctrl.augmentation.analysis import closed_loop_analysis
 
-        cla = closed_loop_analysis(cond, gains)
+        cla = closed_loop_analysis(cond, gains, net_model="rigid")
         eig, eig_c, modes, agree = (cla["eigenvalues"], cla["eigenvalues_complex_form"],
                                     cla["modes"], cla["forms_agree"])
         # the one verdict (stability.verdict), from the closed-loop roots; the modes
@@ -183,7 +191,7 @@ def run(args):
     if args.json:
         emit_json(out)
         return code
-    print(f"Rotornet modes: {args.case}")
+    print(f"Rotornet modes, {co.model_words('rigid')}: {args.case}")
     for line in co.condition_lines(out):
         print(line)
     if gains is not None:

@@ -250,7 +250,8 @@ def run(args):
         emit_json(out)
         return code
     g = res.gains
-    print(f"Tuned augmentation for {args.case} ({cset.description})")
+    print(f"Tuned augmentation, {co.model_words(cset.plant.net_model)}: {args.case} "
+          f"({cset.description})")
     extra = "" if g.ks is None else f", k_s {g.ks:.4g} N m/rad, c_s {g.cs:.4g} N m s/rad"
     print(f"  {g.actuator}: |A| {g.gain:.4g}, phase {math.degrees(g.phase):.2f} deg{extra}")
     print(f"  worst damping ratio {res.worst_damping_ratio:.4f} at {out['worst_condition']}"

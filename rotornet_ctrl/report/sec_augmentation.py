@@ -70,7 +70,7 @@ def write_maps(outdir, cond, quick=False, net_model=None):
         Coarse grids.
     net_model : {"rigid", "membrane"} or None
         Net model of the plant (``augmentation.plant.loop_plant``); None:
-        :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`.
+        :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the membrane net.
 
     Returns
     -------
