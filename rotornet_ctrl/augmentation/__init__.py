@@ -112,7 +112,17 @@ NET_MODELS = ("rigid", "membrane")
 #: that takes ``net_model`` takes ``None`` for it (:func:`resolve_net_model`), and
 #: every CLI command's ``--net-model`` defaults to it, so every command and the API
 #: give the same answer.
-DEFAULT_NET_MODEL = "rigid"
+#:
+#: The membrane net (issue 13: the model CR-247 Section IX says reliable results
+#: need), since its checks pass (``tests/test_membrane*.py``): with rigid generators
+#: it reduces to the 8-DOF model; hub and payload held it has the vibration model's
+#: frequencies (Figs 33-36) and the isotensoid's exact first mode; it converges with
+#: the retained shapes and the mesh; its condition is the trajectory's own q and
+#: deceleration (1 %), where the rigid cone analyses about twice the loading; and
+#: tuning holds on it along cr247-fig17.  The rigid cone stays available
+#: (``net_model="rigid"``, ``--net-model rigid``): it is the report's reading, kept
+#: to reproduce CR-247 (the report's sections pass it explicitly).
+DEFAULT_NET_MODEL = "membrane"
 
 
 def resolve_net_model(net_model=None):
