@@ -274,7 +274,17 @@ def condition_lines(out):
              f"h/R {out['cg_height_over_R']:.4f}, b/R {out['hub_radius_over_R']:.4f}, "
              f"net tilt {out['net_tilt']}"]
     q, g = out["dynamic_pressure_psf"], out["deceleration_g"]
-    if out.get("trajectory_deceleration_g") is None:
+    if "membrane_dynamic_pressure_Pa" in out:
+        # the membrane model analyses its own (coned membrane) equilibrium, not the
+        # rigid cone's of deceleration_g
+        line = (f"  analysed (the coned membrane equilibrium): "
+                f"q {out['membrane_dynamic_pressure_Pa']:.1f} Pa, "
+                f"{out['membrane_deceleration_g']:.2f} g")
+        if out.get("trajectory_deceleration_g") is not None:
+            line += (f"; the trajectory has q {out['trajectory_dynamic_pressure_Pa']:.1f} Pa, "
+                     f"{out['trajectory_deceleration_g']:.2f} g")
+        lines.append(line)
+    elif out.get("trajectory_deceleration_g") is None:
         lines.append(f"  q {q:.2f} psf, {g:.2f} g")
     else:
         lines.append(f"  analysed (the linear model's own equilibrium at this coning and spin): "

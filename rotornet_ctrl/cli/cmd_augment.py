@@ -101,9 +101,6 @@ def run(args):
     print(f"Augmented Rotornet, {co.model_words(model)}: {args.case}")
     for line in co.condition_lines(out):
         print(line)
-    if model == "membrane":
-        print(f"  the loop closes on the membrane net at q {out['membrane_dynamic_pressure_Pa']:.1f}"
-              f" Pa, {out['membrane_deceleration_g']:.2f} g")
     extra = "" if g.ks is None else f", k_s {g.ks:.4g} N m/rad, c_s {g.cs:.4g} N m s/rad"
     print(f"  {g.actuator} actuator, |A| {g.gain:.4g}, phase {math.degrees(g.phase):.2f} deg"
           f"{extra}, gyro lag {g.gyro_lag:.3g} s")
