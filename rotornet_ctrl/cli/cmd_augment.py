@@ -14,8 +14,9 @@ with --ks/--cs (bare N*m/rad, N*m*s/rad).  Phase is positive in the spin directi
 (+90 deg: the hub tilted 90 deg ahead of the error in the sense of the spin).
 --gains FILE reads the loop from a gains file written by ``rotornet tune``.
 ``--net-tilt {rigid,flap}`` picks the net-tilt kinematics (default rigid);
-``--net-model membrane`` closes the loop on the membrane-net model instead of the
-rigid cone (``augmentation.plant.loop_plant``).  The
+``--net-model`` picks the model the loop closes on (``augmentation.plant.loop_plant``):
+the membrane net by default (:data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`),
+``rigid`` the report's rigid cone.  The
 verdict is :mod:`rotornet_ctrl.stability.verdict`'s; ``--fail-unstable`` exits 3
 when it is unstable.  Option meanings: :mod:`rotornet_ctrl.cli._case_options`.
 """

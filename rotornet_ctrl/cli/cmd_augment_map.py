@@ -8,9 +8,11 @@ its own, :mod:`rotornet_ctrl.stability.verdict`), so there is no ``--fail-unstab
 and of the least-damped other mode with the stiff actuator (Fig 38), the root loci
 against |A| at several phases, and the series-compliance maps (Fig 39): the
 gain/phase map with the default compliance and the (k_s, c_s) map at a high gain;
-each as PNG with the numbers in CSV/JSON.  ``--net-model membrane`` maps the loop
-closed on the membrane-net model (the point ``--at spiral`` is the case service's,
-found with the rigid cone).
+each as PNG with the numbers in CSV/JSON.  The loop is closed on the
+``--net-model`` (default :data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the
+membrane net; ``rigid`` the report's rigid cone, as the report's Figs 38-39 use it);
+the point ``--at spiral`` is the case service's, found with the rigid cone whichever
+model is mapped.
 """
 
 COMMAND = "augment-map"

@@ -10,7 +10,8 @@ condition is re-balanced at each coning angle (see
 :func:`rotornet_ctrl.stability.fig37.divergence_boundaries`).  ``--out DIR``
 writes ``fig37_boundary.csv``, ``fig37_boundary.json`` and ``fig37_boundary.png``.
 ``--net-tilt {rigid,flap}`` picks the net-tilt kinematics (default rigid, as for
-``rotornet stability``); the JSON records it.  ``--net-model membrane``: the
+``rotornet stability``); the JSON records it.  ``--net-model`` (default
+:data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the membrane net): the
 membrane-net model's boundary
 (:func:`rotornet_ctrl.dynamics.membrane_study.divergence_boundaries`: coning angles
 on grid lines, every root counted, with the coning angles unstable at every cg

@@ -10,7 +10,10 @@ The loop (stiff, or series spring/damper with ``--actuator series``, the default
 is tuned to maximise the worst damping ratio over every mode of every condition
 within the stated bounds, and written to a gains TOML file that
 ``rotornet augment --gains`` and the simulator read.  ``--net-tilt {rigid,flap}``
-picks the net-tilt kinematics (default rigid); the JSON records it.  ``--schedule N``
+picks the net-tilt kinematics (default rigid); the JSON records it.  ``--net-model``
+is the model tuned on (default :data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the
+membrane net; ``rigid`` the report's rigid cone, which the report's delivered design
+uses and ``rotornet fly`` flies); the JSON and the gains file's comment name it.  ``--schedule N``
 alone tunes the schedule on the samples and is guaranteed only there (never worse than
 the fixed set on them); the JSON's ``schedule.between_samples`` states what it does at
 the midpoints between them at the nominal and +-20 % cg heights (it can overfit: worse
