@@ -153,19 +153,27 @@ def test_rigid_net_model_refuses_a_spinning_payload(mars_peak, capsys):
         assert word in err
 
 
-def test_stability_without_flag_refuses_or_analyses_the_spinning_payload(capsys):
-    # Whatever the default net model: the rigid default refuses (one line, exit 2), a
-    # membrane default analyses the spinning payload (never a despun one, silently).
-    code = main(["stability", MARS, "--json"])
-    cap = capsys.readouterr()
-    if code == 2:
-        assert len(cap.err.strip().splitlines()) == 1
-        assert "--net-model membrane" in cap.err
-    else:
-        import json
+def test_stability_without_flag_analyses_the_spinning_payload(capsys):
+    # The default net model is the membrane: with no flag the spinning payload is
+    # analysed (never a despun one, silently).
+    import json
 
-        out = json.loads(cap.out)
-        assert out["net_model"] == "membrane" and out["payload_spins_with_rotor"]
+    code = main(["stability", MARS, "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code == 0
+    assert out["net_model"] == "membrane" and out["payload_spins_with_rotor"]
+
+
+def test_spiral_point_is_refused_for_a_spinning_payload(capsys):
+    # The spiral point is the rigid cone's (a flight condition picked by the report's
+    # model), and that model cannot analyse a payload spinning with the rotor: refused
+    # with one line naming the key and what to give instead, whatever model is asked.
+    for extra in ([], ["--net-model", "membrane"]):
+        code = main(["stability", MARS, "--at", "spiral", *extra])
+        err = capsys.readouterr().err.strip()
+        assert code == 2
+        assert len(err.splitlines()) == 1
+        assert "payload_spins_with_rotor" in err and "--at peak-deceleration" in err
 
 
 def test_cli_says_the_payload_spins(mars_peak, capsys):

@@ -29,16 +29,18 @@ Meanings (the same in every command's ``--help``)
     (:data:`rotornet_ctrl.cli._common.EXIT_VERDICT`).
 """
 
+# The net models of ``--net-model`` and their default, decided once in
+# rotornet_ctrl.augmentation (``dynamics.membrane`` for "membrane").
+from rotornet_ctrl.augmentation import DEFAULT_NET_MODEL, NET_MODELS
 from rotornet_ctrl.cli._common import EXIT_VERDICT
 
 
 __all__ = ["EXIT_UNSTABLE", "add_case_argument", "add_point_argument", "add_program_argument",
            "add_vehicle_arguments", "add_loop_arguments", "add_fail_unstable_argument",
            "vehicle_changes", "point", "gains_from_args", "condition_json", "condition_lines",
-           "verdict_exit", "net_model", "NET_MODELS", "MEMBRANE_COMMANDS"]
+           "verdict_exit", "net_model", "model_words", "NET_MODELS", "DEFAULT_NET_MODEL",
+           "MEMBRANE_COMMANDS"]
 
-#: Net models of ``--net-model`` (``dynamics.membrane`` for "membrane").
-NET_MODELS = ("rigid", "membrane")
 #: Commands whose analysis runs on either net model: every stability, boundary,
 #: augmentation and tuning command (the loop closes on any two-plane second-order
 #: model, ``augmentation.plant.plant_from_second_order``).
@@ -66,8 +68,10 @@ def add_case_argument(p, what):
 def add_point_argument(p, default):
     """Add ``--at`` (trajectory point of an entry case)."""
     p.add_argument("--at", default=None,
-                   help="point of an entry case: 'peak-deceleration', 'spiral' (the point "
-                        "unstable through the spiral alone) or a time in s "
+                   help="point of an entry case: 'peak-deceleration', 'spiral' (the "
+                        "report's spiral-only point: where the rigid cone of CR-247 Section "
+                        "IX finds the hub-locked vehicle unstable through the spiral alone, "
+                        "whichever --net-model analyses it) or a time in s "
                         f"(default: {default}; refused with CASE 'default')")
     p.set_defaults(_at_default=default)
 
@@ -91,8 +95,23 @@ def add_program_argument(p):
                         "[program])")
 
 
-def add_vehicle_arguments(p, cg_height=True, hub_radius=True):
-    """Add ``--cg-height``, ``--hub-radius`` (each optional) and ``--net-tilt``."""
+#: Why each net model would be the default (``--net-model`` help).
+_DEFAULT_WHY = {
+    "membrane": "the flexible membrane net passes the checks issue 13 names (reduction to the "
+                "8-DOF model, the vibration model's frequencies, convergence, the "
+                "trajectory's own loading, tuning along the entry); the rigid cone is the "
+                "report's reading (CR-247 Section IX), kept to reproduce it",
+    "rigid": "the report's reading (CR-247 Section IX)",
+}
+
+
+def add_vehicle_arguments(p, cg_height=True, hub_radius=True, rigid_only=False):
+    """Add ``--cg-height``, ``--hub-radius`` (each optional), ``--net-tilt``, ``--net-model``.
+
+    ``rigid_only``: the command has the rigid-cone model only (``rotornet fly``); its
+    ``--net-model`` takes "rigid" (the default there) and refuses "membrane"
+    (:func:`net_model`).
+    """
     if cg_height:
         p.add_argument("--cg-height", metavar="H", default=None,
                        help="payload cg aft of (on the payload side of) the hub plane: a bare "
@@ -105,11 +124,16 @@ def add_vehicle_arguments(p, cg_height=True, hub_radius=True):
                    help="kinematics of the net tilt mode: 'rigid' (default; the cone tilts "
                         "(nearly) rigidly relative to the hub, CR-247 Section IX) or 'flap' "
                         "(generators flap about their hinge tangents only)")
-    p.add_argument("--net-model", choices=NET_MODELS, default="rigid",
-                   help="'rigid' (default): the 8-DOF model's rigid-generator cone at its own "
-                        "equilibrium; 'membrane': the coned membrane net with its n = 1 "
-                        "vibration shapes at the trajectory's own q and deceleration and "
-                        "the net's structural damping zeta_s 0.005 (dynamics.membrane)")
+    models = ("'rigid': the 8-DOF model's rigid-generator cone at its own equilibrium; "
+              "'membrane': the coned membrane net with its n = 1 vibration shapes at the "
+              "trajectory's own q and deceleration and the net's structural damping zeta_s "
+              "0.005 (dynamics.membrane)")
+    if rigid_only:
+        default = "only 'rigid' here (this command flies the rigid-cone model)"
+    else:
+        default = f"default {DEFAULT_NET_MODEL!r}: {_DEFAULT_WHY[DEFAULT_NET_MODEL]}"
+    p.add_argument("--net-model", choices=NET_MODELS, default=None,
+                   help=f"{models}; {default}")
 
 
 def add_loop_arguments(p):
@@ -155,14 +179,23 @@ def _fraction_or_length(text, R, name):
     return v.check_finite(name, x, "(fraction of R)") * R
 
 
-def net_model(args):
-    """Return ``--net-model`` ("rigid" if absent); ValueError where it is not supported yet.
+def model_words(model):
+    """How a command's description line names the net model it used."""
+    return "rigid-cone model (8-DOF)" if model == "rigid" else f"{model}-net model"
 
-    The one check of the option for every command: pass its value on to the
-    analysis (``net_model=co.net_model(args)``).
+
+def net_model(args):
+    """Return the net model of ``--net-model``; ValueError where it is not supported.
+
+    The one check and resolution of the option for every command: pass its value on
+    to the analysis (``net_model=co.net_model(args)``).  Absent, it is
+    :data:`~rotornet_ctrl.augmentation.DEFAULT_NET_MODEL` for the commands of
+    :data:`MEMBRANE_COMMANDS`, and "rigid" for the others (the only model they have).
     """
-    m = getattr(args, "net_model", "rigid")
+    m = getattr(args, "net_model", None)
     cmd = getattr(args, "command", None)
+    if m is None:
+        m = DEFAULT_NET_MODEL if cmd in MEMBRANE_COMMANDS else "rigid"
     if m != "rigid" and cmd not in MEMBRANE_COMMANDS:
         raise ValueError(f"--net-model = {m!r} is not supported by '{cmd}'; allowed: rigid "
                          f"(membrane: rotornet {', '.join(MEMBRANE_COMMANDS)}, rotornet flutter)")
@@ -241,7 +274,17 @@ def condition_lines(out):
              f"h/R {out['cg_height_over_R']:.4f}, b/R {out['hub_radius_over_R']:.4f}, "
              f"net tilt {out['net_tilt']}"]
     q, g = out["dynamic_pressure_psf"], out["deceleration_g"]
-    if out.get("trajectory_deceleration_g") is None:
+    if "membrane_dynamic_pressure_Pa" in out:
+        # the membrane model analyses its own (coned membrane) equilibrium, not the
+        # rigid cone's of deceleration_g
+        line = (f"  analysed (the coned membrane equilibrium): "
+                f"q {out['membrane_dynamic_pressure_Pa']:.1f} Pa, "
+                f"{out['membrane_deceleration_g']:.2f} g")
+        if out.get("trajectory_deceleration_g") is not None:
+            line += (f"; the trajectory has q {out['trajectory_dynamic_pressure_Pa']:.1f} Pa, "
+                     f"{out['trajectory_deceleration_g']:.2f} g")
+        lines.append(line)
+    elif out.get("trajectory_deceleration_g") is None:
         lines.append(f"  q {q:.2f} psf, {g:.2f} g")
     else:
         lines.append(f"  analysed (the linear model's own equilibrium at this coning and spin): "

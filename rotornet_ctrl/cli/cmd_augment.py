@@ -4,8 +4,9 @@ CASE fixes the flight condition through the case service, as for every analysis
 command (:func:`rotornet_ctrl.flight_cases.case_condition`): ``default`` is
 ``dynamics.FlightCondition.report_default()``; an entry case (built-in or ``.toml``)
 is flown (its own program, or ``--program``) with its own vehicle and frozen at
-``--at``: its peak deceleration (default), ``spiral`` (where it is unstable through
-the spiral alone) or a time in s.  ``--cg-height``/``--hub-radius`` change the
+``--at``: its peak deceleration (default), ``spiral`` (the report's spiral-only point,
+where the rigid cone finds it unstable through the spiral alone, whichever
+``--net-model`` analyses it) or a time in s.  ``--cg-height``/``--hub-radius`` change the
 vehicle (bare: fraction of the net radius; or a length with a unit).  The loop:
 attitude gyro -> A = |A| e^{i phi} -> actuator tilting the hub relative to the
 payload; stiff actuator by default, the series spring/damper compliance (Fig 39)
@@ -13,8 +14,9 @@ with --ks/--cs (bare N*m/rad, N*m*s/rad).  Phase is positive in the spin directi
 (+90 deg: the hub tilted 90 deg ahead of the error in the sense of the spin).
 --gains FILE reads the loop from a gains file written by ``rotornet tune``.
 ``--net-tilt {rigid,flap}`` picks the net-tilt kinematics (default rigid);
-``--net-model membrane`` closes the loop on the membrane-net model instead of the
-rigid cone (``augmentation.plant.loop_plant``).  The
+``--net-model`` picks the model the loop closes on (``augmentation.plant.loop_plant``):
+the membrane net by default (:data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`),
+``rigid`` the report's rigid cone.  The
 verdict is :mod:`rotornet_ctrl.stability.verdict`'s; ``--fail-unstable`` exits 3
 when it is unstable.  Option meanings: :mod:`rotornet_ctrl.cli._case_options`.
 """
@@ -98,12 +100,9 @@ def run(args):
     if args.json:
         emit_json(out)
         return code
-    print(f"Augmented Rotornet: {args.case}" + ("" if model == "rigid" else f" ({model} net)"))
+    print(f"Augmented Rotornet, {co.model_words(model)}: {args.case}")
     for line in co.condition_lines(out):
         print(line)
-    if model == "membrane":
-        print(f"  the loop closes on the membrane net at q {out['membrane_dynamic_pressure_Pa']:.1f}"
-              f" Pa, {out['membrane_deceleration_g']:.2f} g")
     extra = "" if g.ks is None else f", k_s {g.ks:.4g} N m/rad, c_s {g.cs:.4g} N m s/rad"
     print(f"  {g.actuator} actuator, |A| {g.gain:.4g}, phase {math.degrees(g.phase):.2f} deg"
           f"{extra}, gyro lag {g.gyro_lag:.3g} s")

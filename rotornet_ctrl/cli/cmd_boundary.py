@@ -10,7 +10,8 @@ condition is re-balanced at each coning angle (see
 :func:`rotornet_ctrl.stability.fig37.divergence_boundaries`).  ``--out DIR``
 writes ``fig37_boundary.csv``, ``fig37_boundary.json`` and ``fig37_boundary.png``.
 ``--net-tilt {rigid,flap}`` picks the net-tilt kinematics (default rigid, as for
-``rotornet stability``); the JSON records it.  ``--net-model membrane``: the
+``rotornet stability``); the JSON records it.  ``--net-model`` (default
+:data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the membrane net): the
 membrane-net model's boundary
 (:func:`rotornet_ctrl.dynamics.membrane_study.divergence_boundaries`: coning angles
 on grid lines, every root counted, with the coning angles unstable at every cg
@@ -123,7 +124,7 @@ def run(args):
     if args.json:
         emit_json(out)
         return 0
-    print(f"Fig 37 divergence boundary: {args.case} ({where})")
+    print(f"Fig 37 divergence boundary, {co.model_words(model)}: {args.case} ({where})")
     print(f"  net tilt kinematics: {base.net_tilt}")
     print(f"  net model: {model}; indicator: {res.indicator}")
     tol = ("coning on grid lines" if res.coning_tol_deg is None

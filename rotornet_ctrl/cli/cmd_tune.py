@@ -10,7 +10,10 @@ The loop (stiff, or series spring/damper with ``--actuator series``, the default
 is tuned to maximise the worst damping ratio over every mode of every condition
 within the stated bounds, and written to a gains TOML file that
 ``rotornet augment --gains`` and the simulator read.  ``--net-tilt {rigid,flap}``
-picks the net-tilt kinematics (default rigid); the JSON records it.  ``--schedule N``
+picks the net-tilt kinematics (default rigid); the JSON records it.  ``--net-model``
+is the model tuned on (default :data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the
+membrane net; ``rigid`` the report's rigid cone, which the report's delivered design
+uses and ``rotornet fly`` flies); the JSON and the gains file's comment name it.  ``--schedule N``
 alone tunes the schedule on the samples and is guaranteed only there (never worse than
 the fixed set on them); the JSON's ``schedule.between_samples`` states what it does at
 the midpoints between them at the nominal and +-20 % cg heights (it can overfit: worse
@@ -253,7 +256,8 @@ def run(args):
         emit_json(out)
         return code
     g = res.gains
-    print(f"Tuned augmentation for {args.case} ({cset.description})")
+    print(f"Tuned augmentation, {co.model_words(cset.plant.net_model)}: {args.case} "
+          f"({cset.description})")
     extra = "" if g.ks is None else f", k_s {g.ks:.4g} N m/rad, c_s {g.cs:.4g} N m s/rad"
     print(f"  {g.actuator}: |A| {g.gain:.4g}, phase {math.degrees(g.phase):.2f} deg{extra}")
     print(f"  worst damping ratio {res.worst_damping_ratio:.4f} at {out['worst_condition']}"
