@@ -71,6 +71,9 @@ __all__ = ["LiftingSystem", "LiftingResult", "simulate_lifting", "fly_system", "
 #: Vehicle states beyond the planar four, in order.
 LIFT_STATES = ("psi", "chi", "drag_work", "alpha")
 
+_NO_STATES = np.empty(0)  # a program's (or guidance's) states when it has none
+_MEMO = 4  # evaluations kept: the step's end point and the dense output's 3 extra stages
+
 
 class _Composite(pg.Program):
     """What the runner sees as 'the program': extra vehicle states + rotor + guidance."""
@@ -159,7 +162,10 @@ class LiftingSystem(rn.EntrySystem):
         self._n_rotor = len(rotor_program.state_names)
         self.track_drag_work = bool(track_drag_work)
         self._propellant = None  # whether the program's commands carry propellant_used
-        self._last_eval = None  # (t, state bytes, evaluate's result) of the last rhs call
+        self._memo = []  # (t, state bytes, _point's result) of the last rhs calls
+        self._slice = None  # the aerodynamic table's slice at the last coning flown
+        self._alpha_max = math.inf if aero is None else aero.alpha_max
+        self._mass_ratio = getattr(rotor_program, "rotor_mass_ratio", None)
         vehicle = VehicleParams(case.mass, case.area, case.planet, case.atmosphere,
                                 case.gravity, case.curvature)
         super().__init__(vehicle, rotor, _Composite(self), case.max_coning)
@@ -177,51 +183,67 @@ class LiftingSystem(rn.EntrySystem):
         if self.aero is None:
             return cmd.drag_coefficient, cmd.lift_to_drag
         a = abs(alpha)
-        if a > self.aero.alpha_max:
+        if a > self._alpha_max:
             raise rn.LeftModelRange(f"angle of attack {math.degrees(a):.4g} deg left the "
                                     "aerodynamic table")
         b = cmd.beta
-        if not 0.0 <= b <= self.aero.beta_max:
-            raise rn.LeftModelRange(f"hub coning {math.degrees(b):.4g} deg left the "
-                                    "aerodynamic table")
-        cd, ld = self.aero.at_coning(b).drag_and_lift_to_drag(a)
+        sl = self._slice
+        if sl is None or sl.beta_hub != b:  # the slice of this coning (often constant)
+            if not 0.0 <= b <= self.aero.beta_max:
+                raise rn.LeftModelRange(f"hub coning {math.degrees(b):.4g} deg left the "
+                                        "aerodynamic table")
+            sl = self._slice = self.aero.at_coning(b)
+        cd, ld = sl.drag_and_lift_to_drag(a)
         return cd, math.copysign(ld, alpha) if alpha != 0.0 else 0.0
 
     # -- the closed system -----------------------------------------------------
-    def evaluate(self, t, x):
-        """Flight point, command, drag acceleration, state rates and extras at (t, x)."""
+    def _point(self, t, x, rates=True):
+        """The evaluation at (t, x): (fp, cmd, a_drag, rates or None, cd, ld, bank, alpha_cmd,
+        phase), the one computation behind :meth:`rhs`, :meth:`record` and :meth:`evaluate`.
+
+        ``rates=False`` leaves out the state rates (a history row needs none).
+        """
         nr = self._n_rotor
-        z_r = x[8:8 + nr]  # the programs' own states as given (array slices for them)
-        z_g = x[8 + nr:]
-        if type(x) is np.ndarray:  # Python floats: scalar math on numpy scalars is slower
-            x = x[:8].tolist()
-        fp = self.flight_point(t, x)
-        psi, chi, _w, alpha = x[4], x[5], x[6], x[7]
+        ng = len(x) - 8 - nr  # the guidance's states, last
+        if type(x) is np.ndarray:
+            # the programs' own states as given (array slices for them); the vehicle's
+            # as Python floats (scalar math on numpy scalars is slower)
+            z_r = x[8:8 + nr] if nr else _NO_STATES
+            z_g = x[8 + nr:] if ng else _NO_STATES
+            xl = x[:8].tolist() if nr or ng else x.tolist()
+        else:
+            z_r, z_g, xl = x[8:8 + nr], x[8 + nr:], x
+        fp = self.flight_point(t, xl)
+        alpha = xl[7]
         cmd = self.rotor_program.command(fp, z_r)
         cd, ld = self.aero_at(cmd, alpha)
         # a spin controller's rim propellant leaves the vehicle: D/m(t) with m(t) the
         # case's mass less the propellant burned (as the planar closed loop flies it)
         if self._propellant is None:  # one program, one command type: asked once
             self._propellant = hasattr(cmd, "propellant_used")
-        m = self.vehicle.mass - (cmd.propellant_used if self._propellant else 0.0)
-        a_drag = 0.5 * fp.rho * fp.u * fp.u * self.vehicle.area * cd / m
+        vehicle = self.vehicle
+        m = vehicle.mass - (cmd.propellant_used if self._propellant else 0.0)
+        a_drag = 0.5 * fp.rho * fp.u * fp.u * vehicle.area * cd / m
         if self.guidance is None:
-            bank, alpha_cmd, g_rates, phase = self.bank, alpha, [], ""
+            bank, alpha_cmd, g_rates, phase = self.bank, alpha, (), ""
         else:
             bank, alpha_cmd, g_rates, phase = self.guidance.control(fp, z_g, cmd, cd, ld,
                                                                     a_drag, alpha, self)
+        if not rates:
+            return fp, cmd, a_drag, None, cd, ld, bank, alpha_cmd, phase
         cs = 1.0 if bank == 0.0 else math.cos(bank)
-        du, dth, dh, ds_planar = _rates(self.vehicle, fp.u, fp.theta, fp.h, a_drag, ld * cs)
-        ct = math.cos(fp.theta)
-        r = self.vehicle.planet.radius + fp.h
+        du, dth, dh, ds_planar = _rates(vehicle, fp.u, fp.theta, fp.h, a_drag, ld * cs)
+        psi, chi = xl[4], xl[5]
         if psi == 0.0 and chi == 0.0:
             ds, dchi, dpsi = ds_planar, 0.0, 0.0
         else:
+            ct = math.cos(fp.theta)
+            r = vehicle.planet.radius + fp.h
             ds = ds_planar * math.cos(psi) / math.cos(chi)
             dchi = fp.u * ct * math.sin(psi) / r
             dpsi = -(fp.u / r) * ct * math.cos(psi) * math.tan(chi)
         if bank != 0.0:
-            dpsi += ld * math.sin(bank) * a_drag / (fp.u * ct)
+            dpsi += ld * math.sin(bank) * a_drag / (fp.u * math.cos(fp.theta))
         if alpha_cmd == alpha:
             dalpha = 0.0
         else:
@@ -229,32 +251,51 @@ class LiftingSystem(rn.EntrySystem):
             # the rate limit for large ones (tanh: no kink for the step-size control)
             r = self.alpha_rate
             dalpha = r * math.tanh((alpha_cmd - alpha) / (self.attitude_tau(fp) * r))
-        vr = (du, dth, dh, ds)
-        zr = self.rotor_program.state_rates(fp, z_r, cmd, vr)
         dw = a_drag * fp.u if self.track_drag_work else 0.0
-        rates = [du, dth, dh, ds, dpsi, dchi, dw, dalpha] + list(zr) + list(g_rates)
+        out = [du, dth, dh, ds, dpsi, dchi, dw, dalpha]
+        if nr:
+            out += self.rotor_program.state_rates(fp, z_r, cmd, (du, dth, dh, ds))
+        if ng:
+            out += g_rates
+        return fp, cmd, a_drag, out, cd, ld, bank, alpha_cmd, phase
+
+    def evaluate(self, t, x):
+        """Flight point, command, drag acceleration, state rates and extras at (t, x)."""
+        fp, cmd, a_drag, rates, cd, ld, bank, alpha_cmd, phase = self._point(t, x)
+        cs = 1.0 if bank == 0.0 else math.cos(bank)
         extra = {"lift_to_drag": ld * cs, "lift_to_drag_total": ld, "bank": bank,
                  "alpha_cmd": alpha_cmd, "phase": phase, "drag_coefficient": cd}
         return fp, cmd, a_drag, rates, extra
 
     def rhs(self, t, x):
         """dx/dt of the closed system."""
-        out = self.evaluate(t, x)
-        # the integrator's last stage is the step's end point, which the runner records
-        # next: keep it (evaluate is a pure function of (t, x))
-        self._last_eval = (t, x.tobytes() if type(x) is np.ndarray else None, out)
+        out = self._point(t, x)
+        # the integrator's step end point is evaluated as its last stage, before the
+        # dense output's extra stages, and the runner records it next: keep the last
+        # few evaluations (each a pure function of (t, x)) for that row
+        memo = self._memo
+        memo.append((t, x.tobytes() if type(x) is np.ndarray else None, out))
+        if len(memo) > _MEMO:
+            del memo[0]
         return np.array(out[3])
 
     def record(self, t, x):
         """History row (SI floats) at (t, x): the planar row plus the lifting columns."""
-        last = self._last_eval
-        if last is not None and last[0] == t and type(x) is np.ndarray and \
-                last[1] == x.tobytes():
-            fp, cmd, a_drag, _, extra = last[2]
-        else:
-            fp, cmd, a_drag, _, extra = self.evaluate(t, x)
+        out = None
+        if type(x) is np.ndarray:
+            key = None
+            for t_m, key_m, out_m in self._memo:
+                if t_m == t:
+                    if key is None:
+                        key = x.tobytes()
+                    if key_m == key:
+                        out = out_m
+                        break
+        if out is None:
+            out = self._point(t, x, rates=False)
+        fp, cmd, a_drag, _, cd, ld, bank, alpha_cmd, phase = out
         s_b = self.rotor.hub_stress(cmd.omega, cmd.beta) if cmd.omega > 0 else 0.0
-        ratio_of = getattr(self.rotor_program, "rotor_mass_ratio", None)
+        ratio_of = self._mass_ratio
         if ratio_of is not None and s_b > 0:
             # rim propellant counted in the rotor's mass (guidance.spin.SpinController)
             z_r = np.asarray(x[8:8 + self._n_rotor])
@@ -264,13 +305,13 @@ class LiftingSystem(rn.EntrySystem):
         return {"t": t, "h": fp.h, "u": fp.u, "theta": fp.theta, "range": fp.s,
                 "deceleration": a_drag, "q": 0.5 * fp.rho * fp.u**2,
                 "temperature": fp.temperature, "omega": cmd.omega, "beta_b": cmd.beta,
-                "drag_coefficient": extra["drag_coefficient"], "hub_stress": s_b,
+                "drag_coefficient": cd, "hub_stress": s_b,
                 "margin": margin, "ultimate_strength": fp.ultimate_strength,
                 "rho": fp.rho, "torque": cmd.torque,
                 "psi": float(x[4]), "crossrange": rp * float(x[5]), "drag_work": float(x[6]),
-                "alpha": float(x[7]), "alpha_cmd": extra["alpha_cmd"],
-                "lift_to_drag": extra["lift_to_drag"], "bank": extra["bank"],
-                "phase": extra["phase"]}
+                "alpha": float(x[7]), "alpha_cmd": alpha_cmd,
+                "lift_to_drag": ld if bank == 0.0 else ld * math.cos(bank), "bank": bank,
+                "phase": phase}
 
 
 @dataclasses.dataclass(frozen=True)

@@ -430,6 +430,29 @@ def _smooth_max(a, b, width):
     return a + width * math.log1p(math.exp(d))
 
 
+def _response_time(tau0, sink_dlogrho, scheduled):
+    """Time (s) for the attitude to respond while the vehicle sinks into denser air.
+
+    With tau ~ 1/(rho u) (``scheduled``, ``GlideSpec.attitude_schedule``) and the
+    present sink rate s in an exponential atmosphere of scale height H, tau(t) =
+    tau_0 exp(-s t/H) over the response; the first-order response has run one time
+    constant when the integral of dt/tau reaches 1: T = (H/s) ln(1 + s tau_0/H),
+    tau_0 itself when s = 0 or tau is held constant.  (Using tau_0 alone made the
+    limiter pull up far too early high up, where tau_0 is minutes but the vehicle
+    reaches air in which the attitude answers in seconds: shallow entries then
+    skipped out.)  ``tau0`` is the attitude time constant here (s) and
+    ``sink_dlogrho`` = h' dln(rho)/dh = s/H (1/s).
+    """
+    if not scheduled or not math.isfinite(tau0):  # constant tau: itself
+        return tau0
+    x = sink_dlogrho * tau0  # s tau_0 / H
+    # climbing (x < 0) the air thins and tau grows: the same law, T -> inf as x -> -1
+    # (the response never completes); x is floored smoothly at -0.5 (T = 1.39 tau_0)
+    if x < -0.3:  # (beyond 10 widths the smooth floor is x itself to 1e-6)
+        x = _smooth_max(x, -0.5, 0.02)
+    return tau0 * (math.log1p(x) / x if abs(x) > 1e-6 else 1.0 - 0.5 * x)
+
+
 class EquilibriumGlide:
     """The equilibrium-glide guidance law (module docstring).
 
@@ -448,7 +471,8 @@ class EquilibriumGlide:
                              f"{math.degrees(aero.alpha_max):.4g} deg")
         self.spec = spec
         self.aero = aero
-        self._ld_max = (None, None)
+        self._a_n = spec.max_load_factor * c.G0  # the load limit's drag (m/s^2)
+        self._ld_max = (None, None, None)  # (coning, lift limit, aero slice) last flown
         self._margin = None
 
     def initial_state(self, flight):
@@ -470,9 +494,12 @@ class EquilibriumGlide:
 
     def reference(self, flight, a_drag):
         """Return (D_ref (m/s^2), k for h'_ref, phase name) at a flight point."""
-        s = self.spec
-        a_n = s.max_load_factor * c.G0
-        a_t = a_drag * (s.max_temperature / flight.temperature) ** 8
+        return self._reference(a_drag, a_drag * (self.spec.max_temperature
+                                                 / flight.temperature) ** 8)
+
+    def _reference(self, a_drag, a_t):
+        """:meth:`reference` given the temperature limit's drag a_t = D (tau_max/tau)^8."""
+        a_n = self._a_n
         if a_t < a_n:
             # the sink rate of the temperature limit (k = 6) eases to the glide's (k = 2)
             # over the last BLEND of drag before the corner, so the vehicle does not dive
@@ -488,18 +515,23 @@ class EquilibriumGlide:
         limit at the present coning (-), for the predictive limiter; without
         ``ld_max`` the limiter is off.
         """
+        # every quantity the reference, the loop and the limiter share is computed once
+        # here and handed to them (the guidance runs at every right-hand side)
         s = self.spec
         g = flight.gravity
         r = system.vehicle.planet.radius + flight.h
         u = flight.u
-        ct = math.cos(flight.theta)
+        st, ct = math.sin(flight.theta), math.cos(flight.theta)
         ld_eq = ct * (g - u * u / r) / a_drag
-        d_ref, k, phase = self.reference(flight, a_drag)
-        H = -1.0 / flight.dlogrho_dh
-        du = g * math.sin(flight.theta) - a_drag
-        hdot = -u * math.sin(flight.theta)
+        a_t = a_drag * (s.max_temperature / flight.temperature) ** 8
+        d_ref, k, phase = self._reference(a_drag, a_t)
+        dl = flight.dlogrho_dh
+        H = -1.0 / dl
+        du = g * st - a_drag
+        hdot = -u * st
         hdot_ref = k * H * du / u
-        w, z = self.loop_frequency(flight, system), s.damping_ratio
+        tau = system.attitude_tau(flight)
+        w, z = self._loop_frequency(tau), s.damping_ratio
         # cascade: sink-rate command from the altitude error (limited), then h'' from the
         # rate error; unsaturated it is e'' + 2 zeta w e' + w^2 e = 0
         climb = w / (2 * z) * H * math.log(a_drag / d_ref)
@@ -508,7 +540,9 @@ class EquilibriumGlide:
         hdot_c = hdot_ref + climb
         acc = 0.0
         if ld_max is not None:
-            floor, slope = self.floor_and_slope(flight, a_drag, system, alpha, ld_max)
+            cen = ct * (u * u / r - g)
+            t_resp = _response_time(tau, hdot * dl, system.mass_flux is not None)
+            floor, slope = self._floor(a_drag, a_t, ld_max, cen, dl, t_resp, alpha)
             # the floor's own rate along the flight, fed forward with the weight the
             # smooth maximum gives the floor (its derivative: a logistic in the gap)
             x = (floor - hdot_c) / _SMOOTH_RATE
@@ -519,20 +553,24 @@ class EquilibriumGlide:
             # on accelerating upward (above orbital speed the lift down has little
             # authority, and a climb skips out); the ceiling is >= 0, so a push-down
             # passes
-            acc = -_smooth_max(-acc, -self.skip_ceiling(flight, a_drag, system, alpha, ld_max),
+            acc = -_smooth_max(-acc, -self._ceiling(a_drag, ld_max, cen, dl, t_resp, alpha),
                                _SMOOTH_ACC)
             hdot_c = _smooth_max(hdot_c, floor, _SMOOTH_RATE)
         ld = ld_eq + (acc + 2 * z * w * (hdot_c - hdot)) / a_drag
-        if a_drag > s.max_load_factor * c.G0:
+        if a_drag > self._a_n:
             phase = "load-limit"
         return ld, phase
 
     def loop_frequency(self, flight, system):
         """Altitude-loop natural frequency w (rad/s) at a point (``GlideSpec.attitude_schedule``)."""
+        return self._loop_frequency(system.attitude_tau(flight))
+
+    def _loop_frequency(self, tau):
+        """:meth:`loop_frequency` at the attitude time constant tau (s)."""
         s = self.spec
         if not s.attitude_schedule:
             return s.natural_frequency
-        ratio = s.attitude_time_constant / system.attitude_tau(flight)
+        ratio = s.attitude_time_constant / tau
         # clamped to x0.25-2.5, smoothly in ln(ratio) (within 0.05 of it: no kink)
         x = -_smooth_max(-_smooth_max(math.log(ratio), _LN_W_LO, 0.05), -_LN_W_HI, 0.05)
         return s.natural_frequency * math.exp(x)
@@ -543,6 +581,14 @@ class EquilibriumGlide:
         See :meth:`floor_and_slope` (this is its first value).
         """
         return self.floor_and_slope(flight, a_drag, system, alpha, ld_max)[0]
+
+    def _shared(self, flight, a_drag, system):
+        """(D (tau_max/tau)^8, cos(theta)(u^2/r - g), dln(rho)/dh, response time) at a point."""
+        u = flight.u
+        r = system.vehicle.planet.radius + flight.h
+        a_t = a_drag * (self.spec.max_temperature / flight.temperature) ** 8
+        cen = math.cos(flight.theta) * (u * u / r - flight.gravity)
+        return a_t, cen, flight.dlogrho_dh, self._response_time(flight, system)
 
     def floor_and_slope(self, flight, a_drag, system, alpha, ld_max):
         """Predictive limiter: the least altitude rate (m/s), and its slope in the altitude left.
@@ -567,20 +613,20 @@ class EquilibriumGlide:
         flight (0: the altitude error's climb term then does the rest).  Without
         lift authority (A <= 0) it is -inf (nothing to hold: the cascade alone).
         """
+        a_t, cen, dl, t_resp = self._shared(flight, a_drag, system)
+        return self._floor(a_drag, a_t, ld_max, cen, dl, t_resp, alpha)
+
+    def _floor(self, a_drag, a_t, ld_max, cen, dl, t_resp, alpha):
+        """:meth:`floor_and_slope` from the shared quantities (:meth:`_shared`)."""
         s = self.spec
-        u = flight.u
-        r = system.vehicle.planet.radius + flight.h
         # the authority is floored at that of L/D = 0.05: where there is (almost) none the
         # floor would jump from "level flight" to "no floor" as it crosses zero, and the
         # command would chatter; with the floor the lift merely saturates upward there
         # (a smooth maximum, over 0.01 D/m: the hard one's kink cost rejected steps)
-        acc = _smooth_max(ld_max * a_drag + math.cos(flight.theta) * (u * u / r - flight.gravity),
-                          0.05 * a_drag, 0.01 * a_drag)
-        d_lim = min(a_drag * (s.max_temperature / flight.temperature) ** 8,
-                    s.max_load_factor * c.G0)
-        dh = math.log(a_drag / d_lim) / flight.dlogrho_dh  # H ln(D_lim/D), H = -1/dln(rho)/dh
-        t_lag = self._response_time(flight, system) + _SWING * max(
-            s.max_angle_of_attack - alpha, 0.0) / s.alpha_rate_limit
+        acc = _smooth_max(ld_max * a_drag + cen, 0.05 * a_drag, 0.01 * a_drag)
+        d_lim = min(a_t, self._a_n)
+        dh = math.log(a_drag / d_lim) / dl  # H ln(D_lim/D), H = -1/dln(rho)/dh
+        t_lag = t_resp + _SWING * max(s.max_angle_of_attack - alpha, 0.0) / s.alpha_rate_limit
         if dh <= 0.0:  # past a limit: climb out of the excess within one lag time, at
             # most at the capture's bounded rate (a faster climb skips out above orbital
             # speed, where the lift down cannot bring the vehicle back)
@@ -604,18 +650,19 @@ class EquilibriumGlide:
         upward acceleration a held through the release (t_lag) adds a t_lag of climb, so
         the ceiling is c/t_lag.  Below orbital speed (C <= 0) there is none (+inf).
         """
-        s = self.spec
-        u = flight.u
-        r = system.vehicle.planet.radius + flight.h
-        cen = math.cos(flight.theta) * (u * u / r - flight.gravity)
+        _, cen, dl, t_resp = self._shared(flight, a_drag, system)
+        return self._ceiling(a_drag, ld_max, cen, dl, t_resp, alpha)
+
+    def _ceiling(self, a_drag, ld_max, cen, dl, t_resp, alpha):
+        """:meth:`skip_ceiling` from the shared quantities (:meth:`_shared`)."""
         if cen <= 0.0:
             return math.inf
-        t_lag = self._response_time(flight, system) + _SWING * max(
-            s.max_angle_of_attack + alpha, 0.0) / s.alpha_rate_limit
-        dh = math.log(ld_max * a_drag / cen) / -flight.dlogrho_dh  # H ln(D/D_s)
+        s = self.spec
+        t_lag = t_resp + _SWING * max(s.max_angle_of_attack + alpha, 0.0) / s.alpha_rate_limit
+        dh = math.log(ld_max * a_drag / cen) / -dl  # H ln(D/D_s)
         if dh <= 0.0:
             return 0.0
-        H = -1.0 / flight.dlogrho_dh
+        H = -1.0 / dl
         acc = _smooth_max(H * (ld_max * a_drag - cen) / dh - cen, 0.05 * a_drag, 0.01 * a_drag)
         climb = acc * (math.sqrt(t_lag * t_lag + 2.0 * dh / acc) - t_lag)
         return climb / t_lag
@@ -624,23 +671,11 @@ class EquilibriumGlide:
     def _response_time(flight, system):
         """Time (s) for the attitude to respond while the vehicle sinks into denser air.
 
-        With tau ~ 1/(rho u) (``attitude_schedule``) and the present sink rate s in an
-        exponential atmosphere of scale height H, tau(t) = tau_0 exp(-s t/H) over the
-        response; the first-order response has run one time constant when the integral
-        of dt/tau reaches 1: T = (H/s) ln(1 + s tau_0/H), tau_0 itself when s = 0 or
-        tau is held constant.  (Using tau_0 alone made the limiter pull up far too
-        early high up, where tau_0 is minutes but the vehicle reaches air in which the
-        attitude answers in seconds: shallow entries then skipped out.)
+        See :func:`_response_time` (module level), at this flight point's tau and sink.
         """
-        tau0 = system.attitude_tau(flight)
-        if system.mass_flux is None or not math.isfinite(tau0):  # constant tau: itself
-            return tau0
-        x = -flight.u * math.sin(flight.theta) * flight.dlogrho_dh * tau0  # s tau_0 / H
-        # climbing (x < 0) the air thins and tau grows: the same law, T -> inf as x -> -1
-        # (the response never completes); x is floored smoothly at -0.5 (T = 1.39 tau_0)
-        if x < -0.3:  # (beyond 10 widths the smooth floor is x itself to 1e-6)
-            x = _smooth_max(x, -0.5, 0.02)
-        return tau0 * (math.log1p(x) / x if abs(x) > 1e-6 else 1.0 - 0.5 * x)
+        return _response_time(system.attitude_tau(flight),
+                              -flight.u * math.sin(flight.theta) * flight.dlogrho_dh,
+                              system.mass_flux is not None)
 
     def alpha_for(self, beta, ld):
         """Signed incidence (rad) giving vertical L/D ``ld`` at coning beta (rad).
@@ -649,11 +684,14 @@ class EquilibriumGlide:
         :meth:`~rotornet_ctrl.aero.table.AeroSlice.alpha_for_lift_to_drag`), the same
         interpolant the trajectory flies; clipped to [0, max_angle_of_attack].
         """
+        return self._alpha_on(self.aero.at_coning(beta), ld)
+
+    def _alpha_on(self, table_slice, ld):
+        """:meth:`alpha_for` on the aerodynamic slice of the coning."""
         target = abs(ld)
         if target == 0.0:
             return 0.0
-        a = min(self.aero.at_coning(beta).alpha_for_lift_to_drag(target),
-                self.spec.max_angle_of_attack)
+        a = min(table_slice.alpha_for_lift_to_drag(target), self.spec.max_angle_of_attack)
         return math.copysign(a, ld)
 
     def control(self, flight, z, cmd, cd, ld, a_drag, alpha, system):
@@ -661,12 +699,12 @@ class EquilibriumGlide:
         if not a_drag > 0.0:
             return 0.0, alpha, [], "exo-atmospheric"
         beta = cmd.beta
-        if beta != self._ld_max[0]:  # the lift limit at this coning (memo: often constant)
-            self._ld_max = (beta, self.aero.at_coning(beta).lift_to_drag(
-                self.spec.max_angle_of_attack))
-        ld_cmd, phase = self.lift_to_drag_command(flight, a_drag, system, alpha,
-                                                  self._ld_max[1])
-        ld_max = self._ld_max[1]
+        memo = self._ld_max
+        if beta != memo[0]:  # the lift limit at this coning (memo: often constant)
+            sl = self.aero.at_coning(beta)
+            memo = self._ld_max = (beta, sl.lift_to_drag(self.spec.max_angle_of_attack), sl)
+        ld_max = memo[1]
+        ld_cmd, phase = self.lift_to_drag_command(flight, a_drag, system, alpha, ld_max)
         if abs(ld_cmd) >= ld_max:
             phase += " (lift-limited)"
         # the lift limit as a smooth minimum (within _SMOOTH_LD ln 2 of |L/D| or the
@@ -674,7 +712,7 @@ class EquilibriumGlide:
         target = -_smooth_max(-abs(ld_cmd), -ld_max, _SMOOTH_LD)
         if target >= ld_max:  # beyond 30 widths: the limit itself
             return 0.0, math.copysign(self.spec.max_angle_of_attack, ld_cmd), [], phase
-        return 0.0, self.alpha_for(beta, math.copysign(target, ld_cmd)), [], phase
+        return 0.0, self._alpha_on(memo[2], math.copysign(target, ld_cmd)), [], phase
 
     def describe(self):
         """One line: the law, its limits and the time-scale ratio."""
