@@ -110,3 +110,31 @@ def test_spin_control_alongside_zero_lift_is_the_planar_closed_loop():
     _close(cl.min_margin, ref.min_margin, 5e-5)
     assert cl.spin_impulse_N_m_s == pytest.approx(ref.spin_impulse_N_m_s, rel=1e-4, abs=1e-3)
     assert cl.holds == ref.holds
+
+
+@pytest.mark.parametrize("name, kw", [("cr247-table1-lift", {}), ("cr247-glide", {}),
+                                      ("cr247-table1-lift", {"guidance": "none",
+                                                             "cg_offset": (0.01, 0.3)})])
+def test_incidence_tolerance_against_a_tight_run(name, kw):
+    # The incidence's absolute tolerance is rtol x 1 rad (lifting.ALPHA_TOLERANCE_SCALE)
+    # instead of 1e-10 rad: the flown runs at the cases' rtol 1e-8 against the same runs
+    # at rtol 1e-11.  Measured: peaks within 3.2e-7 relative (the cg-offset run's load;
+    # 2.6e-7 with 1e-10 rad on table1-lift), range and end time within 1.4e-7; the
+    # incidence overshoot of its limit 2.6e-4 deg (test_glide's bound 1e-3 deg).  Bound
+    # 1e-6 relative: 100 x rtol, as the zero-lift comparison above.  The glide altitude is
+    # interpolated linearly between history rows, which fall elsewhere in the two runs:
+    # 2.3e-6 (0.7 ft; 2.9e-6 with 1e-10 rad, 1.7e-6 between two rtol 1e-11 runs): 1e-5.
+    import dataclasses
+
+    from rotornet_ctrl.entry.lifting import ALPHA_TOLERANCE_SCALE
+    from rotornet_ctrl.guidance.glide import fly_case, guided_summary
+
+    assert ALPHA_TOLERANCE_SCALE == 1.0
+    base = load_case(name)
+    tight = dataclasses.replace(base, rtol=1e-11)
+    a, b = (guided_summary(*fly_case(c, **kw)) for c in (base, tight))
+    for key in ("max_deceleration_g", "max_temperature_degF", "downrange_km"):
+        _close(a[key], b[key], 1e-6)
+    _close(a["glide_altitude_ft"], b["glide_altitude_ft"], 1e-5)
+    assert a["max_angle_of_attack_deg"] == pytest.approx(b["max_angle_of_attack_deg"],
+                                                         abs=1e-3)

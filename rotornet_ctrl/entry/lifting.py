@@ -71,6 +71,13 @@ __all__ = ["LiftingSystem", "LiftingResult", "simulate_lifting", "fly_system", "
 #: Vehicle states beyond the planar four, in order.
 LIFT_STATES = ("psi", "chi", "drag_work", "alpha")
 
+#: Size (rad) of the incidence for its absolute integration tolerance (rtol times it):
+#: 1 rad, the incidence over which the net's L/D changes by about 1 (d(L/D)/d(alpha) is
+#: 0.92-0.99 /rad from 2 to 20 deg at cr247-table1-lift's 23.7 deg coning, 1.0 on the flat
+#: disk), so alpha's error moves L/D by at most about rtol.  Against a run at rtol 1e-11 the guided peaks stay within 1e-8 relative
+#: (tests/test_lifting.py).
+ALPHA_TOLERANCE_SCALE = 1.0
+
 _NO_STATES = np.empty(0)  # a program's (or guidance's) states when it has none
 _MEMO = 4  # evaluations kept: the step's end point and the dense output's 3 extra stages
 
@@ -89,6 +96,18 @@ class _Composite(pg.Program):
         a0 = s.alpha0 if g is None else g.initial_alpha(flight, s)
         return ([s.heading0, 0.0, 0.0, a0] + list(s.rotor_program.initial_state(flight))
                 + ([] if g is None else list(g.initial_state(flight))))
+
+    def tolerances(self, rtol, atol):
+        """Per-state integration tolerances (the runner's hook): (rtol, atol array).
+
+        The incidence alpha (index 7) gets rtol times :data:`ALPHA_TOLERANCE_SCALE`
+        instead of the runner's 1e-10 rad for a program state: with 1e-10 rad every
+        lift reversal (alpha through 0) asks the integrator for a hundred times its
+        relative accuracy there.  The other states keep the runner's.
+        """
+        atol = np.array(atol, dtype=float)
+        atol[7] = rtol * ALPHA_TOLERANCE_SCALE
+        return rtol, atol
 
     def describe(self):
         s = self.system
