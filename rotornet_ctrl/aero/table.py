@@ -232,6 +232,8 @@ class AeroSlice:
     Cubic Hermite interpolation on a 0.25 deg grid of values and alpha-slopes taken
     from the table's splines (interpolation error below 1e-9 of the values here), in
     plain ``math``: the simulator's per-step lookups when the coning is constant.
+    Each cell's cubic is kept as its power-series coefficients in the cell's own
+    coordinate s = alpha/h - i (Horner, direct cell index: no search).
 
     Parameters
     ----------
@@ -251,28 +253,39 @@ class AeroSlice:
         self._h = self.alpha_max / n
         grid = np.linspace(0.0, self.alpha_max, n + 1)
         bb = np.full_like(grid, b)
-        self._data = {}
+        self._coef = {}
+        nodes = {}
         for name in ("drag", "lift_to_drag_ratio"):
             spl = table._splines[name]
-            self._data[name] = (spl.ev(bb, grid).tolist(),
-                                (spl.ev(bb, grid, dy=1) * self._h).tolist())
+            y = nodes[name] = spl.ev(bb, grid)
+            m = spl.ev(bb, grid, dy=1) * self._h  # slopes per cell width
+            y0, y1, m0, m1 = y[:-1], y[1:], m[:-1], m[1:]
+            # the Hermite cubic y0 H00 + m0 H10 + y1 H01 + m1 H11 in powers of s
+            c = np.stack([y0, m0, 3.0 * (y1 - y0) - 2.0 * m0 - m1,
+                          2.0 * (y0 - y1) + m0 + m1], axis=1)
+            self._coef[name] = [tuple(row) for row in c.tolist()]
+        #: L/D at the grid points (increasing: the inverse's cell search)
+        self._ld_nodes = nodes["lift_to_drag_ratio"].tolist()
+        self._cd, self._ld = self._coef["drag"], self._coef["lift_to_drag_ratio"]
+        self._last = n - 1
 
-    def _eval(self, name, alpha, slope=False):
+    def _cell(self, alpha):
         if not 0.0 <= alpha <= self.alpha_max:
             raise ValueError(f"angle_of_attack = {alpha:.6g} rad is outside the allowed range "
                              f"[0, {self.alpha_max:.6g}] rad")
-        y, m = self._data[name]
         x = alpha / self._h
-        i = min(int(x), len(y) - 2)
-        t = x - i
-        t2, t3 = t * t, t * t * t
-        val = ((2 * t3 - 3 * t2 + 1) * y[i] + (t3 - 2 * t2 + t) * m[i]
-               + (-2 * t3 + 3 * t2) * y[i + 1] + (t3 - t2) * m[i + 1])
+        i = int(x)
+        if i > self._last:
+            i = self._last
+        return i, x - i
+
+    def _eval(self, name, alpha, slope=False):
+        i, t = self._cell(alpha)
+        c0, c1, c2, c3 = self._coef[name][i]
+        val = c0 + t * (c1 + t * (c2 + t * c3))
         if not slope:
             return val
-        d = ((6 * t2 - 6 * t) * y[i] + (3 * t2 - 4 * t + 1) * m[i]
-             + (-6 * t2 + 6 * t) * y[i + 1] + (3 * t2 - 2 * t) * m[i + 1]) / self._h
-        return val, d
+        return val, (c1 + t * (2.0 * c2 + 3.0 * t * c3)) / self._h
 
     def drag(self, alpha):
         """C_D at alpha (rad), alpha in [0, alpha_max]."""
@@ -286,39 +299,28 @@ class AeroSlice:
         from the chord's root (the chord misses by ~1e-5 rad on a 0.25 deg interval, so
         two steps reach rounding).  Out of range: 0 or alpha_max.
         """
-        y, m = self._data["lift_to_drag_ratio"]
+        y = self._ld_nodes
         if target <= y[0]:
             return 0.0
         if target >= y[-1]:
             return self.alpha_max
-        i = min(bisect.bisect_right(y, target) - 1, len(y) - 2)
-        y0, y1, m0, m1 = y[i], y[i + 1], m[i], m[i + 1]
-        t = (target - y0) / (y1 - y0)
+        i = bisect.bisect_right(y, target) - 1
+        if i > self._last:
+            i = self._last
+        c0, c1, c2, c3 = self._ld[i]
+        t = (target - c0) / (y[i + 1] - c0)
         for _ in range(2):
-            t2 = t * t
-            t3 = t2 * t
-            f = ((2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * m0
-                 + (-2 * t3 + 3 * t2) * y1 + (t3 - t2) * m1) - target
-            d = ((6 * t2 - 6 * t) * y0 + (3 * t2 - 4 * t + 1) * m0
-                 + (-6 * t2 + 6 * t) * y1 + (3 * t2 - 2 * t) * m1)
+            f = c0 + t * (c1 + t * (c2 + t * c3)) - target
+            d = c1 + t * (2.0 * c2 + 3.0 * t * c3)
             t = min(max(t - f / d, 0.0), 1.0)
         return (i + t) * self._h
 
     def drag_and_lift_to_drag(self, alpha):
         """(C_D, L/D) at alpha (rad) in one pass (the simulator's per-evaluation pair)."""
-        if not 0.0 <= alpha <= self.alpha_max:
-            raise ValueError(f"angle_of_attack = {alpha:.6g} rad is outside the allowed range "
-                             f"[0, {self.alpha_max:.6g}] rad")
-        yd, md = self._data["drag"]
-        yl, ml = self._data["lift_to_drag_ratio"]
-        x = alpha / self._h
-        i = min(int(x), len(yd) - 2)
-        t = x - i
-        t2 = t * t
-        t3 = t2 * t
-        h00, h10, h01, h11 = 2 * t3 - 3 * t2 + 1, t3 - 2 * t2 + t, -2 * t3 + 3 * t2, t3 - t2
-        return (h00 * yd[i] + h10 * md[i] + h01 * yd[i + 1] + h11 * md[i + 1],
-                h00 * yl[i] + h10 * ml[i] + h01 * yl[i + 1] + h11 * ml[i + 1])
+        i, t = self._cell(alpha)
+        d0, d1, d2, d3 = self._cd[i]
+        l0, l1, l2, l3 = self._ld[i]
+        return d0 + t * (d1 + t * (d2 + t * d3)), l0 + t * (l1 + t * (l2 + t * l3))
 
     def lift_to_drag(self, alpha):
         """L/D at alpha (rad)."""
