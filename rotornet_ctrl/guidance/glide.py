@@ -408,6 +408,14 @@ def loop_margins(spec):
     return float(pm), float(wc), control.feedback(loop, 1).poles()
 
 
+@functools.lru_cache(maxsize=64)
+def _phase_margin(natural_frequency, damping_ratio, attitude_time_constant):
+    """Phase margin (deg) of :func:`altitude_loop` for its three parameters (memoised)."""
+    return loop_margins(GlideSpec(natural_frequency=natural_frequency,
+                                  damping_ratio=damping_ratio,
+                                  attitude_time_constant=attitude_time_constant))[0]
+
+
 #: Width (m/s) over which the limiter's floor takes over from the loop's rate command: a
 #: smooth maximum (softplus) instead of a kink, which the 8th-order integrator would meet
 #: with rejected steps (the guided run's cost).
@@ -718,8 +726,9 @@ class EquilibriumGlide:
         """One line: the law, its limits and the time-scale ratio."""
         s = self.spec
         ratio = (2 * math.pi / s.natural_frequency) / s.attitude_time_constant
-        if self._margin is None:
-            self._margin = loop_margins(s)[0]
+        if self._margin is None:  # (python-control's margins: 1.5 ms, once per design)
+            self._margin = _phase_margin(s.natural_frequency, s.damping_ratio,
+                                         s.attitude_time_constant)
         sched = ("attitude tau of the linear model ~ 1/(rho u), w tau held: "
                  if s.attitude_schedule else "")
         return (f"equilibrium-glide guidance (N_max = {s.max_load_factor:g}, tau_max = "
