@@ -239,6 +239,29 @@ def load_glide_spec(case, kind=None):
     """
     if kind is not None:
         v.check_choice("guidance", kind, GUIDANCE_KINDS)
+    # memoised on the file's bytes and the case values the spec reads: a guided flight
+    # parsed the file and its units each time (0.46 ms, 1 % of a guided entry; the
+    # robustness tables fly the same case 15 times)
+    try:
+        with open(case.source, "rb") as fh:
+            raw = fh.read()
+        key = (case.source, raw, kind, case.rotor, case.entry.velocity, case.radius)
+        spec = _SPEC_MEMO.get(key)
+    except (OSError, TypeError):  # no file, or an unhashable case part: read as it is
+        return _read_glide_spec(case, kind)
+    if spec is None:
+        spec = _read_glide_spec(case, kind)
+        if len(_SPEC_MEMO) >= 64:
+            _SPEC_MEMO.pop(next(iter(_SPEC_MEMO)))
+        _SPEC_MEMO[key] = spec
+    return spec
+
+
+_SPEC_MEMO = {}  # load_glide_spec's memo: (file, its bytes, kind, case values) -> GlideSpec
+
+
+def _read_glide_spec(case, kind):
+    """:func:`load_glide_spec` without the memo (the file read and checked)."""
     try:
         with open(case.source, "rb") as fh:
             data = tomllib.load(fh)
