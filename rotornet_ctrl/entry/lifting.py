@@ -181,7 +181,8 @@ class LiftingSystem(rn.EntrySystem):
         self._n_rotor = len(rotor_program.state_names)
         self.track_drag_work = bool(track_drag_work)
         self._propellant = None  # whether the program's commands carry propellant_used
-        self._memo = []  # (t, state bytes, _point's result) of the last rhs calls
+        self._memo = [(None, None, None)] * _MEMO  # ring: (t, state bytes, _point's result)
+        self._slot = 0  # of the last rhs calls; the next slot to fill
         self._slice = None  # the aerodynamic table's slice at the last coning flown
         self._alpha_max = math.inf if aero is None else aero.alpha_max
         self._mass_ratio = getattr(rotor_program, "rotor_mass_ratio", None)
@@ -292,10 +293,9 @@ class LiftingSystem(rn.EntrySystem):
         # the integrator's step end point is evaluated as its last stage, before the
         # dense output's extra stages, and the runner records it next: keep the last
         # few evaluations (each a pure function of (t, x)) for that row
-        memo = self._memo
-        memo.append((t, x.tobytes() if type(x) is np.ndarray else None, out))
-        if len(memo) > _MEMO:
-            del memo[0]
+        k = self._slot
+        self._memo[k] = (t, x.tobytes() if type(x) is np.ndarray else None, out)
+        self._slot = (k + 1) % _MEMO
         return np.array(out[3])
 
     def record(self, t, x):
@@ -304,7 +304,7 @@ class LiftingSystem(rn.EntrySystem):
         if type(x) is np.ndarray:
             key = None
             for t_m, key_m, out_m in self._memo:
-                if t_m == t:
+                if t_m == t and key_m is not None:
                     if key is None:
                         key = x.tobytes()
                     if key_m == key:
@@ -321,14 +321,16 @@ class LiftingSystem(rn.EntrySystem):
             s_b *= ratio_of(z_r[self.rotor_program._ia])
         margin = fp.ultimate_strength / s_b - 1.0 if s_b > 0 else math.inf
         rp = self.vehicle.planet.radius
+        psi, chi, work, alpha = (x[4:8].tolist() if type(x) is np.ndarray
+                                 else [float(e) for e in x[4:8]])
         return {"t": t, "h": fp.h, "u": fp.u, "theta": fp.theta, "range": fp.s,
                 "deceleration": a_drag, "q": 0.5 * fp.rho * fp.u**2,
                 "temperature": fp.temperature, "omega": cmd.omega, "beta_b": cmd.beta,
                 "drag_coefficient": cd, "hub_stress": s_b,
                 "margin": margin, "ultimate_strength": fp.ultimate_strength,
                 "rho": fp.rho, "torque": cmd.torque,
-                "psi": float(x[4]), "crossrange": rp * float(x[5]), "drag_work": float(x[6]),
-                "alpha": float(x[7]), "alpha_cmd": alpha_cmd,
+                "psi": psi, "crossrange": rp * chi, "drag_work": work,
+                "alpha": alpha, "alpha_cmd": alpha_cmd,
                 "lift_to_drag": ld if bank == 0.0 else ld * math.cos(bank), "bank": bank,
                 "phase": phase}
 

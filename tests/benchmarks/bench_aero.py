@@ -40,42 +40,57 @@ def main(repeats=5):
     print(f"aero table: build {build:.2f} s (target < 30 s), load from cache {load * 1e3:.1f} ms")
     from rotornet_ctrl.entry import lifting, runner
 
-    calls = {"n": 0, "rec": 0}
-    for cls in (lifting.LiftingSystem, runner.EntrySystem):  # count right-hand sides, rows
-        orig, orig_rec = cls.rhs, cls.record
+    def counted(fn):
+        """(right-hand sides, history rows) of one run of ``fn``: rhs/record counted."""
+        calls = {"n": 0, "rec": 0}
+        saved = [(cls, cls.rhs, cls.record) for cls in (lifting.LiftingSystem, runner.EntrySystem)]
+        for cls, orig, orig_rec in saved:
+            def rhs(self, t, x, orig=orig):
+                calls["n"] += 1
+                return orig(self, t, x)
 
-        def rhs(self, t, x, orig=orig):
-            calls["n"] += 1
-            return orig(self, t, x)
+            def record(self, t, x, orig_rec=orig_rec):
+                calls["rec"] += 1
+                return orig_rec(self, t, x)
+            cls.rhs, cls.record = rhs, record
+        try:
+            fn()
+        finally:  # the timings below run the unwrapped methods
+            for cls, orig, orig_rec in saved:
+                cls.rhs, cls.record = orig, orig_rec
+        return calls["n"], calls["rec"]
 
-        def record(self, t, x, orig_rec=orig_rec):
-            calls["rec"] += 1
-            return orig_rec(self, t, x)
-        cls.rhs, cls.record = rhs, record
     for name in ("cr247-table1-lift", "cr247-glide"):
         case = load_case(name)
         t0 = time.process_time()
         fly_case(case)  # the first flight of a case also computes its attitude time constant
         first = time.process_time() - t0
-        calls["n"] = calls["rec"] = 0
+        n_ball, r_ball = counted(lambda: simulate(case))
+        n_guided, r_guided = counted(lambda: fly_case(case))
         ball = _median(lambda: simulate(case), repeats)
-        n_ball, r_ball = calls["n"] / repeats, calls["rec"] / repeats
-        calls["n"] = calls["rec"] = 0
         guided = _median(lambda: fly_case(case), repeats)
-        n_guided, r_guided = calls["n"] / repeats, calls["rec"] / repeats
-        print(f"{name}: ballistic planar {ball * 1e3:.0f} ms ({n_ball:.0f} RHS, {r_ball:.0f} "
-              f"history rows), guided 3-DOF {guided * 1e3:.0f} ms ({n_guided:.0f} RHS, "
-              f"{r_guided:.0f} rows), wall ratio {guided / ball:.2f} (target <= 3), RHS ratio "
+        print(f"{name}: ballistic planar {ball * 1e3:.0f} ms ({n_ball} RHS, {r_ball} "
+              f"history rows), guided 3-DOF {guided * 1e3:.0f} ms ({n_guided} RHS, "
+              f"{r_guided} rows), wall ratio {guided / ball:.2f} (target <= 3), RHS ratio "
               f"{n_guided / n_ball:.2f}")
-        # CPU: on the shared machine the others inflate wall time; the minimum over the
+        # CPU: on the shared machine the others inflate wall time; the two runs alternate,
+        # so that a change of the machine's load falls on both; the minimum over the
         # repeats is the least disturbed, the median the typical
-        tb = _times(lambda: simulate(case), repeats, clock=time.process_time)
-        tg = _times(lambda: fly_case(case), repeats, clock=time.process_time)
-        print(f"{name}: CPU ballistic median {statistics.median(tb) * 1e3:.1f} ms (min "
-              f"{min(tb) * 1e3:.1f}), guided median {statistics.median(tg) * 1e3:.1f} ms (min "
+        tb, tg = [], []
+        for _ in range(repeats):
+            tb += _times(lambda: simulate(case), 1, clock=time.process_time)
+            tg += _times(lambda: fly_case(case), 1, clock=time.process_time)
+        mb, mg = statistics.median(tb), statistics.median(tg)
+        print(f"{name}: CPU ballistic median {mb * 1e3:.1f} ms (min "
+              f"{min(tb) * 1e3:.1f}), guided median {mg * 1e3:.1f} ms (min "
               f"{min(tg) * 1e3:.1f}; first flight of the case {first * 1e3:.0f} ms), ratio of "
-              f"medians {statistics.median(tg) / statistics.median(tb):.2f}, of minima "
-              f"{min(tg) / min(tb):.2f}")
+              f"medians {mg / mb:.2f}, of minima {min(tg) / min(tb):.2f}, median of the "
+              f"paired ratios {statistics.median(g / b for g, b in zip(tg, tb)):.2f}")
+        # per evaluation: the run's CPU over its right-hand sides plus history rows (each
+        # row evaluates the system once more), integrator and bookkeeping included
+        print(f"{name}: CPU per evaluation (RHS + rows) ballistic "
+              f"{mb / (n_ball + r_ball) * 1e6:.1f} us, guided "
+              f"{mg / (n_guided + r_guided) * 1e6:.1f} us")
     print("(cr247-glide's unguided entry at 46,000 ft/s skips out at once: its ratio is not "
           "a cost comparison)")
 
