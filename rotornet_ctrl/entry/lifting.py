@@ -74,11 +74,13 @@ LIFT_STATES = ("psi", "chi", "drag_work", "alpha")
 #: Size (rad) of the incidence for its absolute integration tolerance (rtol times it):
 #: 1 rad, the incidence over which the net's L/D changes by about 1 (d(L/D)/d(alpha) is
 #: 0.92-0.99 /rad from 2 to 20 deg at cr247-table1-lift's 23.7 deg coning, 1.0 on the flat
-#: disk), so alpha's error moves L/D by at most about rtol.  Against a run at rtol 1e-11 the guided peaks stay within 1e-8 relative
-#: (tests/test_lifting.py).
+#: disk), so alpha's error moves L/D by at most about rtol.  Against runs at rtol 1e-11
+#: the guided and cg-offset peaks stay within 3.2e-7 relative at the cases' rtol 1e-8
+#: (tests/test_lifting.py::test_incidence_tolerance_against_a_tight_run).
 ALPHA_TOLERANCE_SCALE = 1.0
 
 _NO_STATES = np.empty(0)  # a program's (or guidance's) states when it has none
+_NO_STATES.flags.writeable = False
 _MEMO = 4  # evaluations kept: the step's end point and the dense output's 3 extra stages
 
 
@@ -218,10 +220,12 @@ class LiftingSystem(rn.EntrySystem):
 
     # -- the closed system -----------------------------------------------------
     def _point(self, t, x, rates=True):
-        """The evaluation at (t, x): (fp, cmd, a_drag, rates or None, cd, ld, bank, alpha_cmd,
-        phase), the one computation behind :meth:`rhs`, :meth:`record` and :meth:`evaluate`.
+        """The one evaluation behind :meth:`rhs`, :meth:`record` and :meth:`evaluate`.
 
-        ``rates=False`` leaves out the state rates (a history row needs none).
+        Returns ``(fp, cmd, a_drag, rates, cd, ld, bank, alpha_cmd, phase)`` at (t, x):
+        flight point, command, D/m (m/s^2), the state rates (list; None with
+        ``rates=False``, which a history row does not need), C_D, signed L/D, bank
+        (rad), incidence command (rad) and guidance phase.
         """
         nr = self._n_rotor
         ng = len(x) - 8 - nr  # the guidance's states, last

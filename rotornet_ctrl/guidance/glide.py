@@ -500,11 +500,16 @@ class EquilibriumGlide:
             raise ValueError(f"max_angle_of_attack = {math.degrees(spec.max_angle_of_attack):.6g}"
                              f" deg exceeds the aerodynamic table's "
                              f"{math.degrees(aero.alpha_max):.4g} deg")
-        self.spec = spec
+        self._spec = spec  # read-only (a property): _a_n is derived from it
         self.aero = aero
         self._a_n = spec.max_load_factor * c.G0  # the load limit's drag (m/s^2)
         self._ld_max = (None, None, None)  # (coning, lift limit, aero slice) last flown
         self._margin = None
+
+    @property
+    def spec(self):
+        """The :class:`GlideSpec` flown (limits and gains)."""
+        return self._spec
 
     def initial_state(self, flight):
         """No integrator states."""
@@ -525,7 +530,7 @@ class EquilibriumGlide:
 
     def reference(self, flight, a_drag):
         """Return (D_ref (m/s^2), k for h'_ref, phase name) at a flight point."""
-        return self._reference(a_drag, a_drag * (self.spec.max_temperature
+        return self._reference(a_drag, a_drag * (self._spec.max_temperature
                                                  / flight.temperature) ** 8)
 
     def _reference(self, a_drag, a_t):
@@ -548,7 +553,7 @@ class EquilibriumGlide:
         """
         # every quantity the reference, the loop and the limiter share is computed once
         # here and handed to them (the guidance runs at every right-hand side)
-        s = self.spec
+        s = self._spec
         g = flight.gravity
         r = system.vehicle.planet.radius + flight.h
         u = flight.u
@@ -598,7 +603,7 @@ class EquilibriumGlide:
 
     def _loop_frequency(self, tau):
         """:meth:`loop_frequency` at the attitude time constant tau (s)."""
-        s = self.spec
+        s = self._spec
         if not s.attitude_schedule:
             return s.natural_frequency
         ratio = s.attitude_time_constant / tau
@@ -617,7 +622,7 @@ class EquilibriumGlide:
         """(D (tau_max/tau)^8, cos(theta)(u^2/r - g), dln(rho)/dh, response time) at a point."""
         u = flight.u
         r = system.vehicle.planet.radius + flight.h
-        a_t = a_drag * (self.spec.max_temperature / flight.temperature) ** 8
+        a_t = a_drag * (self._spec.max_temperature / flight.temperature) ** 8
         cen = math.cos(flight.theta) * (u * u / r - flight.gravity)
         return a_t, cen, flight.dlogrho_dh, self._response_time(flight, system)
 
@@ -649,7 +654,7 @@ class EquilibriumGlide:
 
     def _floor(self, a_drag, a_t, ld_max, cen, dl, t_resp, alpha):
         """:meth:`floor_and_slope` from the shared quantities (:meth:`_shared`)."""
-        s = self.spec
+        s = self._spec
         # the authority is floored at that of L/D = 0.05: where there is (almost) none the
         # floor would jump from "level flight" to "no floor" as it crosses zero, and the
         # command would chatter; with the floor the lift merely saturates upward there
@@ -688,7 +693,7 @@ class EquilibriumGlide:
         """:meth:`skip_ceiling` from the shared quantities (:meth:`_shared`)."""
         if cen <= 0.0:
             return math.inf
-        s = self.spec
+        s = self._spec
         t_lag = t_resp + _SWING * max(s.max_angle_of_attack + alpha, 0.0) / s.alpha_rate_limit
         dh = math.log(ld_max * a_drag / cen) / -dl  # H ln(D/D_s)
         if dh <= 0.0:
@@ -722,7 +727,7 @@ class EquilibriumGlide:
         target = abs(ld)
         if target == 0.0:
             return 0.0
-        a = min(table_slice.alpha_for_lift_to_drag(target), self.spec.max_angle_of_attack)
+        a = min(table_slice.alpha_for_lift_to_drag(target), self._spec.max_angle_of_attack)
         return math.copysign(a, ld)
 
     def control(self, flight, z, cmd, cd, ld, a_drag, alpha, system):
@@ -733,7 +738,7 @@ class EquilibriumGlide:
         memo = self._ld_max
         if beta != memo[0]:  # the lift limit at this coning (memo: often constant)
             sl = self.aero.at_coning(beta)
-            memo = self._ld_max = (beta, sl.lift_to_drag(self.spec.max_angle_of_attack), sl)
+            memo = self._ld_max = (beta, sl.lift_to_drag(self._spec.max_angle_of_attack), sl)
         ld_max = memo[1]
         ld_cmd, phase = self.lift_to_drag_command(flight, a_drag, system, alpha, ld_max)
         if abs(ld_cmd) >= ld_max:
@@ -742,12 +747,12 @@ class EquilibriumGlide:
         # limit): a kink here costs the integrator rejected steps at every saturation
         target = -_smooth_max(-abs(ld_cmd), -ld_max, _SMOOTH_LD)
         if target >= ld_max:  # beyond 30 widths: the limit itself
-            return 0.0, math.copysign(self.spec.max_angle_of_attack, ld_cmd), [], phase
+            return 0.0, math.copysign(self._spec.max_angle_of_attack, ld_cmd), [], phase
         return 0.0, self._alpha_on(memo[2], math.copysign(target, ld_cmd)), [], phase
 
     def describe(self):
         """One line: the law, its limits and the time-scale ratio."""
-        s = self.spec
+        s = self._spec
         ratio = (2 * math.pi / s.natural_frequency) / s.attitude_time_constant
         if self._margin is None:  # (python-control's margins: 1.5 ms, once per design)
             self._margin = _phase_margin(s.natural_frequency, s.damping_ratio,
