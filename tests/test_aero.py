@@ -90,6 +90,35 @@ def test_lift_to_drag_increases_with_alpha():
         assert np.all(np.diff(ld) > 0)
 
 
+def test_slice_is_the_tables_spline():
+    # AeroSlice (the simulator's per-evaluation look-up: per-cell cubics, Horner) against
+    # the table's own bicubic spline, a second path: the spline is cubic in alpha between
+    # its knots (the 1 deg grid) and the slice's 0.25 deg cells lie inside them, so its
+    # Hermite cubics from the spline's values and slopes are that cubic: equal to
+    # rounding (measured 1.1e-15 in C_D and L/D, 1.4e-13 /rad in the slope; bounds
+    # 1e-12 and 1e-10).  The inverse returns the incidence of its L/D to 1e-15
+    # (bound 1e-12), and the paired look-up is the single ones exactly.
+    t = aero_table()
+    for b in (0.0, 0.25, 0.4136974254, 0.87):
+        sl = t.at_coning(b)
+        for a in np.linspace(0.0, t.alpha_max, 401):
+            a = float(a)
+            cd, ld = sl.drag_and_lift_to_drag(a)
+            assert (cd, ld) == (sl.drag(a), sl.lift_to_drag(a))
+            assert cd == pytest.approx(t.value("drag", b, a), abs=1e-12)
+            assert ld == pytest.approx(t.value("lift_to_drag_ratio", b, a), abs=1e-12)
+            assert sl.lift_to_drag_and_slope(a)[1] == pytest.approx(
+                t.lift_to_drag_and_slope(b, a)[1], abs=1e-10)
+        top = sl.lift_to_drag(t.alpha_max)
+        for target in np.linspace(1e-4, top - 1e-4, 201):
+            assert sl.lift_to_drag(sl.alpha_for_lift_to_drag(float(target))) == \
+                pytest.approx(float(target), abs=1e-12)
+        assert sl.alpha_for_lift_to_drag(-0.1) == 0.0
+        assert sl.alpha_for_lift_to_drag(top + 0.1) == t.alpha_max
+    with pytest.raises(ValueError, match="angle_of_attack"):
+        t.at_coning(0.2).drag_and_lift_to_drag(t.alpha_max + 1e-9)
+
+
 def test_panel_sum_with_shadow():
     # second method: brute-force azimuth-by-azimuth panel sum with C_p = 2 sin^2(delta)
     # where sin(delta) > 0, against the closed-form azimuthal integrals; a steep cone

@@ -230,10 +230,12 @@ class AeroSlice:
     """The table at one hub coning angle, as fast scalar functions of alpha.
 
     Cubic Hermite interpolation on a 0.25 deg grid of values and alpha-slopes taken
-    from the table's splines (interpolation error below 1e-9 of the values here), in
-    plain ``math``: the simulator's per-step lookups when the coning is constant.
-    Each cell's cubic is kept as its power-series coefficients in the cell's own
-    coordinate s = alpha/h - i (Horner, direct cell index: no search).
+    from the table's splines, in plain ``math``: the simulator's per-step lookups when
+    the coning is constant.  The splines are cubic in alpha between their knots (the
+    1 deg grid), and each 0.25 deg cell lies inside one knot interval, so the Hermite
+    cubics are the spline itself to rounding (a test).  Each cell's cubic is kept as
+    its power-series coefficients in the cell's own coordinate s = alpha/h - i (Horner,
+    direct cell index: no search).
 
     Parameters
     ----------
