@@ -123,8 +123,9 @@ def test_lift_buys_load_on_table1():
     assert lift["max_deceleration_g"] < 0.8 * ball["max_deceleration_g"]
     assert lift["max_temperature_degF"] < ball["max_temperature_degF"]
     # the incidence limit: the exact response never passes it; the flown overshoot is the
-    # attitude state's integration error at rtol 1e-8, measured 2.7e-4 deg with steps
-    # landing on the atmosphere's layers (5e-5 deg stepping across them): 1e-3 deg
+    # attitude state's integration error at rtol 1e-8, measured 2.6e-4 deg with steps
+    # landing on the atmosphere's layers and the incidence's absolute tolerance rtol x 1 rad
+    # (4e-5 deg with 1e-10 rad; against an rtol 1e-11 run, test_lifting): 1e-3 deg
     assert lift["max_angle_of_attack_deg"] <= 10.0 + 1e-3
     assert ball["lift_to_drag_max"] == 0.0
 
