@@ -220,7 +220,7 @@ class LiftingSystem(rn.EntrySystem):
 
     # -- the closed system -----------------------------------------------------
     def _point(self, t, x, rates=True):
-        """The one evaluation behind :meth:`rhs`, :meth:`record` and :meth:`evaluate`.
+        """Evaluate the system at (t, x): the one computation behind rhs, record, evaluate.
 
         Returns ``(fp, cmd, a_drag, rates, cd, ld, bank, alpha_cmd, phase)`` at (t, x):
         flight point, command, D/m (m/s^2), the state rates (list; None with

@@ -3,7 +3,11 @@
 Plain script: ``python tests/benchmarks/bench_aero.py [repeats]``.  Targets (issue 11):
 a guided entry costs at most 3x a ballistic one; the aerodynamic table builds in under
 30 s and is cached.  Prints medians, their ratio and the machine load (the machine is
-shared, so timings are inflated by whatever else runs).
+shared, so timings are inflated by whatever else runs): wall medians, then CPU medians
+with the ballistic and guided runs alternating (a change of load falls on both) and the
+median of the paired ratios, the right-hand sides and history rows of each run (counted
+in a pass of their own, outside the timings) and the CPU per evaluation (the run's CPU
+over its right-hand sides plus rows: each row evaluates the system once more).
 """
 
 import os
@@ -65,10 +69,10 @@ def main(repeats=5):
         t0 = time.process_time()
         fly_case(case)  # the first flight of a case also computes its attitude time constant
         first = time.process_time() - t0
-        n_ball, r_ball = counted(lambda: simulate(case))
-        n_guided, r_guided = counted(lambda: fly_case(case))
-        ball = _median(lambda: simulate(case), repeats)
-        guided = _median(lambda: fly_case(case), repeats)
+        n_ball, r_ball = counted(lambda case=case: simulate(case))
+        n_guided, r_guided = counted(lambda case=case: fly_case(case))
+        ball = _median(lambda case=case: simulate(case), repeats)
+        guided = _median(lambda case=case: fly_case(case), repeats)
         print(f"{name}: ballistic planar {ball * 1e3:.0f} ms ({n_ball} RHS, {r_ball} "
               f"history rows), guided 3-DOF {guided * 1e3:.0f} ms ({n_guided} RHS, "
               f"{r_guided} rows), wall ratio {guided / ball:.2f} (target <= 3), RHS ratio "
@@ -78,14 +82,14 @@ def main(repeats=5):
         # repeats is the least disturbed, the median the typical
         tb, tg = [], []
         for _ in range(repeats):
-            tb += _times(lambda: simulate(case), 1, clock=time.process_time)
-            tg += _times(lambda: fly_case(case), 1, clock=time.process_time)
+            tb += _times(lambda case=case: simulate(case), 1, clock=time.process_time)
+            tg += _times(lambda case=case: fly_case(case), 1, clock=time.process_time)
         mb, mg = statistics.median(tb), statistics.median(tg)
         print(f"{name}: CPU ballistic median {mb * 1e3:.1f} ms (min "
               f"{min(tb) * 1e3:.1f}), guided median {mg * 1e3:.1f} ms (min "
               f"{min(tg) * 1e3:.1f}; first flight of the case {first * 1e3:.0f} ms), ratio of "
               f"medians {mg / mb:.2f}, of minima {min(tg) / min(tb):.2f}, median of the "
-              f"paired ratios {statistics.median(g / b for g, b in zip(tg, tb)):.2f}")
+              f"paired ratios {statistics.median(g / b for g, b in zip(tg, tb, strict=True)):.2f}")
         # per evaluation: the run's CPU over its right-hand sides plus history rows (each
         # row evaluates the system once more), integrator and bookkeeping included
         print(f"{name}: CPU per evaluation (RHS + rows) ballistic "
