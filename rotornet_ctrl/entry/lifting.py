@@ -49,7 +49,10 @@ offset it needs is recorded), valid while tau is short against the trajectory's
 own time scales (stated by the guidance).
 
 Integration and events are the planar runner's (:mod:`rotornet_ctrl.entry.runner`):
-this module builds a system with the same interface and hands it over.
+this module builds a system with the same interface and hands it over, with one
+tolerance of its own: the incidence's absolute tolerance is rtol x
+:data:`ALPHA_TOLERANCE_SCALE` (1 rad) instead of the runner's 1e-10 for a program
+state (``_Composite.tolerances``; checked against rtol 1e-11 runs in the tests).
 """
 
 from __future__ import annotations
