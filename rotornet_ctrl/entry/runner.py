@@ -24,7 +24,7 @@ import dataclasses
 import math
 
 import numpy as np
-from scipy.integrate import DOP853, OdeSolution, solve_ivp
+from scipy.integrate import BDF, DOP853, LSODA, OdeSolution, Radau, solve_ivp
 from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq, minimize_scalar
 
@@ -285,9 +285,10 @@ def _integrate(case, system, progress=None, switching=None):
     t_end = case.end.max_time
     rtol = case.rtol
     atol = _atol(x.size)
-    own = getattr(system.program, "tolerances", None)
-    if own is not None:  # a program's per-state tolerances for its own states
-        rtol, atol = own(rtol, atol)
+    if getattr(system.program, "per_state_tolerances", False):
+        # a program's per-state tolerances for its own states (an explicit flag)
+        rtol, atol = system.program.tolerances(rtol, atol)
+    choice = _SolverChoice.of(system)  # None: DOP853 throughout (every other program)
     events = _events(case, system)
     rows = [system.record(t, x)]
     g_prev = [g(rows[0]) for _, _, g, _ in events]
@@ -311,9 +312,12 @@ def _integrate(case, system, progress=None, switching=None):
     for _ in range(case.max_steps):
         try:
             if solver is None:
-                solver = DOP853(system.rhs, t, x, t_end, rtol=rtol, atol=atol,
-                                max_step=max_step, first_step=first_step)
-            if breaks:
+                if choice is None:
+                    solver = DOP853(system.rhs, t, x, t_end, rtol=rtol, atol=atol,
+                                    max_step=max_step, first_step=first_step)
+                else:
+                    solver = choice.make(t, x, t_end, rtol, atol, max_step, first_step)
+            if breaks and type(solver) is DOP853:
                 if not landed:  # the step size the solver chose, before any shortening
                     h_free = solver.h_abs
                 aim = _next_break(breaks, solver.y, solver.f, h_free, _BREAK_FRAC)
@@ -330,6 +334,9 @@ def _integrate(case, system, progress=None, switching=None):
                 break
             max_step = first_step = h_probe
             solver = None
+            continue
+        if solver.status == "failed" and choice is not None and choice.failed(t):
+            solver = None  # the stiff method gave up: the fallback restarts here
             continue
         if solver.status == "failed":
             raise ComputationError(f"case {case.name!r}: integrator failed at t = {t:.6g} s: {msg}")
@@ -402,6 +409,8 @@ def _integrate(case, system, progress=None, switching=None):
             # the step ended on an atmosphere breakpoint: restart there with the step
             # size the solver had before the step was shortened to land on it
             first_step, solver, landed = min(h_free, t_end - t), None, True
+        if choice is not None and solver is not None and choice.restart_wanted(t, x, solver):
+            max_step, first_step, solver, landed = np.inf, None, None, False
         if progress is not None:
             progress(min(max((u0 - x[0]) / max(u0 - u_end, 1e-9), 0.0), 1.0))
         if t >= t_end:
@@ -413,6 +422,85 @@ def _integrate(case, system, progress=None, switching=None):
             f"(t = {t:.6g} s, h = {x[2]:.6g} m, u = {x[0]:.6g} m/s)")
     sol = OdeSolution(np.array(ts), interps) if interps else None
     return rows, sol, kind, reason
+
+
+_STIFF_METHODS = {"LSODA": LSODA, "Radau": Radau, "BDF": BDF}
+
+
+class _SolverChoice:
+    """Which scipy solver steps a program's system now: DOP853, or a stiff method.
+
+    A program with a stiff phase (``stiff_solver`` names a scipy ``OdeSolver`` class,
+    e.g. ``"LSODA"``, and ``stiff_phase(flight, z, rates)`` says when; the spin
+    controller while an actuator's 0.1-s lag is driven, ``guidance.spin``) is stepped
+    by that method there and by DOP853 elsewhere.  Only the steps change, never the
+    equations: each solver integrates the same right-hand side, and the choice is made
+    between accepted steps (the integration restarted from the accepted point).
+    Fallback: a stiff method whose accepted steps collapse below ``_STALL_STEP``
+    ``_STALL_COUNT`` times in a row, or that fails, hands over to DOP853 (which pays a
+    rejection cascade at a switch of the right-hand side and goes on) for
+    ``_FALLBACK_TIME`` of flight before the choice is made again.
+    """
+
+    _STALL_STEP = 1e-5  # s
+    _STALL_COUNT = 8
+    _FALLBACK_TIME = 1.0  # s
+    _CHECK_EVERY = 8
+
+    def __init__(self, system, method):
+        self.system = system
+        self.method = _STIFF_METHODS[method]
+        self.stiff = False
+        self.stalls = self.steps = 0
+        self.fallback_until = -math.inf
+        self.fallbacks = 0
+
+    @classmethod
+    def of(cls, system):
+        """The choice for ``system``, or None when its program has no stiff phase."""
+        method = getattr(system.program, "stiff_solver", None)
+        return None if method is None else cls(system, method)
+
+    def _wanted(self, t, x, rates=None):
+        if t < self.fallback_until:
+            return False
+        if rates is None:
+            fp, _, _, rates = self.system.evaluate(t, x)
+        else:
+            fp = self.system.flight_point(t, x)
+        return bool(self.system.program.stiff_phase(fp, x[4:], rates[4:]))
+
+    def make(self, t, x, t_end, rtol, atol, max_step, first_step):
+        """A new solver from (t, x): the stiff method in a stiff phase, else DOP853."""
+        self.stiff = self._wanted(t, x)
+        self.stalls = self.steps = 0
+        if not self.stiff:
+            return DOP853(self.system.rhs, t, x, t_end, rtol=rtol, atol=atol,
+                          max_step=max_step, first_step=first_step)
+        return self.method(self.system.rhs, t, x, t_end, rtol=rtol, atol=atol,
+                           max_step=max_step)
+
+    def failed(self, t):
+        """The stiff method failed at ``t``: fall back (True), or not ours (False)."""
+        if not self.stiff:
+            return False
+        self.fallback_until, self.fallbacks = t + self._FALLBACK_TIME, self.fallbacks + 1
+        return True
+
+    def restart_wanted(self, t, x, solver):
+        """After an accepted step: whether to restart with the other solver."""
+        if not self.stiff:  # DOP853's rates at the step's end (first same as last)
+            return self._wanted(t, x, solver.f)
+        self.steps += 1
+        if solver.step_size < self._STALL_STEP:
+            self.stalls += 1
+            if self.stalls >= self._STALL_COUNT:
+                return self.failed(t)
+        else:
+            self.stalls = 0
+        # the stiff method is valid in either phase: the phase is looked at every
+        # _CHECK_EVERY steps only (an evaluation of the right-hand side each)
+        return self.steps % self._CHECK_EVERY == 0 and not self._wanted(t, x)
 
 
 def _switch_time(guard, t0, t1, dense):

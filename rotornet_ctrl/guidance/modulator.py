@@ -219,7 +219,8 @@ class RelaySpinController(sp.SpinController):
     # demand rides the lag, while here every switching restarts the integration anyway,
     # and with them a pulse's tail-off undershoots zero (a braking torque of 5e-5 N m)
     # and F x on-time x R drifts from the ODE's impulse by 1e-7 instead of 1e-11.
-    tolerances = None
+    per_state_tolerances = False
+    stiff_solver = None  # DOP853 throughout: every switching restarts it anyway
 
     def demand(self, flight, z, i_eff, k, friction_torque, vehicle_rates, beta=None,
                mass_ratio=1.0, mass_rate=0.0):

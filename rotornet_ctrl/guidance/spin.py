@@ -216,6 +216,23 @@ class SpinController(pg.SpinDecay):
         """Initial states: omega, the actuator's, zero integrators and integrals."""
         return [self.initial_spin_rate] + self.actuator.initial_state() + [0.0] * 4
 
+    #: the runner integrates with :meth:`tolerances` (an explicit flag, read by
+    #: ``entry.runner._integrate``)
+    per_state_tolerances = True
+    #: the stiff method the runner steps a :meth:`stiff_phase` with (``entry.runner``'s
+    #: ``_SolverChoice``; DOP853 elsewhere)
+    stiff_solver = "LSODA"
+
+    def stiff_phase(self, flight, z, rates):
+        """Whether the actuator's lag is driven now (the runner's stiff phase).
+
+        ``rates`` are the program states' rates at (flight, z).  The lag's eigenvalue
+        -1/lag (-10 to -20 1/s) holds an explicit method to steps of about 1/|lambda|
+        while the actuator's output moves; at rest (:data:`~rotornet_ctrl.actuators.
+        base.REST_FRACTION`) its rate is exactly 0 and the system is not stiff.
+        """
+        return any(r != 0.0 for r in rates[self._ia])
+
     def tolerances(self, rtol, atol):
         """Per-state integration tolerances (the runner's hook): (rtol, atol array).
 
