@@ -1,7 +1,8 @@
 """What the closed loop's speed rests on, and that it costs no accuracy (issue 10's speed).
 
 The closed loop is cheaper for these reasons (tests/benchmarks/bench_spin.py measures
-by how much): C2 net curves (the spin equation's slopes dJ/dbeta, dB/dbeta no longer
+by how much): the runner steps the phase where the actuator's lag is driven by LSODA
+(stiff-capable) and the rest by DOP853 (``entry.runner._SolverChoice``), C2 net curves (the spin equation's slopes dJ/dbeta, dB/dbeta no longer
 kink at every table node), an actuator asked for nothing rests once its output has
 decayed below 1e-9 of its authority (no stiff decaying lag integrated), and per-state
 absolute tolerances for the controller's states.  Each is checked here; and the fast
@@ -31,31 +32,88 @@ def omega0(case):
     return sp.initial_spin_rate(case)
 
 
+class _DOP853Throughout(sp.SpinController):
+    """The same controller stepped by DOP853 alone (no stiff phase): the reference."""
+
+    stiff_solver = None
+
+
 @pytest.mark.parametrize("kind", ["hub-motor", "rim-rockets", "vanes"])
 def test_fast_closed_loop_agrees_with_a_tight_reference(case, omega0, kind):
-    # Reference: the same equations at rtol 1e-11 instead of the case's 1e-8 (the
-    # per-state absolute tolerances scale with it).  Tolerances: peak coning 1e-3 deg, the
-    # impulse, time saturated and propellant 1e-4 relative, min margin 1e-5 (refined on
-    # the dense output): far inside what the answers need (the least authority is
-    # bisected to 2 %, the coning back-off is 0.5 deg) and still about 100x the
-    # differences measured (<= 1e-6 deg, <= 1e-5 relative), so a loss of accuracy from
-    # the speed-ups would show.
+    # The fast run: the case's rtol 1e-8, LSODA while the actuator's lag is driven and
+    # DOP853 elsewhere (entry.runner._SolverChoice).  Reference: the same equations by
+    # DOP853 throughout at rtol 1e-11 (the per-state absolute tolerances scale with it).
+    # Measured differences (both the fast LSODA/DOP853 run and a fast run by DOP853
+    # alone, which differ from each other by <= 3e-8 deg): peak coning <= 1.8e-6 deg
+    # (rockets), min margin <= 3.6e-6 (vanes), impulse and propellant <= 1.1e-5
+    # relative (motor), time saturated <= 5e-4 s of 27.8 s (vanes), end time <= 9e-6 s,
+    # peak torques <= 5e-5 relative.  Tolerances: about 3-5x those (coning 1e-5 deg,
+    # margin 1e-5, impulse and propellant 4e-5, time saturated 2e-3 s, end time 1e-4 s,
+    # peak torques 2e-4), so a loss of accuracy from the speed-ups would show; far
+    # inside what the answers need (the least authority is bisected to 2 %, the coning
+    # back-off is 0.5 deg).
     act = make_actuator(kind, case.radius)
     fast = sp.run_closed_loop(case, act, omega0=omega0)
     tight = dataclasses.replace(case, rtol=1e-11)
-    ref = sp.run_closed_loop(tight, act, omega0=omega0)
+    ref = sp.run_closed_loop(tight, act, omega0=omega0, controller_class=_DOP853Throughout)
     assert fast.entry.termination_kind == ref.entry.termination_kind
-    assert fast.max_coning_deg == pytest.approx(ref.max_coning_deg, abs=1e-3)
+    assert fast.max_coning_deg == pytest.approx(ref.max_coning_deg, abs=1e-5)
     assert fast.min_margin == pytest.approx(ref.min_margin, abs=1e-5)
-    assert fast.spin_impulse_N_m_s == pytest.approx(ref.spin_impulse_N_m_s, rel=1e-4)
+    assert fast.spin_impulse_N_m_s == pytest.approx(ref.spin_impulse_N_m_s, rel=4e-5)
     # the peak torques are maxima over the history rows (not refined between them), so
-    # where the rows fall moves them: 1.7e-4 for the vanes' narrow peak drive torque: 5e-4
-    assert fast.peak_drive_torque_N_m == pytest.approx(ref.peak_drive_torque_N_m, rel=5e-4)
+    # where the rows fall moves them
+    assert fast.peak_drive_torque_N_m == pytest.approx(ref.peak_drive_torque_N_m, rel=2e-4)
     assert fast.peak_braking_torque_N_m == pytest.approx(
-        ref.peak_braking_torque_N_m, rel=5e-4, abs=1e-3)
-    assert fast.time_saturated_s == pytest.approx(ref.time_saturated_s, rel=1e-4, abs=1e-3)
-    assert fast.propellant_kg == pytest.approx(ref.propellant_kg, rel=1e-4)
-    assert fast.entry.t[-1] == pytest.approx(ref.entry.t[-1], abs=1e-3)
+        ref.peak_braking_torque_N_m, rel=2e-4, abs=1e-3)
+    assert fast.time_saturated_s == pytest.approx(ref.time_saturated_s, abs=2e-3)
+    assert fast.propellant_kg == pytest.approx(ref.propellant_kg, rel=4e-5)
+    assert fast.entry.t[-1] == pytest.approx(ref.entry.t[-1], abs=1e-4)
+
+
+def test_stiff_phase_is_stepped_by_lsoda_and_falls_back_to_dop853(case, omega0, monkeypatch):
+    # Which solver steps where (entry.runner._SolverChoice): the motor's lag is driven
+    # from the loop's switch-on (t ~ 61.5 s) until the torque has decayed to rest (~ 80 s):
+    # LSODA steps there, DOP853 before and after.  And the fallback: with every LSODA step
+    # counted as collapsed, DOP853 takes over and the run is the same run (the solver
+    # choice changes the steps, never the equations): coning to 1e-5 deg, impulse to
+    # 4e-5 relative, as in the test above.
+    from scipy.integrate import DOP853, LSODA, OdeSolver
+
+    from rotornet_ctrl.entry import runner
+
+    seen = []
+    step = OdeSolver.step
+
+    def logged(self):
+        out = step(self)
+        seen.append((type(self), self.t))
+        return out
+
+    monkeypatch.setattr(OdeSolver, "step", logged)
+    act = make_actuator("hub-motor", case.radius)
+    run = sp.run_closed_loop(case, act, omega0=omega0)
+    t_lsoda = np.array([t for cls, t in seen if cls is LSODA])
+    t_dop = np.array([t for cls, t in seen if cls is DOP853])
+    on = np.flatnonzero(np.abs(run.drive_torque) > 0.0)
+    t_on = run.entry.t[on[0]]
+    assert t_lsoda.size > 0 and t_dop.size > 0
+    assert t_on - 0.5 < t_lsoda.min() < t_on + 0.5  # from the switch-on
+    assert t_dop.min() < t_on - 30.0 and t_dop.max() > t_on + 60.0  # and after the rest
+    seen.clear()
+    monkeypatch.setattr(runner._SolverChoice, "_STALL_STEP", math.inf)
+    fb = sp.run_closed_loop(case, act, omega0=omega0)
+    kinds = [cls for cls, _ in seen]
+    # each LSODA stretch lasts _STALL_COUNT steps before DOP853 takes over for 1 s
+    stretches, n = [], 0
+    for cls in kinds + [DOP853]:
+        if cls is LSODA:
+            n += 1
+        elif n:
+            stretches.append(n)
+            n = 0
+    assert len(stretches) > 1 and max(stretches) <= runner._SolverChoice._STALL_COUNT
+    assert fb.max_coning_deg == pytest.approx(run.max_coning_deg, abs=1e-5)
+    assert fb.spin_impulse_N_m_s == pytest.approx(run.spin_impulse_N_m_s, rel=4e-5)
 
 
 def test_net_curves_are_c2_at_the_table_nodes():

@@ -57,6 +57,9 @@ class Actuator(abc.ABC):
 
     name = "actuator"
     state_names = ()
+    #: index (in ``state_names``) of the output that follows the lag (torque, thrust,
+    #: deflection): its rate is exactly 0 at rest (:func:`lagged_rate`)
+    lagged_state = 0
     authority_name = ""
     authority_unit = ""
 

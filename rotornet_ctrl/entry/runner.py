@@ -459,7 +459,9 @@ class _SolverChoice:
     def of(cls, system):
         """The choice for ``system``, or None when its program has no stiff phase."""
         method = getattr(system.program, "stiff_solver", None)
-        return None if method is None else cls(system, method)
+        if method is None or type(system).evaluate is not EntrySystem.evaluate:
+            return None  # the planar layout only (vehicle states first, then the program's)
+        return cls(system, method)
 
     def _wanted(self, t, x, rates=None):
         if t < self.fallback_until:

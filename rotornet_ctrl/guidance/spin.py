@@ -231,7 +231,7 @@ class SpinController(pg.SpinDecay):
         while the actuator's output moves; at rest (:data:`~rotornet_ctrl.actuators.
         base.REST_FRACTION`) its rate is exactly 0 and the system is not stiff.
         """
-        return any(r != 0.0 for r in rates[self._ia])
+        return rates[1 + self.actuator.lagged_state] != 0.0
 
     def tolerances(self, rtol, atol):
         """Per-state integration tolerances (the runner's hook): (rtol, atol array).
