@@ -322,6 +322,8 @@ def _integrate(case, system, progress=None, switching=None):
                     h_free = solver.h_abs
                 aim = _next_break(breaks, solver.y, solver.f, h_free, _BREAK_FRAC)
                 solver.t_bound = t_end if aim is None else min(t_end, t + aim[0])
+            elif breaks and choice is not None:  # the stiff method lands on them too
+                h_free = choice.aim_at_break(solver, breaks, t, t_end)
             msg = solver.step()
         except LeftModelRange as exc:
             # A trial evaluation probed beyond a model's range: retry shorter from the
@@ -446,6 +448,7 @@ class _SolverChoice:
     _STALL_COUNT = 8
     _FALLBACK_TIME = 1.0  # s
     _CHECK_EVERY = 8
+    _BREAK_REACHED = 1e-3  # m: a layer boundary this close counts as landed on
 
     def __init__(self, system, method):
         self.system = system
@@ -488,6 +491,37 @@ class _SolverChoice:
             return False
         self.fallback_until, self.fallbacks = t + self._FALLBACK_TIME, self.fallbacks + 1
         return True
+
+    def aim_at_break(self, solver, breaks, t, t_end):
+        """End the stiff method's next step on a layer boundary ahead; return its step (s).
+
+        At a layer boundary the density's slope jumps, and with it the controller's
+        feedforward (d ln rho/dh): the actuator's rate jumps (by ~2000 N m/s for the Fig
+        19 motor).  A multistep method (LSODA) that steps across it collapses to
+        1e-7-s steps; its step is instead ended on the boundary (LSODA's critical time)
+        and the method restarted there, as DOP853's steps are landed (``_next_break``).
+        The crossing is predicted to first order, h' = -u sin(theta).  (Measured on the
+        Fig 19 loops: fewer right-hand sides than stepping across, 1652 against 2039 for
+        the motor; the restart just short of the boundary still collapses and hands over
+        to DOP853 by the fallback, and a landing just past it, approached in two steps,
+        cost more: each landing restarts LSODA at order 1.)
+        """
+        h_last = solver.step_size or 1e-3
+        lsoda = getattr(solver, "_lsoda_solver", None)
+        if lsoda is None:
+            return h_last
+        x = solver.y
+        h, hd = float(x[2]), -float(x[0]) * math.sin(float(x[1]))
+        i = bisect.bisect_left(breaks, h)
+        hb = breaks[i - 1] if hd < 0.0 and i > 0 else (
+            breaks[i] if hd > 0.0 and i < len(breaks) else None)
+        if hb is None or abs(hb - h) < self._BREAK_REACHED:
+            return h_last
+        tau = (hb - h) / hd
+        if 0.0 < tau < 3.0 * h_last and t + tau < t_end:
+            solver.t_bound = t + tau
+            lsoda._integrator.rwork[0] = t + tau  # LSODA's critical time (itask 5)
+        return h_last
 
     def restart_wanted(self, t, x, solver):
         """After an accepted step: whether to restart with the other solver."""
