@@ -404,7 +404,8 @@ def _integrate(case, system, progress=None, switching=None):
             # shortens it if the new state needs; measured against a fresh initial-step
             # choice: fewer steps, and no larger error against an rtol 1e-11 run)
             guard = switching.switch(t, x)
-            max_step, first_step, solver = np.inf, min(solver.h_abs, t_end - t), None
+            h_prop = getattr(solver, "h_abs", None) or solver.step_size  # LSODA: none
+            max_step, first_step, solver = np.inf, min(h_prop, t_end - t), None
         elif max_step < np.inf:  # recovered from a probe past a boundary: free the step again
             max_step, first_step, solver = np.inf, h_probe, None
         elif solver.status == "finished" and t < t_end:

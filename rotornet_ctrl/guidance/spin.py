@@ -211,6 +211,10 @@ class SpinController(pg.SpinDecay):
             raise ValueError(f"coning reference {math.degrees(self._beta_ref):.4g} deg has no "
                              "finite spin rate under load (B = 0)")
         self._omega_lo_coeff = rotor.area / (b_ref * rotor.radius * rotor.mass)
+        #: the drive loop's held mode ("drive", "idle") between located switchings, or
+        #: None: chosen at each evaluation (:class:`_DriveModes`)
+        self._held = None
+        self._last_v_d = None
 
     def initial_state(self, flight):
         """Initial states: omega, the actuator's, zero integrators and integrals."""
@@ -222,6 +226,9 @@ class SpinController(pg.SpinDecay):
     #: the stiff method the runner steps a :meth:`stiff_phase` with (``entry.runner``'s
     #: ``_SolverChoice``; DOP853 elsewhere)
     stiff_solver = "LSODA"
+    #: :func:`run_closed_loop` holds the drive loop's mode between located switchings
+    #: (:class:`_DriveModes`)
+    hold_drive_modes = True
 
     def stiff_phase(self, flight, z, rates):
         """Whether the actuator's lag is driven now (the runner's stiff phase).
@@ -447,6 +454,7 @@ class SpinController(pg.SpinDecay):
         lo, hi = act.torque_limits(flight, omega, xa)
         zd, zb = z[self._iz], z[self._iz + 1]
         base = self.rotor.inertia_flat * k * omega * ell - friction_torque
+        self._last_v_d = None
 
         if self.mode == "program":
             w_ref, dw_ref = self._reference(self.omega_program, flight, vehicle_rates,
@@ -459,6 +467,7 @@ class SpinController(pg.SpinDecay):
         w_lo = self.omega_low(flight, mass_ratio)
         e_d = w_lo - omega
         v_d = kp * e_d + zd + i_eff * 0.5 * w_lo * ell + base
+        self._last_v_d = v_d  # the drive modes' switching guard (drive_output)
         # brake loop (margin): idle with its integrator at rest while the hub stress is
         # more than 10 % below the minimum margin's allowance (then omega is about 5 %
         # or more below omega_hi, s_b ~ omega^2); omega_hi and its rate (a root solve of
@@ -476,7 +485,11 @@ class SpinController(pg.SpinDecay):
             e_b = w_hi - omega
             v_b = kp * e_b + zb + i_eff * dw_hi + base
         conflict = v_d > v_b
-        if conflict or v_d > 0.0:  # the coning limit wins a conflict
+        if self._held is not None and not conflict and v_b >= 0.0:
+            # the drive loop's mode held between the switchings the runner locates
+            # (_DriveModes): the same law on either side of v_d = 0, continued smoothly
+            raw, binding = (v_d, "drive") if self._held == "drive" else (0.0, None)
+        elif conflict or v_d > 0.0:  # the coning limit wins a conflict
             raw, binding = v_d, "drive"
         elif v_b < 0.0:
             raw, binding = v_b, "brake"
@@ -524,6 +537,15 @@ class SpinController(pg.SpinDecay):
         # actuator's own rate limit (or the vanes' stream limit) binding a demand
         sat = sat_pi or (sat_act and dem != 0.0)
         return [w_dot] + list(ra) + [dzd, dzb, abs(t_act), 1.0 if sat else 0.0]
+
+    def drive_output(self, system, t, x):
+        """The drive loop's output v_d (N m) at (t, x) of ``system`` (None in program mode).
+
+        The torque the coning loop asks for (PI term, feedforward and friction): the
+        loop binds where v_d > 0, so v_d = 0 is its switching surface.
+        """
+        system.evaluate(t, x)
+        return self._last_v_d if self.mode == "constraint" else None
 
     def angular_momentum(self, beta, omega, xa):
         """Rotor angular momentum H = (I J(beta) + m_rim R^2) omega (kg m^2/s)."""
@@ -823,8 +845,77 @@ def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=Non
     system = closed_loop_system(case, actuator, mode=mode, omega0=omega0, rotor=rotor,
                                 friction=friction, hold_trajectory=hold_trajectory,
                                 controller_class=controller_class, **controller_options)
-    rows, sol, kind, reason = runner._integrate(case, system, progress)
+    modes = _DriveModes(system) if system.program.hold_drive_modes else None
+    try:
+        rows, sol, kind, reason = runner._integrate(case, system, progress, switching=modes)
+    finally:
+        if modes is not None:
+            modes.close()
     return _closed_loop_result(case, system, rows, sol, kind, reason)
+
+
+class _DriveModes:
+    """The drive loop's switching on and off as discrete modes (``runner._integrate``'s hook).
+
+    In constraint mode the drive loop binds where its output v_d > 0 and lets go
+    where v_d <= 0: a kink in the actuator's target (and in the integrator's rate)
+    that an integrator stepping across it pays for with a cascade of rejected steps
+    (DOP853: ~200 right-hand sides at the Fig 19 motor's switch-on; LSODA collapses
+    at the switch-off).  Here the mode ("drive" or "idle") is held between
+    switchings: each side's law is continued smoothly past v_d = 0, the runner
+    locates the crossing on the dense output (brentq to round-off), switches the mode
+    there and restarts the integration.  The law is unchanged: on each side of the
+    surface the held mode is the one :meth:`SpinController.demand` chooses there
+    (while the brake loop binds or conflicts, the mode is not held and the choice is
+    made at each evaluation, as before).
+
+    A sliding mode along v_d = 0 (each side pushing the state back to the surface;
+    the conditional integrator can do this, e.g. a loop switched on while omega is
+    still above omega_lo) would switch without end: when two switchings come closer
+    than ``ZENO_TIME`` the modes are released for good (the choice made at each
+    evaluation, the runner's solvers and their fallback as without this hook).
+    """
+
+    ZENO_TIME = 1e-3  # s
+
+    def __init__(self, system):
+        self.system = system
+        self.ctl = system.program
+        self.t_last = -math.inf
+        self.switches = 0
+        self.released = False
+
+    def _guard(self):
+        ctl, system = self.ctl, self.system
+        if ctl._held is None:
+            return None
+        direction = -1 if ctl._held == "drive" else +1
+        return (lambda t, x: ctl.drive_output(system, t, x)), direction
+
+    def start(self, t, x):
+        """Hold the mode the law chooses at (t, x); the guard of its switching."""
+        ctl = self.ctl
+        ctl._held = None
+        v_d = ctl.drive_output(self.system, t, x)
+        if v_d is None:
+            return None
+        ctl._held = "drive" if v_d > 0.0 else "idle"
+        return self._guard()
+
+    def switch(self, t, x):
+        """The drive loop switches at (t, x): the other mode, or release on chattering."""
+        ctl = self.ctl
+        self.switches += 1
+        if t - self.t_last < self.ZENO_TIME:
+            ctl._held, self.released = None, True
+            return None
+        self.t_last = t
+        ctl._held = "idle" if ctl._held == "drive" else "drive"
+        return self._guard()
+
+    def close(self):
+        """After the run: the law chooses at each evaluation again."""
+        self.ctl._held = None
 
 
 def closed_loop_system(case, actuator, *, mode="constraint", omega0=None, rotor=None,

@@ -11,7 +11,8 @@ Measures (medians of repeated runs, CPU time beside wall time: the machine is sh
   once per case); the others have the references done, as in every run after the
   first for a case;
 * the number of right-hand-side evaluations of each run (load-independent: the
-  step count is what the ratio is made of);
+  step count is what the ratio is made of), by the solvers and in all (with the
+  switching guards located on the dense output and the runner's stiff-phase checks);
 * the same closed loop with on/off rim rockets flown pulse by pulse, and in
   program-tracking mode;
 * ``spin-trade`` over 20 rotor masses (hub motor), target < 60 s.
@@ -36,21 +37,33 @@ def _median_time(fn, repeat):
 
 
 def _rhs_calls(fn):
+    """(right-hand-side calls by the solvers, all evaluations of the system's rates).
+
+    The second also counts the evaluations outside the solvers: the switching guards
+    located on the dense output (on/off pulses, the drive loop's modes) and the runner's
+    stiff-phase checks.
+    """
     from rotornet_ctrl.entry import runner
 
-    orig = runner.EntrySystem.rhs
-    n = [0]
+    orig, orig_ev = runner.EntrySystem.rhs, runner.EntrySystem.evaluate
+    n = [0, 0]
 
     def counted(self, t, x):
         n[0] += 1
         return orig(self, t, x)
 
+    def counted_ev(self, t, x):
+        n[1] += 1
+        return orig_ev(self, t, x)
+
     runner.EntrySystem.rhs = counted
+    runner.EntrySystem.evaluate = counted_ev
     try:
         fn()
     finally:
         runner.EntrySystem.rhs = orig
-    return n[0]
+        runner.EntrySystem.evaluate = orig_ev
+    return n
 
 
 def main(argv=None):
@@ -91,11 +104,13 @@ def main(argv=None):
     cm = None
     for name, fn in runs.items():
         wall, cpu = _median_time(fn, args.repeat)
-        calls = _rhs_calls(runs[name]) if "cold" not in name else float("nan")
+        calls, evals = (_rhs_calls(runs[name]) if "cold" not in name
+                        else (float("nan"), float("nan")))
         if cm is None:
-            cm = (cpu, calls)
+            cm = (cpu, calls, evals)
         print(f"{name:30s} wall {wall:7.3f} s  cpu {cpu:7.3f} s  ratio {cpu / cm[0]:5.1f}x  "
-              f"rhs calls {calls:6.0f} ({calls / cm[1]:4.1f}x)")
+              f"rhs calls {calls:6.0f} ({calls / cm[1]:4.1f}x)  evaluations {evals:6.0f} "
+              f"({evals / cm[2]:4.1f}x)")
     print("issue 10's target: a closed-loop trajectory <= 2x the constant-margin run")
     if not args.skip_trade:
         tt = _median_time(lambda: spin_trade(case, "hub-motor", n=20), 1)
