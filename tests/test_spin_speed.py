@@ -180,56 +180,37 @@ class _ChosenAtEachEvaluation(sp.SpinController):
     hold_drive_modes = False
 
 
-def _switchings(monkeypatch):
-    """Record the drive modes' switchings (time, new mode, v_d there) of the next runs."""
+def test_drive_loop_switch_on_is_located_where_its_output_crosses_zero(case, omega0,
+                                                                      monkeypatch):
+    # The held idle mode (guidance.spin._DriveModes): the Fig 19 motor's drive loop is held
+    # idle until its switch-on (t ~ 61.55 s), located where v_d = 0 to round-off (|v_d| <
+    # 1e-6 N m of a 1100-N m motor; measured 4e-11); the motor's torque is exactly zero
+    # before it and on after it; and the run is the one with the mode chosen at each
+    # evaluation (the law unchanged): coning to 1e-5 deg, impulse to 4e-5 relative, end
+    # time to 1e-4 s, as against the tight reference above.
     seen = []
     switch = sp._DriveModes.switch
 
     def logged(self, t, x):
-        guard = switch(self, t, x)
-        seen.append((t, self.ctl._held, self.ctl.drive_output(self.system, t, x),
-                     self.released))
-        return guard
+        held = self.ctl._held
+        v_d = self.ctl.drive_output(self.system, t, x)
+        seen.append((t, held, v_d))
+        return switch(self, t, x)
 
     monkeypatch.setattr(sp._DriveModes, "switch", logged)
-    return seen
-
-
-def test_drive_loop_switches_where_its_output_crosses_zero(case, omega0, monkeypatch):
-    # The held modes (guidance.spin._DriveModes): the Fig 19 motor's drive loop switches on
-    # once (t ~ 61.55 s) and off once (t ~ 75.8 s), each located where v_d = 0 to round-off
-    # (|v_d| < 1e-6 N m of a 1100-N m motor; measured <= 4e-11), and the run is the one
-    # with the mode chosen at each evaluation (the law unchanged): coning to 1e-5 deg,
-    # impulse to 4e-5 relative, end time to 1e-4 s, as against the tight reference above.
-    seen = _switchings(monkeypatch)
     act = make_actuator("hub-motor", case.radius)
     held = sp.run_closed_loop(case, act, omega0=omega0)
-    assert [m for _, m, _, _ in seen] == ["drive", "idle"]
-    assert 61.0 < seen[0][0] < 62.0 and 75.0 < seen[1][0] < 77.0
-    assert all(abs(v) < 1e-6 for _, _, v, _ in seen)
-    assert held.controller._held is None  # released after the run
+    assert len(seen) == 1 and seen[0][1] == "idle"
+    t_on, _, v_d = seen[0]
+    assert 61.0 < t_on < 62.0 and abs(v_d) < 1e-6
+    assert held.controller._held is None  # the law chooses again after the run
+    t, tq = held.entry.t, held.drive_torque
+    assert np.all(tq[t <= t_on] == 0.0) and np.all(tq[(t > t_on) & (t < t_on + 10.0)] > 0.0)
     free = sp.run_closed_loop(case, act, omega0=omega0,
                               controller_class=_ChosenAtEachEvaluation)
     assert held.max_coning_deg == pytest.approx(free.max_coning_deg, abs=1e-5)
     assert held.spin_impulse_N_m_s == pytest.approx(free.spin_impulse_N_m_s, rel=4e-5)
     assert held.entry.t[-1] == pytest.approx(free.entry.t[-1], abs=1e-4)
-    # the torque switches on at the located time: zero before it, on after it
-    t, tq = held.entry.t, held.drive_torque
-    assert np.all(tq[t < seen[0][0]] == 0.0) and np.all(tq[(t > seen[0][0] + 0.1)
-                                                           & (t < seen[1][0] - 0.1)] > 0.0)
-
-
-def test_drive_modes_are_released_on_chattering(case, omega0, monkeypatch):
-    # Two switchings closer than ZENO_TIME (a sliding mode along v_d = 0) release the modes
-    # for the rest of the run: the law then chooses at each evaluation (as without the
-    # hook).  Forced here by a ZENO_TIME longer than the loop's whole action: the second
-    # switching releases, and the run is the same run (tolerances as above).
-    seen = _switchings(monkeypatch)
-    monkeypatch.setattr(sp._DriveModes, "ZENO_TIME", 1e3)
-    act = make_actuator("hub-motor", case.radius)
-    rel = sp.run_closed_loop(case, act, omega0=omega0)
-    assert [(m, r) for _, m, _, r in seen] == [("drive", False), (None, True)]
-    monkeypatch.undo()
-    ref = sp.run_closed_loop(case, act, omega0=omega0)
-    assert rel.max_coning_deg == pytest.approx(ref.max_coning_deg, abs=1e-5)
-    assert rel.spin_impulse_N_m_s == pytest.approx(ref.spin_impulse_N_m_s, rel=4e-5)
+    # the vanes are not held (never at rest: the guard would cost more than it saves)
+    assert not sp.closed_loop_system(case, make_actuator("vanes", case.radius),
+                                     omega0=omega0).program.hold_drive_modes

@@ -60,6 +60,10 @@ class Actuator(abc.ABC):
     #: index (in ``state_names``) of the output that follows the lag (torque, thrust,
     #: deflection): its rate is exactly 0 at rest (:func:`lagged_rate`)
     lagged_state = 0
+    #: whether the output rests (rate exactly 0, :func:`lagged_rate`'s rest band) when
+    #: nothing is asked: the motor and the rockets (their idle target is 0); not the
+    #: vanes (their idle target is the stream angle, which moves with the flight)
+    rests_when_idle = True
     authority_name = ""
     authority_unit = ""
 

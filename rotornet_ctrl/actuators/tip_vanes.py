@@ -49,6 +49,7 @@ class TipVanes(Actuator):
     name = "vanes"
     state_names = ("vane_deflection",)
     authority_name = "vane_area"
+    rests_when_idle = False  # idle, the vanes feather into the moving stream angle
     authority_unit = "m^2"
 
     def __init__(self, rotor_radius, vane_area, max_deflection=0.5, deflection_rate=1.0,

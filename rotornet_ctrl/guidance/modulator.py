@@ -221,7 +221,7 @@ class RelaySpinController(sp.SpinController):
     # and F x on-time x R drifts from the ODE's impulse by 1e-7 instead of 1e-11.
     per_state_tolerances = False
     stiff_solver = None  # DOP853 throughout: every switching restarts it anyway
-    hold_drive_modes = False  # its relay is the switching
+    hold_drive_modes = False  # its relay is the switching (fly_pulsed)
 
     def demand(self, flight, z, i_eff, k, friction_torque, vehicle_rates, beta=None,
                mass_ratio=1.0, mass_rate=0.0):

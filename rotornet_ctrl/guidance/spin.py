@@ -211,8 +211,8 @@ class SpinController(pg.SpinDecay):
             raise ValueError(f"coning reference {math.degrees(self._beta_ref):.4g} deg has no "
                              "finite spin rate under load (B = 0)")
         self._omega_lo_coeff = rotor.area / (b_ref * rotor.radius * rotor.mass)
-        #: the drive loop's held mode ("drive", "idle") between located switchings, or
-        #: None: chosen at each evaluation (:class:`_DriveModes`)
+        #: "idle": the drive loop held idle until its located switch-on, or None: the
+        #: mode chosen at each evaluation (:class:`_DriveModes`)
         self._held = None
         self._last_v_d = None
 
@@ -226,9 +226,14 @@ class SpinController(pg.SpinDecay):
     #: the stiff method the runner steps a :meth:`stiff_phase` with (``entry.runner``'s
     #: ``_SolverChoice``; DOP853 elsewhere)
     stiff_solver = "LSODA"
-    #: :func:`run_closed_loop` holds the drive loop's mode between located switchings
-    #: (:class:`_DriveModes`)
-    hold_drive_modes = True
+    @property
+    def hold_drive_modes(self):
+        """Whether :func:`run_closed_loop` holds the drive loop idle until its located
+        switch-on (:class:`_DriveModes`): for an actuator that rests while idle (its
+        idle loop stepped by DOP853), not for the vanes (feathered into the stream,
+        never at rest: LSODA steps them all along, where the guard costs more than
+        the cascade it saves)."""
+        return self.actuator.rests_when_idle
 
     def stiff_phase(self, flight, z, rates):
         """Whether the actuator's lag is driven now (the runner's stiff phase).
@@ -485,10 +490,10 @@ class SpinController(pg.SpinDecay):
             e_b = w_hi - omega
             v_b = kp * e_b + zb + i_eff * dw_hi + base
         conflict = v_d > v_b
-        if self._held is not None and not conflict and v_b >= 0.0:
-            # the drive loop's mode held between the switchings the runner locates
-            # (_DriveModes): the same law on either side of v_d = 0, continued smoothly
-            raw, binding = (v_d, "drive") if self._held == "drive" else (0.0, None)
+        if self._held == "idle" and not conflict and v_b >= 0.0:
+            # the drive loop held idle until the runner locates its switch-on
+            # (_DriveModes): the idle law continued smoothly past v_d = 0
+            raw, binding = 0.0, None
         elif conflict or v_d > 0.0:  # the coning limit wins a conflict
             raw, binding = v_d, "drive"
         elif v_b < 0.0:
@@ -855,63 +860,47 @@ def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=Non
 
 
 class _DriveModes:
-    """The drive loop's switching on and off as discrete modes (``runner._integrate``'s hook).
+    """The drive loop's switch-on as a located discrete event (``runner._integrate``'s hook).
 
-    In constraint mode the drive loop binds where its output v_d > 0 and lets go
-    where v_d <= 0: a kink in the actuator's target (and in the integrator's rate)
-    that an integrator stepping across it pays for with a cascade of rejected steps
-    (DOP853: ~200 right-hand sides at the Fig 19 motor's switch-on; LSODA collapses
-    at the switch-off).  Here the mode ("drive" or "idle") is held between
-    switchings: each side's law is continued smoothly past v_d = 0, the runner
-    locates the crossing on the dense output (brentq to round-off), switches the mode
-    there and restarts the integration.  The law is unchanged: on each side of the
-    surface the held mode is the one :meth:`SpinController.demand` chooses there
-    (while the brake loop binds or conflicts, the mode is not held and the choice is
-    made at each evaluation, as before).
+    In constraint mode the drive loop binds where its output v_d > 0: at the switch-on
+    the actuator's target (and the integrator's rate) has a kink, which DOP853 stepping
+    across pays for with a cascade of rejected steps (~200 right-hand sides at the Fig 19
+    motor's switch-on, steps down to 2e-4 s).  Here the idle mode is held until then:
+    its law (no drive torque) is continued smoothly past v_d = 0, the runner locates the
+    crossing on the dense output (brentq to round-off), and restarts the integration
+    there with the law choosing at each evaluation again, as before (and the runner's
+    stiff method stepping the driven lag).  The law is unchanged: up to the crossing
+    the held mode is the one :meth:`SpinController.demand` chooses.  (The brake loop
+    binding or in conflict overrides the held mode, as it overrides idling.)
 
-    A sliding mode along v_d = 0 (each side pushing the state back to the surface;
-    the conditional integrator can do this, e.g. a loop switched on while omega is
-    still above omega_lo) would switch without end: when two switchings come closer
-    than ``ZENO_TIME`` the modes are released for good (the choice made at each
-    evaluation, the runner's solvers and their fallback as without this hook).
+    Measured and not kept: holding both modes through the loop's whole action (its
+    switch-off located too).  The guard costs two evaluations of the rates per
+    accepted step, and the stiff phase's LSODA takes some 200 short steps: about 800
+    evaluations for a cascade of about 300 (motor), and for the vanes, whose lag is
+    stepped by LSODA all along (1500 steps), 3300 for 80; so the modes are held only
+    while DOP853 steps the idle loop (``hold_drive_modes``: actuators that rest).
     """
-
-    ZENO_TIME = 1e-3  # s
 
     def __init__(self, system):
         self.system = system
         self.ctl = system.program
-        self.t_last = -math.inf
-        self.switches = 0
-        self.released = False
-
-    def _guard(self):
-        ctl, system = self.ctl, self.system
-        if ctl._held is None:
-            return None
-        direction = -1 if ctl._held == "drive" else +1
-        return (lambda t, x: ctl.drive_output(system, t, x)), direction
+        self.switched_on = None  # the located switch-on time (s)
 
     def start(self, t, x):
-        """Hold the mode the law chooses at (t, x); the guard of its switching."""
+        """Hold the idle mode if the loop idles at (t, x); the guard of its switch-on."""
         ctl = self.ctl
         ctl._held = None
         v_d = ctl.drive_output(self.system, t, x)
-        if v_d is None:
+        if v_d is None or v_d > 0.0:
             return None
-        ctl._held = "drive" if v_d > 0.0 else "idle"
-        return self._guard()
+        ctl._held = "idle"
+        return (lambda tt, xx: ctl.drive_output(self.system, tt, xx)), +1
 
     def switch(self, t, x):
-        """The drive loop switches at (t, x): the other mode, or release on chattering."""
-        ctl = self.ctl
-        self.switches += 1
-        if t - self.t_last < self.ZENO_TIME:
-            ctl._held, self.released = None, True
-            return None
-        self.t_last = t
-        ctl._held = "idle" if ctl._held == "drive" else "drive"
-        return self._guard()
+        """The drive loop switches on at (t, x): the law chooses again from here."""
+        self.ctl._held = None
+        self.switched_on = t
+        return None
 
     def close(self):
         """After the run: the law chooses at each evaluation again."""
