@@ -12,7 +12,10 @@ scipy's DOP853 stepped by hand so that
 * a run that does not finish within ``max_steps`` raises ComputationError,
 * a hybrid system's discrete state (on/off rim rockets' valves and pulse timer,
   ``guidance.modulator``) switches at events located the same way, the integration
-  restarted there (``_integrate``'s ``switching`` hook): one loop for every run.
+  restarted there (``_integrate``'s ``switching`` hook): one loop for every run,
+* a program with a stiff phase (the spin controller while its actuator's lag is
+  driven) is stepped there by a stiff method (LSODA), with DOP853 as its fallback
+  (``_SolverChoice``); every other program by DOP853 alone.
 
 :func:`spin_decay_along` is the report's Fig 19 computation: eq (20) integrated in
 both directions from the maximum-temperature point of a stored trajectory, the
@@ -24,7 +27,7 @@ import dataclasses
 import math
 
 import numpy as np
-from scipy.integrate import BDF, DOP853, LSODA, OdeSolution, Radau, solve_ivp
+from scipy.integrate import DOP853, LSODA, OdeSolution, solve_ivp
 from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq, minimize_scalar
 
@@ -427,14 +430,17 @@ def _integrate(case, system, progress=None, switching=None):
     return rows, sol, kind, reason
 
 
-_STIFF_METHODS = {"LSODA": LSODA, "Radau": Radau, "BDF": BDF}
+#: the stiff methods a program may name (measured on the Fig 19 loops, CPU against
+#: the constant-margin run: LSODA 6.0/7.7/14.4x for motor/rockets/vanes, scipy's BDF
+#: 9.5/10.7/17.3x, Radau 13.4/14.6/24.4x, DOP853 alone 8.4/11.2/21.7x)
+_STIFF_METHODS = {"LSODA": LSODA}
 
 
 class _SolverChoice:
     """Which scipy solver steps a program's system now: DOP853, or a stiff method.
 
-    A program with a stiff phase (``stiff_solver`` names a scipy ``OdeSolver`` class,
-    e.g. ``"LSODA"``, and ``stiff_phase(flight, z, rates)`` says when; the spin
+    A program with a stiff phase (``stiff_solver`` names the method, ``"LSODA"``, and
+    ``stiff_phase(flight, z, rates)`` says when; the spin
     controller while an actuator's 0.1-s lag is driven, ``guidance.spin``) is stepped
     by that method there and by DOP853 elsewhere.  Only the steps change, never the
     equations: each solver integrates the same right-hand side, and the choice is made

@@ -31,7 +31,10 @@ entry and states the gain and phase margins there.
 The controller's states (omega, the actuator's, the two integrators, the spin
 impulse and the time saturated) ride in the same ODE as the vehicle; the
 trajectory is coupled (the coning sets C_D).  The runner steps that ODE with
-per-state tolerances (:meth:`SpinController.tolerances`).
+per-state tolerances (:meth:`SpinController.tolerances`), by LSODA while the
+actuator's lag is driven (:meth:`SpinController.stiff_phase`; its -1/lag eigenvalue
+holds DOP853 to ~0.1-s steps) and by DOP853 elsewhere; the drive loop's switch-on is
+located as a discrete event (:class:`_DriveModes`), so no step straddles its kink.
 """
 
 import dataclasses
