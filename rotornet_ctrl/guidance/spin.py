@@ -897,7 +897,15 @@ class _DriveModes:
         if v_d is None or v_d > 0.0:
             return None
         ctl._held = "idle"
-        return (lambda tt, xx: ctl.drive_output(self.system, tt, xx)), +1
+        return self._guard, +1
+
+    def _guard(self, t, x):
+        # v_d on the dense output; a point outside the models' range (where the runner
+        # ends the run with its own reason) counts as idle, so it cannot fake a switch-on
+        try:
+            return self.ctl.drive_output(self.system, t, x)
+        except LeftModelRange:
+            return -1.0
 
     def switch(self, t, x):
         """The drive loop switches on at (t, x): the law chooses again from here."""
