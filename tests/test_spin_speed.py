@@ -41,17 +41,19 @@ class _DOP853Throughout(sp.SpinController):
 @pytest.mark.parametrize("kind", ["hub-motor", "rim-rockets", "vanes"])
 def test_fast_closed_loop_agrees_with_a_tight_reference(case, omega0, kind):
     # The fast run: the case's rtol 1e-8, LSODA while the actuator's lag is driven and
-    # DOP853 elsewhere (entry.runner._SolverChoice).  Reference: the same equations by
-    # DOP853 throughout at rtol 1e-11 (the per-state absolute tolerances scale with it).
-    # Measured differences (both the fast LSODA/DOP853 run and a fast run by DOP853
-    # alone, which differ from each other by <= 3e-8 deg): peak coning <= 1.8e-6 deg
-    # (rockets), min margin <= 3.6e-6 (vanes), impulse and propellant <= 1.1e-5
-    # relative (motor), time saturated <= 5e-4 s of 27.8 s (vanes), end time <= 9e-6 s,
-    # peak torques <= 5e-5 relative.  Tolerances: about 3-5x those (coning 1e-5 deg,
-    # margin 1e-5, impulse and propellant 4e-5, time saturated 2e-3 s, end time 1e-4 s,
-    # peak torques 2e-4), so a loss of accuracy from the speed-ups would show; far
-    # inside what the answers need (the least authority is bisected to 2 %, the coning
-    # back-off is 0.5 deg).
+    # DOP853 elsewhere (entry.runner._SolverChoice), the drive loop's switch-on located
+    # (guidance.spin._DriveModes).  Reference: the same equations by DOP853 throughout at
+    # rtol 1e-11 (the per-state absolute tolerances scale with it).  Measured differences:
+    # peak coning <= 7.1e-7 deg (rockets), min margin <= 3.5e-6 (vanes), impulse and
+    # propellant <= 1.1e-5 relative (motor, rockets), time saturated 9.3e-4 s of 32.8 s
+    # (vanes), end time <= 1.3e-5 s, peak torques <= 4e-6 relative.  A fast run by DOP853
+    # alone (main's path) is off by as much or more (coning 1.8e-6 deg, impulse 1.1e-5,
+    # time saturated 2.2e-3 s, the vanes' drive peak 1.7e-4), and the two fast runs differ
+    # by <= 1.2e-6 deg: the error is the open-loop part's at rtol 1e-8.  Tolerances: about
+    # 3-5x the measured (coning 1e-5 deg, margin 1e-5, impulse and propellant 4e-5, time
+    # saturated 2e-3 s, end time 1e-4 s, peak torques 2e-4), so a loss of accuracy from
+    # the speed-ups would show; far inside what the answers need (the least authority is
+    # bisected to 2 %, the coning back-off is 0.5 deg).
     act = make_actuator(kind, case.radius)
     fast = sp.run_closed_loop(case, act, omega0=omega0)
     tight = dataclasses.replace(case, rtol=1e-11)
