@@ -229,6 +229,7 @@ class SpinController(pg.SpinDecay):
     #: the stiff method the runner steps a :meth:`stiff_phase` with (``entry.runner``'s
     #: ``_SolverChoice``; DOP853 elsewhere)
     stiff_solver = "LSODA"
+
     @property
     def hold_drive_modes(self):
         """Whether :func:`run_closed_loop` holds the drive loop idle until its located
@@ -874,7 +875,9 @@ class _DriveModes:
     there with the law choosing at each evaluation again, as before (and the runner's
     stiff method stepping the driven lag).  The law is unchanged: up to the crossing
     the held mode is the one :meth:`SpinController.demand` chooses.  (The brake loop
-    binding or in conflict overrides the held mode, as it overrides idling.)
+    binding or in conflict overrides the held mode, as it overrides idling.)  As for
+    the limit events, the guard is sampled at each step's end and every 0.5 s inside
+    it: a touch of v_d above 0 and back within one such interval would not be seen.
 
     Measured and not kept: holding both modes through the loop's whole action (its
     switch-off located too).  The guard costs two evaluations of the rates per
