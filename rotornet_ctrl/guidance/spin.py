@@ -31,7 +31,10 @@ entry and states the gain and phase margins there.
 The controller's states (omega, the actuator's, the two integrators, the spin
 impulse and the time saturated) ride in the same ODE as the vehicle; the
 trajectory is coupled (the coning sets C_D).  The runner steps that ODE with
-per-state tolerances (:meth:`SpinController.tolerances`).
+per-state tolerances (:meth:`SpinController.tolerances`), by LSODA while the
+actuator's lag is driven (:meth:`SpinController.stiff_phase`; its -1/lag eigenvalue
+holds DOP853 to ~0.1-s steps) and by DOP853 elsewhere; the drive loop's switch-on is
+located as a discrete event (:class:`_DriveModes`), so no step straddles its kink.
 """
 
 import dataclasses
@@ -211,10 +214,40 @@ class SpinController(pg.SpinDecay):
             raise ValueError(f"coning reference {math.degrees(self._beta_ref):.4g} deg has no "
                              "finite spin rate under load (B = 0)")
         self._omega_lo_coeff = rotor.area / (b_ref * rotor.radius * rotor.mass)
+        #: "idle": the drive loop held idle until its located switch-on, or None: the
+        #: mode chosen at each evaluation (:class:`_DriveModes`)
+        self._held = None
+        self._last_v_d = None
 
     def initial_state(self, flight):
         """Initial states: omega, the actuator's, zero integrators and integrals."""
         return [self.initial_spin_rate] + self.actuator.initial_state() + [0.0] * 4
+
+    #: the runner integrates with :meth:`tolerances` (an explicit flag, read by
+    #: ``entry.runner._integrate``)
+    per_state_tolerances = True
+    #: the stiff method the runner steps a :meth:`stiff_phase` with (``entry.runner``'s
+    #: ``_SolverChoice``; DOP853 elsewhere)
+    stiff_solver = "LSODA"
+
+    @property
+    def hold_drive_modes(self):
+        """Whether :func:`run_closed_loop` holds the drive loop idle until its located
+        switch-on (:class:`_DriveModes`): for an actuator that rests while idle (its
+        idle loop stepped by DOP853), not for the vanes (feathered into the stream,
+        never at rest: LSODA steps them all along, where the guard costs more than
+        the cascade it saves)."""
+        return self.actuator.rests_when_idle
+
+    def stiff_phase(self, flight, z, rates):
+        """Whether the actuator's lag is driven now (the runner's stiff phase).
+
+        ``rates`` are the program states' rates at (flight, z).  The lag's eigenvalue
+        -1/lag (-10 to -20 1/s) holds an explicit method to steps of about 1/|lambda|
+        while the actuator's output moves; at rest (:data:`~rotornet_ctrl.actuators.
+        base.REST_FRACTION`) its rate is exactly 0 and the system is not stiff.
+        """
+        return rates[1 + self.actuator.lagged_state] != 0.0
 
     def tolerances(self, rtol, atol):
         """Per-state integration tolerances (the runner's hook): (rtol, atol array).
@@ -430,6 +463,7 @@ class SpinController(pg.SpinDecay):
         lo, hi = act.torque_limits(flight, omega, xa)
         zd, zb = z[self._iz], z[self._iz + 1]
         base = self.rotor.inertia_flat * k * omega * ell - friction_torque
+        self._last_v_d = None
 
         if self.mode == "program":
             w_ref, dw_ref = self._reference(self.omega_program, flight, vehicle_rates,
@@ -442,6 +476,7 @@ class SpinController(pg.SpinDecay):
         w_lo = self.omega_low(flight, mass_ratio)
         e_d = w_lo - omega
         v_d = kp * e_d + zd + i_eff * 0.5 * w_lo * ell + base
+        self._last_v_d = v_d  # the drive modes' switching guard (drive_output)
         # brake loop (margin): idle with its integrator at rest while the hub stress is
         # more than 10 % below the minimum margin's allowance (then omega is about 5 %
         # or more below omega_hi, s_b ~ omega^2); omega_hi and its rate (a root solve of
@@ -459,7 +494,11 @@ class SpinController(pg.SpinDecay):
             e_b = w_hi - omega
             v_b = kp * e_b + zb + i_eff * dw_hi + base
         conflict = v_d > v_b
-        if conflict or v_d > 0.0:  # the coning limit wins a conflict
+        if self._held == "idle" and not conflict and v_b >= 0.0:
+            # the drive loop held idle until the runner locates its switch-on
+            # (_DriveModes): the idle law continued smoothly past v_d = 0
+            raw, binding = 0.0, None
+        elif conflict or v_d > 0.0:  # the coning limit wins a conflict
             raw, binding = v_d, "drive"
         elif v_b < 0.0:
             raw, binding = v_b, "brake"
@@ -507,6 +546,15 @@ class SpinController(pg.SpinDecay):
         # actuator's own rate limit (or the vanes' stream limit) binding a demand
         sat = sat_pi or (sat_act and dem != 0.0)
         return [w_dot] + list(ra) + [dzd, dzb, abs(t_act), 1.0 if sat else 0.0]
+
+    def drive_output(self, system, t, x):
+        """The drive loop's output v_d (N m) at (t, x) of ``system`` (None in program mode).
+
+        The torque the coning loop asks for (PI term, feedforward and friction): the
+        loop binds where v_d > 0, so v_d = 0 is its switching surface.
+        """
+        system.evaluate(t, x)
+        return self._last_v_d if self.mode == "constraint" else None
 
     def angular_momentum(self, beta, omega, xa):
         """Rotor angular momentum H = (I J(beta) + m_rim R^2) omega (kg m^2/s)."""
@@ -806,8 +854,71 @@ def run_closed_loop(case, actuator, *, mode="constraint", omega0=None, rotor=Non
     system = closed_loop_system(case, actuator, mode=mode, omega0=omega0, rotor=rotor,
                                 friction=friction, hold_trajectory=hold_trajectory,
                                 controller_class=controller_class, **controller_options)
-    rows, sol, kind, reason = runner._integrate(case, system, progress)
+    modes = _DriveModes(system) if system.program.hold_drive_modes else None
+    try:
+        rows, sol, kind, reason = runner._integrate(case, system, progress, switching=modes)
+    finally:
+        if modes is not None:
+            modes.close()
     return _closed_loop_result(case, system, rows, sol, kind, reason)
+
+
+class _DriveModes:
+    """The drive loop's switch-on as a located discrete event (``runner._integrate``'s hook).
+
+    In constraint mode the drive loop binds where its output v_d > 0: at the switch-on
+    the actuator's target (and the integrator's rate) has a kink, which DOP853 stepping
+    across pays for with a cascade of rejected steps (~200 right-hand sides at the Fig 19
+    motor's switch-on, steps down to 2e-4 s).  Here the idle mode is held until then:
+    its law (no drive torque) is continued smoothly past v_d = 0, the runner locates the
+    crossing on the dense output (brentq to round-off), and restarts the integration
+    there with the law choosing at each evaluation again, as before (and the runner's
+    stiff method stepping the driven lag).  The law is unchanged: up to the crossing
+    the held mode is the one :meth:`SpinController.demand` chooses.  (The brake loop
+    binding or in conflict overrides the held mode, as it overrides idling.)  As for
+    the limit events, the guard is sampled at each step's end and every 0.5 s inside
+    it: a touch of v_d above 0 and back within one such interval would not be seen.
+
+    Measured and not kept: holding both modes through the loop's whole action (its
+    switch-off located too).  The guard costs two evaluations of the rates per
+    accepted step, and the stiff phase's LSODA takes some 200 short steps: about 800
+    evaluations for a cascade of about 300 (motor), and for the vanes, whose lag is
+    stepped by LSODA all along (1500 steps), 3300 for 80; so the modes are held only
+    while DOP853 steps the idle loop (``hold_drive_modes``: actuators that rest).
+    """
+
+    def __init__(self, system):
+        self.system = system
+        self.ctl = system.program
+        self.switched_on = None  # the located switch-on time (s)
+
+    def start(self, t, x):
+        """Hold the idle mode if the loop idles at (t, x); the guard of its switch-on."""
+        ctl = self.ctl
+        ctl._held = None
+        v_d = ctl.drive_output(self.system, t, x)
+        if v_d is None or v_d > 0.0:
+            return None
+        ctl._held = "idle"
+        return self._guard, +1
+
+    def _guard(self, t, x):
+        # v_d on the dense output; a point outside the models' range (where the runner
+        # ends the run with its own reason) counts as idle, so it cannot fake a switch-on
+        try:
+            return self.ctl.drive_output(self.system, t, x)
+        except LeftModelRange:
+            return -1.0
+
+    def switch(self, t, x):
+        """The drive loop switches on at (t, x): the law chooses again from here."""
+        self.ctl._held = None
+        self.switched_on = t
+        return None
+
+    def close(self):
+        """After the run: the law chooses at each evaluation again."""
+        self.ctl._held = None
 
 
 def closed_loop_system(case, actuator, *, mode="constraint", omega0=None, rotor=None,
