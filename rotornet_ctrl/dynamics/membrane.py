@@ -163,6 +163,34 @@ def _Ry(a):
     return np.array([[c, z, s], [z, o, z], [-s, z, c]])
 
 
+def _Rx_d(a):
+    """d R_x / da."""
+    c, s = np.cos(a), np.sin(a)
+    z = np.zeros_like(c)
+    return np.array([[z, z, z], [z, -s, -c], [z, c, -s]])
+
+
+def _Rx_dd(a):
+    """d^2 R_x / da^2."""
+    c, s = np.cos(a), np.sin(a)
+    z = np.zeros_like(c)
+    return np.array([[z, z, z], [z, -c, s], [z, -s, -c]])
+
+
+def _Ry_d(a):
+    """d R_y / da."""
+    c, s = np.cos(a), np.sin(a)
+    z = np.zeros_like(c)
+    return np.array([[-s, z, c], [z, z, z], [-c, z, -s]])
+
+
+def _Ry_dd(a):
+    """d^2 R_y / da^2."""
+    c, s = np.cos(a), np.sin(a)
+    z = np.zeros_like(c)
+    return np.array([[-c, z, -s], [z, z, z], [s, z, -c]])
+
+
 def _frames(q, nb, h):
     """Hub rotation, hub centre and payload cg for coordinates q (nb per plane)."""
     RP = _Ry(q[1]) @ _Rx(-q[nb + 1])
@@ -172,45 +200,284 @@ def _frames(q, nb, h):
     return RH, hub
 
 
-class _MembraneKinematics:
-    """Net material points: the reference membrane plus retained shapes, in the hub frame."""
+#: The frame angles' coordinates (index into one plane's block): RP = A B and
+#: RH = A B C D with A = R_y(alpha_x), B = R_x(-alpha_y), C = R_y(gamma_x),
+#: D = R_x(-gamma_y) (:func:`_frames`).
+def _angle_indices(nb):
+    return (1, nb + 1, 2, nb + 2)
+
+
+def _frame_factors(q, nb):
+    """(F, dF/dtheta, d^2F/dtheta^2) of the frames' four elementary rotations A, B, C, D."""
+    t = [q[i] for i in _angle_indices(nb)]
+    return ((_Ry(t[0]), _Ry_d(t[0]), _Ry_dd(t[0])),
+            (_Rx(-t[1]), -_Rx_d(-t[1]), _Rx_dd(-t[1])),
+            (_Ry(t[2]), _Ry_d(t[2]), _Ry_dd(t[2])),
+            (_Rx(-t[3]), -_Rx_d(-t[3]), _Rx_dd(-t[3])))
+
+
+def _jet(factor, rate):
+    """Value, first and second derivative along a path on which the angle moves at ``rate``."""
+    return factor[0], factor[1] * rate, factor[2] * (rate * rate)
+
+
+def _jet_mul(x, y):
+    """Product rule to second order for matrix-valued jets (value, d, d^2)."""
+    return (x[0] @ y[0], x[1] @ y[0] + x[0] @ y[1],
+            x[2] @ y[0] + 2.0 * (x[1] @ y[1]) + x[0] @ y[2])
+
+
+def _hub_jacobian(q, nb, act):
+    """(Jh0, Jh1, RH): the hub centre's Jacobian ``Jh0 + h Jh1`` (3, len(act)) and RH.
+
+    The hub centre is ``cg + h RP e_z``: exact; the cg moves with x_p, y_p, the hub
+    centre also with the payload tilt, nothing else moves it.
+    """
+    A, B, C, D = _frame_factors(q, nb)
+    RP = A[0] @ B[0]
+    RH = RP @ C[0] @ D[0]
+    dtype = np.result_type(q, float)
+    J0 = np.zeros((3, len(act)), dtype)
+    J1 = np.zeros((3, len(act)), dtype)
+    for c, i in enumerate(act):
+        if i == 0:
+            J0[0, c] = 1.0
+        elif i == nb:
+            J0[1, c] = 1.0
+        elif i == 1:
+            J1[:, c] = (A[1] @ B[0])[:, 2]
+        elif i == nb + 1:
+            J1[:, c] = (A[0] @ B[1])[:, 2]
+    return J0, J1, RH
+
+
+def _is_complex(A):
+    # a small complex factor with zero imaginary part is taken as real (the complex
+    # step perturbs one coordinate: most factors stay real)
+    return np.iscomplexobj(A) and (A.size > 64 or bool(np.any(A.imag)))
+
+
+def _cplx(re, im):
+    out = np.empty(np.shape(re), complex)
+    out.real = re
+    out.imag = im
+    return out
+
+
+def _mm(A, B):
+    """A @ B in real arithmetic (complex operands split into real and imaginary parts).
+
+    The complex step makes some factors complex while most fields are real: real
+    products on contiguous data are several times faster than numpy's complex
+    product (which also converts a real operand).
+    """
+    ac, bc = _is_complex(A), _is_complex(B)
+    A = A if ac else np.real(A)
+    B = B if bc else np.real(B)
+    if bc and B.ndim >= 2:
+        # B as interleaved (re, im) columns: one real product per part of A
+        Bv = np.ascontiguousarray(B).view(np.float64)
+        r = (np.ascontiguousarray(A.real) @ Bv).view(complex)
+        if ac:
+            r = r + 1j * (np.ascontiguousarray(A.imag) @ Bv).view(complex)
+        return r
+    if bc:
+        if ac:
+            return _cplx(A.real @ B.real - A.imag @ B.imag, A.real @ B.imag + A.imag @ B.real)
+        return _cplx(A @ B.real, A @ B.imag)
+    if ac:
+        return _cplx(A.real @ B, A.imag @ B)
+    return A @ B
+
+
+def _rot(R, X):
+    """R X over the first axis of X (a 3x3 rotation on a field of vectors)."""
+    return _mm(R, X.reshape(3, -1)).reshape(X.shape)
+
+
+def _combine(c, L):
+    """sum_k c_k L[:, k] of a shape field L (3, ns, G, P), as (3, G, P)."""
+    ns = L.shape[1]
+    flat = np.moveaxis(L, 1, 0).reshape(ns, -1)
+    return _mm(c, flat).reshape((3,) + L.shape[2:])
+
+
+class _FiniteDifferenceJets:
+    """Kinematic derivatives by 4th-order central differences of the positions.
+
+    The generic route (any kinematics with ``pos_mass``, ``pos_area`` and
+    ``pos_area_xi``): truncation ~step^4, rounding ~eps/step for the Jacobians and
+    ~eps/step^2 for the acceleration (steps ``_H1``, ``_H2``).  The rigid-generator
+    reduction uses it; the membrane has exact derivatives
+    (:meth:`_MembraneKinematics.jets`) and its tests compare the two.
+    """
+
+    def jets(self, q, qd, psi, act):
+        """Return the kinematics at (q, psi) as :meth:`_MembraneKinematics.jets` does.
+
+        The positions are linear in the cg height h (only the hub centre ``h RP e_z``
+        depends on it): the h-coefficients are the differences of h = 1 and h = 0.
+        """
+        E = np.eye(len(q))
+        vals = []
+        for h in (0.0, 1.0):
+            pm = lambda qq, ps, h=h: self.pos_mass(qq, ps, h)  # noqa: E731
+            pa = lambda qq, ps, h=h: self.pos_area(qq, ps, h)  # noqa: E731
+            J = np.stack([_fd1(lambda qq: pm(qq, psi), q, E[i], _H1) for i in act], -1)
+            acc = _fd2(lambda tau: pm(q + tau * qd, psi + tau), _H2)
+            Ja = J if self.area_is_mass else np.stack(
+                [_fd1(lambda qq: pa(qq, psi), q, E[i], _H1) for i in act], -1)
+            vals.append((J, acc, Ja))
+        (J0, a0, Ja0), (Jp, ap, Jap) = vals
+        r_x = self.pos_area_xi(q, psi, 0.0)
+        r_p = _fd1(lambda pv: self.pos_area(q, pv, 0.0), psi, 1.0, _H1)
+        return (J0, Jp - J0), (a0, ap - a0), (Ja0, Jap - Ja0), r_x, r_p
+
+
+class _MembraneKinematics(_FiniteDifferenceJets):
+    """Net material points: the reference membrane plus retained shapes, in the hub frame.
+
+    The local field (hub frame) at azimuth psi is ``L_0(psi) + sum_k a_k L_a,k(psi) +
+    b_k L_b,k(psi)``: linear in the shape amplitudes, and each term a trigonometric
+    polynomial in psi (the harmonic-n field turned to Cartesian axes):
+
+    * ``L_0 = (r cos psi, r sin psi, -z)``;
+    * ``L_a = (A+ cos (n+1)psi + A- cos (n-1)psi, A+ sin (n+1)psi - A- sin (n-1)psi,
+      -W cos n psi)``, ``A+- = (U -+ V)/2``;
+    * ``L_b = (A+ sin (n+1)psi + A- sin (n-1)psi, -A+ cos (n+1)psi + A- cos (n-1)psi,
+      -W sin n psi)``
+
+    (from ``u_r = U cos n psi, u_psi = -V sin n psi, u_z = -W cos n psi`` for a_k and
+    the field turned by pi/(2n) for b_k).  Their psi-derivatives are therefore exact
+    (``d^j cos m psi = m^j cos(m psi + j pi/2)``), and the frames are products of
+    elementary rotations with exact angle derivatives: :meth:`jets` gives the
+    Jacobians, the acceleration along the motion and the tangents in closed form.
+    """
+
+    area_is_mass = True
 
     def __init__(self, pts, n_shapes, harmonic=1):
         self.p = pts
         self.ns = n_shapes
         self.nb = 3 + n_shapes
         self.n = harmonic
+        self._field_cache = {}
 
-    def _local(self, q, psi, deriv):
-        p, ns, nb = self.p, self.ns, self.nb
-        a = q[3:3 + ns]
-        b = q[nb + 3:nb + 3 + ns]
-        cp, sp = np.cos(psi), np.sin(psi)        # psi: (P,) broadcast against (G,)
-        cn, sn = np.cos(self.n * psi), np.sin(self.n * psi)   # the field's harmonic
-        key = "d" if deriv else ""
-        U, V, W = p[key + "U"], p[key + "V"], p[key + "W"]      # (ns, G)
-        ca = np.einsum("k,kg->g", a, U)[:, None]
-        cb = np.einsum("k,kg->g", b, U)[:, None]
-        va = np.einsum("k,kg->g", a, V)[:, None]
-        vb = np.einsum("k,kg->g", b, V)[:, None]
-        wa = np.einsum("k,kg->g", a, W)[:, None]
-        wb = np.einsum("k,kg->g", b, W)[:, None]
-        ur = p[key + "r"][:, None] + ca * cn + cb * sn
-        up = -va * sn + vb * cn
-        uz = -p[key + "z"][:, None] - wa * cn - wb * sn
-        return np.array([ur * cp - up * sp, ur * sp + up * cp, uz + 0.0 * cp])
+    def _fields(self, psi, deriv):
+        """[(L_0, L_a, L_b)^(j) for j = 0, 1, 2]: psi-derivatives of the field terms."""
+        psi = np.asarray(psi, float)
+        key = (bool(deriv), psi.tobytes())
+        if key in self._field_cache:
+            return self._field_cache[key]
+        p, n = self.p, self.n
+        d = "d" if deriv else ""
+        r, z = p[d + "r"][:, None], p[d + "z"][:, None]                    # (G, 1)
+        U, V, W = (p[d + c][:, :, None] for c in "UVW")                      # (ns, G, 1)
+        ap, am = 0.5 * (U - V), 0.5 * (U + V)
+
+        def cs(m, j):
+            ph = m * psi + 0.5 * j * np.pi
+            return float(m) ** j * np.cos(ph), float(m) ** j * np.sin(ph)
+
+        out = []
+        for j in range(3):
+            c1, s1 = cs(1, j)
+            cp_, sp_ = cs(n + 1, j)
+            cm_, sm_ = cs(n - 1, j)
+            cn_, sn_ = cs(n, j)
+            zz = -z if j == 0 else 0.0 * z
+            L0 = np.array([r * c1, r * s1, zz + 0.0 * c1])
+            La = np.array([ap * cp_ + am * cm_, ap * sp_ - am * sm_, -W * cn_])
+            Lb = np.array([ap * sp_ + am * sm_, -ap * cp_ + am * cm_, -W * sn_])
+            out.append((L0, La, Lb))
+        self._field_cache[key] = out
+        return out
+
+    def _local(self, q, psi, deriv, j=0):
+        nb, ns = self.nb, self.ns
+        L0, La, Lb = self._fields(psi, deriv)[j]
+        return L0 + _combine(q[3:3 + ns], La) + _combine(q[nb + 3:nb + 3 + ns], Lb)
 
     def pos(self, q, psi, h):
         RH, hub = _frames(q, self.nb, h)
-        loc = self._local(q, psi, False)
-        return hub[:, None, None] + np.einsum("ij,j...->i...", RH, loc)
+        return hub[:, None, None] + _rot(RH, self._local(q, psi, False))
 
     def pos_xi(self, q, psi, h):
         RH, _ = _frames(q, self.nb, h)
-        return np.einsum("ij,j...->i...", RH, self._local(q, psi, True))
+        return _rot(RH, self._local(q, psi, True))
+
+    # the finite-difference route's names (the accuracy tests compare the two)
+    def pos_mass(self, q, psi, h):
+        return self.pos(q, psi, h)
+
+    pos_area = pos_mass
+
+    def pos_area_xi(self, q, psi, h):
+        return self.pos_xi(q, psi, h)
+
+    def jets(self, q, qd, psi, act):
+        """Exact kinematics at (q, psi): ``(J, acc, J_area, r_xi, r_psi)``.
+
+        ``J = (J0, J1)``: the mass points' Jacobian ``J0 + h J1`` (h the cg height;
+        the positions are linear in h, only the hub centre ``h RP e_z`` depends on
+        it), ``J[..., c]`` = d pos / d q_act[c], shape (3, G, P, len(act)) (J1
+        broadcastable); ``acc = (a0, a1)``: the second derivative of the position
+        along q + tau qd, psi + tau (unit spin), ``a0 + h a1``; ``J_area``: the
+        pressure points' Jacobian (the mass points'); ``r_xi``, ``r_psi``: the
+        tangents along the fibre and the azimuth (independent of h).  Analytic in q
+        (complex q allowed: the complex step of :func:`_linearise` differentiates
+        through it).
+        """
+        nb, ns = self.nb, self.ns
+        A, B, C, D = _frame_factors(q, nb)
+        RP = A[0] @ B[0]
+        CD = C[0] @ D[0]
+        RH = RP @ CD
+        f = self._fields(psi, False)
+        a, b = q[3:3 + ns], q[nb + 3:nb + 3 + ns]
+
+        def shapes(j, x, y):
+            return _combine(x, f[j][1]) + _combine(y, f[j][2])
+
+        loc = [f[j][0] + shapes(j, a, b) for j in range(3)]
+        cols = {}
+        dtype = np.result_type(q, float)
+        for i, axis in ((0, 0), (nb, 1)):
+            e = np.zeros((3,) + loc[0].shape[1:], dtype)
+            e[axis] = 1.0
+            cols[i] = e
+        dRP1 = A[1] @ B[0]
+        dRP2 = A[0] @ B[1]
+        cols[1] = _rot(dRP1 @ CD, loc[0])
+        cols[nb + 1] = _rot(dRP2 @ CD, loc[0])
+        cols[2] = _rot(RP @ C[1] @ D[0], loc[0])
+        cols[nb + 2] = _rot(RP @ C[0] @ D[1], loc[0])
+        Sa = _rot(RH, f[0][1])                                          # (3, ns, G, P)
+        Sb = _rot(RH, f[0][2])
+        for k in range(ns):
+            cols[3 + k] = Sa[:, k]
+            cols[nb + 3 + k] = Sb[:, k]
+        J0 = np.stack([cols[i] for i in act], -1)
+        J1 = np.zeros((3, 1, 1, len(act)), J0.dtype)      # d J / d h: the hub centre's tilt
+        for i, dRP in ((1, dRP1), (nb + 1, dRP2)):
+            if i in act:
+                J1[:, 0, 0, act.index(i)] = dRP[:, 2]
+        # along the motion q + tau qd, psi + tau: the frames' jets and the field's
+        ang = _angle_indices(nb)
+        jA, jB, jC, jD = (_jet(F, qd[i]) for F, i in zip((A, B, C, D), ang, strict=True))
+        jRP = _jet_mul(jA, jB)
+        jRH = _jet_mul(_jet_mul(jRP, jC), jD)
+        da, db = qd[3:3 + ns], qd[nb + 3:nb + 3 + ns]
+        loc1 = loc[1] + shapes(0, da, db)
+        loc2 = loc[2] + 2.0 * shapes(1, da, db)
+        acc0 = _rot(jRH[2], loc[0]) + 2.0 * _rot(jRH[1], loc1) + _rot(jRH[0], loc2)
+        acc1 = jRP[2][:, 2][:, None, None]
+        r_x = _rot(RH, self._local(q, psi, True))
+        r_p = _rot(RH, loc[1])
+        return (J0, J1), (acc0, acc1), (J0, J1), r_x, r_p
 
 
-class _RigidGeneratorKinematics:
+class _RigidGeneratorKinematics(_FiniteDifferenceJets):
     """The 8-DOF model's net: rigid generators, exact rotations (the reduction check).
 
     Mass points: two per generator at s = s_bar +- sigma with half the mass each,
@@ -218,8 +485,11 @@ class _RigidGeneratorKinematics:
     generators' kinetic energy and deceleration work contain); the pressure acts
     on the Gauss-Legendre points of [0, L] (exact for the area moments A0..A3).
     ``kappa`` 1: the rigid tilt (lead-lag turn sin(beta)(eta_x sin psi - eta_y cos psi)
-    about the steady cone normal); 0: flap only.
+    about the steady cone normal); 0: flap only.  Derivatives by finite differences
+    (:class:`_FiniteDifferenceJets`).
     """
+
+    area_is_mass = False
 
     def __init__(self, b, beta, L, Mn, kappa):
         self.b, self.beta, self.kappa = b, beta, kappa
@@ -262,6 +532,15 @@ class _RigidGeneratorKinematics:
         _, g = self._gen(q, psi, s)
         return np.einsum("ij,j...->i...", RH, g)
 
+    def pos_mass(self, q, psi, h):
+        return self.pos_at(q, psi, h, self.s_mass)
+
+    def pos_area(self, q, psi, h):
+        return self.pos_at(q, psi, h, self.s_area)
+
+    def pos_area_xi(self, q, psi, h):
+        return self.pos_xi_at(q, psi, h, self.s_area)
+
 
 # ---------------------------------------------------------------------------
 # Generalised forces by origin and their linearisation
@@ -277,48 +556,60 @@ def _fd2(fun, h):
     return (-fun(2 * h) + 16 * fun(h) - 30 * fun(0.0) + 16 * fun(-h) - fun(-2 * h)) / (12 * h * h)
 
 
-def _net_forces(kin, x, h, psi, mass, area, pressure_model, p_ref, cap, active=None):
+def _wdot(w, y, X):
+    """sum over (i, g, p) of w[g, p] y[i, g, p] X[i, g, p, a] (y, X broadcastable)."""
+    wy = np.broadcast_to(w * y, (3,) + w.shape)
+    if X.shape[1:3] == (1, 1):
+        return _mm(wy.sum(axis=(1, 2)), X[:, 0, 0, :])
+    return _mm(wy.reshape(-1), X.reshape(-1, X.shape[-1]))
+
+
+def _net_forces(kin, x, psi, wm, wa, pressure_model, p_ref, cap, active=None):
     """Generalised forces of the net (and hub cap) by origin at unit parameters.
 
+    Each as its coefficients ``(c0, c1, c2)`` of ``c0 + c1 h + c2 h^2`` in the cg
+    height h (array (3, len(active))): the kinematics are linear in h
+    (``kin.jets``), the forces' linear parts therefore at most quadratic.
     Omega = 1 (inertial part: Omega^0 terms vanish at q'' = 0, so the q' part is
     the gyroscopic matrix and the q part the centrifugal one), qbar = 1 and u = 1
     (aero: the qbar and qbar/u parts separate, the (velocity)^2 part is second
-    order), a_d = 1 (deceleration field).  ``mass``/``area``: (pos, pos_xi, weight)
-    callables for the mass and pressure point sets (weights (G, P)).
+    order), a_d = 1 (deceleration field).  ``kin.jets`` gives the kinematics at
+    (q, psi) (mass point Jacobians and acceleration, pressure point Jacobians and
+    tangents); ``wm``/``wa``: the weights (G, P) of the mass and pressure points.
     """
     n = len(x) // 2
     q, qd = x[:n], x[n:]
-    E = np.eye(n)
-    act = range(n) if active is None else active
-    ez = np.array([0.0, 0.0, 1.0])
+    act = list(range(n)) if active is None else list(active)
+    ez = np.array([0.0, 0.0, 1.0])[:, None, None]
     out = {}
-    pos_m, _, wm = mass
-    # Jacobian columns of the active coordinates (the generalised forces on them)
-    J = np.stack([_fd1(lambda qq: pos_m(qq, psi), q, E[i], _H1) for i in act], -1)
-    acc = _fd2(lambda tau: pos_m(q + tau * qd, psi + tau), _H2)
-    out["inertia"] = -np.einsum("gp,igpa,igp->a", wm, J, acc)
-    out["decel"] = np.einsum("gp,igpa,i->a", wm, J, ez)
-    pos_a, pos_axi, wa = area
-    Ja = J if pos_a is pos_m else np.stack(
-        [_fd1(lambda qq: pos_a(qq, psi), q, E[i], _H1) for i in act], -1)
-    r_x = pos_axi(q, psi)
-    r_p = _fd1(lambda pv: pos_a(q, pv), psi, 1.0, _H1)
+    (J0, J1), (a0, a1), (Ja0, Ja1), r_x, r_p = kin.jets(q, qd, psi, act)
+    out["inertia"] = -np.array([_wdot(wm, a0, J0), _wdot(wm, a0, J1) + _wdot(wm, a1, J0),
+                                _wdot(wm, a1, J1)])
+    zero = np.zeros(len(act))
+    out["decel"] = np.array([_wdot(wm, ez, J0), _wdot(wm, ez, J1), zero])
     Nv = np.cross(r_x, r_p, axis=0)
     if pressure_model == "newtonian":
         # held coordinates have zero rates (the complex step moves only active ones)
-        vel = np.einsum("igpa,a->igp", Ja, qd[list(act)]) + r_p
-        Vr = -ez[:, None, None] - vel
-        Vn = np.einsum("igp,igp->gp", Vr, Nv)
-        NN = np.einsum("igp,igp->gp", Nv, Nv)
-        f = -2.0 * Vn**2 / NN * Nv          # rho u^2 = 2 qbar
+        qa = qd[act]
+        vel0 = _mm(Ja0, qa) + r_p
+        vel1 = _mm(Ja1, qa)                        # the h part of the velocity
+        NN = np.sum(Nv * Nv, axis=0)
+        Vn0 = np.sum((-ez - vel0) * Nv, axis=0)
+        Vn1 = -np.sum(vel1 * Nv, axis=0)
+        # p = rho (V.n)^2 with rho u^2 = 2 qbar: f = -2 Vn^2 / NN Nv, Vn = Vn0 + h Vn1
+        f0 = -2.0 * Vn0**2 / NN * Nv
+        f1 = -4.0 * Vn0 * Vn1 / NN * Nv
+        f2 = -2.0 * Vn1**2 / NN * Nv
+        # (the h^3 term Ja1 f2 is second order in the rates: no linear part)
+        out["aero"] = np.array([_wdot(wa, f0, Ja0), _wdot(wa, f1, Ja0) + _wdot(wa, f0, Ja1),
+                                _wdot(wa, f2, Ja0) + _wdot(wa, f1, Ja1)])
     else:
         f = -p_ref[:, None] * Nv            # fixed magnitude per unit current area
-    out["aero"] = np.einsum("gp,igpa,igp->a", wa, Ja, f)
+        out["aero"] = np.array([_wdot(wa, f, Ja0), _wdot(wa, f, Ja1), zero])
     if cap:
-        RH, hub = _frames(q, kin.nb, h)
-        Jh = np.stack([_fd1(lambda qq: _frames(qq, kin.nb, h)[1], q, E[i], _H1)
-                       for i in act], -1)
-        out["cap"] = Jh.T @ (-cap * RH[:, 2])
+        Jh0, Jh1, RH = _hub_jacobian(q, kin.nb, act)
+        F = -cap * RH[:, 2]
+        out["cap"] = np.array([_mm(F, Jh0), _mm(F, Jh1), zero])
     return out
 
 
@@ -334,48 +625,57 @@ def _complex_step(fun, n2, cols_wanted=None):
     return {k: np.stack(c, -1) for k, c in cols.items()}
 
 
-def _linearise(kin, h, psi, mass, area, pressure_model, p_ref, cap, active=None,
-               two_plane=True):
-    """Unit matrices {M, G, K_cf, K_decel, K_aero, D_aero, K_cap} at cg height h.
+def _linearise(kin, psi, wm, wa, pressure_model, p_ref, cap, active=None, two_plane=True):
+    """Unit matrices {M, G, K_cf, K_decel, K_aero, D_aero, K_cap} as polynomials in h.
 
-    ``active``: the coordinates linearised (the rest held, rows and columns zero);
-    all by default.  ``two_plane``: linearise along the plane-x coordinates only and
-    fill the plane-y columns from the two-plane form ``[[P, -Q], [Q, P]]`` (the
-    axisymmetric vehicle: a turn of the whole state by 90 deg about the axis maps
-    x to y and y to -x); ``False`` linearises every column (to verify the form).
+    Each part as an array (3, n, n) of its coefficients ``c0 + c1 h + c2 h^2`` in the
+    cg height h (exact: the kinematics are linear in h).  The forces are
+    differentiated in (q, q') by complex step (exact to rounding for forces analytic
+    in them) through ``kin.jets``: exact kinematic derivatives for the membrane,
+    finite differences for the rigid generators.  ``active``: the coordinates
+    linearised (the rest held, rows and columns zero); all by default.
+    ``two_plane``: linearise along the plane-x coordinates only and fill the plane-y
+    columns from the two-plane form ``[[P, -Q], [Q, P]]`` (the axisymmetric vehicle: a
+    turn of the whole state by 90 deg about the axis maps x to y and y to -x);
+    ``False`` linearises every column (to verify the form).
     """
     n = 2 * kin.nb
     nb = kin.nb
     act = list(range(n)) if active is None else list(active)
-    pos_m, _, wm = mass
-    E = np.eye(n)
-    J = np.stack([_fd1(lambda qq: pos_m(qq, psi), np.zeros(n), E[i], _H1) for i in act], -1)
-    Ma = np.einsum("gp,igpa,igpb->ab", wm, J, J)
+    z = np.zeros(n)
+    J0, J1 = kin.jets(z, z, psi, act)[0]
+    J1 = np.broadcast_to(J1, J0.shape)
     cols = [i for i in act if i < nb] if two_plane else act
-    jac = _complex_step(lambda x: _net_forces(kin, x, h, psi, mass, area, pressure_model,
+    jac = _complex_step(lambda x: _net_forces(kin, x, psi, wm, wa, pressure_model,
                                               p_ref, cap, act), 2 * n,
                         cols + [n + i for i in cols])
     nc = len(cols)
 
+    def gram(X, Y):
+        Xf, Yf = X.reshape(-1, X.shape[-1]), Y.reshape(-1, Y.shape[-1])
+        return (np.broadcast_to(wm, X.shape[:3]).reshape(-1)[:, None] * Xf).T @ Yf
+
     def full(A):
-        # A: rows over act, columns over cols
-        out = np.zeros((n, n))
-        out[np.ix_(act, cols)] = A
+        # A: (3, rows over act, columns over cols)
+        out = np.zeros((3, n, n))
+        out[np.ix_(range(3), act, cols)] = A
         if two_plane:
-            P, Q = out[:nb, :nb], out[nb:, :nb]
-            out[:nb, nb:] = -Q
-            out[nb:, nb:] = P
+            P, Q = out[:, :nb, :nb], out[:, nb:, :nb]
+            out[:, :nb, nb:] = -Q
+            out[:, nb:, nb:] = P
         return out
 
-    Mf = np.zeros((n, n))
-    Mf[np.ix_(act, act)] = 0.5 * (Ma + Ma.T)
+    M01 = gram(J0, J1)
+    Ma = np.array([gram(J0, J0), M01 + M01.T, gram(J1, J1)])
+    Mf = np.zeros((3, n, n))
+    Mf[np.ix_(range(3), act, act)] = 0.5 * (Ma + np.swapaxes(Ma, 1, 2))
     out = {"M": Mf}
-    out["G"] = full(-jac["inertia"][:, nc:])
-    out["K_cf"] = full(-jac["inertia"][:, :nc])
-    out["K_decel"] = full(-jac["decel"][:, :nc])
-    out["K_aero"] = full(-jac["aero"][:, :nc])
-    out["D_aero"] = full(-jac["aero"][:, nc:])
-    out["K_cap"] = full(-jac["cap"][:, :nc]) if "cap" in jac else np.zeros((n, n))
+    out["G"] = full(-jac["inertia"][..., nc:])
+    out["K_cf"] = full(-jac["inertia"][..., :nc])
+    out["K_decel"] = full(-jac["decel"][..., :nc])
+    out["K_aero"] = full(-jac["aero"][..., :nc])
+    out["D_aero"] = full(-jac["aero"][..., nc:])
+    out["K_cap"] = full(-jac["cap"][..., :nc]) if "cap" in jac else np.zeros((3, n, n))
     return out
 
 
@@ -556,25 +856,13 @@ def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_az
     p_ref = 2.0 * np.cos(pts["beta"]) ** 2
     # static axial Newtonian force of net and tabs at qbar = 1, R = 1 (check against C_D)
     q0 = np.zeros(2 * kin.nb)
-    r_x = kin.pos_xi(q0, psi, 0.0)
-    r_p = _fd1(lambda pv: kin.pos(q0, pv, 0.0), psi, 1.0, _H1)
+    _, _, _, r_x, r_p = kin.jets(q0, q0, psi, [0])
     Nv = np.cross(r_x, r_p, axis=0)
     axial = float(np.sum(wa * 2.0 * Nv[2] ** 2 / np.sum(Nv * Nv, axis=0) * Nv[2]))
-    vals = []
-    for hh in ((0.0,) if held_only else (-1.0, 0.0, 1.0)):
-        mass = (lambda qq, ps, hh=hh: kin.pos(qq, ps, hh), None, wm)
-        area = (mass[0], lambda qq, ps, hh=hh: kin.pos_xi(qq, ps, hh), wa)
-        active = ([i for i in range(2 * kin.nb) if i % kin.nb >= 3] if held_only else None)
-        vals.append(_linearise(kin, hh, psi, mass, area, pressure_model, p_ref,
-                               math.pi * cap_cd, active, two_plane))
-    polys = {}
-    for k in vals[0]:
-        if held_only:
-            f0_ = vals[0][k]
-            polys[k] = np.array([f0_, 0 * f0_, 0 * f0_])
-        else:
-            fm, f0_, fp = (vv[k] for vv in vals)
-            polys[k] = np.array([f0_, 0.5 * (fp - fm), 0.5 * (fp + fm) - f0_])
+    active = ([i for i in range(2 * kin.nb) if i % kin.nb >= 3] if held_only else None)
+    # held hub: the h coefficients vanish (only the payload tilt moves the hub centre)
+    polys = _linearise(kin, psi, wm, wa, pressure_model, p_ref, math.pi * cap_cd, active,
+                       two_plane)
     nb = kin.nb
     Kst = np.zeros((2 * nb, 2 * nb))
     Kst[3:nb, 3:nb] = Kmodal
@@ -1082,10 +1370,8 @@ def rigid_generator_matrices(cond, n_azimuth=DEFAULT_N_AZIMUTH):
     h = a["h"]
     wm = kin.m_mass[:, None] * np.full(n_azimuth, 1.0 / n_azimuth)[None, :]
     wa = kin.w_area[:, None] * np.full(n_azimuth, 2 * np.pi / n_azimuth)[None, :]
-    mass = (lambda qq, ps: kin.pos_at(qq, ps, h, kin.s_mass), None, wm)
-    area = (lambda qq, ps: kin.pos_at(qq, ps, h, kin.s_area),
-            lambda qq, ps: kin.pos_xi_at(qq, ps, h, kin.s_area), wa)
-    un = _linearise(kin, h, psi, mass, area, "newtonian", None, 0.0, two_plane=False)
+    un = {k: c[0] + c[1] * h + c[2] * h * h for k, c in
+          _linearise(kin, psi, wm, wa, "newtonian", None, 0.0, two_plane=False).items()}
     Om, qbar, u, a_d = a["Omega"], a["qbar"], a["u"], a["a_d"]
     zero = {k: 0.0 for k in ("Mn0", "Mn1", "Mn2", "A0", "A1", "A2", "A3")}
     g = dict(zip(gen.MATRICES, gen.linear_matrices(*[np.asarray({**a, **zero}[k], float)
