@@ -644,7 +644,6 @@ def _linearise(kin, psi, wm, wa, pressure_model, p_ref, cap, active=None, two_pl
     act = list(range(n)) if active is None else list(active)
     z = np.zeros(n)
     J0, J1 = kin.jets(z, z, psi, act)[0]
-    J1 = np.broadcast_to(J1, J0.shape)
     cols = [i for i in act if i < nb] if two_plane else act
     jac = _complex_step(lambda x: _net_forces(kin, x, psi, wm, wa, pressure_model,
                                               p_ref, cap, act), 2 * n,
@@ -652,8 +651,11 @@ def _linearise(kin, psi, wm, wa, pressure_model, p_ref, cap, active=None, two_pl
     nc = len(cols)
 
     def gram(X, Y):
-        Xf, Yf = X.reshape(-1, X.shape[-1]), Y.reshape(-1, Y.shape[-1])
-        return (np.broadcast_to(wm, X.shape[:3]).reshape(-1)[:, None] * Xf).T @ Yf
+        # sum over the mass points of w X^T Y (Y may be constant over them)
+        if Y.shape[1:3] == (1, 1):
+            return np.einsum("igpa,ib->ab", wm[None, :, :, None] * X, Y[:, 0, 0, :])
+        return np.einsum("na,nb->ab", (wm[None, :, :, None] * X).reshape(-1, X.shape[-1]),
+                         Y.reshape(-1, Y.shape[-1]))
 
     def full(A):
         # A: (3, rows over act, columns over cols)
@@ -666,7 +668,8 @@ def _linearise(kin, psi, wm, wa, pressure_model, p_ref, cap, active=None, two_pl
         return out
 
     M01 = gram(J0, J1)
-    Ma = np.array([gram(J0, J0), M01 + M01.T, gram(J1, J1)])
+    J1f = np.broadcast_to(J1, (3,) + wm.shape + J1.shape[-1:])
+    Ma = np.array([gram(J0, J0), M01 + M01.T, gram(J1f, J1)])
     Mf = np.zeros((3, n, n))
     Mf[np.ix_(range(3), act, act)] = 0.5 * (Ma + np.swapaxes(Ma, 1, 2))
     out = {"M": Mf}
@@ -814,16 +817,42 @@ def _ritz_basis(M, q, n_shapes):
     return np.array(basis).T
 
 
+@functools.lru_cache(maxsize=256)
+def _coned_cached(design, coning_deg):
+    """The coned membrane equilibrium at a hub coning angle (deg), once per (design, angle).
+
+    Shared by every build at that angle: the flight build and the held-hub build of
+    the same trajectory point, the flutter harmonics, pressure-model variants.
+    """
+    from rotornet_ctrl.vibration import modes as vm
+
+    return vm._coned_solution(design, beta=math.radians(coning_deg))
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class _ShapeStage:
+    """What a build takes from the equilibrium and the FE model (independent of the
+    pressure model of the perturbed membrane, the azimuth rule and the hub options)."""
+
+    B: float
+    cd: float
+    cd_net: float
+    cap_cd: float
+    lam: np.ndarray
+    Kmodal: np.ndarray
+    pts: dict
+
+
 @functools.lru_cache(maxsize=1024)
-def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_azimuth,
-                  modulus_over_stress, shape_source, harmonic, held_only, two_plane=True):
+def _shape_stage(design, coning_deg, n_shapes, n_elements, modulus_over_stress, shape_source,
+                 harmonic):
     from rotornet_ctrl.vibration import fem
     from rotornet_ctrl.vibration import modes as vm
 
     rr = design.effective_radius_over_Rref()
     mtot = design.total_mass()
     if coning_deg > 0:
-        sol = vm._coned_solution(design, beta=math.radians(coning_deg))
+        sol = _coned_cached(design, coning_deg)
         regions = vm._coned_regions(sol, n_elements, modulus_over_stress,
                                     shape_source == "newtonian")
         B, cd, cd_net = sol.loading, sol.drag_coefficient, sol.drag_coefficient_net
@@ -849,6 +878,19 @@ def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_az
     # R: a factor 1 / (mtot rr^2).
     Kmodal = 0.5 * basis.T @ Ks @ basis / (mtot * rr * rr)
     pts = _gauss_points(regions, mesh, basis, mats.n_nodes, mats.free, rr, mtot)
+    for arr in (lam, Kmodal, *pts.values()):
+        arr.setflags(write=False)        # shared by the builds of this stage
+    return _ShapeStage(B=B, cd=cd, cd_net=cd_net, cap_cd=cap_cd, lam=lam, Kmodal=Kmodal,
+                       pts=pts)
+
+
+@functools.lru_cache(maxsize=1024)
+def _build_cached(design, coning_deg, n_shapes, pressure_model, n_elements, n_azimuth,
+                  modulus_over_stress, shape_source, harmonic, held_only, two_plane=True):
+    st = _shape_stage(design, coning_deg, n_shapes, n_elements, modulus_over_stress,
+                      shape_source, harmonic)
+    B, cd, cd_net, cap_cd = st.B, st.cd, st.cd_net, st.cap_cd
+    lam, Kmodal, pts = st.lam, st.Kmodal, st.pts
     kin = _MembraneKinematics(pts, n_shapes, harmonic)
     psi = 2 * np.pi * np.arange(n_azimuth) / n_azimuth
     wm = (pts["m"] * pts["w"])[:, None] * np.full(n_azimuth, 1.0 / n_azimuth)[None, :]
