@@ -36,7 +36,9 @@ exactly when hub and payload are held).
 
 *Energies and forces* (d'Alembert over the FE's own Gauss points times a uniform
 azimuth rule, the net's material positions written out exactly in the payload and
-hub rotations, linearised numerically):
+hub rotations, linearised by complex step through their closed-form kinematic
+derivatives: Jacobians, the acceleration along the motion and the membrane's
+tangents, ``_MembraneKinematics.jets``):
 
 * kinetic energy of the net (mass per unit fibre length, tabs included) with the
   spin as the azimuth rate of the material: mass, gyroscopic (Coriolis) and
@@ -79,8 +81,8 @@ pressure only: the field is m_R/m ~ 3 % of the pressure load).  A payload that
 spins with the rotor (Section XI's Mars probe) is the option ``payload_spin_inertia``.
 
 Matrices depend on the cg height h as a quadratic polynomial (positions are linear
-in h): a build evaluates them at h/R = -1, 0, 1 and the condition assembles them
-for any h, spin rate, speed and vehicle, vectorised.  The plane-y columns are filled
+in h): a build computes its coefficients (exactly, in one pass) and the condition
+assembles them for any h, spin rate, speed and vehicle, vectorised.  The plane-y columns are filled
 from plane x by the two-plane form (``verify_two_plane=True`` linearises them too).
 One build per coning angle and hub radius (:func:`membrane_build`, cached).
 """
@@ -133,8 +135,10 @@ DEFAULT_STRUCTURAL_DAMPING = 0.005
 #: 24 keeps a build near a second; 12 elements change the slow roots by 5e-5).
 DEFAULT_N_ELEMENTS = 24
 
-# finite-difference steps of the inner derivatives (as tests/test_dynamics_nonlinear.py):
-# truncation ~h^4, rounding ~eps/h (Jacobians) and eps/h2^2 (accelerations).
+# finite-difference steps of the rigid generators' kinematic derivatives
+# (_FiniteDifferenceJets, as tests/test_dynamics_nonlinear.py): truncation ~h^4,
+# rounding ~eps/h (Jacobians) and eps/h2^2 (accelerations: ~6e-9 relative).  The
+# membrane's are exact (tests/test_membrane_derivatives.py).
 _H1, _H2 = 1e-4, 2e-4
 
 
@@ -365,8 +369,9 @@ class _MembraneKinematics(_FiniteDifferenceJets):
 
     def _fields(self, psi, deriv):
         """[(L_0, L_a, L_b)^(j) for j = 0, 1, 2]: psi-derivatives of the field terms."""
-        psi = np.asarray(psi, float)
-        key = (bool(deriv), psi.tobytes())
+        psi = np.asarray(psi)
+        psi = psi.astype(np.result_type(psi, float))   # float64, or wider (accuracy tests)
+        key = (bool(deriv), psi.dtype.str, psi.tobytes())
         if key in self._field_cache:
             return self._field_cache[key]
         p, n = self.p, self.n
