@@ -261,6 +261,12 @@ def _is_complex(A):
     return np.iscomplexobj(A) and (A.size > 64 or bool(np.any(A.imag)))
 
 
+def _real_if_real(x):
+    """x, or its real part if it is complex with zero imaginary part."""
+    x = np.asarray(x)
+    return x.real if np.iscomplexobj(x) and not np.any(x.imag) else x
+
+
 def _cplx(re, im):
     out = np.empty(np.shape(re), complex)
     out.real = re
@@ -366,6 +372,7 @@ class _MembraneKinematics(_FiniteDifferenceJets):
         self.nb = 3 + n_shapes
         self.n = harmonic
         self._field_cache = {}
+        self._q_cache = None
 
     def _fields(self, psi, deriv):
         """[(L_0, L_a, L_b)^(j) for j = 0, 1, 2]: psi-derivatives of the field terms."""
@@ -434,16 +441,40 @@ class _MembraneKinematics(_FiniteDifferenceJets):
         through it).
         """
         nb, ns = self.nb, self.ns
-        A, B, C, D = _frame_factors(q, nb)
-        RP = A[0] @ B[0]
-        CD = C[0] @ D[0]
-        RH = RP @ CD
+        q, qd = _real_if_real(q), _real_if_real(qd)
         f = self._fields(psi, False)
-        a, b = q[3:3 + ns], q[nb + 3:nb + 3 + ns]
 
         def shapes(j, x, y):
             return _combine(x, f[j][1]) + _combine(y, f[j][2])
 
+        key = (q.dtype.str, q.tobytes(), np.asarray(psi).tobytes(), tuple(act))
+        if self._q_cache is not None and self._q_cache[0] == key:
+            (A, B, C, D), RP, RH, loc, J0, J1, r_x, r_p = self._q_cache[1]
+        else:
+            (A, B, C, D), RP, RH, loc, J0, J1, r_x, r_p = self._position_part(q, psi, act, f,
+                                                                              shapes)
+            # the complex step's rate directions share the position part (q = 0)
+            self._q_cache = (key, ((A, B, C, D), RP, RH, loc, J0, J1, r_x, r_p))
+        # along the motion q + tau qd, psi + tau: the frames' jets and the field's
+        ang = _angle_indices(nb)
+        jA, jB, jC, jD = (_jet(F, qd[i]) for F, i in zip((A, B, C, D), ang, strict=True))
+        jRP = _jet_mul(jA, jB)
+        jRH = _jet_mul(_jet_mul(jRP, jC), jD)
+        da, db = qd[3:3 + ns], qd[nb + 3:nb + 3 + ns]
+        loc1 = loc[1] + shapes(0, da, db)
+        loc2 = loc[2] + 2.0 * shapes(1, da, db)
+        acc0 = _rot(jRH[2], loc[0]) + 2.0 * _rot(jRH[1], loc1) + _rot(jRH[0], loc2)
+        acc1 = jRP[2][:, 2][:, None, None]
+        return (J0, J1), (acc0, acc1), (J0, J1), r_x, r_p
+
+    def _position_part(self, q, psi, act, f, shapes):
+        """The frames, the local field and its psi-derivatives, the Jacobians, tangents."""
+        nb, ns = self.nb, self.ns
+        A, B, C, D = _frame_factors(q, nb)
+        RP = A[0] @ B[0]
+        CD = C[0] @ D[0]
+        RH = RP @ CD
+        a, b = q[3:3 + ns], q[nb + 3:nb + 3 + ns]
         loc = [f[j][0] + shapes(j, a, b) for j in range(3)]
         cols = {}
         dtype = np.result_type(q, float)
@@ -467,19 +498,9 @@ class _MembraneKinematics(_FiniteDifferenceJets):
         for i, dRP in ((1, dRP1), (nb + 1, dRP2)):
             if i in act:
                 J1[:, 0, 0, act.index(i)] = dRP[:, 2]
-        # along the motion q + tau qd, psi + tau: the frames' jets and the field's
-        ang = _angle_indices(nb)
-        jA, jB, jC, jD = (_jet(F, qd[i]) for F, i in zip((A, B, C, D), ang, strict=True))
-        jRP = _jet_mul(jA, jB)
-        jRH = _jet_mul(_jet_mul(jRP, jC), jD)
-        da, db = qd[3:3 + ns], qd[nb + 3:nb + 3 + ns]
-        loc1 = loc[1] + shapes(0, da, db)
-        loc2 = loc[2] + 2.0 * shapes(1, da, db)
-        acc0 = _rot(jRH[2], loc[0]) + 2.0 * _rot(jRH[1], loc1) + _rot(jRH[0], loc2)
-        acc1 = jRP[2][:, 2][:, None, None]
         r_x = _rot(RH, self._local(q, psi, True))
         r_p = _rot(RH, loc[1])
-        return (J0, J1), (acc0, acc1), (J0, J1), r_x, r_p
+        return (A, B, C, D), RP, RH, loc, J0, J1, r_x, r_p
 
 
 class _RigidGeneratorKinematics(_FiniteDifferenceJets):

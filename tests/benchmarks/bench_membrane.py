@@ -2,6 +2,9 @@
 
 Measures (medians of repeated runs; the machine is shared, the load average is printed):
 
+* the CPU time of one membrane build (the flight model's: n = 1, 6 shapes, 24
+  elements) from nothing (every cache cleared: coned equilibrium, FE shapes,
+  linearisation), median over ``--builds`` coning angles in 8-35 deg;
 * membrane-model eigenvalues at 10,000 conditions: 10 coning angles (one build each,
   cached after the first call, timed separately) x 1000 (cg height, spin rate,
   speed) conditions, assembled vectorised from the builds; target < 10 s;
@@ -19,6 +22,7 @@ import argparse
 import dataclasses
 import math
 import os
+import statistics
 import time
 
 import numpy as np
@@ -30,6 +34,8 @@ from _timing import median_time as _median_time
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--builds", type=int, default=7,
+                    help="coning angles of the build CPU median")
     ap.add_argument("--convergence", action="store_true")
     ap.add_argument("--flutter-convergence", action="store_true")
     args = ap.parse_args(argv)
@@ -44,6 +50,22 @@ def main(argv=None):
     bR = 0.15
     R = float(base.net_radius)
     design = dataclasses.replace(base.design, hub_radius_over_R=bR)
+    from rotornet_ctrl.dynamics import membrane as mb
+
+    def clear_caches():
+        for name in ("_build_cached", "_shape_stage", "_coned_cached"):
+            if hasattr(mb, name):
+                getattr(mb, name).cache_clear()
+
+    build_cpu = []
+    for c in np.linspace(8.0, 35.0, args.builds) + 0.123:   # off the grid below
+        clear_caches()
+        c0 = time.process_time()
+        membrane_build(float(c), design)
+        build_cpu.append(time.process_time() - c0)
+    clear_caches()
+    print(f"one membrane build from nothing: CPU median {statistics.median(build_cpu):.3f} s over "
+          f"{len(build_cpu)} coning angles (min {min(build_cpu):.3f}, max {max(build_cpu):.3f})")
     cones = np.linspace(8.0, 35.0, 10)
     t0 = time.perf_counter()
     builds = [membrane_build(float(c), design) for c in cones]
