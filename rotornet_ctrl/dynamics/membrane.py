@@ -167,34 +167,6 @@ def _Ry(a):
     return np.array([[c, z, s], [z, o, z], [-s, z, c]])
 
 
-def _Rx_d(a):
-    """d R_x / da."""
-    c, s = np.cos(a), np.sin(a)
-    z = np.zeros_like(c)
-    return np.array([[z, z, z], [z, -s, -c], [z, c, -s]])
-
-
-def _Rx_dd(a):
-    """d^2 R_x / da^2."""
-    c, s = np.cos(a), np.sin(a)
-    z = np.zeros_like(c)
-    return np.array([[z, z, z], [z, -c, s], [z, -s, -c]])
-
-
-def _Ry_d(a):
-    """d R_y / da."""
-    c, s = np.cos(a), np.sin(a)
-    z = np.zeros_like(c)
-    return np.array([[-s, z, c], [z, z, z], [-c, z, -s]])
-
-
-def _Ry_dd(a):
-    """d^2 R_y / da^2."""
-    c, s = np.cos(a), np.sin(a)
-    z = np.zeros_like(c)
-    return np.array([[-c, z, -s], [z, z, z], [s, z, -c]])
-
-
 def _frames(q, nb, h):
     """Hub rotation, hub centre and payload cg for coordinates q (nb per plane)."""
     RP = _Ry(q[1]) @ _Rx(-q[nb + 1])
@@ -211,13 +183,24 @@ def _angle_indices(nb):
     return (1, nb + 1, 2, nb + 2)
 
 
+def _factor(axis, t):
+    """(R, dR/dt, d^2R/dt^2) of R_y(t) (axis "y") or R_x(-t) (axis "-x"), scalar t."""
+    c, s = np.cos(t), np.sin(t)
+    dt = np.result_type(t, float)
+    if axis == "y":
+        return (np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]], dt),
+                np.array([[-s, 0, c], [0, 0, 0], [-c, 0, -s]], dt),
+                np.array([[-c, 0, -s], [0, 0, 0], [s, 0, -c]], dt))
+    # R_x(-t) = [[1, 0, 0], [0, c, s], [0, -s, c]]
+    return (np.array([[1, 0, 0], [0, c, s], [0, -s, c]], dt),
+            np.array([[0, 0, 0], [0, -s, c], [0, -c, -s]], dt),
+            np.array([[0, 0, 0], [0, -c, -s], [0, s, -c]], dt))
+
+
 def _frame_factors(q, nb):
     """(F, dF/dtheta, d^2F/dtheta^2) of the frames' four elementary rotations A, B, C, D."""
     t = [q[i] for i in _angle_indices(nb)]
-    return ((_Ry(t[0]), _Ry_d(t[0]), _Ry_dd(t[0])),
-            (_Rx(-t[1]), -_Rx_d(-t[1]), _Rx_dd(-t[1])),
-            (_Ry(t[2]), _Ry_d(t[2]), _Ry_dd(t[2])),
-            (_Rx(-t[3]), -_Rx_d(-t[3]), _Rx_dd(-t[3])))
+    return (_factor("y", t[0]), _factor("-x", t[1]), _factor("y", t[2]), _factor("-x", t[3]))
 
 
 def _jet(factor, rate):
@@ -305,11 +288,14 @@ def _rot(R, X):
     return _mm(R, X.reshape(3, -1)).reshape(X.shape)
 
 
-def _combine(c, L):
-    """sum_k c_k L[:, k] of a shape field L (3, ns, G, P), as (3, G, P)."""
-    ns = L.shape[1]
-    flat = np.moveaxis(L, 1, 0).reshape(ns, -1)
-    return _mm(c, flat).reshape((3,) + L.shape[2:])
+def _combine(c, flat, shape):
+    """sum_k c_k L[:, k] of a shape field L (3, ns, G, P) given as ``flat`` = its
+    (ns, 3 G P) shape-major copy; returned as ``shape`` (3, G, P)."""
+    return _mm(c, flat).reshape(shape)
+
+
+def _shape_major(L):
+    return np.ascontiguousarray(np.moveaxis(L, 1, 0)).reshape(L.shape[1], -1)
 
 
 class _FiniteDifferenceJets:
@@ -375,7 +361,8 @@ class _MembraneKinematics(_FiniteDifferenceJets):
         self._q_cache = None
 
     def _fields(self, psi, deriv):
-        """[(L_0, L_a, L_b)^(j) for j = 0, 1, 2]: psi-derivatives of the field terms."""
+        """[(L_0, L_a, L_b, L_a flat, L_b flat)^(j) for j = 0, 1, 2]: psi-derivatives
+        of the field terms (the flat ones shape-major, for :func:`_combine`)."""
         psi = np.asarray(psi)
         psi = psi.astype(np.result_type(psi, float))   # float64, or wider (accuracy tests)
         key = (bool(deriv), psi.dtype.str, psi.tobytes())
@@ -401,14 +388,15 @@ class _MembraneKinematics(_FiniteDifferenceJets):
             L0 = np.array([r * c1, r * s1, zz + 0.0 * c1])
             La = np.array([ap * cp_ + am * cm_, ap * sp_ - am * sm_, -W * cn_])
             Lb = np.array([ap * sp_ + am * sm_, -ap * cp_ + am * cm_, -W * sn_])
-            out.append((L0, La, Lb))
+            out.append((L0, La, Lb, _shape_major(La), _shape_major(Lb)))
         self._field_cache[key] = out
         return out
 
     def _local(self, q, psi, deriv, j=0):
         nb, ns = self.nb, self.ns
-        L0, La, Lb = self._fields(psi, deriv)[j]
-        return L0 + _combine(q[3:3 + ns], La) + _combine(q[nb + 3:nb + 3 + ns], Lb)
+        L0, _, _, Laf, Lbf = self._fields(psi, deriv)[j]
+        return (L0 + _combine(q[3:3 + ns], Laf, L0.shape)
+                + _combine(q[nb + 3:nb + 3 + ns], Lbf, L0.shape))
 
     def pos(self, q, psi, h):
         RH, hub = _frames(q, self.nb, h)
@@ -445,7 +433,7 @@ class _MembraneKinematics(_FiniteDifferenceJets):
         f = self._fields(psi, False)
 
         def shapes(j, x, y):
-            return _combine(x, f[j][1]) + _combine(y, f[j][2])
+            return _combine(x, f[j][3], f[j][0].shape) + _combine(y, f[j][4], f[j][0].shape)
 
         key = (q.dtype.str, q.tobytes(), np.asarray(psi).tobytes(), tuple(act))
         if self._q_cache is not None and self._q_cache[0] == key:
@@ -788,31 +776,39 @@ class MembraneBuild:
 
 
 def _gauss_points(regions, mesh, vecs, nn, free, rr, mtot):
-    """Per Gauss point: r, z, derivatives, mass per unit xi, shape fields (over R, m_R)."""
+    """Per Gauss point: r, z, derivatives, mass per unit xi, shape fields (over R, m_R).
+
+    Points in element order, 5 per element; each region's coefficients evaluated at
+    all of its points in one call.
+    """
     from rotornet_ctrl.vibration import fem
 
     gx, gw = np.polynomial.legendre.leggauss(5)
     N, dN = fem._shape(gx)
     full = np.zeros((3 * nn, vecs.shape[1]))
     full[free, :] = vecs
-    cols = {k: [] for k in ("r", "z", "dr", "dz", "m", "w", "U", "V", "W", "dU", "dV", "dW",
-                            "beta")}
-    for k, nodes, a, b in mesh.elements:
-        jac = 0.5 * (b - a)
-        xg = 0.5 * (a + b) + jac * gx
-        c = regions[k].coeffs(xg)
-        cols["r"].append(c["r"] / rr)
-        cols["z"].append(c["z"] / rr)
-        cols["dr"].append(c["g_r"] / rr)
-        cols["dz"].append(c["g_z"] / rr)
-        cols["m"].append(c["m"] / mtot)
-        cols["w"].append(gw * jac)
-        cols["beta"].append(np.arctan2(c["g_z"], c["g_r"]))
-        for f, name in enumerate("UVW"):
-            nodal = full[3 * nodes + f, :] / rr          # (3, ns)
-            cols[name].append((N @ nodal).T)
-            cols["d" + name].append(((dN / jac) @ nodal).T)
-    out = {k: np.concatenate(val, axis=-1) for k, val in cols.items()}
+    ks = np.array([e[0] for e in mesh.elements])
+    nodes = np.array([e[1] for e in mesh.elements])                  # (E, 3)
+    a = np.array([e[2] for e in mesh.elements], float)
+    b = np.array([e[3] for e in mesh.elements], float)
+    jac = 0.5 * (b - a)
+    xg = 0.5 * (a + b)[:, None] + jac[:, None] * gx[None, :]          # (E, 5)
+    coef = {name: np.empty(xg.shape) for name in ("r", "z", "g_r", "g_z", "m")}
+    for k in np.unique(ks):
+        sel = ks == k
+        c = regions[k].coeffs(xg[sel].ravel())
+        for name in coef:
+            coef[name][sel] = np.asarray(c[name], float).reshape(-1, 5)
+    out = {"r": coef["r"] / rr, "z": coef["z"] / rr, "dr": coef["g_r"] / rr,
+           "dz": coef["g_z"] / rr, "m": coef["m"] / mtot, "w": gw[None, :] * jac[:, None],
+           "beta": np.arctan2(coef["g_z"], coef["g_r"])}
+    out = {key: val.ravel() for key, val in out.items()}
+    ns = vecs.shape[1]
+    for f, name in enumerate("UVW"):
+        nodal = full[3 * nodes + f, :] / rr                            # (E, 3, ns)
+        out[name] = np.einsum("gj,ejs->seg", N, nodal).reshape(ns, -1)
+        out["d" + name] = (np.einsum("gj,ejs->seg", dN, nodal)
+                           / jac[None, :, None]).reshape(ns, -1)
     return out
 
 
