@@ -54,14 +54,14 @@ def main(argv=None):
 
         cond, _ = flight_cases.case_condition("default")
         one = ap_.loop_plant(cond, args.net_model)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         cset = ap_.condition_set("cr247-fig17", n_points=20, net_model=args.net_model)
-        t_set = time.perf_counter() - t0
+        t_set, c_set = time.perf_counter() - t0, time.process_time() - c0
         many = cset.plant
         bounds = ap_.default_bounds(cset.condition)
         print(f"condition set ({args.net_model} net): {many.batch_shape[0]} conditions built in "
-              f"{t_set:.2f} s (entry simulation, possibly cached by the entry package; membrane "
-              "builds; not in the tune timing)")
+              f"{t_set:.2f} s wall, {c_set:.2f} s CPU (entry simulation, possibly cached by the "
+              "entry package; membrane builds; not in the tune timing)")
     else:
         from rotornet_ctrl.augmentation.reference_plant import GyroTwoBodyPlant
 
@@ -80,14 +80,17 @@ def main(argv=None):
                            args.repeat)
     t_eig = _median_time(lambda: np.linalg.eigvals(F), args.repeat)
     t_tune = _median_time(lambda: tune(many, bounds, actuator="series"), args.repeat)
+    c0 = time.process_time()
     res = tune(many, bounds, actuator="series")
+    c_tune = time.process_time() - c0
     print(f"plant: {args.plant}; load average {os.getloadavg()[0]:.2f} "
           f"(2 cores shared with other developers: timings inflated)")
     print(f"100x100 gain/phase map (tracked, eigenvectors): median {t_map:.3f} s  (target < 5 s)")
     print(f"  closed-loop matrices for the map: {t_build:.3f} s; bare numpy eigvals on them: "
           f"{t_eig:.3f} s; map / bare eigvals = {t_map / t_eig:.1f}")
     print(f"tune over {many.batch_shape[0]} conditions (series): median {t_tune:.2f} s  (target < 60 s); "
-          f"{res.n_evaluations} local evaluations; worst damping {res.worst_damping_ratio:.4f}")
+          f"{res.n_evaluations} local evaluations; worst damping {res.worst_damping_ratio:.4f}; "
+          f"CPU of one tune {c_tune:.2f} s")
     if args.schedule and args.plant == "rotornet":
         from rotornet_ctrl.augmentation.verification import design_for_entry
 
