@@ -172,3 +172,17 @@ def test_field_is_the_vibration_models_harmonic_field(harmonic):
           + 16 * direct(psi + step) - direct(psi + 2 * step)) / (12 * step**2)
     assert np.max(np.abs(kin._local(q, psi, False, 1) - d1)) < 1e-8
     assert np.max(np.abs(kin._local(q, psi, False, 2) - d2)) < 1e-6
+
+
+def test_unit_matrices_hold_the_conservative_symmetries_to_round_off():
+    # The spin's inertial terms come from a kinetic energy: the gyroscopic matrix is
+    # skew and the centrifugal stiffness symmetric, exactly.  With exact kinematic
+    # derivatives both hold to round-off (observed 7e-16, 3e-16 of the largest
+    # entry); the finite differences left 6e-13 and 1.3e-9 (25 deg, 6 shapes).
+    # Bound 1e-13.
+    b = mb.membrane_build(25.0, n_shapes=3, n_elements=8)
+    G, K, M = b.poly["G"], b.poly["K_cf"], b.poly["M"]
+    tr = lambda X: np.swapaxes(X, -1, -2)  # noqa: E731
+    assert np.max(np.abs(G + tr(G))) <= 1e-13 * np.max(np.abs(G))
+    assert np.max(np.abs(K - tr(K))) <= 1e-13 * np.max(np.abs(K))
+    assert np.max(np.abs(M - tr(M))) <= 1e-13 * np.max(np.abs(M))
