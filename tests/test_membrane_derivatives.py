@@ -120,7 +120,7 @@ def test_hub_centre_jacobian_against_differences():
     for h in (-0.7, 0.0, 1.3):
         J0, J1, RH = mb._hub_jacobian(q, nb, act)
         E = np.eye(2 * nb)
-        ref = np.stack([mb._fd1(lambda qq: mb._frames(qq, nb, h)[1], q, E[i], mb._H1)
+        ref = np.stack([mb._fd1(lambda qq, h=h: mb._frames(qq, nb, h)[1], q, E[i], mb._H1)
                         for i in act], -1)
         assert np.max(np.abs(J0 + h * J1 - ref)) < 1e-10
         assert np.max(np.abs(RH - mb._frames(q, nb, h)[0])) < 1e-15

@@ -258,7 +258,7 @@ def _cplx(re, im):
 
 
 def _mm(A, B):
-    """A @ B in real arithmetic (complex operands split into real and imaginary parts).
+    """Return A @ B in real arithmetic (complex operands split into real and imaginary).
 
     The complex step makes some factors complex while most fields are real: real
     products on contiguous data are several times faster than numpy's complex
@@ -289,8 +289,10 @@ def _rot(R, X):
 
 
 def _combine(c, flat, shape):
-    """sum_k c_k L[:, k] of a shape field L (3, ns, G, P) given as ``flat`` = its
-    (ns, 3 G P) shape-major copy; returned as ``shape`` (3, G, P)."""
+    """Return sum_k c_k L[:, k] of a shape field L (3, ns, G, P) as ``shape`` (3, G, P).
+
+    ``flat`` is L's (ns, 3 G P) shape-major copy.
+    """
     return _mm(c, flat).reshape(shape)
 
 
@@ -317,12 +319,16 @@ class _FiniteDifferenceJets:
         E = np.eye(len(q))
         vals = []
         for h in (0.0, 1.0):
-            pm = lambda qq, ps, h=h: self.pos_mass(qq, ps, h)  # noqa: E731
-            pa = lambda qq, ps, h=h: self.pos_area(qq, ps, h)  # noqa: E731
-            J = np.stack([_fd1(lambda qq: pm(qq, psi), q, E[i], _H1) for i in act], -1)
-            acc = _fd2(lambda tau: pm(q + tau * qd, psi + tau), _H2)
+            def pm(qq, ps, h=h):
+                return self.pos_mass(qq, ps, h)
+
+            def pa(qq, ps, h=h):
+                return self.pos_area(qq, ps, h)
+
+            J = np.stack([_fd1(lambda qq, pm=pm: pm(qq, psi), q, E[i], _H1) for i in act], -1)
+            acc = _fd2(lambda tau, pm=pm: pm(q + tau * qd, psi + tau), _H2)
             Ja = J if self.area_is_mass else np.stack(
-                [_fd1(lambda qq: pa(qq, psi), q, E[i], _H1) for i in act], -1)
+                [_fd1(lambda qq, pa=pa: pa(qq, psi), q, E[i], _H1) for i in act], -1)
             vals.append((J, acc, Ja))
         (J0, a0, Ja0), (Jp, ap, Jap) = vals
         r_x = self.pos_area_xi(q, psi, 0.0)
@@ -361,8 +367,11 @@ class _MembraneKinematics(_FiniteDifferenceJets):
         self._q_cache = None
 
     def _fields(self, psi, deriv):
-        """[(L_0, L_a, L_b, L_a flat, L_b flat)^(j) for j = 0, 1, 2]: psi-derivatives
-        of the field terms (the flat ones shape-major, for :func:`_combine`)."""
+        """Return the field terms' psi-derivatives j = 0, 1, 2.
+
+        ``[(L_0, L_a, L_b, L_a flat, L_b flat) for j]``, the flat ones shape-major
+        (for :func:`_combine`).
+        """
         psi = np.asarray(psi)
         psi = psi.astype(np.result_type(psi, float))   # float64, or wider (accuracy tests)
         key = (bool(deriv), psi.dtype.str, psi.tobytes())
@@ -456,7 +465,7 @@ class _MembraneKinematics(_FiniteDifferenceJets):
         return (J0, J1), (acc0, acc1), (J0, J1), r_x, r_p
 
     def _position_part(self, q, psi, act, f, shapes):
-        """The frames, the local field and its psi-derivatives, the Jacobians, tangents."""
+        """Return the frames, the local field and its psi-derivatives, Jacobians, tangents."""
         nb, ns = self.nb, self.ns
         A, B, C, D = _frame_factors(q, nb)
         RP = A[0] @ B[0]
@@ -571,7 +580,7 @@ def _fd2(fun, h):
 
 
 def _wdot(w, y, X):
-    """sum over (i, g, p) of w[g, p] y[i, g, p] X[i, g, p, a] (y, X broadcastable)."""
+    """Return the sum over (i, g, p) of w[g, p] y[i, g, p] X[i, g, p, a] (broadcast)."""
     wy = np.broadcast_to(w * y, (3,) + w.shape)
     if X.shape[1:3] == (1, 1):
         return _mm(wy.sum(axis=(1, 2)), X[:, 0, 0, :])
@@ -640,7 +649,7 @@ def _complex_step(fun, n2, cols_wanted=None):
 
 
 def _linearise(kin, psi, wm, wa, pressure_model, p_ref, cap, active=None, two_plane=True):
-    """Unit matrices {M, G, K_cf, K_decel, K_aero, D_aero, K_cap} as polynomials in h.
+    """Return the unit matrices {M, G, K_cf, K_decel, K_aero, D_aero, K_cap} in powers of h.
 
     Each part as an array (3, n, n) of its coefficients ``c0 + c1 h + c2 h^2`` in the
     cg height h (exact: the kinematics are linear in h).  The forces are
@@ -841,7 +850,7 @@ def _ritz_basis(M, q, n_shapes):
 
 @functools.lru_cache(maxsize=256)
 def _coned_cached(design, coning_deg):
-    """The coned membrane equilibrium at a hub coning angle (deg), once per (design, angle).
+    """Return the coned membrane equilibrium at a hub coning angle (deg), cached.
 
     Shared by every build at that angle: the flight build and the held-hub build of
     the same trajectory point, the flutter harmonics, pressure-model variants.
@@ -853,8 +862,11 @@ def _coned_cached(design, coning_deg):
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class _ShapeStage:
-    """What a build takes from the equilibrium and the FE model (independent of the
-    pressure model of the perturbed membrane, the azimuth rule and the hub options)."""
+    """What a build takes from the equilibrium and the FE model.
+
+    Independent of the pressure model of the perturbed membrane, the azimuth rule and
+    the hub options, so shared by the builds that differ only in those.
+    """
 
     B: float
     cd: float
