@@ -72,3 +72,19 @@ def test_default_spiral_point_is_the_reports_and_says_who_analyses_it():
     assert float(cond.coning) == float(ref.coning)
     assert src.point == ("the report's spiral-only point (rigid-cone model), analysed with "
                          "the membrane net")
+
+
+def test_membrane_condition_set_states_the_deceleration_it_analyses():
+    # The membrane model analyses each condition at its own coned equilibrium, which is
+    # the trajectory's (issue 13: within 1 %); the rigid cone needs about twice the
+    # loading at the same hub angle.  A condition set's details (the tune JSON's
+    # worst_condition) must state the deceleration the model analysed, not the rigid
+    # cone's: membrane within 1 % of the trajectory's, rigid well above it.
+    mem = ap.condition_set(CASE, n_points=4, net_model="membrane")
+    rig = ap.condition_set(CASE, n_points=4, net_model="rigid")
+    for dm, dr in zip(mem.details, rig.details, strict=True):
+        assert dm["trajectory_deceleration_g"] == dr["trajectory_deceleration_g"]
+        assert dm["deceleration_g"] == pytest.approx(dm["trajectory_deceleration_g"], rel=0.01)
+        assert dm["dynamic_pressure_Pa"] == pytest.approx(
+            dm["trajectory_dynamic_pressure_Pa"], rel=0.01)
+        assert dr["deceleration_g"] > 1.3 * dr["trajectory_deceleration_g"]

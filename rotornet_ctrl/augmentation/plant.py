@@ -30,6 +30,7 @@ from rotornet_ctrl.augmentation.loop import (
     open_loop_matrix,
 )
 from rotornet_ctrl.augmentation.tuning import TuningBounds
+from rotornet_ctrl.constants import G0
 from rotornet_ctrl.errors import ComputationError
 from rotornet_ctrl.stability import naming as _naming
 from rotornet_ctrl.stability import verdict as _verdict
@@ -371,7 +372,8 @@ def condition_set(case, n_points=None, start_g=1.0, end_fraction=0.5, program=No
         None (default): :data:`DEFAULT_NET_MODEL`, the membrane net.
         Net model of the plants (:func:`loop_plant`); the membrane model analyses
         each condition at the membrane equilibrium (the trajectory's q and
-        deceleration, not the rigid cone's of ``details``).
+        deceleration, not the rigid cone's), and ``details``' ``deceleration_g`` and
+        ``dynamic_pressure_Pa`` are that equilibrium's.
     **vehicle_changes
         Vehicle fields (SI) set on the case's vehicle (``cg_height`` m ...).
 
@@ -385,8 +387,18 @@ def condition_set(case, n_points=None, start_g=1.0, end_fraction=0.5, program=No
     cc = flight_cases.case_condition_set(case, n_points, start_g, end_fraction, program=program,
                                          net_tilt=net_tilt, **vehicle_changes)
     desc = cc.description + ("" if net_model == "rigid" else f"; {net_model} net model")
+    details = cc.details
+    if net_model == "membrane":
+        # what the membrane model analyses: its own equilibrium's q and deceleration,
+        # not the rigid cone's the case service states
+        from rotornet_ctrl.dynamics import membrane
+
+        q, a = membrane.condition_steady_state(cc.condition)
+        details = tuple({**d, "dynamic_pressure_Pa": float(qi), "deceleration_g": float(ai) / G0}
+                        for d, qi, ai in zip(details, np.atleast_1d(q), np.atleast_1d(a),
+                                             strict=True))
     return ConditionSet(loop_plant(cc.condition, net_model), cc.condition, cc.points,
-                        cc.variable, desc, cc.details, cc.indices, cc.source)
+                        cc.variable, desc, details, cc.indices, cc.source)
 
 
 def default_bounds(cond, gain_max=None, moment_authority=None, gyro_lag=0.0, servo_lag=0.0):

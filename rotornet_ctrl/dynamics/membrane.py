@@ -1315,6 +1315,25 @@ def _condition_build(cond, **build_options):
     return membrane_build(math.degrees(float(cond.coning)), design, **build_options)
 
 
+def condition_steady_state(cond, **build_options):
+    """Return the membrane equilibrium's (qbar, a_d) of every condition (Pa, m/s^2).
+
+    The steady state :func:`condition_model` analyses each condition at (the build
+    of its own coning angle and hub ratio, cached), without assembling the matrices;
+    arrays of shape ``cond.shape`` (scalar or 1-D batch).
+    """
+    shape = cond.shape
+    if shape == ():
+        build = _condition_build(cond, **build_options)
+        q, a = steady_state(build, float(cond.spin_rate), float(cond.net_mass),
+                            float(cond.net_radius), float(cond.total_mass))
+        return np.asarray(float(q)), np.asarray(float(a))
+    if len(shape) != 1:
+        raise ValueError(f"cond has batch shape {shape}; a scalar or 1-D batch is required")
+    res = [condition_steady_state(cond.take(i), **build_options) for i in range(shape[0])]
+    return np.array([float(r[0]) for r in res]), np.array([float(r[1]) for r in res])
+
+
 def condition_model(cond, **build_options):
     """Return the membrane model of every condition of a (batched) FlightCondition.
 
