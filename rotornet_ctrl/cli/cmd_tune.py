@@ -115,6 +115,14 @@ def _between_samples(args, cset, schedule, fixed, changes):
             "schedule_dominates": dominates(cs_, cf_)}
 
 
+def _where(detail):
+    """One line for a condition's details (time and the analysed deceleration)."""
+    if "t_s" not in detail:
+        return f"condition {detail['index']} ({detail['deceleration_g']:.2f} g)"
+    return (f"t = {detail['t_s']:.1f} s ({detail['deceleration_g']:.2f} g analysed, "
+            f"{detail['trajectory_deceleration_g']:.2f} g on the trajectory)")
+
+
 def run(args):
     """Tune, report and write the gains file; return the exit code."""
     from rotornet_ctrl import _validate as v
@@ -260,7 +268,7 @@ def run(args):
           f"({cset.description})")
     extra = "" if g.ks is None else f", k_s {g.ks:.4g} N m/rad, c_s {g.cs:.4g} N m s/rad"
     print(f"  {g.actuator}: |A| {g.gain:.4g}, phase {math.degrees(g.phase):.2f} deg{extra}")
-    print(f"  worst damping ratio {res.worst_damping_ratio:.4f} at {out['worst_condition']}"
+    print(f"  worst damping ratio {res.worst_damping_ratio:.4f} at {_where(out['worst_condition'])}"
           f" (coarse grid best {res.coarse_worst_damping_ratio:.4f}); all stable: {res.all_stable}"
           f" ({out['n_unstable_conditions']} of {len(res.growth_rate)} conditions unstable)")
     if m is not None:
