@@ -144,7 +144,12 @@ def _scalar(x, name):
 
 
 def analyse(cond):
-    """Every mode of one flight condition, named by its shape.
+    """Every mode of one flight condition, named by its shape: the rigid-cone 8-DOF model.
+
+    This is the report's model (CR-247 Section IX), whatever the package's default
+    net model (:data:`rotornet_ctrl.augmentation.DEFAULT_NET_MODEL`, the membrane net,
+    which ``rotornet stability`` uses without ``--net-model``): the membrane model of
+    the same condition is :func:`rotornet_ctrl.flight_cases.membrane_point`.
 
     Parameters
     ----------
