@@ -451,6 +451,10 @@ _SMOOTH_ACC = 0.5
 _LN_W_LO, _LN_W_HI = math.log(0.25), math.log(2.5)
 
 
+#: A phase's name while the lift command saturates (" (lift-limited)" appended).
+_LIFT_LIMITED = {p: p + " (lift-limited)" for p in ("temperature-limit", "glide", "load-limit")}
+
+
 def _smooth_max(a, b, width):
     """max(a, b) rounded over ``width`` (softplus; within width ln 2 of it)."""
     d = (b - a) / width
@@ -551,8 +555,20 @@ class EquilibriumGlide:
         limit at the present coning (-), for the predictive limiter; without
         ``ld_max`` the limiter is off.
         """
-        # every quantity the reference, the loop and the limiter share is computed once
-        # here and handed to them (the guidance runs at every right-hand side)
+        return self._law(flight, a_drag, system, alpha, ld_max)[:2]
+
+    def _law(self, flight, a_drag, system, alpha, ld_max):
+        """The law at a point: ``(L/D command, phase, floor, slope, ceiling)``.
+
+        The unlimited vertical L/D command and phase of :meth:`lift_to_drag_command`,
+        and the predictive limiter's sink-rate floor and its slope
+        (:meth:`floor_and_slope`) and skip ceiling (:meth:`skip_ceiling`); the last
+        three are None without ``ld_max`` (limiter off).  One function: the guidance
+        runs at every right-hand side and history row, so every quantity the reference,
+        the loop and the limiter share is computed once, and the limiter's formulas are
+        written here, not in helpers of their own (their calls were a fifth of the
+        guidance's cost).
+        """
         s = self._spec
         g = flight.gravity
         r = system.vehicle.planet.radius + flight.h
@@ -572,13 +588,52 @@ class EquilibriumGlide:
         # rate error; unsaturated it is e'' + 2 zeta w e' + w^2 e = 0
         climb = w / (2 * z) * H * math.log(a_drag / d_ref)
         # bounded smoothly (a hard clip is a kink the 8th-order step control rejects)
-        climb = s.max_rate_error * math.tanh(climb / s.max_rate_error)
+        rate_max = s.max_rate_error
+        climb = rate_max * math.tanh(climb / rate_max)
         hdot_c = hdot_ref + climb
-        acc = 0.0
-        if ld_max is not None:
-            cen = ct * (u * u / r - g)
+        a_n = self._a_n
+        if ld_max is None:
+            floor = slope = ceiling = None
+            acc = 0.0
+        else:
+            cen = ct * (u * u / r - g)  # cos(theta)(u^2/r - g)
             t_resp = _response_time(tau, hdot * dl, system.mass_flux is not None)
-            floor, slope = self._floor(a_drag, a_t, ld_max, cen, dl, t_resp, alpha)
+            a_max, a_rate = s.max_angle_of_attack, s.alpha_rate_limit
+            # -- the sink-rate floor (floor_and_slope's docstring) --
+            # the authority is floored at that of L/D = 0.05: where there is (almost) none
+            # the floor would jump from "level flight" to "no floor" as it crosses zero,
+            # and the command would chatter; with the floor the lift merely saturates
+            # upward there (a smooth maximum, over 0.01 D/m: the hard one's kink cost
+            # rejected steps)
+            acc_up = _smooth_max(ld_max * a_drag + cen, 0.05 * a_drag, 0.01 * a_drag)
+            d_lim = a_t if a_t < a_n else a_n  # min(D_T, N_max g_0)
+            dh = math.log(a_drag / d_lim) / dl  # H ln(D_lim/D), H = -1/dln(rho)/dh
+            swing = a_max - alpha  # to +alpha_max (none when there)
+            t_lag = t_resp + (_SWING * swing / a_rate if swing > 0.0 else 0.0)
+            if dh <= 0.0:  # past a limit: climb out of the excess within one lag time, at
+                # most at the capture's bounded rate (a faster climb skips out above
+                # orbital speed, where the lift down cannot bring the vehicle back)
+                # (bounded smoothly, R tanh(x/R): the slope at the limit is the branch's
+                # above)
+                th = math.tanh(-dh / (t_lag * rate_max))
+                floor, slope = rate_max * th, -(1.0 - th * th) / t_lag
+            else:
+                root = math.sqrt(t_lag * t_lag + 2.0 * dh / acc_up)
+                floor, slope = -acc_up * (root - t_lag), -1.0 / root
+            # -- the skip ceiling (skip_ceiling's docstring); none below orbital speed --
+            if cen <= 0.0:
+                ceiling = math.inf
+            else:
+                swing = a_max + alpha  # to -alpha_max
+                t_lag = t_resp + (_SWING * swing / a_rate if swing > 0.0 else 0.0)
+                dh = math.log(ld_max * a_drag / cen) / -dl  # H ln(D/D_s)
+                if dh <= 0.0:
+                    ceiling = 0.0
+                else:
+                    acc_dn = _smooth_max(H * (ld_max * a_drag - cen) / dh - cen, 0.05 * a_drag,
+                                         0.01 * a_drag)
+                    ceiling = acc_dn * (math.sqrt(t_lag * t_lag + 2.0 * dh / acc_dn)
+                                        - t_lag) / t_lag
             # the floor's own rate along the flight, fed forward with the weight the
             # smooth maximum gives the floor (its derivative: a logistic in the gap)
             x = (floor - hdot_c) / _SMOOTH_RATE
@@ -589,13 +644,12 @@ class EquilibriumGlide:
             # on accelerating upward (above orbital speed the lift down has little
             # authority, and a climb skips out); the ceiling is >= 0, so a push-down
             # passes
-            acc = -_smooth_max(-acc, -self._ceiling(a_drag, ld_max, cen, dl, t_resp, alpha),
-                               _SMOOTH_ACC)
+            acc = -_smooth_max(-acc, -ceiling, _SMOOTH_ACC)
             hdot_c = _smooth_max(hdot_c, floor, _SMOOTH_RATE)
         ld = ld_eq + (acc + 2 * z * w * (hdot_c - hdot)) / a_drag
-        if a_drag > self._a_n:
+        if a_drag > a_n:
             phase = "load-limit"
-        return ld, phase
+        return ld, phase, floor, slope, ceiling
 
     def loop_frequency(self, flight, system):
         """Altitude-loop natural frequency w (rad/s) at a point (``GlideSpec.attitude_schedule``)."""
@@ -617,14 +671,6 @@ class EquilibriumGlide:
         See :meth:`floor_and_slope` (this is its first value).
         """
         return self.floor_and_slope(flight, a_drag, system, alpha, ld_max)[0]
-
-    def _shared(self, flight, a_drag, system):
-        """(D (tau_max/tau)^8, cos(theta)(u^2/r - g), dln(rho)/dh, response time) at a point."""
-        u = flight.u
-        r = system.vehicle.planet.radius + flight.h
-        a_t = a_drag * (self._spec.max_temperature / flight.temperature) ** 8
-        cen = math.cos(flight.theta) * (u * u / r - flight.gravity)
-        return a_t, cen, flight.dlogrho_dh, self._response_time(flight, system)
 
     def floor_and_slope(self, flight, a_drag, system, alpha, ld_max):
         """Predictive limiter: the least altitude rate (m/s), and its slope in the altitude left.
@@ -649,28 +695,7 @@ class EquilibriumGlide:
         flight (0: the altitude error's climb term then does the rest).  Without
         lift authority (A <= 0) it is -inf (nothing to hold: the cascade alone).
         """
-        a_t, cen, dl, t_resp = self._shared(flight, a_drag, system)
-        return self._floor(a_drag, a_t, ld_max, cen, dl, t_resp, alpha)
-
-    def _floor(self, a_drag, a_t, ld_max, cen, dl, t_resp, alpha):
-        """:meth:`floor_and_slope` from the shared quantities (:meth:`_shared`)."""
-        s = self._spec
-        # the authority is floored at that of L/D = 0.05: where there is (almost) none the
-        # floor would jump from "level flight" to "no floor" as it crosses zero, and the
-        # command would chatter; with the floor the lift merely saturates upward there
-        # (a smooth maximum, over 0.01 D/m: the hard one's kink cost rejected steps)
-        acc = _smooth_max(ld_max * a_drag + cen, 0.05 * a_drag, 0.01 * a_drag)
-        d_lim = min(a_t, self._a_n)
-        dh = math.log(a_drag / d_lim) / dl  # H ln(D_lim/D), H = -1/dln(rho)/dh
-        t_lag = t_resp + _SWING * max(s.max_angle_of_attack - alpha, 0.0) / s.alpha_rate_limit
-        if dh <= 0.0:  # past a limit: climb out of the excess within one lag time, at
-            # most at the capture's bounded rate (a faster climb skips out above orbital
-            # speed, where the lift down cannot bring the vehicle back)
-            # (bounded smoothly, R tanh(x/R): the slope at the limit is the branch's above)
-            th = math.tanh(-dh / (t_lag * s.max_rate_error))
-            return s.max_rate_error * th, -(1.0 - th * th) / t_lag
-        root = math.sqrt(t_lag * t_lag + 2.0 * dh / acc)
-        return -acc * (root - t_lag), -1.0 / root
+        return self._law(flight, a_drag, system, alpha, ld_max)[2:4]
 
     def skip_ceiling(self, flight, a_drag, system, alpha, ld_max):
         """Largest upward acceleration (m/s^2) whose release the lift down still arrests.
@@ -686,32 +711,7 @@ class EquilibriumGlide:
         upward acceleration a held through the release (t_lag) adds a t_lag of climb, so
         the ceiling is c/t_lag.  Below orbital speed (C <= 0) there is none (+inf).
         """
-        _, cen, dl, t_resp = self._shared(flight, a_drag, system)
-        return self._ceiling(a_drag, ld_max, cen, dl, t_resp, alpha)
-
-    def _ceiling(self, a_drag, ld_max, cen, dl, t_resp, alpha):
-        """:meth:`skip_ceiling` from the shared quantities (:meth:`_shared`)."""
-        if cen <= 0.0:
-            return math.inf
-        s = self._spec
-        t_lag = t_resp + _SWING * max(s.max_angle_of_attack + alpha, 0.0) / s.alpha_rate_limit
-        dh = math.log(ld_max * a_drag / cen) / -dl  # H ln(D/D_s)
-        if dh <= 0.0:
-            return 0.0
-        H = -1.0 / dl
-        acc = _smooth_max(H * (ld_max * a_drag - cen) / dh - cen, 0.05 * a_drag, 0.01 * a_drag)
-        climb = acc * (math.sqrt(t_lag * t_lag + 2.0 * dh / acc) - t_lag)
-        return climb / t_lag
-
-    @staticmethod
-    def _response_time(flight, system):
-        """Time (s) for the attitude to respond while the vehicle sinks into denser air.
-
-        See :func:`_response_time` (module level), at this flight point's tau and sink.
-        """
-        return _response_time(system.attitude_tau(flight),
-                              -flight.u * math.sin(flight.theta) * flight.dlogrho_dh,
-                              system.mass_flux is not None)
+        return self._law(flight, a_drag, system, alpha, ld_max)[4]
 
     def alpha_for(self, beta, ld):
         """Signed incidence (rad) giving vertical L/D ``ld`` at coning beta (rad).
@@ -740,9 +740,9 @@ class EquilibriumGlide:
             sl = self.aero.at_coning(beta)
             memo = self._ld_max = (beta, sl.lift_to_drag(self._spec.max_angle_of_attack), sl)
         ld_max = memo[1]
-        ld_cmd, phase = self.lift_to_drag_command(flight, a_drag, system, alpha, ld_max)
+        ld_cmd, phase = self._law(flight, a_drag, system, alpha, ld_max)[:2]
         if abs(ld_cmd) >= ld_max:
-            phase += " (lift-limited)"
+            phase = _LIFT_LIMITED[phase]
         # the lift limit as a smooth minimum (within _SMOOTH_LD ln 2 of |L/D| or the
         # limit): a kink here costs the integrator rejected steps at every saturation
         target = -_smooth_max(-abs(ld_cmd), -ld_max, _SMOOTH_LD)
