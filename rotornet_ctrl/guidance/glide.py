@@ -456,7 +456,14 @@ _LIFT_LIMITED = {p: p + " (lift-limited)" for p in ("temperature-limit", "glide"
 
 
 def _smooth_max(a, b, width):
-    """max(a, b) rounded over ``width`` (softplus; within width ln 2 of it)."""
+    """max(a, b) rounded over ``width`` (softplus; within width ln 2 of it).
+
+    The guidance's per-evaluation path (:meth:`EquilibriumGlide._law`,
+    :meth:`~EquilibriumGlide._loop_frequency`, :meth:`~EquilibriumGlide.control`)
+    writes this out where it is used (``d = (b - a)/width``, then b, a or
+    a + width log1p(exp(d))): the call cost more than the arithmetic, at six uses per
+    evaluation (the same operations, so the same numbers to the bit).
+    """
     d = (b - a) / width
     if d > 30.0:
         return b
@@ -605,7 +612,13 @@ class EquilibriumGlide:
             # and the command would chatter; with the floor the lift merely saturates
             # upward there (a smooth maximum, over 0.01 D/m: the hard one's kink cost
             # rejected steps)
-            acc_up = _smooth_max(ld_max * a_drag + cen, 0.05 * a_drag, 0.01 * a_drag)
+            # (_smooth_max(ld_max D + cen, 0.05 D, 0.01 D), written out as the others below)
+            acc_up, width = ld_max * a_drag + cen, 0.01 * a_drag
+            d = (0.05 * a_drag - acc_up) / width
+            if d > 30.0:
+                acc_up = 0.05 * a_drag
+            elif d >= -30.0:
+                acc_up += width * math.log1p(math.exp(d))
             d_lim = a_t if a_t < a_n else a_n  # min(D_T, N_max g_0)
             dh = math.log(a_drag / d_lim) / dl  # H ln(D_lim/D), H = -1/dln(rho)/dh
             swing = a_max - alpha  # to +alpha_max (none when there)
@@ -644,8 +657,17 @@ class EquilibriumGlide:
             # on accelerating upward (above orbital speed the lift down has little
             # authority, and a climb skips out); the ceiling is >= 0, so a push-down
             # passes
-            acc = -_smooth_max(-acc, -ceiling, _SMOOTH_ACC)
-            hdot_c = _smooth_max(hdot_c, floor, _SMOOTH_RATE)
+            # (-_smooth_max(-acc, -ceiling, _SMOOTH_ACC), written out)
+            d = (acc - ceiling) / _SMOOTH_ACC
+            if d > 30.0:
+                acc = ceiling
+            elif d >= -30.0:
+                acc = -(-acc + _SMOOTH_ACC * math.log1p(math.exp(d)))
+            # (_smooth_max(hdot_c, floor, _SMOOTH_RATE), written out; d is x above)
+            if x > 30.0:
+                hdot_c = floor
+            elif x >= -30.0:
+                hdot_c += _SMOOTH_RATE * math.log1p(math.exp(x))
         ld = ld_eq + (acc + 2 * z * w * (hdot_c - hdot)) / a_drag
         if a_drag > a_n:
             phase = "load-limit"
@@ -662,8 +684,20 @@ class EquilibriumGlide:
             return s.natural_frequency
         ratio = s.attitude_time_constant / tau
         # clamped to x0.25-2.5, smoothly in ln(ratio) (within 0.05 of it: no kink)
-        x = -_smooth_max(-_smooth_max(math.log(ratio), _LN_W_LO, 0.05), -_LN_W_HI, 0.05)
-        return s.natural_frequency * math.exp(x)
+        # (-_smooth_max(-_smooth_max(ln ratio, LO, 0.05), -HI, 0.05), written out)
+        x = math.log(ratio)
+        d = (_LN_W_LO - x) / 0.05
+        if d > 30.0:
+            x = _LN_W_LO
+        elif d >= -30.0:
+            x += 0.05 * math.log1p(math.exp(d))
+        x = -x
+        d = (-_LN_W_HI - x) / 0.05
+        if d > 30.0:
+            x = -_LN_W_HI
+        elif d >= -30.0:
+            x += 0.05 * math.log1p(math.exp(d))
+        return s.natural_frequency * math.exp(-x)
 
     def sink_rate_floor(self, flight, a_drag, system, alpha, ld_max):
         """Predictive limiter: the least altitude rate (m/s) from which the limits still hold.
@@ -740,13 +774,20 @@ class EquilibriumGlide:
             sl = self.aero.at_coning(beta)
             memo = self._ld_max = (beta, sl.lift_to_drag(self._spec.max_angle_of_attack), sl)
         ld_max = memo[1]
-        ld_cmd, phase = self._law(flight, a_drag, system, alpha, ld_max)[:2]
+        ld_cmd, phase, _, _, _ = self._law(flight, a_drag, system, alpha, ld_max)
         if abs(ld_cmd) >= ld_max:
             phase = _LIFT_LIMITED[phase]
         # the lift limit as a smooth minimum (within _SMOOTH_LD ln 2 of |L/D| or the
         # limit): a kink here costs the integrator rejected steps at every saturation
-        target = -_smooth_max(-abs(ld_cmd), -ld_max, _SMOOTH_LD)
-        if target >= ld_max:  # beyond 30 widths: the limit itself
+        # (-_smooth_max(-|L/D|, -ld_max, _SMOOTH_LD), written out)
+        target = -abs(ld_cmd)
+        d = (target + ld_max) / -_SMOOTH_LD
+        if d > 30.0:  # beyond 30 widths: the limit itself
+            return 0.0, math.copysign(self._spec.max_angle_of_attack, ld_cmd), [], phase
+        if d >= -30.0:
+            target += _SMOOTH_LD * math.log1p(math.exp(d))
+        target = -target
+        if target >= ld_max:
             return 0.0, math.copysign(self._spec.max_angle_of_attack, ld_cmd), [], phase
         return 0.0, self._alpha_on(memo[2], math.copysign(target, ld_cmd)), [], phase
 
