@@ -311,15 +311,23 @@ class AeroSlice:
             i = self._last
         c0, c1, c2, c3 = self._ld[i]
         t = (target - c0) / (y[i + 1] - c0)
-        for _ in range(2):
-            f = c0 + t * (c1 + t * (c2 + t * c3)) - target
-            d = c1 + t * (2.0 * c2 + 3.0 * t * c3)
-            t = min(max(t - f / d, 0.0), 1.0)
+        # two Newton steps, each kept in the cell [0, 1] (written out: the simulator's
+        # per-evaluation inverse)
+        t -= (c0 + t * (c1 + t * (c2 + t * c3)) - target) / (c1 + t * (2.0 * c2 + 3.0 * t * c3))
+        t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
+        t -= (c0 + t * (c1 + t * (c2 + t * c3)) - target) / (c1 + t * (2.0 * c2 + 3.0 * t * c3))
+        t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
         return (i + t) * self._h
 
     def drag_and_lift_to_drag(self, alpha):
         """(C_D, L/D) at alpha (rad) in one pass (the simulator's per-evaluation pair)."""
-        i, t = self._cell(alpha)
+        if not 0.0 <= alpha <= self.alpha_max:
+            self._cell(alpha)  # raises, naming the range
+        x = alpha / self._h  # (_cell written out: one call fewer per evaluation)
+        i = int(x)
+        if i > self._last:
+            i = self._last
+        t = x - i
         d0, d1, d2, d3 = self._cd[i]
         l0, l1, l2, l3 = self._ld[i]
         return d0 + t * (d1 + t * (d2 + t * d3)), l0 + t * (l1 + t * (l2 + t * l3))

@@ -472,29 +472,6 @@ def _smooth_max(a, b, width):
     return a + width * math.log1p(math.exp(d))
 
 
-def _response_time(tau0, sink_dlogrho, scheduled):
-    """Time (s) for the attitude to respond while the vehicle sinks into denser air.
-
-    With tau ~ 1/(rho u) (``scheduled``, ``GlideSpec.attitude_schedule``) and the
-    present sink rate s in an exponential atmosphere of scale height H, tau(t) =
-    tau_0 exp(-s t/H) over the response; the first-order response has run one time
-    constant when the integral of dt/tau reaches 1: T = (H/s) ln(1 + s tau_0/H),
-    tau_0 itself when s = 0 or tau is held constant.  (Using tau_0 alone made the
-    limiter pull up far too early high up, where tau_0 is minutes but the vehicle
-    reaches air in which the attitude answers in seconds: shallow entries then
-    skipped out.)  ``tau0`` is the attitude time constant here (s) and
-    ``sink_dlogrho`` = h' dln(rho)/dh = s/H (1/s).
-    """
-    if not scheduled or not math.isfinite(tau0):  # constant tau: itself
-        return tau0
-    x = sink_dlogrho * tau0  # s tau_0 / H
-    # climbing (x < 0) the air thins and tau grows: the same law, T -> inf as x -> -1
-    # (the response never completes); x is floored smoothly at -0.5 (T = 1.39 tau_0)
-    if x < -0.3:  # (beyond 10 widths the smooth floor is x itself to 1e-6)
-        x = _smooth_max(x, -0.5, 0.02)
-    return tau0 * (math.log1p(x) / x if abs(x) > 1e-6 else 1.0 - 0.5 * x)
-
-
 class EquilibriumGlide:
     """The equilibrium-glide guidance law (module docstring).
 
@@ -604,7 +581,24 @@ class EquilibriumGlide:
             acc = 0.0
         else:
             cen = ct * (u * u / r - g)  # cos(theta)(u^2/r - g)
-            t_resp = _response_time(tau, hdot * dl, system.mass_flux is not None)
+            # the time for the attitude to respond while the vehicle sinks into denser
+            # air: with tau ~ 1/(rho u) (the schedule) and the present sink rate s in an
+            # exponential atmosphere of scale height H, tau(t) = tau_0 exp(-s t/H) over the
+            # response; the first-order response has run one time constant when the
+            # integral of dt/tau reaches 1: T = (H/s) ln(1 + s tau_0/H), tau_0 itself when
+            # s = 0 or tau is held constant.  (Using tau_0 alone made the limiter pull up
+            # far too early high up, where tau_0 is minutes but the vehicle reaches air in
+            # which the attitude answers in seconds: shallow entries then skipped out.)
+            if system.mass_flux is None or not math.isfinite(tau):  # constant tau
+                t_resp = tau
+            else:
+                x = hdot * dl * tau  # s tau_0 / H
+                # climbing (x < 0) the air thins and tau grows: the same law, T -> inf as
+                # x -> -1 (the response never completes); x is floored smoothly at -0.5
+                # (T = 1.39 tau_0; beyond 10 widths the smooth floor is x itself to 1e-6)
+                if x < -0.3:
+                    x = _smooth_max(x, -0.5, 0.02)
+                t_resp = tau * (math.log1p(x) / x if abs(x) > 1e-6 else 1.0 - 0.5 * x)
             a_max, a_rate = s.max_angle_of_attack, s.alpha_rate_limit
             # -- the sink-rate floor (floor_and_slope's docstring) --
             # the authority is floored at that of L/D = 0.05: where there is (almost) none
