@@ -542,7 +542,7 @@ class EquilibriumGlide:
         return self._law(flight, a_drag, system, alpha, ld_max)[:2]
 
     def _law(self, flight, a_drag, system, alpha, ld_max):
-        """The law at a point: ``(L/D command, phase, floor, slope, ceiling)``.
+        """Evaluate the law at a point: ``(L/D command, phase, floor, slope, ceiling)``.
 
         The unlimited vertical L/D command and phase of :meth:`lift_to_drag_command`,
         and the predictive limiter's sink-rate floor and its slope
