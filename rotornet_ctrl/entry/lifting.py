@@ -57,6 +57,7 @@ state (``_Composite.tolerances``; checked against rtol 1e-11 runs in the tests).
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 import math
 
@@ -186,8 +187,8 @@ class LiftingSystem(rn.EntrySystem):
         self._n_rotor = len(rotor_program.state_names)
         self.track_drag_work = bool(track_drag_work)
         self._propellant = None  # whether the program's commands carry propellant_used
-        self._memo = [(None, None, None)] * _MEMO  # ring: (t, state bytes, _point's result)
-        self._slot = 0  # of the last rhs calls; the next slot to fill
+        # the last rhs calls, oldest first: (t, state bytes, _point's result)
+        self._memo = collections.deque(maxlen=_MEMO)
         self._slice = None  # the aerodynamic table's slice at the last coning flown
         self._alpha_max = math.inf if aero is None else aero.alpha_max
         self._mass_ratio = getattr(rotor_program, "rotor_mass_ratio", None)
@@ -300,9 +301,7 @@ class LiftingSystem(rn.EntrySystem):
         # the integrator's step end point is evaluated as its last stage, before the
         # dense output's extra stages, and the runner records it next: keep the last
         # few evaluations (each a pure function of (t, x)) for that row
-        k = self._slot
-        self._memo[k] = (t, x.tobytes() if type(x) is np.ndarray else None, out)
-        self._slot = (k + 1) % _MEMO
+        self._memo.append((t, x.tobytes() if type(x) is np.ndarray else None, out))
         return np.array(out[3])
 
     def record(self, t, x):
