@@ -541,7 +541,7 @@ class EquilibriumGlide:
         """
         return self._law(flight, a_drag, system, alpha, ld_max)[:2]
 
-    def _law(self, flight, a_drag, system, alpha, ld_max):
+    def _law(self, flight, a_drag, system, alpha, ld_max, cutoff=None):
         """Evaluate the law at a point: ``(L/D command, phase, floor, slope, ceiling)``.
 
         The unlimited vertical L/D command and phase of :meth:`lift_to_drag_command`,
@@ -552,6 +552,15 @@ class EquilibriumGlide:
         the loop and the limiter share is computed once, and the limiter's formulas are
         written here, not in helpers of their own (their calls were a fifth of the
         guidance's cost).
+
+        With ``cutoff`` (-) the caller needs the command only where it is below it (the
+        lift limit's saturation, :meth:`control`): when the command before the limiter
+        already bounds it above ``cutoff`` (below), the limiter is not evaluated and that
+        bound is returned as the command, with floor, slope and ceiling None.  Sinking
+        (h' <= 0) the limiter can only raise the command: the floor's smooth maximum
+        never lowers the rate command, and its feed-forward (weight >= 0, slope <= 0,
+        times h' <= 0) is >= 0, capped by the ceiling (>= 0) to no less than
+        -_SMOOTH_ACC ln 2 (none below orbital speed, where there is no ceiling).
         """
         s = self._spec
         g = flight.gravity
@@ -576,11 +585,18 @@ class EquilibriumGlide:
         climb = rate_max * math.tanh(climb / rate_max)
         hdot_c = hdot_ref + climb
         a_n = self._a_n
+        cen = ct * (u * u / r - g)  # cos(theta)(u^2/r - g)
+        if cutoff is not None and hdot <= 0.0:
+            # the command the limiter can at least leave (docstring): above the cutoff,
+            # the limiter cannot bring it below
+            low = ld_eq + ((0.0 if cen <= 0.0 else -_SMOOTH_ACC) + 2 * z * w * (hdot_c - hdot)) \
+                / a_drag
+            if low > cutoff:
+                return low, ("load-limit" if a_drag > a_n else phase), None, None, None
         if ld_max is None:
             floor = slope = ceiling = None
             acc = 0.0
         else:
-            cen = ct * (u * u / r - g)  # cos(theta)(u^2/r - g)
             # the time for the attitude to respond while the vehicle sinks into denser
             # air: with tau ~ 1/(rho u) (the schedule) and the present sink rate s in an
             # exponential atmosphere of scale height H, tau(t) = tau_0 exp(-s t/H) over the
@@ -768,7 +784,11 @@ class EquilibriumGlide:
             sl = self.aero.at_coning(beta)
             memo = self._ld_max = (beta, sl.lift_to_drag(self._spec.max_angle_of_attack), sl)
         ld_max = memo[1]
-        ld_cmd, phase, _, _, _ = self._law(flight, a_drag, system, alpha, ld_max)
+        # (beyond 30 widths above the limit the command is the limit itself: the law
+        # need not be finished there, _law's cutoff; 1e-9 above it for the rounding of
+        # the bound)
+        ld_cmd, phase, _, _, _ = self._law(flight, a_drag, system, alpha, ld_max,
+                                           ld_max + 30.0 * _SMOOTH_LD + 1e-9)
         if abs(ld_cmd) >= ld_max:
             phase = _LIFT_LIMITED[phase]
         # the lift limit as a smooth minimum (within _SMOOTH_LD ln 2 of |L/D| or the
