@@ -346,3 +346,43 @@ def test_attitude_lag_schedule_against_the_linear_model(glide):
     s2 = replace(spec, attitude_time_constant=9.7,
                  natural_frequency=spec.natural_frequency * spec.attitude_time_constant / 9.7)
     assert loop_margins(s2)[0] == pytest.approx(pm, abs=1e-6)
+
+
+def test_saturated_command_needs_no_limiter(monkeypatch):
+    # The law stops before the predictive limiter when the command, sinking, is already
+    # bounded 30 smoothing widths beyond the lift limit (EquilibriumGlide._law's cutoff:
+    # the limiter can only raise it).  Second path: every evaluation of a table1-lift
+    # flight, where the lift saturates upward, flown again through the full law; the
+    # alpha command and the phase must be the same to the bit, and the early exit must
+    # have been taken (about a quarter of the evaluations).
+    from rotornet_ctrl.guidance.glide import _SMOOTH_LD, EquilibriumGlide
+
+    calls = []
+    control, law = EquilibriumGlide.control, EquilibriumGlide._law
+
+    def capture(self, *args):
+        calls.append((self, *args))
+        return control(self, *args)
+
+    monkeypatch.setattr(EquilibriumGlide, "control", capture)
+    fly_case(load_case("cr247-table1-lift"))
+    monkeypatch.setattr(EquilibriumGlide, "control", control)
+    early = sinking = 0
+    for self_, flight, z, cmd, cd, ld, a_drag, alpha, system in calls:
+        if a_drag > 0.0:
+            ld_max = self_._ld_max[1]
+            early += law(self_, flight, a_drag, system, alpha, ld_max,
+                         ld_max + 30.0 * _SMOOTH_LD + 1e-9)[2] is None
+            # the bound itself (a cutoff of -inf returns it wherever the vehicle sinks)
+            # is below the full law's command at every evaluation (1e-12: rounding)
+            low = law(self_, flight, a_drag, system, alpha, ld_max, -math.inf)
+            if low[2] is None:
+                sinking += 1
+                assert low[0] <= law(self_, flight, a_drag, system, alpha, ld_max)[0] + 1e-12
+    quick = [control(*c) for c in calls]
+    monkeypatch.setattr(EquilibriumGlide, "_law",
+                        lambda self, f, a, s, al, lm, cutoff=None: law(self, f, a, s, al, lm))
+    full = [control(*c) for c in calls]
+    assert [q[1] for q in quick] == [f[1] for f in full]
+    assert [q[3] for q in quick] == [f[3] for f in full]
+    assert early > len(calls) // 10 and sinking > early
