@@ -368,7 +368,7 @@ def test_saturated_command_needs_no_limiter(monkeypatch):
     fly_case(load_case("cr247-table1-lift"))
     monkeypatch.setattr(EquilibriumGlide, "control", control)
     early = sinking = 0
-    for self_, flight, z, cmd, cd, ld, a_drag, alpha, system in calls:
+    for self_, flight, _z, _cmd, _cd, _ld, a_drag, alpha, system in calls:
         if a_drag > 0.0:
             ld_max = self_._ld_max[1]
             early += law(self_, flight, a_drag, system, alpha, ld_max,
