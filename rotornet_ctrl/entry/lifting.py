@@ -57,7 +57,6 @@ state (``_Composite.tolerances``; checked against rtol 1e-11 runs in the tests).
 
 from __future__ import annotations
 
-import collections
 import dataclasses
 import math
 
@@ -85,7 +84,6 @@ ALPHA_TOLERANCE_SCALE = 1.0
 
 _NO_STATES = np.empty(0)  # a program's (or guidance's) states when it has none
 _NO_STATES.flags.writeable = False
-_MEMO = 4  # evaluations kept: the step's end point and the dense output's 3 extra stages
 
 
 class _Composite(pg.Program):
@@ -187,8 +185,6 @@ class LiftingSystem(rn.EntrySystem):
         self._n_rotor = len(rotor_program.state_names)
         self.track_drag_work = bool(track_drag_work)
         self._propellant = None  # whether the program's commands carry propellant_used
-        # the last rhs calls, oldest first: (t, state bytes, _point's result)
-        self._memo = collections.deque(maxlen=_MEMO)
         self._slice = None  # the aerodynamic table's slice at the last coning flown
         self._alpha_max = math.inf if aero is None else aero.alpha_max
         self._mass_ratio = getattr(rotor_program, "rotor_mass_ratio", None)
@@ -297,28 +293,14 @@ class LiftingSystem(rn.EntrySystem):
 
     def rhs(self, t, x):
         """dx/dt of the closed system."""
-        out = self._point(t, x)
-        # the integrator's step end point is evaluated as its last stage, before the
-        # dense output's extra stages, and the runner records it next: keep the last
-        # few evaluations (each a pure function of (t, x)) for that row
-        self._memo.append((t, x.tobytes() if type(x) is np.ndarray else None, out))
-        return np.array(out[3])
+        # (no memo of the evaluations for the history rows: the step's end point is
+        # evaluated as its last stage and recorded next, but storing every stage cost
+        # more than the 60 rows of a guided entry it saved; measured)
+        return np.array(self._point(t, x)[3])
 
     def record(self, t, x):
         """History row (SI floats) at (t, x): the planar row plus the lifting columns."""
-        out = None
-        if type(x) is np.ndarray:
-            key = None
-            for t_m, key_m, out_m in self._memo:
-                if t_m == t and key_m is not None:
-                    if key is None:
-                        key = x.tobytes()
-                    if key_m == key:
-                        out = out_m
-                        break
-        if out is None:
-            out = self._point(t, x, rates=False)
-        fp, cmd, a_drag, _, cd, ld, bank, alpha_cmd, phase = out
+        fp, cmd, a_drag, _, cd, ld, bank, alpha_cmd, phase = self._point(t, x, rates=False)
         s_b = self.rotor.hub_stress(cmd.omega, cmd.beta) if cmd.omega > 0 else 0.0
         ratio_of = self._mass_ratio
         if ratio_of is not None and s_b > 0:
