@@ -451,37 +451,25 @@ _SMOOTH_ACC = 0.5
 _LN_W_LO, _LN_W_HI = math.log(0.25), math.log(2.5)
 
 
+#: A phase's name while the lift command saturates (" (lift-limited)" appended).
+_LIFT_LIMITED = {p: p + " (lift-limited)" for p in ("temperature-limit", "glide", "load-limit")}
+
+
 def _smooth_max(a, b, width):
-    """max(a, b) rounded over ``width`` (softplus; within width ln 2 of it)."""
+    """max(a, b) rounded over ``width`` (softplus; within width ln 2 of it).
+
+    The guidance's per-evaluation path (:meth:`EquilibriumGlide._law`,
+    :meth:`~EquilibriumGlide._loop_frequency`, :meth:`~EquilibriumGlide.control`)
+    writes this out where it is used (``d = (b - a)/width``, then b, a or
+    a + width log1p(exp(d))): the call cost more than the arithmetic, at six uses per
+    evaluation (the same operations, so the same numbers to the bit).
+    """
     d = (b - a) / width
     if d > 30.0:
         return b
     if d < -30.0:
         return a
     return a + width * math.log1p(math.exp(d))
-
-
-def _response_time(tau0, sink_dlogrho, scheduled):
-    """Time (s) for the attitude to respond while the vehicle sinks into denser air.
-
-    With tau ~ 1/(rho u) (``scheduled``, ``GlideSpec.attitude_schedule``) and the
-    present sink rate s in an exponential atmosphere of scale height H, tau(t) =
-    tau_0 exp(-s t/H) over the response; the first-order response has run one time
-    constant when the integral of dt/tau reaches 1: T = (H/s) ln(1 + s tau_0/H),
-    tau_0 itself when s = 0 or tau is held constant.  (Using tau_0 alone made the
-    limiter pull up far too early high up, where tau_0 is minutes but the vehicle
-    reaches air in which the attitude answers in seconds: shallow entries then
-    skipped out.)  ``tau0`` is the attitude time constant here (s) and
-    ``sink_dlogrho`` = h' dln(rho)/dh = s/H (1/s).
-    """
-    if not scheduled or not math.isfinite(tau0):  # constant tau: itself
-        return tau0
-    x = sink_dlogrho * tau0  # s tau_0 / H
-    # climbing (x < 0) the air thins and tau grows: the same law, T -> inf as x -> -1
-    # (the response never completes); x is floored smoothly at -0.5 (T = 1.39 tau_0)
-    if x < -0.3:  # (beyond 10 widths the smooth floor is x itself to 1e-6)
-        x = _smooth_max(x, -0.5, 0.02)
-    return tau0 * (math.log1p(x) / x if abs(x) > 1e-6 else 1.0 - 0.5 * x)
 
 
 class EquilibriumGlide:
@@ -551,8 +539,29 @@ class EquilibriumGlide:
         limit at the present coning (-), for the predictive limiter; without
         ``ld_max`` the limiter is off.
         """
-        # every quantity the reference, the loop and the limiter share is computed once
-        # here and handed to them (the guidance runs at every right-hand side)
+        return self._law(flight, a_drag, system, alpha, ld_max)[:2]
+
+    def _law(self, flight, a_drag, system, alpha, ld_max, cutoff=None):
+        """Evaluate the law at a point: ``(L/D command, phase, floor, slope, ceiling)``.
+
+        The unlimited vertical L/D command and phase of :meth:`lift_to_drag_command`,
+        and the predictive limiter's sink-rate floor and its slope
+        (:meth:`floor_and_slope`) and skip ceiling (:meth:`skip_ceiling`); the last
+        three are None without ``ld_max`` (limiter off).  One function: the guidance
+        runs at every right-hand side and history row, so every quantity the reference,
+        the loop and the limiter share is computed once, and the limiter's formulas are
+        written here, not in helpers of their own (their calls were a fifth of the
+        guidance's cost).
+
+        With ``cutoff`` (-) the caller needs the command only where it is below it (the
+        lift limit's saturation, :meth:`control`): when the command before the limiter
+        already bounds it above ``cutoff`` (below), the limiter is not evaluated and that
+        bound is returned as the command, with floor, slope and ceiling None.  Sinking
+        (h' <= 0) the limiter can only raise the command: the floor's smooth maximum
+        never lowers the rate command, and its feed-forward (weight >= 0, slope <= 0,
+        times h' <= 0) is >= 0, capped by the ceiling (>= 0) to no less than
+        -_SMOOTH_ACC ln 2 (none below orbital speed, where there is no ceiling).
+        """
         s = self._spec
         g = flight.gravity
         r = system.vehicle.planet.radius + flight.h
@@ -572,13 +581,82 @@ class EquilibriumGlide:
         # rate error; unsaturated it is e'' + 2 zeta w e' + w^2 e = 0
         climb = w / (2 * z) * H * math.log(a_drag / d_ref)
         # bounded smoothly (a hard clip is a kink the 8th-order step control rejects)
-        climb = s.max_rate_error * math.tanh(climb / s.max_rate_error)
+        rate_max = s.max_rate_error
+        climb = rate_max * math.tanh(climb / rate_max)
         hdot_c = hdot_ref + climb
-        acc = 0.0
-        if ld_max is not None:
-            cen = ct * (u * u / r - g)
-            t_resp = _response_time(tau, hdot * dl, system.mass_flux is not None)
-            floor, slope = self._floor(a_drag, a_t, ld_max, cen, dl, t_resp, alpha)
+        a_n = self._a_n
+        cen = ct * (u * u / r - g)  # cos(theta)(u^2/r - g)
+        if cutoff is not None and hdot <= 0.0:
+            # the command the limiter can at least leave (docstring): above the cutoff,
+            # the limiter cannot bring it below
+            low = ld_eq + ((0.0 if cen <= 0.0 else -_SMOOTH_ACC) + 2 * z * w * (hdot_c - hdot)) \
+                / a_drag
+            if low > cutoff:
+                return low, ("load-limit" if a_drag > a_n else phase), None, None, None
+        if ld_max is None:
+            floor = slope = ceiling = None
+            acc = 0.0
+        else:
+            # the time for the attitude to respond while the vehicle sinks into denser
+            # air: with tau ~ 1/(rho u) (the schedule) and the present sink rate s in an
+            # exponential atmosphere of scale height H, tau(t) = tau_0 exp(-s t/H) over the
+            # response; the first-order response has run one time constant when the
+            # integral of dt/tau reaches 1: T = (H/s) ln(1 + s tau_0/H), tau_0 itself when
+            # s = 0 or tau is held constant.  (Using tau_0 alone made the limiter pull up
+            # far too early high up, where tau_0 is minutes but the vehicle reaches air in
+            # which the attitude answers in seconds: shallow entries then skipped out.)
+            if system.mass_flux is None or not math.isfinite(tau):  # constant tau
+                t_resp = tau
+            else:
+                x = hdot * dl * tau  # s tau_0 / H
+                # climbing (x < 0) the air thins and tau grows: the same law, T -> inf as
+                # x -> -1 (the response never completes); x is floored smoothly at -0.5
+                # (T = 1.39 tau_0; beyond 10 widths the smooth floor is x itself to 1e-6)
+                if x < -0.3:
+                    x = _smooth_max(x, -0.5, 0.02)
+                t_resp = tau * (math.log1p(x) / x if abs(x) > 1e-6 else 1.0 - 0.5 * x)
+            a_max, a_rate = s.max_angle_of_attack, s.alpha_rate_limit
+            # -- the sink-rate floor (floor_and_slope's docstring) --
+            # the authority is floored at that of L/D = 0.05: where there is (almost) none
+            # the floor would jump from "level flight" to "no floor" as it crosses zero,
+            # and the command would chatter; with the floor the lift merely saturates
+            # upward there (a smooth maximum, over 0.01 D/m: the hard one's kink cost
+            # rejected steps)
+            # (_smooth_max(ld_max D + cen, 0.05 D, 0.01 D), written out as the others below)
+            acc_up, width = ld_max * a_drag + cen, 0.01 * a_drag
+            d = (0.05 * a_drag - acc_up) / width
+            if d > 30.0:
+                acc_up = 0.05 * a_drag
+            elif d >= -30.0:
+                acc_up += width * math.log1p(math.exp(d))
+            d_lim = a_t if a_t < a_n else a_n  # min(D_T, N_max g_0)
+            dh = math.log(a_drag / d_lim) / dl  # H ln(D_lim/D), H = -1/dln(rho)/dh
+            swing = a_max - alpha  # to +alpha_max (none when there)
+            t_lag = t_resp + (_SWING * swing / a_rate if swing > 0.0 else 0.0)
+            if dh <= 0.0:  # past a limit: climb out of the excess within one lag time, at
+                # most at the capture's bounded rate (a faster climb skips out above
+                # orbital speed, where the lift down cannot bring the vehicle back)
+                # (bounded smoothly, R tanh(x/R): the slope at the limit is the branch's
+                # above)
+                th = math.tanh(-dh / (t_lag * rate_max))
+                floor, slope = rate_max * th, -(1.0 - th * th) / t_lag
+            else:
+                root = math.sqrt(t_lag * t_lag + 2.0 * dh / acc_up)
+                floor, slope = -acc_up * (root - t_lag), -1.0 / root
+            # -- the skip ceiling (skip_ceiling's docstring); none below orbital speed --
+            if cen <= 0.0:
+                ceiling = math.inf
+            else:
+                swing = a_max + alpha  # to -alpha_max
+                t_lag = t_resp + (_SWING * swing / a_rate if swing > 0.0 else 0.0)
+                dh = math.log(ld_max * a_drag / cen) / -dl  # H ln(D/D_s)
+                if dh <= 0.0:
+                    ceiling = 0.0
+                else:
+                    acc_dn = _smooth_max(H * (ld_max * a_drag - cen) / dh - cen, 0.05 * a_drag,
+                                         0.01 * a_drag)
+                    ceiling = acc_dn * (math.sqrt(t_lag * t_lag + 2.0 * dh / acc_dn)
+                                        - t_lag) / t_lag
             # the floor's own rate along the flight, fed forward with the weight the
             # smooth maximum gives the floor (its derivative: a logistic in the gap)
             x = (floor - hdot_c) / _SMOOTH_RATE
@@ -589,13 +667,21 @@ class EquilibriumGlide:
             # on accelerating upward (above orbital speed the lift down has little
             # authority, and a climb skips out); the ceiling is >= 0, so a push-down
             # passes
-            acc = -_smooth_max(-acc, -self._ceiling(a_drag, ld_max, cen, dl, t_resp, alpha),
-                               _SMOOTH_ACC)
-            hdot_c = _smooth_max(hdot_c, floor, _SMOOTH_RATE)
+            # (-_smooth_max(-acc, -ceiling, _SMOOTH_ACC), written out)
+            d = (acc - ceiling) / _SMOOTH_ACC
+            if d > 30.0:
+                acc = ceiling
+            elif d >= -30.0:
+                acc = -(-acc + _SMOOTH_ACC * math.log1p(math.exp(d)))
+            # (_smooth_max(hdot_c, floor, _SMOOTH_RATE), written out; d is x above)
+            if x > 30.0:
+                hdot_c = floor
+            elif x >= -30.0:
+                hdot_c += _SMOOTH_RATE * math.log1p(math.exp(x))
         ld = ld_eq + (acc + 2 * z * w * (hdot_c - hdot)) / a_drag
-        if a_drag > self._a_n:
+        if a_drag > a_n:
             phase = "load-limit"
-        return ld, phase
+        return ld, phase, floor, slope, ceiling
 
     def loop_frequency(self, flight, system):
         """Altitude-loop natural frequency w (rad/s) at a point (``GlideSpec.attitude_schedule``)."""
@@ -608,8 +694,20 @@ class EquilibriumGlide:
             return s.natural_frequency
         ratio = s.attitude_time_constant / tau
         # clamped to x0.25-2.5, smoothly in ln(ratio) (within 0.05 of it: no kink)
-        x = -_smooth_max(-_smooth_max(math.log(ratio), _LN_W_LO, 0.05), -_LN_W_HI, 0.05)
-        return s.natural_frequency * math.exp(x)
+        # (-_smooth_max(-_smooth_max(ln ratio, LO, 0.05), -HI, 0.05), written out)
+        x = math.log(ratio)
+        d = (_LN_W_LO - x) / 0.05
+        if d > 30.0:
+            x = _LN_W_LO
+        elif d >= -30.0:
+            x += 0.05 * math.log1p(math.exp(d))
+        x = -x
+        d = (-_LN_W_HI - x) / 0.05
+        if d > 30.0:
+            x = -_LN_W_HI
+        elif d >= -30.0:
+            x += 0.05 * math.log1p(math.exp(d))
+        return s.natural_frequency * math.exp(-x)
 
     def sink_rate_floor(self, flight, a_drag, system, alpha, ld_max):
         """Predictive limiter: the least altitude rate (m/s) from which the limits still hold.
@@ -617,14 +715,6 @@ class EquilibriumGlide:
         See :meth:`floor_and_slope` (this is its first value).
         """
         return self.floor_and_slope(flight, a_drag, system, alpha, ld_max)[0]
-
-    def _shared(self, flight, a_drag, system):
-        """(D (tau_max/tau)^8, cos(theta)(u^2/r - g), dln(rho)/dh, response time) at a point."""
-        u = flight.u
-        r = system.vehicle.planet.radius + flight.h
-        a_t = a_drag * (self._spec.max_temperature / flight.temperature) ** 8
-        cen = math.cos(flight.theta) * (u * u / r - flight.gravity)
-        return a_t, cen, flight.dlogrho_dh, self._response_time(flight, system)
 
     def floor_and_slope(self, flight, a_drag, system, alpha, ld_max):
         """Predictive limiter: the least altitude rate (m/s), and its slope in the altitude left.
@@ -649,28 +739,7 @@ class EquilibriumGlide:
         flight (0: the altitude error's climb term then does the rest).  Without
         lift authority (A <= 0) it is -inf (nothing to hold: the cascade alone).
         """
-        a_t, cen, dl, t_resp = self._shared(flight, a_drag, system)
-        return self._floor(a_drag, a_t, ld_max, cen, dl, t_resp, alpha)
-
-    def _floor(self, a_drag, a_t, ld_max, cen, dl, t_resp, alpha):
-        """:meth:`floor_and_slope` from the shared quantities (:meth:`_shared`)."""
-        s = self._spec
-        # the authority is floored at that of L/D = 0.05: where there is (almost) none the
-        # floor would jump from "level flight" to "no floor" as it crosses zero, and the
-        # command would chatter; with the floor the lift merely saturates upward there
-        # (a smooth maximum, over 0.01 D/m: the hard one's kink cost rejected steps)
-        acc = _smooth_max(ld_max * a_drag + cen, 0.05 * a_drag, 0.01 * a_drag)
-        d_lim = min(a_t, self._a_n)
-        dh = math.log(a_drag / d_lim) / dl  # H ln(D_lim/D), H = -1/dln(rho)/dh
-        t_lag = t_resp + _SWING * max(s.max_angle_of_attack - alpha, 0.0) / s.alpha_rate_limit
-        if dh <= 0.0:  # past a limit: climb out of the excess within one lag time, at
-            # most at the capture's bounded rate (a faster climb skips out above orbital
-            # speed, where the lift down cannot bring the vehicle back)
-            # (bounded smoothly, R tanh(x/R): the slope at the limit is the branch's above)
-            th = math.tanh(-dh / (t_lag * s.max_rate_error))
-            return s.max_rate_error * th, -(1.0 - th * th) / t_lag
-        root = math.sqrt(t_lag * t_lag + 2.0 * dh / acc)
-        return -acc * (root - t_lag), -1.0 / root
+        return self._law(flight, a_drag, system, alpha, ld_max)[2:4]
 
     def skip_ceiling(self, flight, a_drag, system, alpha, ld_max):
         """Largest upward acceleration (m/s^2) whose release the lift down still arrests.
@@ -686,32 +755,7 @@ class EquilibriumGlide:
         upward acceleration a held through the release (t_lag) adds a t_lag of climb, so
         the ceiling is c/t_lag.  Below orbital speed (C <= 0) there is none (+inf).
         """
-        _, cen, dl, t_resp = self._shared(flight, a_drag, system)
-        return self._ceiling(a_drag, ld_max, cen, dl, t_resp, alpha)
-
-    def _ceiling(self, a_drag, ld_max, cen, dl, t_resp, alpha):
-        """:meth:`skip_ceiling` from the shared quantities (:meth:`_shared`)."""
-        if cen <= 0.0:
-            return math.inf
-        s = self._spec
-        t_lag = t_resp + _SWING * max(s.max_angle_of_attack + alpha, 0.0) / s.alpha_rate_limit
-        dh = math.log(ld_max * a_drag / cen) / -dl  # H ln(D/D_s)
-        if dh <= 0.0:
-            return 0.0
-        H = -1.0 / dl
-        acc = _smooth_max(H * (ld_max * a_drag - cen) / dh - cen, 0.05 * a_drag, 0.01 * a_drag)
-        climb = acc * (math.sqrt(t_lag * t_lag + 2.0 * dh / acc) - t_lag)
-        return climb / t_lag
-
-    @staticmethod
-    def _response_time(flight, system):
-        """Time (s) for the attitude to respond while the vehicle sinks into denser air.
-
-        See :func:`_response_time` (module level), at this flight point's tau and sink.
-        """
-        return _response_time(system.attitude_tau(flight),
-                              -flight.u * math.sin(flight.theta) * flight.dlogrho_dh,
-                              system.mass_flux is not None)
+        return self._law(flight, a_drag, system, alpha, ld_max)[4]
 
     def alpha_for(self, beta, ld):
         """Signed incidence (rad) giving vertical L/D ``ld`` at coning beta (rad).
@@ -740,13 +784,24 @@ class EquilibriumGlide:
             sl = self.aero.at_coning(beta)
             memo = self._ld_max = (beta, sl.lift_to_drag(self._spec.max_angle_of_attack), sl)
         ld_max = memo[1]
-        ld_cmd, phase = self.lift_to_drag_command(flight, a_drag, system, alpha, ld_max)
+        # (beyond 30 widths above the limit the command is the limit itself: the law
+        # need not be finished there, _law's cutoff; 1e-9 above it for the rounding of
+        # the bound)
+        ld_cmd, phase, _, _, _ = self._law(flight, a_drag, system, alpha, ld_max,
+                                           ld_max + 30.0 * _SMOOTH_LD + 1e-9)
         if abs(ld_cmd) >= ld_max:
-            phase += " (lift-limited)"
+            phase = _LIFT_LIMITED[phase]
         # the lift limit as a smooth minimum (within _SMOOTH_LD ln 2 of |L/D| or the
         # limit): a kink here costs the integrator rejected steps at every saturation
-        target = -_smooth_max(-abs(ld_cmd), -ld_max, _SMOOTH_LD)
-        if target >= ld_max:  # beyond 30 widths: the limit itself
+        # (-_smooth_max(-|L/D|, -ld_max, _SMOOTH_LD), written out)
+        target = -abs(ld_cmd)
+        d = (target + ld_max) / -_SMOOTH_LD
+        if d > 30.0:  # beyond 30 widths: the limit itself
+            return 0.0, math.copysign(self._spec.max_angle_of_attack, ld_cmd), [], phase
+        if d >= -30.0:
+            target += _SMOOTH_LD * math.log1p(math.exp(d))
+        target = -target
+        if target >= ld_max:
             return 0.0, math.copysign(self._spec.max_angle_of_attack, ld_cmd), [], phase
         return 0.0, self._alpha_on(memo[2], math.copysign(target, ld_cmd)), [], phase
 
