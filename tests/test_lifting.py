@@ -112,6 +112,36 @@ def test_spin_control_alongside_zero_lift_is_the_planar_closed_loop():
     assert cl.holds == ref.holds
 
 
+def test_the_runner_flies_the_lifting_programs_own_tolerances(monkeypatch):
+    # The incidence's tolerance reaches the integrator only through the runner's
+    # per-state hook (a program flagged per_state_tolerances): a guided flight must ask
+    # its program for them, and integrate with them.  (A merge once dropped the flag,
+    # and the tight-run comparison below could not see it: the flight was still right.)
+    from rotornet_ctrl.entry import lifting, runner
+    from rotornet_ctrl.guidance.glide import fly_case
+
+    asked, used = [], []
+    own = lifting._Composite.tolerances
+
+    def spy(self, rtol, atol):
+        out = own(self, rtol, atol)
+        asked.append(out[1])
+        return out
+
+    class Dop(runner.DOP853):  # the runner's solver, recording the tolerances it gets
+        def __init__(self, *args, **kw):
+            used.append(np.atleast_1d(kw["atol"]))
+            super().__init__(*args, **kw)
+
+    monkeypatch.setattr(lifting._Composite, "tolerances", spy)
+    monkeypatch.setattr(runner, "DOP853", Dop)
+    case = load_case("cr247-table1-lift")
+    fly_case(case)
+    assert asked, "the runner never asked the lifting program for its tolerances"
+    assert asked[0][7] == case.rtol * lifting.ALPHA_TOLERANCE_SCALE
+    assert used and all(a.shape == asked[0].shape and a[7] == asked[0][7] for a in used)
+
+
 @pytest.mark.parametrize("name, kw", [("cr247-table1-lift", {}), ("cr247-glide", {}),
                                       ("cr247-table1-lift", {"guidance": "none",
                                                              "cg_offset": (0.01, 0.3)})])

@@ -89,6 +89,9 @@ _NO_STATES.flags.writeable = False
 class _Composite(pg.Program):
     """What the runner sees as 'the program': extra vehicle states + rotor + guidance."""
 
+    #: the runner applies :meth:`tolerances` only to a program that says so
+    per_state_tolerances = True
+
     def __init__(self, system):
         super().__init__(system.rotor_program.rotor)
         self.system = system
