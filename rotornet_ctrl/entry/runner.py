@@ -41,6 +41,9 @@ __all__ = ["simulate", "spin_decay_along", "spin_decay_start", "build_system", "
            "make_program", "limit_violation", "FAILURE_KINDS"]
 
 _MIN_STEP = 1e-6  # s: how closely a model-range boundary is bracketed
+#: a DOP853 trial step that left a model's range is retried at this fraction of it
+#: (scipy's own step-size floor on a rejected step is 0.2, MIN_FACTOR)
+_SHRINK_IN_PLACE = 0.2
 _DT_OUT = 0.5  # s: largest spacing of the recorded histories
 _MIN_ROW_GAP = 0.01  # s: history rows closer than this to the previous one replace it
 _BREAK_FRAC = 1e-3  # an atmosphere breakpoint closer than this part of a step is reached
@@ -331,6 +334,12 @@ def _integrate(case, system, progress=None, switching=None):
         except LeftModelRange as exc:
             # A trial evaluation probed beyond a model's range: retry shorter from the
             # last accepted point until the boundary is bracketed within _MIN_STEP.
+            # DOP853's accepted point is untouched by a failed trial stage, so it retries
+            # in place with a shorter trial step (no restart, no new first evaluation);
+            # below _MIN_STEP, or for another solver, the solver is rebuilt shorter.
+            if type(solver) is DOP853 and solver.h_abs * _SHRINK_IN_PLACE >= _MIN_STEP:
+                solver.h_abs *= _SHRINK_IN_PLACE
+                continue
             if solver is not None and solver.step_size:
                 h_probe = min(h_probe, solver.step_size)
             h_probe /= 8.0
