@@ -523,8 +523,11 @@ class _SolverChoice:
         cost more: each landing restarts LSODA at order 1.)
         """
         h_last = solver.step_size or 1e-3
-        lsoda = getattr(solver, "_lsoda_solver", None)
-        if lsoda is None:
+        # scipy's LSODA keeps its critical time in the wrapped integrator's rwork (private:
+        # where a scipy release moves it, the steps are not aimed, only the cost rises)
+        rwork = getattr(getattr(getattr(solver, "_lsoda_solver", None), "_integrator", None),
+                        "rwork", None)
+        if rwork is None:
             return h_last
         x = solver.y
         h, hd = float(x[2]), -float(x[0]) * math.sin(float(x[1]))
@@ -536,7 +539,7 @@ class _SolverChoice:
         tau = (hb - h) / hd
         if 0.0 < tau < 3.0 * h_last and t + tau < t_end:
             solver.t_bound = t + tau
-            lsoda._integrator.rwork[0] = t + tau  # LSODA's critical time (itask 5)
+            rwork[0] = t + tau  # LSODA's critical time (itask 5)
         return h_last
 
     def restart_wanted(self, t, x, solver):
