@@ -208,6 +208,19 @@ def check_int(name, value, lo, hi):
     return int(value)
 
 
+def check_int_at_least(name, value, lo):
+    """Check that ``value`` is an integer (not a bool) with ``value >= lo``; return it as int.
+
+    Examples
+    --------
+    >>> check_int_at_least("n_shapes", 6, 1)
+    6
+    """
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < lo:
+        raise ValueError(f"{name} = {value!r} must be an integer >= {lo}")
+    return int(value)
+
+
 #: Largest TOML input read (bytes).  A case or gains file is a few kB; the limit
 #: keeps a mistaken path (a log, a disk image) from being read into memory.
 MAX_TOML_BYTES = 1_000_000

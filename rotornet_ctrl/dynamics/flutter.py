@@ -742,8 +742,7 @@ def n1_beyond_retained(coning_deg, advance_ratio, design=None, *, retained=None,
     nr = DEFAULT_N_SHAPES if retained is None else retained
     ne_ = nr if extra is None else extra
     for name, val in (("retained", nr), ("extra", ne_)):
-        if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or val < 1:
-            raise ValueError(f"{name} = {val!r} must be an integer >= 1")
+        v.check_int_at_least(name, val, 1)
     ne = DEFAULT_N_ELEMENTS if n_elements is None else n_elements
     g = np.empty((len(cd), len(mu)))
     f = np.empty_like(g)
@@ -1041,8 +1040,7 @@ def axisymmetric_model(coning_deg, design=None, *, hub="held", hub_mass_ratio=No
     v.check_choice("hub", hub, AXISYMMETRIC_HUBS)
     v.check_choice("pressure_model", pressure_model, PRESSURE_MODELS)
     ne = DEFAULT_N_ELEMENTS if n_elements is None else n_elements
-    if isinstance(ne, bool) or not isinstance(ne, (int, np.integer)) or ne < 4:
-        raise ValueError(f"n_elements = {n_elements!r} must be an integer >= 4")
+    v.check_int_at_least("n_elements", ne, 4)
     ratio = DEFAULT_MODULUS_OVER_STRESS if modulus_over_stress is None else \
         v.check_range("modulus_over_stress", modulus_over_stress, 1.0, math.inf, lo_open=True)
     if hub == "free":

@@ -1018,25 +1018,19 @@ def membrane_build(coning_deg, design=None, *, n_shapes=DEFAULT_N_SHAPES,
     cd = v.check_range("coning_deg", coning_deg, 0.0, 45.0, "deg")
     v.check_choice("pressure_model", pressure_model, PRESSURE_MODELS)
     v.check_choice("shape_source", shape_source, PRESSURE_MODELS)
-    ns = _int_at_least("n_shapes", n_shapes, 1)
-    ne = _int_at_least("n_elements", n_elements, 4)
-    na = _int_at_least("n_azimuth", n_azimuth, 8)
+    ns = v.check_int_at_least("n_shapes", n_shapes, 1)
+    ne = v.check_int_at_least("n_elements", n_elements, 4)
+    na = v.check_int_at_least("n_azimuth", n_azimuth, 8)
     ratio = DEFAULT_MODULUS_OVER_STRESS if modulus_over_stress is None else \
         v.check_range("modulus_over_stress", modulus_over_stress, 1.0, math.inf, lo_open=True)
     # n = 0 is left out: its radial/axial and tangential fields are not rotations of
     # one another (no two-plane form), and the collective mode couples with the spin and
     # axial motion, which this model holds.
-    n = _int_at_least("harmonic", harmonic, 1)
+    n = v.check_int_at_least("harmonic", harmonic, 1)
     # quadrature exact for the products of two harmonic-n fields with the frame terms
     na = max(na, 4 * n + 4)
     return _build_cached(design, float(cd), ns, pressure_model, ne, na, float(ratio),
                          shape_source, n, bool(held_only or n != 1), not verify_two_plane)
-
-
-def _int_at_least(name, value, lo):
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < lo:
-        raise ValueError(f"{name} = {value!r} must be an integer >= {lo}")
-    return int(value)
 
 
 # ---------------------------------------------------------------------------

@@ -72,6 +72,8 @@ import math
 
 import numpy as np
 
+from rotornet_ctrl import _validate as v
+
 __all__ = ["OUTPUTS", "STABILITY_OUTPUTS", "PERCENTILES", "DEFAULT_CONFIDENCE", "CONSTANT_RTOL",
            "clopper_pearson", "quantile_interval", "convergence_steps",
            "partial_rank_correlation", "percentiles", "violations", "failures",
@@ -107,12 +109,6 @@ def _check_confidence(confidence):
         raise ValueError(f"confidence = {confidence!r} must be a number strictly between 0 "
                          "and 1 (0.95 for 95 %)")
     return float(confidence)
-
-
-def _check_count(name, value, lo):
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < lo:
-        raise ValueError(f"{name} = {value!r} must be an integer >= {lo}")
-    return int(value)
 
 
 def clopper_pearson(k, n, confidence=DEFAULT_CONFIDENCE):
@@ -155,8 +151,8 @@ def clopper_pearson(k, n, confidence=DEFAULT_CONFIDENCE):
     """
     from scipy.stats import beta
 
-    n = _check_count("n", n, 1)
-    k = _check_count("k", k, 0)
+    n = v.check_int_at_least("n", n, 1)
+    k = v.check_int_at_least("k", k, 0)
     if k > n:
         raise ValueError(f"k = {k} must be <= n = {n}")
     alpha = 1.0 - _check_confidence(confidence)
@@ -227,7 +223,7 @@ def convergence_steps(n):
     >>> convergence_steps(1000), convergence_steps(35), convergence_steps(7)
     ([10, 20, 50, 100, 200, 500, 1000], [10, 20, 35], [7])
     """
-    n = _check_count("n", n, 1)
+    n = v.check_int_at_least("n", n, 1)
     steps, decade = [], 10
     while True:
         for m in (1, 2, 5):
